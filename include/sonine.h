@@ -1,0 +1,12 @@
+/* sonine.h: umbrella header of the sonine library — kinetic theory of intruders in granular
+ * suspensions (Enskog / Enskog–Lorentz equations with Fokker–Planck bath terms). */
+#ifndef SONINE_H
+#define SONINE_H
+
+#include "sonine_version.h"
+#include "sonine_errno.h"
+#include "sonine_params.h"
+#include "sonine_state.h"
+#include "sonine_closed_form.h"
+
+#endif

@@ -1,0 +1,47 @@
+/* sonine_closed_form.h: the paper's transport coefficients in closed form (§4, App. B, C).
+ *
+ * Reduced as in (4.26): D* = m0 ν D/(T n0), λ* = m0 ν λ/n0.  Einstein ratios:
+ * ε = D/(T_b λ) = (T* / T_b*) D* / λ*, ε0 = D/(T0 λ) = D* / (τ0 λ*). */
+#ifndef SONINE_CLOSED_FORM_H
+#define SONINE_CLOSED_FORM_H
+
+#include "sonine_params.h"
+#include "sonine_state.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+  double nu1, nu2, nu3, nu4;   /* ν1*…ν4*, (B14)–(B19) with α12 read as α0 */
+  double D1, lambda1;          /* first Sonine: D*[1] = τ0/(ν1*+γ0*), λ*[1] = 1/(ν1*+γ0*) */
+  double D2, lambda2;          /* second Sonine (4.27), (4.29) */
+  double eps_1, eps0_1;        /* Einstein ratios at N = 1 (ε0[1] = 1) */
+  double eps_2, eps0_2;        /* ε[2] general form, ε0[2] (4.31) */
+} sonine_closed_form;
+
+/* ν1*…ν4* of (B14)–(B19) for Maxwellian grains.  sigma_ratio_pow = (σ̄/σ)^{d−1},
+ * chi_ratio = χ0/χ, tau0 = T0/T (enters through ϖ = μ0(1 − 1/τ0)). Output nu[0..3]. */
+int sonine_collision_frequencies(int d, double mu, double beta, double alpha0, double tau0,
+                                 double sigma_ratio_pow, double chi_ratio, double nu[4]);
+
+/* All closed-form transport quantities at the solved state s of p. */
+int sonine_closed_form_eval(const sonine_params *p, const sonine_state *s,
+                            sonine_closed_form *out);
+
+/* D(α)/D(1) and λ(α)/λ(1) as in the paper's Figs. 5–6 at Sonine order 1 or 2.  Held fixed:
+ * m, m0, σ, σ0, n, n0, η_g (so γ_St) and T_b; the elastic reference sets α = α0 = 1 and keeps
+ * every other parameter; each order is normalised by the same order's elastic value.  Since
+ * ν ∝ χ√T at fixed n, D ∝ D* √T* and λ ∝ λ* / √T*. */
+int sonine_transport_elastic_ratio(const sonine_params *p, int order, double *D_ratio,
+                                   double *lambda_ratio);
+
+/* The inelastic Maxwell model's exact D* and λ* (App. C, corrected): D* = τ0/(ν1*+γ0*),
+ * λ* = 1/(ν1*+γ0*) with ν1* of (C7) reduced by ν; ε0 = 1 exactly. */
+int sonine_imm_transport(const sonine_params *p, const sonine_state *s, double *D_star,
+                         double *lambda_star);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

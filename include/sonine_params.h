@@ -1,0 +1,85 @@
+/* sonine_params.h: the physical parameters of the model and the closures χ, χ0, R, R0.
+ *
+ * Units (the paper's, §2): temperatures in 𝒯 = m σ² γ_St², frequencies reduced by the
+ * collision frequency ν of (2.17).  Grains: mass m, diameter σ, restitution α; intruders:
+ * m0, σ0, α0 (tracer limit); solid fraction φ (2.6); bath temperature T_b* = T_b/𝒯. */
+#ifndef SONINE_PARAMS_H
+#define SONINE_PARAMS_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct sonine_params sonine_params;
+
+/* How a closure is obtained. */
+enum {
+  SONINE_CLOSURE_DEFAULT = 0, /* the paper's d = 3 forms; see sonine_closure_default() */
+  SONINE_CLOSURE_VALUE = 1,   /* a plain number: .value */
+  SONINE_CLOSURE_FUNCTION = 2 /* a callback: .fn(params, ctx) */
+};
+
+/* A callback closure returns the closure's value for the given parameters.  It must be
+ * re-entrant; a non-finite or non-positive return value is reported as SONINE_ECLOSURE. */
+typedef double (*sonine_closure_fn)(const sonine_params *p, void *ctx);
+
+typedef struct {
+  int kind;           /* SONINE_CLOSURE_DEFAULT, _VALUE or _FUNCTION */
+  double value;       /* used when kind == SONINE_CLOSURE_VALUE */
+  sonine_closure_fn fn; /* used when kind == SONINE_CLOSURE_FUNCTION */
+  void *ctx;          /* passed to fn */
+} sonine_closure;
+
+/* An optional override of a derived quantity: used only when set != 0. */
+typedef struct {
+  int set;
+  double value;
+} sonine_override;
+
+struct sonine_params {
+  int d;              /* dimension: 2 or 3 */
+  double alpha;       /* grain–grain restitution, (0, 1] */
+  double alpha0;      /* intruder–grain restitution, (0, 1] */
+  double mass_ratio;  /* m0/m > 0 */
+  double size_ratio;  /* σ0/σ > 0 */
+  double phi;         /* solid fraction φ of the grains; range set by the closures */
+  double Tb_star;     /* reduced bath temperature T_b* > 0 */
+  sonine_closure chi;  /* grain–grain pair correlation at contact, χ */
+  sonine_closure chi0; /* intruder–grain pair correlation at contact, χ0 */
+  sonine_closure R;    /* grain drag correction R(φ): γ = γ_St R */
+  sonine_closure R0;   /* intruder drag correction R0: γ0 = γ0_St R0 */
+  sonine_override gamma_star;  /* γ* = γ/ν (≥ 0; 0: no bath on the grains) */
+  sonine_override gamma0_star; /* γ0* = γ0/ν (≥ 0; 0: no bath on the intruders) */
+  sonine_override tau0;        /* τ0 = T0/T (> 0) instead of solving (3.15) */
+  sonine_override c0;          /* c0 instead of (3.14) */
+  sonine_override c;           /* the grains' c instead of solving (2.15) with (2.19) */
+};
+
+/* Evaluated closures. */
+typedef struct {
+  double chi, chi0, R, R0;
+} sonine_closure_values;
+
+/* Fill p with the paper's default case: d = 3, φ = 0.1, T_b* = 1, σ0 = σ, m0/m = 0.5,
+ * α = α0 = 0.5, default closures, no overrides. */
+void sonine_params_default(sonine_params *p);
+
+/* Validate every field; returns SONINE_SUCCESS or the status of the first bad field, with a
+ * message naming it and its valid range. */
+int sonine_params_check(const sonine_params *p);
+
+/* Evaluate χ, χ0, R, R0 for p (validates p first).
+ * d = 3 defaults: χ (2.18.1) Carnahan–Starling, R (2.19.1), χ0 (3.16), R0 (3.17)–(3.18);
+ * valid for 0 < φ ≤ SONINE_PHI_MAX_3D.
+ * d = 2 defaults: χ = (1 − 7φ/16)/(1 − φ)² (Henderson), χ0 its tracer-mixture form
+ * 1/(1−φ) + (9/16)(2σ0/(σ+σ0)) φ/(1−φ)² (Jenkins–Mancini), valid for 0 < φ ≤ SONINE_PHI_MAX_2D;
+ * there is no default drag law in d = 2: R and R0 must be supplied (SONINE_ECLOSURE otherwise). */
+int sonine_closures_eval(const sonine_params *p, sonine_closure_values *out);
+
+#define SONINE_PHI_MAX_3D 0.5
+#define SONINE_PHI_MAX_2D 0.6
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,32 @@
+# C tests use Check.  Each tests/test_*.c is one ctest test labelled "c"; a file named
+# tests/test_long_*.c is a long statistical run, labelled "long" and left out of the default
+# suite (run it with `ctest -L long`).  Shared test helpers live in tests/support/.
+pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
+
+file(GLOB SONINE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.c)
+add_library(sonine_test_support STATIC ${SONINE_TEST_SUPPORT} ${CMAKE_CURRENT_SOURCE_DIR}/support/empty.c)
+target_include_directories(sonine_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(sonine_test_support PUBLIC sonine_static PkgConfig::CHECK)
+
+file(GLOB SONINE_C_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+foreach(src ${SONINE_C_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE sonine_test_support)
+  add_test(NAME ${name} COMMAND ${name})
+  # CK_FORK=no keeps sanitizer reports attached to the failing test.
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "CK_FORK=no")
+  if(name MATCHES "^test_long_")
+    set_tests_properties(${name} PROPERTIES LABELS "c;long")
+  else()
+    set_tests_properties(${name} PROPERTIES LABELS "c")
+  endif()
+endforeach()
+
+# Script-driven tests (tools, installation, Python) register themselves from their folders.
+file(GLOB SONINE_TEST_SUBDIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${SONINE_TEST_SUBDIRS})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
