@@ -1,0 +1,131 @@
+/* Parameter defaults and validation.  Validation runs in a fixed order (pointer, dimension,
+ * finiteness, ranges, closures, overrides) so that the first bad field is the one reported. */
+#include "sonine_params.h"
+#include "sonine_errno.h"
+
+#include <math.h>
+#include <stddef.h>
+
+void sonine_params_default(sonine_params *p) {
+  if (!p) return;
+  p->d = 3;
+  p->alpha = 0.5;
+  p->alpha0 = 0.5;
+  p->mass_ratio = 0.5;
+  p->size_ratio = 1.0;
+  p->phi = 0.1;
+  p->Tb_star = 1.0;
+  const sonine_closure def = {SONINE_CLOSURE_DEFAULT, 0.0, NULL, NULL};
+  p->chi = def;
+  p->chi0 = def;
+  p->R = def;
+  p->R0 = def;
+  const sonine_override none = {0, 0.0};
+  p->gamma_star = none;
+  p->gamma0_star = none;
+  p->tau0 = none;
+  p->c0 = none;
+  p->c = none;
+}
+
+static int check_closure(const sonine_closure *cl, const char *name) {
+  switch (cl->kind) {
+  case SONINE_CLOSURE_DEFAULT:
+    return SONINE_SUCCESS;
+  case SONINE_CLOSURE_VALUE:
+    if (!isfinite(cl->value) || !(cl->value > 0.0))
+      return SONINE_ERROR(SONINE_ECLOSURE,
+                          "closure %s: value = %g is outside its valid range (0, inf)", name,
+                          cl->value);
+    return SONINE_SUCCESS;
+  case SONINE_CLOSURE_FUNCTION:
+    if (!cl->fn)
+      return SONINE_ERROR(SONINE_ECLOSURE,
+                          "closure %s: kind is SONINE_CLOSURE_FUNCTION but fn is NULL", name);
+    return SONINE_SUCCESS;
+  default:
+    return SONINE_ERROR(SONINE_ECLOSURE,
+                        "closure %s: kind = %d is not one of SONINE_CLOSURE_DEFAULT (0), "
+                        "_VALUE (1), _FUNCTION (2)",
+                        name, cl->kind);
+  }
+}
+
+static int any_default_closure(const sonine_params *p) {
+  return p->chi.kind == SONINE_CLOSURE_DEFAULT || p->chi0.kind == SONINE_CLOSURE_DEFAULT ||
+         p->R.kind == SONINE_CLOSURE_DEFAULT || p->R0.kind == SONINE_CLOSURE_DEFAULT;
+}
+
+int sonine_params_check(const sonine_params *p) {
+  if (!p) return SONINE_ERROR(SONINE_EINVAL, "params pointer p is NULL");
+  if (p->d != 2 && p->d != 3)
+    return SONINE_ERROR(SONINE_EDIM, "d = %d is outside its valid range {2, 3}", p->d);
+
+  const struct { const char *name; double v; } num[] = {
+      {"alpha", p->alpha},           {"alpha0", p->alpha0}, {"mass_ratio", p->mass_ratio},
+      {"size_ratio", p->size_ratio}, {"phi", p->phi},       {"Tb_star", p->Tb_star},
+  };
+  for (size_t i = 0; i < sizeof num / sizeof num[0]; i++)
+    if (!isfinite(num[i].v))
+      return SONINE_ERROR(SONINE_ENONFINITE, "%s = %g is not finite", num[i].name, num[i].v);
+  const struct { const char *name; const sonine_override *o; } ovr[] = {
+      {"gamma_star", &p->gamma_star}, {"gamma0_star", &p->gamma0_star}, {"tau0", &p->tau0},
+      {"c0", &p->c0},                 {"c", &p->c},
+  };
+  for (size_t i = 0; i < sizeof ovr / sizeof ovr[0]; i++)
+    if (ovr[i].o->set && !isfinite(ovr[i].o->value))
+      return SONINE_ERROR(SONINE_ENONFINITE, "override %s = %g is not finite", ovr[i].name,
+                          ovr[i].o->value);
+
+  if (!(p->alpha > 0.0 && p->alpha <= 1.0))
+    return SONINE_ERROR(SONINE_EDOM, "alpha = %g is outside its valid range (0, 1]", p->alpha);
+  if (!(p->alpha0 > 0.0 && p->alpha0 <= 1.0))
+    return SONINE_ERROR(SONINE_EDOM, "alpha0 = %g is outside its valid range (0, 1]",
+                        p->alpha0);
+  if (!(p->mass_ratio > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "mass_ratio = %g is outside its valid range (0, inf)",
+                        p->mass_ratio);
+  if (!(p->size_ratio > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "size_ratio = %g is outside its valid range (0, inf)",
+                        p->size_ratio);
+  if (!(p->Tb_star > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "Tb_star = %g is outside its valid range (0, inf)",
+                        p->Tb_star);
+
+  int st;
+  if ((st = check_closure(&p->chi, "chi"))) return st;
+  if ((st = check_closure(&p->chi0, "chi0"))) return st;
+  if ((st = check_closure(&p->R, "R"))) return st;
+  if ((st = check_closure(&p->R0, "R0"))) return st;
+
+  /* The default closures are fits valid up to a packing limit; user closures only need a
+   * physical solid fraction. */
+  if (any_default_closure(p)) {
+    const double phimax = p->d == 3 ? SONINE_PHI_MAX_3D : SONINE_PHI_MAX_2D;
+    if (!(p->phi > 0.0 && p->phi <= phimax))
+      return SONINE_ERROR(SONINE_EDOM,
+                          "phi = %g is outside its valid range (0, %g] for the default "
+                          "closures in d = %d",
+                          p->phi, phimax, p->d);
+  } else if (!(p->phi > 0.0 && p->phi < 1.0)) {
+    return SONINE_ERROR(SONINE_EDOM, "phi = %g is outside its valid range (0, 1)", p->phi);
+  }
+
+  if (p->gamma_star.set && !(p->gamma_star.value >= 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "override gamma_star = %g is outside its valid range [0, inf)",
+                        p->gamma_star.value);
+  if (p->gamma0_star.set && !(p->gamma0_star.value >= 0.0))
+    return SONINE_ERROR(SONINE_EDOM,
+                        "override gamma0_star = %g is outside its valid range [0, inf)",
+                        p->gamma0_star.value);
+  if (p->tau0.set && !(p->tau0.value > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "override tau0 = %g is outside its valid range (0, inf)",
+                        p->tau0.value);
+  if (p->c.set && !(p->c.value > -1.0 && p->c.value < 1.0))
+    return SONINE_ERROR(SONINE_EDOM, "override c = %g is outside its valid range (-1, 1)",
+                        p->c.value);
+  if (p->c0.set && !(p->c0.value > -1.0 && p->c0.value < 1.0))
+    return SONINE_ERROR(SONINE_EDOM, "override c0 = %g is outside its valid range (-1, 1)",
+                        p->c0.value);
+  return SONINE_SUCCESS;
+}
