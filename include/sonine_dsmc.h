@@ -1,0 +1,163 @@
+/* sonine_dsmc.h: direct simulation Monte Carlo of the Enskog equation (2.1) for the grains and
+ * of the Enskog–Lorentz equation (2.20) for tracer intruders, in the homogeneous steady state.
+ *
+ * Units: m = σ = γ_St = 1, so 𝒯 = 1 and T = T*; n follows from φ by (2.6).  Drag: γ = R and
+ * γ0 = (σ0 m/(σ m0)) R0 (2.27), with the closures of sonine_closures_eval().  When
+ * gamma_star (gamma0_star) is overridden in the params, γ = γ* ν(T̂) (γ0 = γ0* ν(T̂)) with T̂ the
+ * grains' temperature at the latest sample, so that γ/ν = γ* holds in the steady state.  The
+ * overrides tau0, c0 and c belong to the theory and are ignored here.
+ *
+ * Time is counted in mean free times 1/ν_b, ν_b = ν of (2.17) at T = T_b.  Grain–grain and
+ * intruder–grain collisions use Bird's no-time-counter scheme with the Enskog factors χ, χ0;
+ * intruders never collide with each other and grains keep their velocity in intruder
+ * collisions.  Each step of length Δt is the symmetric (Strang) composition
+ * bath(Δt/2) · grain collisions(Δt/2) · intruder collisions(Δt) · grain collisions(Δt/2) · bath(Δt/2).
+ *
+ * Independent replicas (each with its own N grains and N0 intruders and its own random stream)
+ * run on OpenMP threads; results depend on the seed and the number of replicas only, not on
+ * the number of threads.  The intruders are split into groups: group 0 feels no field and
+ * gives T0, c0 and D; groups 1 and 2 feel the fields E and 2E along x and give λ. */
+#ifndef SONINE_DSMC_H
+#define SONINE_DSMC_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "sonine_params.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum {
+  SONINE_DSMC_BATH_EXACT = 0, /* exact Ornstein–Uhlenbeck update (default) */
+  SONINE_DSMC_BATH_PAPER = 1  /* the paper's first-order rule after (2.19.1) */
+};
+
+enum {
+  SONINE_DSMC_SPLIT_STRANG = 0,    /* symmetric splitting (default) */
+  SONINE_DSMC_SPLIT_SEQUENTIAL = 1 /* grain collisions, intruder collisions, bath: O(Δt) bias */
+};
+
+/* Progress callback: fraction done in [0, 1]; a nonzero return stops the run. */
+typedef int (*sonine_dsmc_progress_fn)(double fraction, void *ctx);
+
+typedef struct {
+  size_t grains;         /* N per replica (default 100000) */
+  size_t intruders;      /* N0 per replica, split evenly over the groups (default 30000) */
+  int replicas;          /* independent systems (default 2) */
+  int threads;           /* OpenMP threads, 0: as many as replicas (default 0) */
+  uint64_t seed;         /* random seed (default 1) */
+  double time;           /* measured time in mean free times (default 200) */
+  double warmup;         /* discarded time before measuring, mean free times (default 10) */
+  double dt;             /* time step in mean free times (default 0.05) */
+  double field;          /* E* = E / (ν_b √(m0 T_b)); 0: no field groups (default 0.05) */
+  int bath;              /* SONINE_DSMC_BATH_EXACT or _PAPER */
+  int splitting;         /* SONINE_DSMC_SPLIT_STRANG or _SEQUENTIAL */
+  double msd_window;     /* MSD window W in mean free times; D from the slope between W/4
+                            and W with time origins every W/4 (default 20) */
+  double vacf_time;      /* Green–Kubo cut-off in mean free times (default 10) */
+  size_t vacf_intruders; /* group-0 intruders whose velocities enter the VACF (default 1024) */
+  int sample_every;      /* steps between samples of the grains' moments (default 10) */
+  int blocks;            /* blocks per replica for the error bars (default 16) */
+  int histograms;        /* nonzero: accumulate speed histograms of both species */
+  size_t hist_bins;      /* bins in ξ = v/v_th on [0, hist_max) (default 60) */
+  double hist_max;       /* upper edge in units of v_th (default 3.5) */
+  sonine_dsmc_progress_fn progress; /* may be NULL */
+  void *progress_ctx;
+  double progress_every; /* seconds of wall time between calls (default 0.5) */
+} sonine_dsmc_options;
+
+/* A measured value with its standard error (err); n independent estimates entered it.
+ * n == 0: not measured (value and err are NaN), e.g. when the run was stopped early. */
+typedef struct {
+  double value, err;
+  long n;
+} sonine_dsmc_estimate;
+
+typedef struct {
+  /* reduced results */
+  sonine_dsmc_estimate T_star;      /* T/𝒯 */
+  sonine_dsmc_estimate c;           /* ⟨v⁴⟩ m²/(d(d+2)T²) − 1 */
+  sonine_dsmc_estimate T0_over_T;   /* τ0 */
+  sonine_dsmc_estimate c0;          /* intruders' cumulant (3.8), group 0 */
+  sonine_dsmc_estimate D_star;      /* m0 ν D_s / T, D_s from the mean square displacement */
+  sonine_dsmc_estimate D_star_gk;   /* the same from Green–Kubo (VACF subset) */
+  sonine_dsmc_estimate lambda_star; /* m0 ν ⟨v_x⟩/E at the field E */
+  sonine_dsmc_estimate lambda_star_2E;  /* the same at 2E */
+  sonine_dsmc_estimate linearity;   /* λ(2E)/λ(E) − 1: zero in the linear regime */
+  sonine_dsmc_estimate eps;         /* D_s/(T_b μ_E) */
+  sonine_dsmc_estimate eps0;        /* D_s/(T0 μ_E) */
+  sonine_dsmc_estimate coll_freq;   /* grain–grain collisions per grain per unit time
+                                       divided by ν of (2.17) at the measured T */
+  sonine_dsmc_estimate coll_freq0;  /* intruder collisions per intruder per unit time / ν */
+  /* per-particle quantities in simulation units (m = σ = γ_St = 1) */
+  sonine_dsmc_estimate D_s;         /* self-diffusion coefficient (the paper's D = n0 D_s) */
+  sonine_dsmc_estimate mu_E;        /* mobility ⟨v_x⟩/E at E (the paper's λ = n0 μ_E) */
+  double n, chi, chi0, gamma, gamma0; /* density and the drag used (γ at the end if overridden) */
+  double nu_b;                      /* ν at T = T_b: the unit of time */
+  double nu;                        /* ν at the measured T */
+  double dt;                        /* time step in simulation units */
+  double E;                         /* field in simulation units */
+  /* performance and diagnostics, summed over replicas */
+  long long steps;                  /* steps per replica done */
+  long long collisions, collisions0;  /* accepted grain–grain, intruder–grain collisions */
+  long long candidates, candidates0;
+  long long raises, raises0;        /* times g_max was raised (all / during measurement below) */
+  long long raises_measured, raises0_measured;
+  double g_max, g0_max;             /* final largest relative speeds (max over replicas) */
+  double wall_s;                    /* wall time of the run */
+  double measured_time;             /* mean free times measured per replica */
+  int interrupted;                  /* nonzero when the callback stopped the run */
+} sonine_dsmc_result;
+
+typedef struct sonine_dsmc sonine_dsmc;
+
+/* Fill o with the defaults listed above. */
+void sonine_dsmc_options_default(sonine_dsmc_options *o);
+
+/* Validate p (sonine_params_check, closures) and o; the message names the bad field. */
+int sonine_dsmc_check(const sonine_params *p, const sonine_dsmc_options *o);
+
+/* Workspace for one simulation (copies p and o).  NULL on failure, with the status in
+ * sonine_last_status().  Exceptions: creates FFTW plans, which FFTW does not allow
+ * concurrently with other planning in the same process. */
+sonine_dsmc *sonine_dsmc_alloc(const sonine_params *p, const sonine_dsmc_options *o);
+
+/* Release w (NULL allowed). */
+void sonine_dsmc_free(sonine_dsmc *w);
+
+/* Run the simulation from fresh initial conditions (Maxwellians at T_b) and fill r.
+ * Returns SONINE_EINTR when the progress callback stopped it: r then holds what was measured
+ * so far (estimates with n == 0 were not reached). */
+int sonine_dsmc_run(sonine_dsmc *w, sonine_dsmc_result *r);
+
+/* Number of points of the VACF series of the last run (lags 0 .. len−1 steps). */
+size_t sonine_dsmc_series_length(const sonine_dsmc *w);
+
+/* VACF C(t) = ⟨v(0)·v(t)⟩/d and the MSD that it implies, MSD(t) = 2d ∫_0^t (t−s) C(s) ds
+ * (discrete form), at t = k Δt for k < len, in simulation units.  Any output may be NULL. */
+int sonine_dsmc_series(const sonine_dsmc *w, double *t, double *vacf, double *vacf_err,
+                       double *msd, size_t len);
+
+/* Direct MSD of all group-0 intruders at the lags j W/4, j = 1..4: t[4], msd[4], msd_err[4]. */
+int sonine_dsmc_msd_direct(const sonine_dsmc *w, double t[4], double msd[4], double msd_err[4]);
+
+/* Speed histogram of species 0 (grains) or 1 (intruders, group 0) of the last run, as a
+ * density of ξ = v/v_th with v_th = √(2T/m) from the measured temperature of that species.
+ * xi: bin centres; pdf, pdf_err: density and its standard error; nbins = hist_bins. */
+int sonine_dsmc_histogram(const sonine_dsmc *w, int species, double *xi, double *pdf,
+                          double *pdf_err, size_t nbins);
+
+/* Sonine density of ξ = v/v_th, (2.14) and (3.6) in their own thermal speed:
+ * Ω_d ξ^{d−1} π^{−d/2} e^{−ξ²} [1 + (c/2)(ξ⁴ − (d+2)ξ² + d(d+2)/4)]. */
+double sonine_dsmc_sonine_pdf(int d, double c, double xi);
+
+/* n of (2.6) at σ = 1 and ν of (2.17) at m = σ = 1: the reduction used in the results. */
+double sonine_dsmc_density(int d, double phi);
+double sonine_dsmc_nu(int d, double n, double chi, double T);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

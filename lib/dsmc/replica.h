@@ -1,0 +1,101 @@
+/* One independent DSMC system (a replica): the particles, its random streams, its kernels
+ * (bath, collisions) and its measurement accumulators. */
+#ifndef SONINE_DSMC_REPLICA_H
+#define SONINE_DSMC_REPLICA_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include <fftw3.h>
+
+#include "rng.h"
+
+/* Model constants shared by all replicas (simulation units m = σ = γ_St = 1). */
+typedef struct {
+  int d;
+  size_t N, N0;           /* grains, intruders */
+  size_t ngroups;         /* intruder groups: 1 (no field) or 3 (0, E, 2E) */
+  size_t group_size;      /* intruders per group; the last group takes the remainder */
+  double n, chi, chi0;
+  double alpha, alpha0;
+  double mu;              /* m/(m+m0): the intruder's share of the momentum transfer */
+  double m0;
+  double sigma_bar;       /* (σ + σ0)/2 */
+  double Tb;
+  double gamma, gamma0;   /* drag when not overridden */
+  int gamma_override, gamma0_override;
+  double gamma_star, gamma0_star;
+  double E;               /* field on group 1 (group 2 feels 2E) */
+  double dt;
+  int bath, splitting;
+  double S;               /* ∫dσ̂ Θ(σ̂·ĝ) σ̂·ĝ: π in d = 3, 2 in d = 2 */
+  double nu_b;
+} sonine_dsmc_model;
+
+typedef struct {
+  double sv2, sv4;   /* Σ v², Σ v⁴ over particles and samples */
+  double count;      /* particle-samples */
+} sonine_dsmc_moments;
+
+typedef struct {
+  sonine_dsmc_moments grain, intr;  /* grains; group-0 intruders */
+  double svx[3];                    /* Σ v_x per group, and the particle-samples */
+  double nvx[3];
+  double time;                      /* simulation time in the block */
+  long long coll, coll0;            /* accepted collisions in the block */
+} sonine_dsmc_block;
+
+typedef struct {
+  const sonine_dsmc_model *m;
+  sonine_dsmc_rng rng;        /* collisions */
+  sonine_dsmc_nrng nrng;      /* bath */
+  double *v;                  /* grains, N·d (particle-major) */
+  double *v0;                 /* intruders, N0·d */
+  double *r0;                 /* intruder positions, N0·d (unwrapped, no box) */
+  float *z;                   /* normal deviates buffer */
+  size_t zcap;
+  double gmax, g0max;
+  double carry, carry0;       /* fractional candidate counts carried between steps */
+  double gamma, gamma0;       /* drag in use */
+  double T_hat;               /* grains' temperature at the latest sample */
+  long long coll, coll0, cand, cand0, raises, raises0;
+  /* measurement */
+  int measuring;
+  long long raises_at_start, raises0_at_start;
+  int nblocks;
+  sonine_dsmc_block *blocks;
+  /* MSD: ring of 5 position snapshots of group 0 at ticks W/4 apart */
+  size_t n_msd;               /* group-0 intruders */
+  double *snap;               /* 5 · n_msd · d */
+  long long nticks;
+  double *qsum;               /* per intruder: Σ over windows of |Δr(W)|² − |Δr(W/4)|² */
+  long long nwin;
+  double msd_sum[4], msd_sum2[4];  /* direct MSD at lags j·W/4: Σ over (intruder, origin) */
+  double msd_cnt[4];
+  /* VACF: velocities of n_vacf group-0 intruders over segments of L steps */
+  size_t n_vacf, L, K;        /* K lags kept (K ≤ L) */
+  double *vbuf;               /* L · n_vacf · d */
+  size_t vpos;
+  double *fft_in;             /* 2L, fftw_malloc */
+  fftw_complex *fft_out;      /* L + 1 */
+  double *power;              /* L + 1: Σ |X|² over series of the segment */
+  double *cbuf;               /* 2L: inverse transform */
+  double *vacf_sum, *vacf_sum2;  /* K: Σ over segments of the segment VACF and its square */
+  double *dgk;                /* D_GK of each segment */
+  size_t nseg, segcap;
+  /* histograms */
+  size_t hbins;
+  double hmax_g, hmax_0;      /* upper edges in absolute speed */
+  double *hist_g, *hist_0;    /* per block: nblocks · hbins counts */
+} sonine_dsmc_replica;
+
+/* Bath (OU or the paper's rule) over h on the grains. */
+void sonine_dsmc_bath_grains(sonine_dsmc_replica *r, double h);
+/* Bath and field over h on the intruders; with move != 0 then x += v·dt (positions). */
+void sonine_dsmc_bath_intruders(sonine_dsmc_replica *r, double h, int move);
+/* Grain–grain collisions over h. */
+void sonine_dsmc_collide_grains(sonine_dsmc_replica *r, double h);
+/* Intruder–grain collisions over h. */
+void sonine_dsmc_collide_intruders(sonine_dsmc_replica *r, double h);
+
+#endif
