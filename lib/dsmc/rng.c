@@ -109,6 +109,21 @@ static inline float fast_logf(float u) {
   return s * p + (float)e * 0.69314718056f;
 }
 
+/* √x for x > 0 by the bit-level estimate of 1/√x and three Newton steps (relative error at
+ * float rounding): unlike sqrtf, whose errno path blocks vectorisation, it is plain arithmetic. */
+static inline float fast_sqrtf(float x) {
+  uint32_t ix;
+  memcpy(&ix, &x, sizeof ix);
+  ix = 0x5f3759dfu - (ix >> 1);
+  float y;
+  memcpy(&y, &ix, sizeof y);
+  const float hx = 0.5f * x;
+  y = y * (1.5f - hx * y * y);
+  y = y * (1.5f - hx * y * y);
+  y = y * (1.5f - hx * y * y);
+  return x * y;
+}
+
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
     !defined(__SANITIZE_ADDRESS__)
 #define NRNG_CLONES __attribute__((target_clones("arch=skylake-avx512", "arch=haswell", "default")))
@@ -145,7 +160,7 @@ void sonine_dsmc_nrng_fill(sonine_dsmc_nrng *ng, float *restrict out, size_t nbl
       const float x = (((float)(int32_t)(w[1][l] >> 8) + 0.5f) * 0x1.0p-24f - 0.5f) *
                       1.5707963268f;
       const uint32_t k = w[1][l] & 3u;
-      const float rad = sqrtf(-2.0f * fast_logf(u));
+      const float rad = fast_sqrtf(-2.0f * fast_logf(u));
       const float x2 = x * x;
       const float sn = x * (1.0f + x2 * (-1.6666667e-1f + x2 * (8.3333333e-3f +
                                                                 x2 * (-1.9841270e-4f +
