@@ -1,0 +1,309 @@
+/* Physical options.  The table below is the single place that ties an option to its field of
+ * sonine_params, its help line and the words a library message uses for it. */
+#include "tool_phys.h"
+#include "tool_number.h"
+
+#include <math.h>
+#include <string.h>
+
+enum { KIND_INT, KIND_PARAM, KIND_CLOSURE, KIND_OVERRIDE };
+
+typedef struct {
+  const char *name;      /* long option */
+  const char *metavar;   /* help: argument */
+  const char *help;      /* help: meaning, default, valid range */
+  int kind;
+  const char *words[4];  /* how library messages name the parameter (first: field name) */
+} phys_spec;
+
+static const phys_spec SPEC[TOOL_PHYS_COUNT] = {
+  [TOOL_PHYS_D] = {"d", "D", "dimension, 2 or 3 (default 3; d = 2 has no default drag law: give --R, --R0)",
+                   KIND_INT, {"d", "dimension"}},
+  [TOOL_PHYS_PHI] = {"phi", "X", "solid fraction of the grains, (0, 0.5] in d = 3, (0, 0.6] in d = 2 (default 0.1)",
+                     KIND_PARAM, {"phi", "φ"}},
+  [TOOL_PHYS_TB_STAR] = {"Tb-star", "X", "reduced bath temperature T_b* = T_b/(m σ² γ_St²) > 0 (default 1)",
+                         KIND_PARAM, {"Tb_star", "T_b*", "Tb*"}},
+  [TOOL_PHYS_ALPHA] = {"alpha", "X", "grain-grain restitution α, (0, 1] (default 0.5)",
+                       KIND_PARAM, {"alpha", "α"}},
+  [TOOL_PHYS_ALPHA0] = {"alpha0", "X", "intruder-grain restitution α0, (0, 1] (default: equal to α, point by point)",
+                        KIND_PARAM, {"alpha0", "α0"}},
+  [TOOL_PHYS_MASS_RATIO] = {"mass-ratio", "X", "m0/m > 0 (default 0.5)",
+                            KIND_PARAM, {"mass_ratio", "m0/m"}},
+  [TOOL_PHYS_SIZE_RATIO] = {"size-ratio", "X", "σ0/σ > 0 (default 1)",
+                            KIND_PARAM, {"size_ratio", "σ0/σ", "sigma0/sigma"}},
+  [TOOL_PHYS_CHI] = {"chi", "X", "χ > 0: a plain value instead of the closure (2.18.1)",
+                     KIND_CLOSURE, {"chi", "χ"}},
+  [TOOL_PHYS_CHI0] = {"chi0", "X", "χ0 > 0: a plain value instead of the closure (3.16)",
+                      KIND_CLOSURE, {"chi0", "χ0"}},
+  [TOOL_PHYS_R] = {"R", "X", "R > 0: a plain value instead of the drag law (2.19.1)",
+                   KIND_CLOSURE, {"R"}},
+  [TOOL_PHYS_R0] = {"R0", "X", "R0 > 0: a plain value instead of the drag law (3.17)-(3.18)",
+                    KIND_CLOSURE, {"R0"}},
+  [TOOL_PHYS_GAMMA_STAR] = {"gamma-star", "X", "override γ* = γ/ν >= 0 (0: no bath on the grains)",
+                            KIND_OVERRIDE, {"gamma_star", "γ*"}},
+  [TOOL_PHYS_GAMMA0_STAR] = {"gamma0-star", "X", "override γ0* = γ0/ν >= 0 (0: no bath on the intruders)",
+                             KIND_OVERRIDE, {"gamma0_star", "γ0*"}},
+  [TOOL_PHYS_TAU0] = {"tau0", "X", "override τ0 = T0/T > 0 instead of solving (3.15)",
+                      KIND_OVERRIDE, {"tau0", "τ0", "T0/T"}},
+  [TOOL_PHYS_C0] = {"c0", "X", "override the intruders' cumulant c0 instead of (3.14)",
+                    KIND_OVERRIDE, {"c0"}},
+  [TOOL_PHYS_C] = {"c", "X", "override the grains' cumulant c instead of solving (2.15)",
+                   KIND_OVERRIDE, {"c"}},
+};
+
+void tool_phys_init(tool_phys *ph) { memset(ph, 0, sizeof *ph); }
+
+void tool_phys_free(tool_phys *ph) {
+  for (int i = 0; i < TOOL_PHYS_COUNT; i++) tool_sweep_free(&ph->sweep[i]);
+  ph->npoints = 0;
+}
+
+int tool_phys_long_options(struct option *opts, int val0) {
+  for (int i = 0; i < TOOL_PHYS_COUNT; i++) {
+    opts[i].name = SPEC[i].name;
+    opts[i].has_arg = required_argument;
+    opts[i].flag = NULL;
+    opts[i].val = val0 + i;
+  }
+  return TOOL_PHYS_COUNT;
+}
+
+const char *tool_phys_name(int i) { return SPEC[i].name; }
+
+void tool_phys_help(FILE *out) {
+  fputs("Physical parameters (each takes a value or a sweep list, see below):\n", out);
+  for (int i = 0; i < TOOL_PHYS_COUNT; i++) {
+    char opt[32];
+    snprintf(opt, sizeof opt, "--%s %s", SPEC[i].name, SPEC[i].metavar);
+    fprintf(out, "  %-18s %s\n", opt, SPEC[i].help);
+  }
+  fputs("\nSweeps: any option above accepts a comma list (0.3,0.5,0.7), a range start:stop:step\n"
+        "  (0.1:1:0.05 runs from 0.1 to 1 inclusive; step > 0; values are start + i*step rounded\n"
+        "  to the decimals written) or a mixture (0.1:0.5:0.1,0.8).  Several swept options give\n"
+        "  their Cartesian product, looped in the order listed above: --d outermost, --c innermost\n"
+        "  (fastest varying).  Without --alpha0, α0 equals α at every point.\n",
+        out);
+}
+
+int tool_phys_parse(tool_phys *ph, int i, const char *arg, char *msg, size_t msglen) {
+  char why[256];
+  tool_sweep sw;
+  if (tool_sweep_parse(arg, &sw, why, sizeof why) != 0) {
+    snprintf(msg, msglen, "--%s: %s", SPEC[i].name, why);
+    return -1;
+  }
+  if (SPEC[i].kind == KIND_INT) {
+    for (size_t k = 0; k < sw.n; k++) {
+      if (sw.v[k] != floor(sw.v[k]) || fabs(sw.v[k]) > 1e6) {
+        snprintf(msg, msglen, "--%s: %g is not an integer (valid: 2 or 3)", SPEC[i].name, sw.v[k]);
+        tool_sweep_free(&sw);
+        return -1;
+      }
+    }
+  }
+  tool_sweep_free(&ph->sweep[i]);
+  ph->sweep[i] = sw;
+  return 0;
+}
+
+static void set_field(sonine_params *p, int i, double v) {
+  sonine_closure *cl = NULL;
+  sonine_override *ov = NULL;
+  switch (i) {
+  case TOOL_PHYS_D: p->d = (int)v; return;
+  case TOOL_PHYS_PHI: p->phi = v; return;
+  case TOOL_PHYS_TB_STAR: p->Tb_star = v; return;
+  case TOOL_PHYS_ALPHA: p->alpha = v; return;
+  case TOOL_PHYS_ALPHA0: p->alpha0 = v; return;
+  case TOOL_PHYS_MASS_RATIO: p->mass_ratio = v; return;
+  case TOOL_PHYS_SIZE_RATIO: p->size_ratio = v; return;
+  case TOOL_PHYS_CHI: cl = &p->chi; break;
+  case TOOL_PHYS_CHI0: cl = &p->chi0; break;
+  case TOOL_PHYS_R: cl = &p->R; break;
+  case TOOL_PHYS_R0: cl = &p->R0; break;
+  case TOOL_PHYS_GAMMA_STAR: ov = &p->gamma_star; break;
+  case TOOL_PHYS_GAMMA0_STAR: ov = &p->gamma0_star; break;
+  case TOOL_PHYS_TAU0: ov = &p->tau0; break;
+  case TOOL_PHYS_C0: ov = &p->c0; break;
+  case TOOL_PHYS_C: ov = &p->c; break;
+  default: return;
+  }
+  if (cl) {
+    cl->kind = SONINE_CLOSURE_VALUE;
+    cl->value = v;
+    cl->fn = NULL;
+    cl->ctx = NULL;
+  } else {
+    ov->set = 1;
+    ov->value = v;
+  }
+}
+
+void tool_phys_point(const tool_phys *ph, size_t k, sonine_params *p) {
+  sonine_params_default(p);
+  /* Decompose k in mixed radix, the last option being the fastest digit. */
+  for (int i = TOOL_PHYS_COUNT - 1; i >= 0; i--) {
+    size_t n = ph->sweep[i].n;
+    if (n == 0) continue;
+    set_field(p, i, ph->sweep[i].v[k % n]);
+    k /= n;
+  }
+  if (ph->sweep[TOOL_PHYS_ALPHA0].n == 0) p->alpha0 = p->alpha;
+}
+
+int tool_phys_varies(const tool_phys *ph, int i) {
+  if (i == TOOL_PHYS_ALPHA0 && ph->sweep[i].n == 0) return ph->sweep[TOOL_PHYS_ALPHA].n > 1;
+  return ph->sweep[i].n > 1;
+}
+
+static int is_word_char(unsigned char ch) {
+  return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+         ch == '_';
+}
+
+/* The option whose name occurs first (as a whole word; the longest at a tie) in a library
+ * message, or -1. */
+static int option_in_message(const char *text) {
+  int best = -1;
+  size_t best_pos = 0, best_len = 0;
+  for (int i = 0; i < TOOL_PHYS_COUNT; i++) {
+    for (int w = 0; w < 4 && SPEC[i].words[w]; w++) {
+      const char *word = SPEC[i].words[w];
+      size_t len = strlen(word);
+      for (const char *s = strstr(text, word); s; s = strstr(s + 1, word)) {
+        int before = s > text && is_word_char((unsigned char)s[-1]);
+        int after = is_word_char((unsigned char)s[len]);
+        if (before || after) continue;
+        size_t pos = (size_t)(s - text);
+        if (best < 0 || pos < best_pos || (pos == best_pos && len > best_len)) {
+          best = i;
+          best_pos = pos;
+          best_len = len;
+        }
+        break;
+      }
+    }
+  }
+  return best;
+}
+
+int tool_phys_finish(tool_phys *ph, char *msg, size_t msglen) {
+  size_t n = 1;
+  for (int i = 0; i < TOOL_PHYS_COUNT; i++) {
+    if (ph->sweep[i].n == 0) continue;
+    if (n > TOOL_SWEEP_MAX / ph->sweep[i].n) {
+      snprintf(msg, msglen, "the sweep has more than %d points", TOOL_SWEEP_MAX);
+      return -1;
+    }
+    n *= ph->sweep[i].n;
+  }
+  ph->npoints = n;
+  for (size_t k = 0; k < n; k++) {
+    sonine_params p;
+    sonine_closure_values cv;
+    tool_phys_point(ph, k, &p);
+    sonine_clear_error();
+    int status = sonine_params_check(&p);
+    if (status == SONINE_SUCCESS) status = sonine_closures_eval(&p, &cv);
+    if (status == SONINE_SUCCESS) continue;
+    const char *why = sonine_last_error();
+    if (why[0] == '\0') why = sonine_strerror(status);
+    int opt = option_in_message(why);
+    char where[256];
+    tool_phys_describe(ph, &p, where, sizeof where);
+    if (opt >= 0)
+      snprintf(msg, msglen, "--%s: %s%s%s%s", SPEC[opt].name, why, where[0] ? " (at " : "", where,
+               where[0] ? ")" : "");
+    else
+      snprintf(msg, msglen, "invalid parameters%s%s%s: %s", where[0] ? " (at " : "", where,
+               where[0] ? ")" : "", why);
+    return -1;
+  }
+  return 0;
+}
+
+/* The params.* fields: JSON key, text label, option. */
+static const struct {
+  const char *key, *label;
+  int opt;
+} PARAM_COLUMNS[] = {
+  {"params.d", "d", TOOL_PHYS_D},
+  {"params.phi", "φ", TOOL_PHYS_PHI},
+  {"params.Tb_star", "T_b*", TOOL_PHYS_TB_STAR},
+  {"params.alpha", "α", TOOL_PHYS_ALPHA},
+  {"params.alpha0", "α0", TOOL_PHYS_ALPHA0},
+  {"params.mass_ratio", "m0/m", TOOL_PHYS_MASS_RATIO},
+  {"params.size_ratio", "σ0/σ", TOOL_PHYS_SIZE_RATIO},
+};
+#define NPARAM_COLUMNS (sizeof PARAM_COLUMNS / sizeof PARAM_COLUMNS[0])
+
+static double param_value(const sonine_params *p, int opt) {
+  switch (opt) {
+  case TOOL_PHYS_D: return p->d;
+  case TOOL_PHYS_PHI: return p->phi;
+  case TOOL_PHYS_TB_STAR: return p->Tb_star;
+  case TOOL_PHYS_ALPHA: return p->alpha;
+  case TOOL_PHYS_ALPHA0: return p->alpha0;
+  case TOOL_PHYS_MASS_RATIO: return p->mass_ratio;
+  case TOOL_PHYS_SIZE_RATIO: return p->size_ratio;
+  default: return NAN;
+  }
+}
+
+int tool_phys_columns(const tool_phys *ph, tool_table *t) {
+  char fixed[512] = "";
+  size_t used = 0;
+  sonine_params p;
+  tool_phys_point(ph, 0, &p);
+  for (size_t c = 0; c < NPARAM_COLUMNS; c++) {
+    int varies = tool_phys_varies(ph, PARAM_COLUMNS[c].opt);
+    if (tool_table_column(t, PARAM_COLUMNS[c].key, varies ? PARAM_COLUMNS[c].label : NULL) != 0)
+      return -1;
+    if (!varies && used < sizeof fixed)
+      used += (size_t)snprintf(fixed + used, sizeof fixed - used, "%s%s = %g", used ? ", " : "",
+                               PARAM_COLUMNS[c].label, param_value(&p, PARAM_COLUMNS[c].opt));
+  }
+  /* Closures and overrides given as a single value are part of the fixed setting too. */
+  for (int i = TOOL_PHYS_CHI; i < TOOL_PHYS_COUNT; i++) {
+    if (ph->sweep[i].n != 1 || used >= sizeof fixed) continue;
+    used += (size_t)snprintf(fixed + used, sizeof fixed - used, "%s--%s %g", used ? ", " : "",
+                             SPEC[i].name, ph->sweep[i].v[0]);
+  }
+  if (used && tool_table_note(t, "fixed: %s", fixed) != 0) return -1;
+  return 0;
+}
+
+int tool_phys_record(const sonine_params *p, tool_table *t) {
+  for (size_t c = 0; c < NPARAM_COLUMNS; c++) {
+    int status = PARAM_COLUMNS[c].opt == TOOL_PHYS_D
+                     ? tool_table_set_int(t, PARAM_COLUMNS[c].key, p->d)
+                     : tool_table_set_num(t, PARAM_COLUMNS[c].key, param_value(p, PARAM_COLUMNS[c].opt));
+    if (status != 0) return -1;
+  }
+  return 0;
+}
+
+static double option_value(const sonine_params *p, int i) {
+  switch (i) {
+  case TOOL_PHYS_CHI: return p->chi.value;
+  case TOOL_PHYS_CHI0: return p->chi0.value;
+  case TOOL_PHYS_R: return p->R.value;
+  case TOOL_PHYS_R0: return p->R0.value;
+  case TOOL_PHYS_GAMMA_STAR: return p->gamma_star.value;
+  case TOOL_PHYS_GAMMA0_STAR: return p->gamma0_star.value;
+  case TOOL_PHYS_TAU0: return p->tau0.value;
+  case TOOL_PHYS_C0: return p->c0.value;
+  case TOOL_PHYS_C: return p->c.value;
+  default: return param_value(p, i);
+  }
+}
+
+void tool_phys_describe(const tool_phys *ph, const sonine_params *p, char *buf, size_t len) {
+  size_t used = 0;
+  buf[0] = '\0';
+  for (int i = 0; i < TOOL_PHYS_COUNT && used < len; i++) {
+    if (!tool_phys_varies(ph, i)) continue;
+    used += (size_t)snprintf(buf + used, len - used, "%s%s=%.10g", used ? ", " : "",
+                             SPEC[i].words[0], option_value(p, i));
+  }
+}

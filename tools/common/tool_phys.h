@@ -1,0 +1,82 @@
+/* tool_phys.h: the physical command-line options shared by the tools (--d, --alpha, ...,
+ * closures, overrides), each taking a sweep list, and the Cartesian product of their values
+ * as sonine_params points. */
+#ifndef SONINE_TOOL_PHYS_H
+#define SONINE_TOOL_PHYS_H
+
+#include <getopt.h>
+#include <stdio.h>
+
+#include "sonine.h"
+#include "tool_sweep.h"
+#include "tool_table.h"
+
+/* The options, in the order of the Cartesian product: the first is the outermost loop and
+ * the last the innermost (fastest varying). */
+enum {
+  TOOL_PHYS_D,
+  TOOL_PHYS_PHI,
+  TOOL_PHYS_TB_STAR,
+  TOOL_PHYS_ALPHA,
+  TOOL_PHYS_ALPHA0,
+  TOOL_PHYS_MASS_RATIO,
+  TOOL_PHYS_SIZE_RATIO,
+  TOOL_PHYS_CHI,
+  TOOL_PHYS_CHI0,
+  TOOL_PHYS_R,
+  TOOL_PHYS_R0,
+  TOOL_PHYS_GAMMA_STAR,
+  TOOL_PHYS_GAMMA0_STAR,
+  TOOL_PHYS_TAU0,
+  TOOL_PHYS_C0,
+  TOOL_PHYS_C,
+  TOOL_PHYS_COUNT
+};
+
+typedef struct {
+  tool_sweep sweep[TOOL_PHYS_COUNT]; /* sweep[i].n == 0: option i not given */
+  size_t npoints;                    /* size of the Cartesian product (set by _finish) */
+} tool_phys;
+
+/* Empty set of options (every one at its default). */
+void tool_phys_init(tool_phys *ph);
+
+/* Release the value lists. */
+void tool_phys_free(tool_phys *ph);
+
+/* Write the long options into opts[0..TOOL_PHYS_COUNT-1], option i returning val0 + i from
+ * getopt_long.  Returns TOOL_PHYS_COUNT. */
+int tool_phys_long_options(struct option *opts, int val0);
+
+/* Print the help lines of the physical options and of the sweep syntax. */
+void tool_phys_help(FILE *out);
+
+/* Long option name of option i ("alpha", "mass-ratio", ...). */
+const char *tool_phys_name(int i);
+
+/* Parse the argument of option i (a repeated option replaces the earlier list).  0 on success,
+ * -1 with "--name: reason (valid range)" in msg. */
+int tool_phys_parse(tool_phys *ph, int i, const char *arg, char *msg, size_t msglen);
+
+/* Count the points; then check every point with sonine_params_check() and
+ * sonine_closures_eval().  0 on success, -1 with a message naming the option in msg. */
+int tool_phys_finish(tool_phys *ph, char *msg, size_t msglen);
+
+/* Parameters of point k < npoints: sonine_params_default() with the given options applied;
+ * α0 follows α when --alpha0 is not given. */
+void tool_phys_point(const tool_phys *ph, size_t k, sonine_params *p);
+
+/* Nonzero when option i takes more than one value, or (α0) follows a varying α. */
+int tool_phys_varies(const tool_phys *ph, int i);
+
+/* Declare the params.* columns (d, phi, Tb_star, alpha, alpha0, mass_ratio, size_ratio) with
+ * text labels on those that vary, and add a text note with the values held fixed. */
+int tool_phys_columns(const tool_phys *ph, tool_table *t);
+
+/* Set the params.* fields of the current row from p. */
+int tool_phys_record(const sonine_params *p, tool_table *t);
+
+/* "alpha=0.5, mass_ratio=2" for the options that vary (for messages); "" if none vary. */
+void tool_phys_describe(const tool_phys *ph, const sonine_params *p, char *buf, size_t len);
+
+#endif

@@ -1,0 +1,410 @@
+/* Record writer.  Rows are buffered because an aligned text table needs the width of every
+ * cell and a CSV header needs every column before the first line. */
+#include "tool_table.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { CELL_EMPTY = 0, CELL_NUM, CELL_INT, CELL_STR };
+
+typedef struct {
+  int type;
+  double num;
+  long integer;
+  char *str;
+} cell;
+
+typedef struct {
+  char *key;
+  char *label;
+  int text_only;
+} column;
+
+typedef struct {
+  size_t ncells; /* cells beyond ncells are empty */
+  cell *cells;
+} row;
+
+struct tool_table {
+  tool_format fmt;
+  size_t ncols, capcols;
+  column *cols;
+  size_t nrows, caprows;
+  row *rows;
+  size_t nnotes, capnotes;
+  char **notes;
+};
+
+int tool_format_parse(const char *s, tool_format *fmt) {
+  if (strcmp(s, "text") == 0) *fmt = TOOL_FORMAT_TEXT;
+  else if (strcmp(s, "csv") == 0) *fmt = TOOL_FORMAT_CSV;
+  else if (strcmp(s, "json") == 0) *fmt = TOOL_FORMAT_JSON;
+  else return -1;
+  return 0;
+}
+
+static int grow(void **p, size_t *cap, size_t need, size_t size) {
+  if (need <= *cap) return 0;
+  size_t nc = *cap ? *cap : 8;
+  while (nc < need) nc *= 2;
+  void *np = realloc(*p, nc * size);
+  if (np == NULL) return -1;
+  *p = np;
+  *cap = nc;
+  return 0;
+}
+
+tool_table *tool_table_alloc(tool_format fmt) {
+  tool_table *t = calloc(1, sizeof *t);
+  if (t) t->fmt = fmt;
+  return t;
+}
+
+void tool_table_free(tool_table *t) {
+  if (t == NULL) return;
+  for (size_t i = 0; i < t->ncols; i++) {
+    free(t->cols[i].key);
+    free(t->cols[i].label);
+  }
+  for (size_t r = 0; r < t->nrows; r++) {
+    for (size_t c = 0; c < t->rows[r].ncells; c++) free(t->rows[r].cells[c].str);
+    free(t->rows[r].cells);
+  }
+  for (size_t i = 0; i < t->nnotes; i++) free(t->notes[i]);
+  free(t->cols);
+  free(t->rows);
+  free(t->notes);
+  free(t);
+}
+
+static long find_column(const tool_table *t, const char *key) {
+  for (size_t i = 0; i < t->ncols; i++)
+    if (strcmp(t->cols[i].key, key) == 0) return (long)i;
+  return -1;
+}
+
+static int declare(tool_table *t, const char *key, const char *label, int text_only) {
+  char *nl = NULL;
+  if (label && (nl = strdup(label)) == NULL) return -1;
+  long i = find_column(t, key);
+  if (i >= 0) {
+    free(t->cols[i].label);
+    t->cols[i].label = nl;
+    t->cols[i].text_only = text_only;
+    return 0;
+  }
+  char *nk = strdup(key);
+  if (nk == NULL || grow((void **)&t->cols, &t->capcols, t->ncols + 1, sizeof *t->cols) != 0) {
+    free(nk);
+    free(nl);
+    return -1;
+  }
+  t->cols[t->ncols].key = nk;
+  t->cols[t->ncols].label = nl;
+  t->cols[t->ncols].text_only = text_only;
+  t->ncols++;
+  return 0;
+}
+
+int tool_table_column(tool_table *t, const char *key, const char *label) {
+  return declare(t, key, label, 0);
+}
+
+int tool_table_text_column(tool_table *t, const char *key, const char *label) {
+  return declare(t, key, label, 1);
+}
+
+int tool_table_row(tool_table *t) {
+  if (grow((void **)&t->rows, &t->caprows, t->nrows + 1, sizeof *t->rows) != 0) return -1;
+  t->rows[t->nrows].ncells = 0;
+  t->rows[t->nrows].cells = NULL;
+  t->nrows++;
+  return 0;
+}
+
+/* The cell for key in the current row, emptied and ready to be set (NULL on failure). */
+static cell *slot(tool_table *t, const char *key) {
+  if (t->nrows == 0) return NULL;
+  long i = find_column(t, key);
+  if (i < 0) {
+    if (tool_table_column(t, key, NULL) != 0) return NULL;
+    i = (long)t->ncols - 1;
+  }
+  row *r = &t->rows[t->nrows - 1];
+  if ((size_t)i >= r->ncells) {
+    cell *nc = realloc(r->cells, ((size_t)i + 1) * sizeof *nc);
+    if (nc == NULL) return NULL;
+    memset(nc + r->ncells, 0, ((size_t)i + 1 - r->ncells) * sizeof *nc);
+    r->cells = nc;
+    r->ncells = (size_t)i + 1;
+  }
+  cell *c = &r->cells[i];
+  free(c->str);
+  memset(c, 0, sizeof *c);
+  return c;
+}
+
+int tool_table_set_num(tool_table *t, const char *key, double value) {
+  cell *c = slot(t, key);
+  if (c == NULL) return -1;
+  c->type = CELL_NUM;
+  c->num = value;
+  return 0;
+}
+
+int tool_table_set_int(tool_table *t, const char *key, long value) {
+  cell *c = slot(t, key);
+  if (c == NULL) return -1;
+  c->type = CELL_INT;
+  c->integer = value;
+  return 0;
+}
+
+int tool_table_set_str(tool_table *t, const char *key, const char *value) {
+  cell *c = slot(t, key);
+  if (c == NULL || (c->str = strdup(value)) == NULL) return -1;
+  c->type = CELL_STR;
+  return 0;
+}
+
+int tool_table_note(tool_table *t, const char *fmt, ...) {
+  char buf[1024];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  char *s = strdup(buf);
+  if (s == NULL || grow((void **)&t->notes, &t->capnotes, t->nnotes + 1, sizeof *t->notes) != 0) {
+    free(s);
+    return -1;
+  }
+  t->notes[t->nnotes++] = s;
+  return 0;
+}
+
+size_t tool_table_rows(const tool_table *t) { return t->nrows; }
+
+static const cell *get(const tool_table *t, size_t r, size_t c) {
+  static const cell empty = {CELL_EMPTY, 0.0, 0, NULL};
+  return c < t->rows[r].ncells ? &t->rows[r].cells[c] : &empty;
+}
+
+/* ---- text ---- */
+
+/* Display width of UTF-8 text: one per code point (labels use Greek letters, all narrow). */
+static size_t text_width(const char *s) {
+  size_t w = 0;
+  for (; *s; s++)
+    if (((unsigned char)*s & 0xC0) != 0x80) w++;
+  return w;
+}
+
+static void text_cell(const cell *c, char *buf, size_t len) {
+  switch (c->type) {
+  case CELL_NUM: snprintf(buf, len, "%.6g", c->num); break;
+  case CELL_INT: snprintf(buf, len, "%ld", c->integer); break;
+  case CELL_STR: snprintf(buf, len, "%s", c->str); break;
+  default: snprintf(buf, len, "-"); break;
+  }
+}
+
+static void pad(FILE *out, size_t n) {
+  while (n--) fputc(' ', out);
+}
+
+static int write_text(const tool_table *t, FILE *out) {
+  for (size_t i = 0; i < t->nnotes; i++) fprintf(out, "# %s\n", t->notes[i]);
+  size_t *width = calloc(t->ncols ? t->ncols : 1, sizeof *width);
+  int *shown = calloc(t->ncols ? t->ncols : 1, sizeof *shown);
+  int *left = calloc(t->ncols ? t->ncols : 1, sizeof *left);
+  if (!width || !shown || !left) {
+    free(width), free(shown), free(left);
+    return -1;
+  }
+  char buf[1100];
+  for (size_t c = 0; c < t->ncols; c++) {
+    if (t->cols[c].label == NULL) continue;
+    width[c] = text_width(t->cols[c].label);
+    for (size_t r = 0; r < t->nrows; r++) {
+      const cell *x = get(t, r, c);
+      if (x->type == CELL_EMPTY) continue;
+      shown[c] = 1;
+      if (x->type == CELL_STR) left[c] = 1;
+      text_cell(x, buf, sizeof buf);
+      size_t w = text_width(buf);
+      if (w > width[c]) width[c] = w;
+    }
+  }
+  /* Strings are left-aligned and numbers right-aligned; the separator is two blanks. */
+  /* The last shown column gets no right padding, so lines carry no trailing blanks. */
+  size_t last = 0;
+  for (size_t c = 0; c < t->ncols; c++)
+    if (shown[c]) last = c;
+  int first = 1;
+  for (size_t c = 0; c < t->ncols; c++) {
+    if (!shown[c]) continue;
+    if (!first) fputs("  ", out);
+    size_t w = text_width(t->cols[c].label);
+    if (left[c]) fputs(t->cols[c].label, out), pad(out, c == last ? 0 : width[c] - w);
+    else pad(out, width[c] - w), fputs(t->cols[c].label, out);
+    first = 0;
+  }
+  fputc('\n', out);
+  for (size_t r = 0; r < t->nrows; r++) {
+    first = 1;
+    for (size_t c = 0; c < t->ncols; c++) {
+      if (!shown[c]) continue;
+      if (!first) fputs("  ", out);
+      text_cell(get(t, r, c), buf, sizeof buf);
+      size_t w = text_width(buf);
+      if (left[c]) fputs(buf, out), pad(out, c == last ? 0 : width[c] - w);
+      else pad(out, width[c] - w), fputs(buf, out);
+      first = 0;
+    }
+    fputc('\n', out);
+  }
+  free(width), free(shown), free(left);
+  return 0;
+}
+
+/* ---- CSV (RFC 4180 quoting) ---- */
+
+static void csv_string(FILE *out, const char *s) {
+  if (strpbrk(s, ",\"\r\n") == NULL) {
+    fputs(s, out);
+    return;
+  }
+  fputc('"', out);
+  for (; *s; s++) {
+    if (*s == '"') fputc('"', out);
+    fputc(*s, out);
+  }
+  fputc('"', out);
+}
+
+static int write_csv(const tool_table *t, FILE *out) {
+  int first = 1;
+  for (size_t c = 0; c < t->ncols; c++) {
+    if (t->cols[c].text_only) continue;
+    if (!first) fputc(',', out);
+    csv_string(out, t->cols[c].key);
+    first = 0;
+  }
+  fputc('\n', out);
+  for (size_t r = 0; r < t->nrows; r++) {
+    first = 1;
+    for (size_t c = 0; c < t->ncols; c++) {
+      if (t->cols[c].text_only) continue;
+      if (!first) fputc(',', out);
+      first = 0;
+      const cell *x = get(t, r, c);
+      switch (x->type) {
+      case CELL_NUM: fprintf(out, "%.17g", x->num); break;
+      case CELL_INT: fprintf(out, "%ld", x->integer); break;
+      case CELL_STR: csv_string(out, x->str); break;
+      default: break;
+      }
+    }
+    fputc('\n', out);
+  }
+  return 0;
+}
+
+/* ---- JSON ---- */
+
+static void json_string(FILE *out, const char *s) {
+  fputc('"', out);
+  for (; *s; s++) {
+    unsigned char ch = (unsigned char)*s;
+    if (ch == '"' || ch == '\\') fputc('\\', out), fputc(ch, out);
+    else if (ch == '\n') fputs("\\n", out);
+    else if (ch == '\t') fputs("\\t", out);
+    else if (ch < 0x20) fprintf(out, "\\u%04x", ch);
+    else fputc(ch, out);
+  }
+  fputc('"', out);
+}
+
+static void json_value(FILE *out, const cell *x) {
+  switch (x->type) {
+  case CELL_NUM:
+    if (isfinite(x->num)) fprintf(out, "%.17g", x->num);
+    else fputs("null", out); /* JSON has no NaN or infinity */
+    break;
+  case CELL_INT: fprintf(out, "%ld", x->integer); break;
+  case CELL_STR: json_string(out, x->str); break;
+  default: fputs("null", out); break;
+  }
+}
+
+/* Length of the group prefix of key (0 when the key has no dot). */
+static size_t group_len(const char *key) {
+  const char *dot = strchr(key, '.');
+  return dot ? (size_t)(dot - key) : 0;
+}
+
+static int same_group(const char *a, const char *b) {
+  size_t la = group_len(a), lb = group_len(b);
+  return la == lb && la > 0 && strncmp(a, b, la) == 0;
+}
+
+static int write_json(const tool_table *t, FILE *out) {
+  fputs("[", out);
+  for (size_t r = 0; r < t->nrows; r++) {
+    fputs(r ? ",\n  {" : "\n  {", out);
+    int first = 1;
+    /* Groups are written in the order their first set field was declared, each holding all
+     * of its set fields, so interleaved declarations still give one object per group. */
+    for (size_t c = 0; c < t->ncols; c++) {
+      if (t->cols[c].text_only || get(t, r, c)->type == CELL_EMPTY) continue;
+      const char *key = t->cols[c].key;
+      size_t gl = group_len(key);
+      if (gl == 0) {
+        if (!first) fputs(", ", out);
+        json_string(out, key);
+        fputs(": ", out);
+        json_value(out, get(t, r, c));
+        first = 0;
+        continue;
+      }
+      int seen = 0;
+      for (size_t b = 0; b < c && !seen; b++)
+        seen = !t->cols[b].text_only && get(t, r, b)->type != CELL_EMPTY &&
+               same_group(t->cols[b].key, key);
+      if (seen) continue;
+      if (!first) fputs(", ", out);
+      fputc('"', out);
+      fwrite(key, 1, gl, out);
+      fputs("\": {", out);
+      int inner = 1;
+      for (size_t m = c; m < t->ncols; m++) {
+        if (t->cols[m].text_only || get(t, r, m)->type == CELL_EMPTY ||
+            !same_group(t->cols[m].key, key))
+          continue;
+        if (!inner) fputs(", ", out);
+        json_string(out, t->cols[m].key + gl + 1);
+        fputs(": ", out);
+        json_value(out, get(t, r, m));
+        inner = 0;
+      }
+      fputc('}', out);
+      first = 0;
+    }
+    fputc('}', out);
+  }
+  fputs(t->nrows ? "\n]\n" : "]\n", out);
+  return 0;
+}
+
+int tool_table_write(const tool_table *t, FILE *out) {
+  int status;
+  switch (t->fmt) {
+  case TOOL_FORMAT_CSV: status = write_csv(t, out); break;
+  case TOOL_FORMAT_JSON: status = write_json(t, out); break;
+  default: status = write_text(t, out); break;
+  }
+  if (fflush(out) != 0 || ferror(out)) status = -1;
+  return status;
+}
