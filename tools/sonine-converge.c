@@ -60,7 +60,6 @@ static void usage(FILE *out) {
 
 static int usage_error(const char *msg) {
   fprintf(stderr, PROG ": %s\n", msg);
-  fputs("Try '" PROG " --help' for more information.\n", stderr);
   return EXIT_USAGE;
 }
 
@@ -225,7 +224,7 @@ int main(int argc, char **argv) {
       status = usage_error(msg);
       break;
     default:
-      snprintf(msg, sizeof msg, "unknown option '%s'", argv[optind - 1]);
+      snprintf(msg, sizeof msg, "unknown option '%s' (see --help)", argv[optind - 1]);
       status = usage_error(msg);
       break;
     }

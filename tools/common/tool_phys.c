@@ -12,43 +12,44 @@ typedef struct {
   const char *name;      /* long option */
   const char *metavar;   /* help: argument */
   const char *help;      /* help: meaning, default, valid range */
+  const char *range;     /* valid values, for messages */
   int kind;
   const char *words[4];  /* how library messages name the parameter (first: field name) */
 } phys_spec;
 
 static const phys_spec SPEC[TOOL_PHYS_COUNT] = {
   [TOOL_PHYS_D] = {"d", "D", "dimension, 2 or 3 (default 3; d = 2 has no default drag law: give --R, --R0)",
-                   KIND_INT, {"d", "dimension"}},
+                   "2 or 3", KIND_INT, {"d", "dimension"}},
   [TOOL_PHYS_PHI] = {"phi", "X", "solid fraction of the grains, (0, 0.5] in d = 3, (0, 0.6] in d = 2 (default 0.1)",
-                     KIND_PARAM, {"phi", "φ"}},
+                     "(0, 0.5] in d = 3, (0, 0.6] in d = 2", KIND_PARAM, {"phi", "φ"}},
   [TOOL_PHYS_TB_STAR] = {"Tb-star", "X", "reduced bath temperature T_b* = T_b/(m σ² γ_St²) > 0 (default 1)",
-                         KIND_PARAM, {"Tb_star", "T_b*", "Tb*"}},
+                         "> 0", KIND_PARAM, {"Tb_star", "T_b*", "Tb*"}},
   [TOOL_PHYS_ALPHA] = {"alpha", "X", "grain-grain restitution α, (0, 1] (default 0.5)",
-                       KIND_PARAM, {"alpha", "α"}},
+                       "(0, 1]", KIND_PARAM, {"alpha", "α"}},
   [TOOL_PHYS_ALPHA0] = {"alpha0", "X", "intruder-grain restitution α0, (0, 1] (default: equal to α, point by point)",
-                        KIND_PARAM, {"alpha0", "α0"}},
+                        "(0, 1]", KIND_PARAM, {"alpha0", "α0"}},
   [TOOL_PHYS_MASS_RATIO] = {"mass-ratio", "X", "m0/m > 0 (default 0.5)",
-                            KIND_PARAM, {"mass_ratio", "m0/m"}},
+                            "> 0", KIND_PARAM, {"mass_ratio", "m0/m"}},
   [TOOL_PHYS_SIZE_RATIO] = {"size-ratio", "X", "σ0/σ > 0 (default 1)",
-                            KIND_PARAM, {"size_ratio", "σ0/σ", "sigma0/sigma"}},
+                            "> 0", KIND_PARAM, {"size_ratio", "σ0/σ", "sigma0/sigma"}},
   [TOOL_PHYS_CHI] = {"chi", "X", "χ > 0: a plain value instead of the closure (2.18.1)",
-                     KIND_CLOSURE, {"chi", "χ"}},
+                     "> 0", KIND_CLOSURE, {"chi", "χ"}},
   [TOOL_PHYS_CHI0] = {"chi0", "X", "χ0 > 0: a plain value instead of the closure (3.16)",
-                      KIND_CLOSURE, {"chi0", "χ0"}},
+                      "> 0", KIND_CLOSURE, {"chi0", "χ0"}},
   [TOOL_PHYS_R] = {"R", "X", "R > 0: a plain value instead of the drag law (2.19.1)",
-                   KIND_CLOSURE, {"R"}},
+                   "> 0", KIND_CLOSURE, {"R"}},
   [TOOL_PHYS_R0] = {"R0", "X", "R0 > 0: a plain value instead of the drag law (3.17)-(3.18)",
-                    KIND_CLOSURE, {"R0"}},
+                    "> 0", KIND_CLOSURE, {"R0"}},
   [TOOL_PHYS_GAMMA_STAR] = {"gamma-star", "X", "override γ* = γ/ν >= 0 (0: no bath on the grains)",
-                            KIND_OVERRIDE, {"gamma_star", "γ*"}},
+                            ">= 0", KIND_OVERRIDE, {"gamma_star", "γ*"}},
   [TOOL_PHYS_GAMMA0_STAR] = {"gamma0-star", "X", "override γ0* = γ0/ν >= 0 (0: no bath on the intruders)",
-                             KIND_OVERRIDE, {"gamma0_star", "γ0*"}},
+                             ">= 0", KIND_OVERRIDE, {"gamma0_star", "γ0*"}},
   [TOOL_PHYS_TAU0] = {"tau0", "X", "override τ0 = T0/T > 0 instead of solving (3.15)",
-                      KIND_OVERRIDE, {"tau0", "τ0", "T0/T"}},
+                      "> 0", KIND_OVERRIDE, {"tau0", "τ0", "T0/T"}},
   [TOOL_PHYS_C0] = {"c0", "X", "override the intruders' cumulant c0 instead of (3.14)",
-                    KIND_OVERRIDE, {"c0"}},
+                    "a real number", KIND_OVERRIDE, {"c0"}},
   [TOOL_PHYS_C] = {"c", "X", "override the grains' cumulant c instead of solving (2.15)",
-                   KIND_OVERRIDE, {"c"}},
+                   "a real number", KIND_OVERRIDE, {"c"}},
 };
 
 void tool_phys_init(tool_phys *ph) { memset(ph, 0, sizeof *ph); }
@@ -89,7 +90,8 @@ int tool_phys_parse(tool_phys *ph, int i, const char *arg, char *msg, size_t msg
   char why[256];
   tool_sweep sw;
   if (tool_sweep_parse(arg, &sw, why, sizeof why) != 0) {
-    snprintf(msg, msglen, "--%s: %s", SPEC[i].name, why);
+    snprintf(msg, msglen, "--%s: %s (valid: %s, or a sweep list)", SPEC[i].name, why,
+             SPEC[i].range);
     return -1;
   }
   if (SPEC[i].kind == KIND_INT) {
@@ -212,8 +214,10 @@ int tool_phys_finish(tool_phys *ph, char *msg, size_t msglen) {
     char where[256];
     tool_phys_describe(ph, &p, where, sizeof where);
     if (opt >= 0)
-      snprintf(msg, msglen, "--%s: %s%s%s%s", SPEC[opt].name, why, where[0] ? " (at " : "", where,
-               where[0] ? ")" : "");
+      snprintf(msg, msglen, "--%s: %s%s%s%s%s%s", SPEC[opt].name, why,
+               strstr(why, SPEC[opt].range) ? "" : "; valid: ",
+               strstr(why, SPEC[opt].range) ? "" : SPEC[opt].range, where[0] ? " (at " : "",
+               where, where[0] ? ")" : "");
     else
       snprintf(msg, msglen, "invalid parameters%s%s%s: %s", where[0] ? " (at " : "", where,
                where[0] ? ")" : "", why);
