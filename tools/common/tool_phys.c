@@ -208,15 +208,17 @@ int tool_phys_finish(tool_phys *ph, char *msg, size_t msglen) {
     int status = sonine_params_check(&p);
     if (status == SONINE_SUCCESS) status = sonine_closures_eval(&p, &cv);
     if (status == SONINE_SUCCESS) continue;
+    /* Library messages name the parameter and its valid range; only the bare status name
+     * (no message) needs the option's range added. */
     const char *why = sonine_last_error();
-    if (why[0] == '\0') why = sonine_strerror(status);
+    int bare = why[0] == '\0';
+    if (bare) why = sonine_strerror(status);
     int opt = option_in_message(why);
     char where[256];
     tool_phys_describe(ph, &p, where, sizeof where);
     if (opt >= 0)
       snprintf(msg, msglen, "--%s: %s%s%s%s%s%s", SPEC[opt].name, why,
-               strstr(why, SPEC[opt].range) ? "" : "; valid: ",
-               strstr(why, SPEC[opt].range) ? "" : SPEC[opt].range, where[0] ? " (at " : "",
+               bare ? "; valid: " : "", bare ? SPEC[opt].range : "", where[0] ? " (at " : "",
                where, where[0] ? ")" : "");
     else
       snprintf(msg, msglen, "invalid parameters%s%s%s: %s", where[0] ? " (at " : "", where,

@@ -1,0 +1,96 @@
+#!/bin/bash
+# Installed-library test.  Arguments: source dir, work dir (wiped and recreated; it must be a
+# scratch directory), in-tree example binary, in-tree sonine-converge, C compiler, cmake,
+# consumer project dir.  Nothing outside the work dir is written.
+set -euo pipefail
+src=$1 work=$2 example_tree=$3 converge_tree=$4 cc=$5 cmake=$6 consumer=$7
+
+case "$work" in
+  */install-test) ;;
+  *) echo "refusing to wipe unexpected work dir $work" >&2; exit 1 ;;
+esac
+rm -rf "$work"
+mkdir -p "$work"
+prefix=$work/prefix
+log=$work/log.txt
+fail() { echo "FAIL: $*" >&2; echo "--- last lines of $log:" >&2; tail -n 30 "$log" >&2 || true; exit 1; }
+step() { echo "== $*"; }
+
+step "configure, build and install into $prefix"
+"$cmake" -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF \
+  -DSONINE_SANITIZE=OFF -DCMAKE_C_COMPILER="$cc" -DCMAKE_INSTALL_PREFIX="$prefix" >>"$log" 2>&1 \
+  || fail "configure"
+"$cmake" --build "$work/build" -j2 >>"$log" 2>&1 || fail "build"
+"$cmake" --install "$work/build" >>"$log" 2>&1 || fail "install"
+
+# The reference output: the in-tree build of the same example.
+"$example_tree" >"$work/expected.txt" || fail "in-tree example"
+grep -q '^D\*\[2\]' "$work/expected.txt" || fail "in-tree example printed no D*[2]"
+
+pc=$(find "$prefix" -name sonine.pc | head -n 1)
+[ -n "$pc" ] || fail "sonine.pc not installed"
+libdir=$(dirname "$(dirname "$pc")")
+
+# Run the out-of-tree programs with no library path from the environment: they must find the
+# installed library by themselves (RPATH), not the build tree's.
+run_clean() { env -u LD_LIBRARY_PATH "$@"; }
+uses_prefix_lib() {
+  local line so
+  line=$(run_clean ldd "$1" | grep libsonine || true)
+  so=$(awk '{print $3}' <<<"$line")
+  [ -z "$line" ] || case "$so" in "$prefix"/*) ;; *) fail "$1: ldd says '$line', not the installed library" ;; esac
+}
+
+step "pkg-config: shared"
+export PKG_CONFIG_PATH="$libdir/pkgconfig"
+flags=$(pkg-config --cflags --libs sonine) || fail "pkg-config --cflags --libs sonine"
+pc_libdir=$(pkg-config --variable=libdir sonine)
+[ "$pc_libdir" = "$libdir" ] || fail "sonine.pc libdir $pc_libdir, installed in $libdir"
+# shellcheck disable=SC2086  # the flags are a word list
+"$cc" -std=c11 -Wall -o "$work/example_pc" "$src/examples/state_and_transport.c" $flags \
+  -Wl,-rpath,"$pc_libdir" >>"$log" 2>&1 || fail "compile with pkg-config ($flags)"
+uses_prefix_lib "$work/example_pc"
+run_clean "$work/example_pc" >"$work/pc.txt" || fail "pkg-config example run"
+diff -u "$work/expected.txt" "$work/pc.txt" || fail "pkg-config example differs"
+
+step "pkg-config: static (Libs.private, Requires.private)"
+static_libs=$(pkg-config --static --libs sonine) || fail "pkg-config --static"
+static_libs=${static_libs/-lsonine/-Wl,-Bstatic -lsonine -Wl,-Bdynamic}
+# shellcheck disable=SC2086
+"$cc" -std=c11 -Wall -o "$work/example_pc_static" "$src/examples/state_and_transport.c" \
+  $(pkg-config --cflags sonine) $static_libs >>"$log" 2>&1 || fail "static link ($static_libs)"
+# (ldd output is captured first: grep -q closing the pipe early would fail under pipefail)
+deps=$(run_clean ldd "$work/example_pc_static")
+if grep -q libsonine <<<"$deps"; then
+  fail "static example still loads libsonine.so"
+fi
+run_clean "$work/example_pc_static" >"$work/pc_static.txt" || fail "static example run"
+diff -u "$work/expected.txt" "$work/pc_static.txt" || fail "static pkg-config example differs"
+unset PKG_CONFIG_PATH
+
+step "CMake package: find_package(sonine), sonine::sonine and sonine::sonine_static"
+"$cmake" -S "$consumer" -B "$work/consumer" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_C_COMPILER="$cc" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF \
+  -DEXAMPLE_SOURCE="$src/examples/state_and_transport.c" >>"$log" 2>&1 || fail "consumer configure"
+grep -q "sonine package: $prefix/" "$log" || fail "find_package found sonine outside $prefix"
+"$cmake" --build "$work/consumer" -j2 >>"$log" 2>&1 || fail "consumer build"
+for kind in shared static; do
+  exe=$work/consumer/example_$kind
+  uses_prefix_lib "$exe"
+  run_clean "$exe" >"$work/cmake_$kind.txt" || fail "CMake $kind example run"
+  diff -u "$work/expected.txt" "$work/cmake_$kind.txt" || fail "CMake $kind example differs"
+done
+
+step "installed sonine-converge runs from the prefix (RPATH)"
+installed=$prefix/bin/sonine-converge
+[ -x "$installed" ] || fail "sonine-converge not installed"
+uses_prefix_lib "$installed"
+deps=$(run_clean ldd "$installed")
+grep -q "libsonine.*$prefix/" <<<"$deps" || fail "sonine-converge does not load the installed libsonine"
+run_clean "$installed" --format json >"$work/converge_installed.json" || fail "installed sonine-converge run"
+"$converge_tree" --format json >"$work/converge_tree.json" || fail "in-tree sonine-converge run"
+diff -u "$work/converge_tree.json" "$work/converge_installed.json" || fail "installed tool output differs"
+
+step "all installed-library checks passed"
+cat "$work/expected.txt"
