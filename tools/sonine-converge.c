@@ -1,6 +1,7 @@
 /* sonine-converge: the steady state and the Sonine-order transport of intruders for one
  * parameter point or a sweep (closed forms: orders 1 and 2). */
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -161,7 +162,16 @@ static int compute(const sonine_params *p, int order, sonine_state *s, sonine_cl
   int status = sonine_state_solve(p, s);
   if (status == SONINE_SUCCESS) status = sonine_closed_form_eval(p, s, cf);
   if (status == SONINE_SUCCESS) orders_from_closed_form(cf, order, o);
-  return status;
+  if (status != SONINE_SUCCESS) return status;
+  /* A success with a non-finite number would be a library defect; never print it as data. */
+  const double all[] = {s->T_star, s->c, s->tau0, s->c0, s->gamma_star, s->gamma0_star,
+                        s->closures.chi, s->closures.chi0, s->closures.R, s->closures.R0,
+                        cf->nu1, cf->nu2, cf->nu3, cf->nu4, cf->D1, cf->D2, cf->lambda1,
+                        cf->lambda2, cf->eps_1, cf->eps0_1, cf->eps_2, cf->eps0_2};
+  for (size_t i = 0; i < COUNT(all); i++)
+    if (!isfinite(all[i]))
+      return SONINE_ERROR(SONINE_ESANITY, "the library returned a non-finite result (field %zu)", i);
+  return SONINE_SUCCESS;
 }
 
 int main(int argc, char **argv) {

@@ -7,7 +7,7 @@ if(NOT TARGET sonine-converge OR NOT Python3_Interpreter_FOUND)
 endif()
 
 set(SONINE_TOOL_CASES usage_errors numeric_failure json_keys sweep_count alpha0_follows
-    csv_json_agree elastic_identity text_table help_version)
+    csv_json_agree elastic_identity equal_intruders text_table help_version)
 foreach(case ${SONINE_TOOL_CASES})
   add_test(NAME tool_converge_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_converge.py

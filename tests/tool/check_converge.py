@@ -121,11 +121,19 @@ def case_numeric_failure():
     msg = bad["error"]["message"]
     check(isinstance(msg, str) and msg != "", "empty error message")
     check(msg in err, f"stderr {err.strip()!r} lacks the library message {msg!r}")
-    # The same failure in the other formats: exit 1 as well.
+    # The same failure in the other formats: exit 1 as well; CSV carries status and message.
     for fmt in ("text", "csv"):
-        rc, out, err = run("--format", fmt, "--alpha", "0.5", "--gamma-star", "0")
+        rc, out, err = run("--format", fmt, "--alpha", "0.5", "--gamma-star", "0.4,0")
         check(rc == 1, f"{fmt}: exit {rc}, expected 1")
         check(msg in err, f"{fmt}: stderr lacks the message")
+        if fmt == "csv":
+            rows = list(csv.DictReader(io.StringIO(out)))
+            check(len(rows) == 2, f"csv: {len(rows)} rows")
+            check(rows[0]["error.message"] == "" and rows[0]["state.T_star"] != "", "csv good row")
+            check(rows[1]["error.message"] == msg and rows[1]["state.T_star"] == ""
+                  and int(rows[1]["error.status"]) == bad["error"]["status"], "csv error row")
+        else:
+            check(msg in out, "text table lacks the message")
     finish()
 
 
@@ -246,6 +254,28 @@ def case_elastic_identity():
     # Control: the identity is not built in; an inelastic point breaks it (ε0[2] ≠ 1 through c0).
     p = run_json("--alpha", "0.5")[0]
     check(abs(p["closed_form"]["eps0_2"] - 1) > 1e-6, f"inelastic eps0_2 = {p['closed_form']['eps0_2']}")
+    finish()
+
+
+def case_equal_intruders():
+    """Intruders mechanically equal to the grains (m0 = m, σ0 = σ, α0 = α) are grains: the
+    intruder equations (3.14)-(3.15), solved separately from the grains' (2.15), (2.19), must
+    give T0/T = 1, c0 = c, γ0* = γ* and χ0 = χ.  1e-12: two independent root solves of the
+    same equations differ by rounding (measured ~2e-16); an error in the intruder moments
+    (A1)-(A6) shows up at O(1 - α)."""
+    data = run_json("--alpha", "0.2:0.9:0.35", "--mass-ratio", "1", "--phi", "0.05,0.3",
+                    "--Tb-star", "0.5,2")
+    check(len(data) == 12, f"{len(data)} points")
+    tol = 1e-12
+    for p in data:
+        s, where = p["state"], p["params"]
+        check(abs(s["T0_over_T"] - 1) < tol, f"T0/T - 1 = {s['T0_over_T'] - 1} at {where}")
+        check(abs(s["c0"] - s["c"]) < tol, f"c0 - c = {s['c0'] - s['c']} at {where}")
+        check(abs(s["gamma0_star"] / s["gamma_star"] - 1) < tol, f"gamma0*/gamma* at {where}")
+        check(abs(s["chi0"] / s["chi"] - 1) < tol, f"chi0/chi at {where}")
+    # Control: a different mass breaks the equality, so the check can fail.
+    p = run_json("--mass-ratio", "2")[0]
+    check(abs(p["state"]["T0_over_T"] - 1) > 1e-3, "m0/m = 2 gave T0 = T")
     finish()
 
 
