@@ -15,6 +15,7 @@ add_test(NAME install_out_of_tree
          COMMAND ${SONINE_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.sh
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install-test
                  $<TARGET_FILE:example_state_and_transport> $<TARGET_FILE:sonine-converge>
-                 ${CMAKE_C_COMPILER} ${CMAKE_COMMAND} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
+                 ${CMAKE_C_COMPILER} ${CMAKE_COMMAND} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 "$<IF:$<BOOL:${CMAKE_BUILD_TYPE}>,${CMAKE_BUILD_TYPE},Release>")
 # The nested build uses two jobs; tell ctest so that -j2 does not oversubscribe.
 set_tests_properties(install_out_of_tree PROPERTIES LABELS "install" TIMEOUT 300 PROCESSORS 2)

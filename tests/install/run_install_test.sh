@@ -1,9 +1,10 @@
 #!/bin/bash
 # Installed-library test.  Arguments: source dir, work dir (wiped and recreated; it must be a
 # scratch directory), in-tree example binary, in-tree sonine-converge, C compiler, cmake,
-# consumer project dir.  Nothing outside the work dir is written.
+# consumer project dir, build type (that of the calling build, so that the installed library
+# is compiled like the in-tree one; the sanitizers are left out).  Nothing outside the work dir is written.
 set -euo pipefail
-src=$1 work=$2 example_tree=$3 converge_tree=$4 cc=$5 cmake=$6 consumer=$7
+src=$1 work=$2 example_tree=$3 converge_tree=$4 cc=$5 cmake=$6 consumer=$7 build_type=${8:-Release}
 
 case "$work" in
   */install-test) ;;
@@ -17,7 +18,7 @@ fail() { echo "FAIL: $*" >&2; echo "--- last lines of $log:" >&2; tail -n 30 "$l
 step() { echo "== $*"; }
 
 step "configure, build and install into $prefix"
-"$cmake" -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF \
+"$cmake" -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE="$build_type" -DBUILD_TESTING=OFF \
   -DSONINE_SANITIZE=OFF -DCMAKE_C_COMPILER="$cc" -DCMAKE_INSTALL_PREFIX="$prefix" >>"$log" 2>&1 \
   || fail "configure"
 "$cmake" --build "$work/build" -j2 >>"$log" 2>&1 || fail "build"
