@@ -23,13 +23,15 @@ typedef struct {
   int bad;      /* set when the moments could not be evaluated */
 } intr_ctx;
 
-/* c0 of (3.14) and ζ0* of (3.9) at τ0.  Returns the denominator Σ01 − γ0* through *den. */
-static void c0_zeta0(intr_ctx *g, double tau0, double *c0, double *zeta0, double *den) {
+/* c0 of (3.14) and ζ0* of (3.9) at τ0.  Returns the denominator Σ01 − γ0* through *den and
+ * |ζ00| + |ζ01 c0| + |ζ02 c| (the size of ζ0*'s terms, for residual tests) through *zscale. */
+static void c0_zeta0(intr_ctx *g, double tau0, double *c0, double *zeta0, double *den,
+                     double *zscale) {
   sonine_intruder_moments M;
   if (sonine_intruder_moments_eval(g->d, g->mu, g->mass_ratio / tau0, g->alpha0, g->spow, g->chir,
                                    &M)) {
     g->bad = 1;
-    *c0 = *zeta0 = *den = 0.0;
+    *c0 = *zeta0 = *den = *zscale = 0.0;
     return;
   }
   *den = M.Sigma01 - g->gamma0;
@@ -45,14 +47,15 @@ static void c0_zeta0(intr_ctx *g, double tau0, double *c0, double *zeta0, double
     }
   }
   *zeta0 = M.zeta00 + M.zeta01 * (*c0) + M.zeta02 * g->c;
+  *zscale = fabs(M.zeta00) + fabs(M.zeta01 * (*c0)) + fabs(M.zeta02 * g->c);
 }
 
 /* (3.15) divided by T*, in u = ln τ0: positive for small τ0, negative for large. */
 static double intruder_balance(double u, void *vctx) {
   intr_ctx *g = vctx;
   const double tau0 = exp(u);
-  double c0, zeta0, den;
-  c0_zeta0(g, tau0, &c0, &zeta0, &den);
+  double c0, zeta0, den, zs;
+  c0_zeta0(g, tau0, &c0, &zeta0, &den, &zs);
   const double F = 2.0 * g->gamma0 * (g->Tb_over_T - tau0) - tau0 * zeta0;
   /* Brent needs finite values; a pole of (3.14) is flagged and caught after convergence. */
   if (!isfinite(F)) { g->singular = 1; return tau0 < 1.0 ? 1e300 : -1e300; }
@@ -118,8 +121,8 @@ int sonine_internal_intruder_solve(const sonine_params *p, const sonine_closure_
   }
 
   g.singular = 0;
-  double c0, zeta0, den;
-  c0_zeta0(&g, tau0, &c0, &zeta0, &den);
+  double c0, zeta0, den, zscale;
+  c0_zeta0(&g, tau0, &c0, &zeta0, &den, &zscale);
   if (g.bad) return SONINE_ERROR(SONINE_ESANITY, "collision moments failed at tau0 = %g", tau0);
   if (g.singular)
     return SONINE_ERROR(SONINE_ESING,
@@ -128,7 +131,7 @@ int sonine_internal_intruder_solve(const sonine_params *p, const sonine_closure_
   if (!p->tau0.set) {
     /* A sign change across a pole of c0 is not a root: demand a small residual. */
     const double F = 2.0 * g.gamma0 * (g.Tb_over_T - tau0) - tau0 * zeta0;
-    const double scale = 2.0 * g.gamma0 * (g.Tb_over_T + tau0) + tau0 * fabs(zeta0) + 1e-300;
+    const double scale = 2.0 * g.gamma0 * (g.Tb_over_T + tau0) + tau0 * zscale + 1e-300;
     if (!(fabs(F) <= 1e-8 * scale))
       return SONINE_ERROR(SONINE_ESING,
                           "(3.15) changes sign across a pole of c0 (3.14) near tau0 = %g "
