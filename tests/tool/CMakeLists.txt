@@ -1,11 +1,11 @@
 # Script tests of the command-line tool sonine-converge (label "tool"): each case of
 # check_converge.py runs the built binary and checks its exit status and output.
-find_package(Python3 COMPONENTS Interpreter)
-if(NOT TARGET sonine-converge OR NOT Python3_Interpreter_FOUND)
-  message(STATUS "tests/tool: sonine-converge or python3 missing, tool tests skipped")
-  return()
+if(NOT TARGET sonine_tool_common)
+  return() # tools not built (SONINE_BUILD_TOOLS=OFF)
 endif()
+find_package(Python3 COMPONENTS Interpreter)
 
+if(TARGET sonine-converge AND Python3_Interpreter_FOUND)
 set(SONINE_TOOL_CASES usage_errors numeric_failure json_keys sweep_count alpha0_follows
     csv_json_agree elastic_identity equal_intruders text_table help_version)
 foreach(case ${SONINE_TOOL_CASES})
@@ -14,3 +14,13 @@ foreach(case ${SONINE_TOOL_CASES})
                    $<TARGET_FILE:sonine-converge> ${case})
   set_tests_properties(tool_converge_${case} PROPERTIES LABELS "tool" TIMEOUT 120)
 endforeach()
+else()
+  message(STATUS "tests/tool: python3 missing, the sonine-converge script tests are skipped")
+endif()
+
+# The shared tool code (numbers, sweeps, table writer) as a Check program; labelled "c" too so
+# that the sanitizer run covers it.
+add_executable(test_tool_common ${CMAKE_CURRENT_SOURCE_DIR}/test_tool_common.c)
+target_link_libraries(test_tool_common PRIVATE sonine_tool_common PkgConfig::CHECK)
+add_test(NAME test_tool_common COMMAND test_tool_common)
+set_tests_properties(test_tool_common PROPERTIES LABELS "c;tool" ENVIRONMENT "CK_FORK=no")

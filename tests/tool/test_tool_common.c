@@ -1,0 +1,178 @@
+/* The shared tool code on its own: strict numbers, sweep lists, and the table writer's three
+ * formats, each compared with output written out by hand. */
+#define _POSIX_C_SOURCE 200809L
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tool_number.h"
+#include "tool_sweep.h"
+#include "tool_table.h"
+
+START_TEST(test_parse_double_is_strict) {
+  double v = 0;
+  ck_assert_int_eq(tool_parse_double("1.5", &v), 0);
+  ck_assert(v == 1.5);
+  ck_assert_int_eq(tool_parse_double(" -2e-3 ", &v), 0);
+  ck_assert(v == -2e-3);
+  const char *bad[] = {"", "  ", "1.5x", "x1", "nan", "inf", "-inf", "1e400", "1,5", "0x"};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+    ck_assert_msg(tool_parse_double(bad[i], &v) != 0, "'%s' accepted", bad[i]);
+  long n = 0;
+  ck_assert_int_eq(tool_parse_long("12", &n), 0);
+  ck_assert_int_eq(n, 12);
+  ck_assert_int_ne(tool_parse_long("1.5", &n), 0);
+  ck_assert_int_ne(tool_parse_long("99999999999999999999999", &n), 0);
+}
+END_TEST
+
+START_TEST(test_decimal_places) {
+  ck_assert_int_eq(tool_decimal_places("0.05"), 2);
+  ck_assert_int_eq(tool_decimal_places("3"), 0);
+  ck_assert_int_eq(tool_decimal_places("-0.125"), 3);
+  ck_assert_int_eq(tool_decimal_places("2."), 0);
+  ck_assert_int_eq(tool_decimal_places("1e-3"), -1);
+  ck_assert_int_eq(tool_decimal_places("."), -1);
+}
+END_TEST
+
+START_TEST(test_sweep_ranges_and_lists) {
+  char msg[256];
+  tool_sweep sw;
+  ck_assert_int_eq(tool_sweep_parse("0.1:1:0.05", &sw, msg, sizeof msg), 0);
+  ck_assert_uint_eq(sw.n, 19);
+  /* The points are the doubles of the decimals a user would type, not 0.1 + i*0.05. */
+  ck_assert(sw.v[1] == 0.15 && sw.v[9] == 0.55 && sw.v[18] == 1.0);
+  tool_sweep_free(&sw);
+  ck_assert_int_eq(tool_sweep_parse("0.1:0.3:0.1", &sw, msg, sizeof msg), 0);
+  ck_assert_uint_eq(sw.n, 3); /* 0.1 + 2*0.1 > 0.3 in binary, yet 0.3 is the stop */
+  ck_assert(sw.v[2] == 0.3);
+  tool_sweep_free(&sw);
+  /* Exponent notation: no decimal snapping, stop still snapped. */
+  ck_assert_int_eq(tool_sweep_parse("1e-3:3e-3:1e-3", &sw, msg, sizeof msg), 0);
+  ck_assert_uint_eq(sw.n, 3);
+  ck_assert(sw.v[0] == 1e-3 && sw.v[2] == 3e-3);
+  tool_sweep_free(&sw);
+  ck_assert_int_eq(tool_sweep_parse("0.7, 0.2:0.4:0.1 ,2", &sw, msg, sizeof msg), 0);
+  ck_assert_uint_eq(sw.n, 5);
+  ck_assert(sw.v[0] == 0.7 && sw.v[1] == 0.2 && sw.v[2] == 0.3 && sw.v[3] == 0.4 && sw.v[4] == 2);
+  tool_sweep_free(&sw);
+  ck_assert_int_eq(tool_sweep_parse("5", &sw, msg, sizeof msg), 0);
+  ck_assert_uint_eq(sw.n, 1);
+  tool_sweep_free(&sw);
+}
+END_TEST
+
+START_TEST(test_sweep_errors) {
+  const char *bad[] = {"", "1,,2", ",1", "1,", "1:0:0.1", "0:1:0", "0:1:-1", "0:1", "0:1:2:3",
+                       "a", "1:b:1", "1:2:1e-9", "nan"};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    char msg[256] = "";
+    tool_sweep sw = {0, NULL};
+    ck_assert_msg(tool_sweep_parse(bad[i], &sw, msg, sizeof msg) != 0, "'%s' accepted", bad[i]);
+    ck_assert_msg(msg[0] != '\0', "'%s': no message", bad[i]);
+    ck_assert(sw.n == 0 && sw.v == NULL);
+  }
+}
+END_TEST
+
+/* Write t to a string (caller frees). */
+static char *render(const tool_table *t) {
+  char *buf = NULL;
+  size_t len = 0;
+  FILE *f = open_memstream(&buf, &len);
+  ck_assert_ptr_nonnull(f);
+  ck_assert_int_eq(tool_table_write(t, f), 0);
+  fclose(f);
+  return buf;
+}
+
+/* Two rows: the second lacks b.y and sets an interleaved group member declared late. */
+static tool_table *sample(tool_format fmt) {
+  tool_table *t = tool_table_alloc(fmt);
+  ck_assert_ptr_nonnull(t);
+  ck_assert_int_eq(tool_table_column(t, "a.x", "χ0"), 0);
+  ck_assert_int_eq(tool_table_column(t, "b.y", "y"), 0);
+  ck_assert_int_eq(tool_table_text_column(t, "t.only", "only"), 0);
+  ck_assert_int_eq(tool_table_row(t), 0);
+  tool_table_set_num(t, "a.x", 0.5);
+  tool_table_set_num(t, "b.y", NAN);
+  tool_table_set_num(t, "t.only", 7);
+  tool_table_set_int(t, "top", 3);
+  ck_assert_int_eq(tool_table_row(t), 0);
+  tool_table_set_num(t, "a.x", -12.25);
+  tool_table_set_str(t, "a.s", "q\"u,o\\te\n");
+  tool_table_note(t, "note %d", 1);
+  return t;
+}
+
+START_TEST(test_table_json) {
+  tool_table *t = sample(TOOL_FORMAT_JSON);
+  char *out = render(t);
+  /* Groups in declaration order, a.s joins group a, NaN becomes null, text-only left out. */
+  ck_assert_str_eq(out, "[\n"
+                        "  {\"a\": {\"x\": 0.5}, \"b\": {\"y\": null}, \"top\": 3},\n"
+                        "  {\"a\": {\"x\": -12.25, \"s\": \"q\\\"u,o\\\\te\\n\"}}\n"
+                        "]\n");
+  free(out);
+  tool_table_free(t);
+  t = tool_table_alloc(TOOL_FORMAT_JSON);
+  out = render(t);
+  ck_assert_str_eq(out, "[]\n");
+  free(out);
+  tool_table_free(t);
+}
+END_TEST
+
+START_TEST(test_table_csv) {
+  tool_table *t = sample(TOOL_FORMAT_CSV);
+  char *out = render(t);
+  ck_assert_str_eq(out, "a.x,b.y,top,a.s\n"
+                        "0.5,nan,3,\n"
+                        "-12.25,,,\"q\"\"u,o\\te\n\"\n");
+  free(out);
+  tool_table_free(t);
+}
+END_TEST
+
+START_TEST(test_table_text) {
+  tool_table *t = sample(TOOL_FORMAT_TEXT);
+  char *out = render(t);
+  /* Columns without a label (top, a.s) are not shown; χ0 counts as two characters wide. */
+  ck_assert_str_eq(out, "# note 1\n"
+                        "    χ0    y  only\n"
+                        "   0.5  nan     7\n"
+                        "-12.25    -     -\n");
+  free(out);
+  tool_table_free(t);
+}
+END_TEST
+
+START_TEST(test_format_parse) {
+  tool_format f;
+  ck_assert_int_eq(tool_format_parse("csv", &f), 0);
+  ck_assert_int_eq(f, TOOL_FORMAT_CSV);
+  ck_assert_int_ne(tool_format_parse("CSV", &f), 0);
+}
+END_TEST
+
+int main(void) {
+  Suite *s = suite_create("tool_common");
+  TCase *tc = tcase_create("core");
+  tcase_add_test(tc, test_parse_double_is_strict);
+  tcase_add_test(tc, test_decimal_places);
+  tcase_add_test(tc, test_sweep_ranges_and_lists);
+  tcase_add_test(tc, test_sweep_errors);
+  tcase_add_test(tc, test_table_json);
+  tcase_add_test(tc, test_table_csv);
+  tcase_add_test(tc, test_table_text);
+  tcase_add_test(tc, test_format_parse);
+  suite_add_tcase(s, tc);
+  SRunner *sr = srunner_create(s);
+  srunner_run_all(sr, CK_NORMAL);
+  int failed = srunner_ntests_failed(sr);
+  srunner_free(sr);
+  return failed ? 1 : 0;
+}
