@@ -279,6 +279,21 @@ def case_equal_intruders():
     finish()
 
 
+def case_c0_zero():
+    """With the intruders' reference distribution forced Maxwellian (--c0 0) the right-hand
+    sides of the D and λ problems are proportional, so ε0[2] = 1 however inelastic the
+    collisions (physics notes §5); ε[2] = (T0*/T_b*)·ε0[2] then is just T0/T_b.  1e-13: both are
+    exact algebraic identities of the closed forms, met to a few ulps."""
+    data = run_json("--c0", "0", "--alpha", "0.2,0.6,0.9", "--mass-ratio", "0.3,3")
+    check(len(data) == 6, f"{len(data)} points")
+    for p in data:
+        s, cf, par = p["state"], p["closed_form"], p["params"]
+        check(abs(cf["eps0_2"] - 1) < 1e-13, f"eps0_2 - 1 = {cf['eps0_2'] - 1} at {par}")
+        t0_over_tb = s["T0_over_T"] * s["T_star"] / par["Tb_star"]
+        check(abs(cf["eps_2"] / t0_over_tb - 1) < 1e-13, f"eps_2 = {cf['eps_2']}, T0/Tb = {t0_over_tb} at {par}")
+    finish()
+
+
 def case_text_table():
     """Text: note lines, one header, one aligned row per point; --order selects the columns."""
     rc, out, err = run()
