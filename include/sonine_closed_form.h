@@ -31,13 +31,17 @@ int sonine_closed_form_eval(const sonine_params *p, const sonine_state *s,
 
 /* D(α)/D(1) and λ(α)/λ(1) as in the paper's Figs. 5–6 at Sonine order 1 or 2.  Held fixed:
  * m, m0, σ, σ0, n, n0, η_g (so γ_St) and T_b; the elastic reference sets α = α0 = 1 and keeps
- * every other parameter; each order is normalised by the same order's elastic value.  Since
- * ν ∝ χ√T at fixed n, D ∝ D* √T* and λ ∝ λ* / √T*. */
+ * every other parameter (overrides included); each order is normalised by the same order's
+ * elastic value.  Since ν ∝ χ√T at fixed n, D ∝ D* √T* and λ ∝ λ* / √T*.  order: 1 or 2
+ * (SONINE_EINVAL otherwise). */
 int sonine_transport_elastic_ratio(const sonine_params *p, int order, double *D_ratio,
                                    double *lambda_ratio);
 
 /* The inelastic Maxwell model's exact D* and λ* (App. C, corrected): D* = τ0/(ν1*+γ0*),
- * λ* = 1/(ν1*+γ0*) with ν1* of (C7) reduced by ν; ε0 = 1 exactly. */
+ * λ* = 1/(ν1*+γ0*) with ν1* of (C7) reduced by ν and multiplied by the Enskog factor χ0/χ
+ * (the IMM of App. C is dilute; χ0/χ keeps it comparable with the hard-sphere reduction, and
+ * makes it coincide with the first Sonine result); ε0 = 1 exactly.  τ0, β, γ0* are taken
+ * from the hard-sphere state s. */
 int sonine_imm_transport(const sonine_params *p, const sonine_state *s, double *D_star,
                          double *lambda_star);
 

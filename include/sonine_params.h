@@ -73,7 +73,10 @@ int sonine_params_check(const sonine_params *p);
  * valid for 0 < φ ≤ SONINE_PHI_MAX_3D.
  * d = 2 defaults: χ = (1 − 7φ/16)/(1 − φ)² (Henderson), χ0 its tracer-mixture form
  * 1/(1−φ) + (9/16)(2σ0/(σ+σ0)) φ/(1−φ)² (Jenkins–Mancini), valid for 0 < φ ≤ SONINE_PHI_MAX_2D;
- * there is no default drag law in d = 2: R and R0 must be supplied (SONINE_ECLOSURE otherwise). */
+ * there is no default drag law in d = 2: R and R0 must be supplied (SONINE_ECLOSURE otherwise)
+ * when they are needed.  R is needed unless both gamma_star and gamma0_star are overridden
+ * (γ* = δ/√T* uses R, and γ0* of (3.11) uses R0/R); R0 is needed unless gamma0_star is.  A
+ * closure that is not needed and has no default is returned as 0. */
 int sonine_closures_eval(const sonine_params *p, sonine_closure_values *out);
 
 #define SONINE_PHI_MAX_3D 0.5

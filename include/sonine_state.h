@@ -37,16 +37,21 @@ typedef struct {
 /* Solve the steady state for p.  Exceptions: the statuses of sonine_params_check();
  * SONINE_ENOSTEADY when α < 1 with γ* = 0 (a freely cooling gas has no steady state);
  * SONINE_ENOROOT / SONINE_EMAXITER when a root cannot be bracketed or refined;
- * SONINE_ESING when (3.14) is singular (Σ01 = γ0*). */
+ * SONINE_ESING when (3.14) is singular (Σ01 = γ0*), also when (3.15) changes sign only across
+ * that pole.  Roots are refined to a relative 1e-15 in T* and in τ0. */
 int sonine_state_solve(const sonine_params *p, sonine_state *s);
 
 /* T* from the closed form (2.16.1)–(2.17.1) of the cubic (2.19) at c = 0.  It loses digits as
  * α → 1 (relative error ~1e-16/ε, ε the paper's auxiliary parameter): *err receives an estimate
- * of the absolute error (may be NULL).  Uses the default or supplied χ and R of p. */
+ * of the absolute error (may be NULL).  Uses the default or supplied χ and R of p; ignores
+ * the c override (the cubic is c = 0 by definition).  Exceptions: SONINE_EINVAL when
+ * gamma_star is overridden (no cubic then); SONINE_ELOSS when fewer than 3 digits would
+ * survive (1 − α ≲ 1e-13). */
 int sonine_grain_temperature_cubic(const sonine_params *p, double *T_star, double *err);
 
 /* Coefficients of (A1)–(A6) at the given state variables.  sigma_ratio_pow = (σ̄/σ)^{d−1},
- * chi_ratio = χ0/χ.  Output order: ζ00, ζ01, ζ02, Σ00, Σ01, Σ02. */
+ * chi_ratio = χ0/χ, mu = m/(m+m0) in (0, 1], beta = m0 T/(m T0).
+ * Output order: ζ00, ζ01, ζ02, Σ00, Σ01, Σ02. */
 typedef struct {
   double zeta00, zeta01, zeta02;
   double Sigma00, Sigma01, Sigma02;

@@ -7,6 +7,7 @@
 #include <float.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_sf_gamma.h>
+#include <gsl/gsl_math.h> /* M_PI, M_LN2 outside POSIX modes */
 #include <math.h>
 #include <stdio.h>
 

@@ -3,6 +3,7 @@
  * (3.14), (3.15) at the solution, overrides and error statuses. */
 #include <check.h>
 #include <float.h>
+#include <gsl/gsl_math.h> /* M_PI, M_LN2 outside POSIX modes */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

@@ -2,6 +2,7 @@
  * (2.15) evaluated at the current γ* = δ/√T*, solved by Brent's method; and the closed form
  * (2.16.1)–(2.17.1) of the c = 0 cubic. */
 #include <float.h>
+#include <gsl/gsl_math.h> /* M_PI, M_LN2 outside POSIX modes */
 #include <math.h>
 
 #include "sonine_errno.h"

@@ -4,6 +4,7 @@
  * (√2/d)(σ̄/σ)^{d−1}(χ0/χ)(μ(1+α0))² m0/m > 0) and negative as τ0 → ∞ (β → 0: τ0 ζ00 grows
  * like √τ0 since 1 − μ(1+α0)/2 > 0).  The c0 of (3.14) is not bounded in either limit, so the
  * signs are checked numerically, not assumed. */
+#include <gsl/gsl_math.h> /* M_PI, M_LN2 outside POSIX modes */
 #include <math.h>
 
 #include "sonine_errno.h"
