@@ -1,0 +1,374 @@
+/* sonine-dsmc: DSMC of the grains (Enskog equation with a Fokker–Planck bath) and of tracer
+ * intruders (Enskog–Lorentz equation) for one parameter point: T*, c, T0/T, c0, D*, λ*, ε, ε0
+ * with their statistical errors, beside nothing else (compare with sonine-converge). */
+#include <getopt.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "sonine.h"
+#include "tool_number.h"
+#include "tool_phys.h"
+#include "tool_table.h"
+
+#define PROG "sonine-dsmc"
+
+enum { EXIT_NUMERIC = 1, EXIT_USAGE = 2 };
+enum {
+  OPT_GRAINS = 256, OPT_INTRUDERS, OPT_TIME, OPT_WARMUP, OPT_DT, OPT_SEED, OPT_THREADS,
+  OPT_REPLICAS, OPT_FIELD, OPT_BATH, OPT_SPLITTING, OPT_FORMAT, OPT_HIST, OPT_SERIES,
+  OPT_PHYS0 = 1000
+};
+
+static volatile sig_atomic_t interrupted = 0;
+
+static void on_sigint(int sig) {
+  (void)sig;
+  interrupted = 1;
+}
+
+static int progress_cb(double frac, void *ctx) {
+  if (*(const int *)ctx) {
+    fprintf(stderr, "\r" PROG ": %5.1f %%", 100.0 * frac);
+    fflush(stderr);
+  }
+  return interrupted ? 1 : 0;
+}
+
+static void usage(FILE *out) {
+  fputs("Usage: " PROG " [OPTION]...\n"
+        "Direct simulation Monte Carlo of a granular suspension with tracer intruders in the\n"
+        "homogeneous steady state (paper §2 and §4): grains and intruders collide by Bird's\n"
+        "no-time-counter scheme with the Enskog factors, the bath is the exact Ornstein–\n"
+        "Uhlenbeck update (or the paper's rule) in a symmetric splitting.  Measures T*, c,\n"
+        "T0/T, c0, D* (mean square displacement and Green–Kubo), λ* (drift under the fields\n"
+        "E and 2E), ε = D/(T_b λ), ε0 = D/(T0 λ), each with a standard error.  Without\n"
+        "options: the paper's default case (d = 3, φ = 0.1, T_b* = 1, σ0 = σ, m0/m = 0.5,\n"
+        "α = α0 = 0.5).\n\n",
+        out);
+  tool_phys_help(out);
+  fputs("  (one value per option here: no sweeps; the overrides tau0, c0, c are ignored)\n"
+        "\nSimulation:\n"
+        "  --grains N         grains per replica, N >= 2 (default 100000)\n"
+        "  --intruders N0     intruders per replica, split into three groups (fields 0, E, 2E)\n"
+        "                     when E > 0 (default 30000)\n"
+        "  --time T           measured time in mean free times 1/ν_b, ν_b = ν(T_b) of (2.17)\n"
+        "                     (default 200)\n"
+        "  --warmup T         discarded time before measuring (default 10)\n"
+        "  --dt H             time step in mean free times, 0 < H <= 1 (default 0.05)\n"
+        "  --seed S           random seed, a non-negative integer (default 1)\n"
+        "  --replicas R       independent systems, 1..4096 (default 2)\n"
+        "  --threads K        OpenMP threads, 0 = one per replica (default 0); results do not\n"
+        "                     depend on K\n"
+        "  --field E          E* = E/(ν_b √(m0 T_b)) >= 0; 0: no mobility (default 0.05)\n"
+        "  --bath B           exact (default) or paper (first order, heats by ~γΔt)\n"
+        "  --splitting S      strang (default) or sequential\n"
+        "\nOutput:\n"
+        "  --format F         text (default), csv (header + one row) or json (one object):\n"
+        "                     T_star, c, T0_over_T, c0, D_star, D_star_gk, lambda_star,\n"
+        "                     lambda_star_2E, linearity, eps, eps0, coll_freq, coll_freq0, each\n"
+        "                     {value, stderr}; perf{collisions, collisions0, candidates,\n"
+        "                     candidates0, raises, raises0, raises_measured, wall_s, steps};\n"
+        "                     run{...}; interrupted (0/1)\n"
+        "  --histograms FILE  speed histograms of both species vs their Sonine forms (text)\n"
+        "  --series FILE      VACF and MSD time series (text)\n"
+        "  --help             this help\n"
+        "\nA progress line is shown on stderr when it is a terminal.  Ctrl-C stops the run and\n"
+        "prints what was measured so far (exit status 1).\n"
+        "Exit status: 0 success; 1 numerical failure or interrupted; 2 bad option or value.\n",
+        out);
+}
+
+static int usage_error(const char *msg) {
+  fprintf(stderr, PROG ": %s\n", msg);
+  return EXIT_USAGE;
+}
+
+static const struct {
+  const char *key, *label;
+} EST[] = {
+  {"T_star", "T*"},       {"c", "c"},
+  {"T0_over_T", "T0/T"},  {"c0", "c0"},
+  {"D_star", "D* (MSD)"}, {"D_star_gk", "D* (Green-Kubo)"},
+  {"lambda_star", "λ* (E)"}, {"lambda_star_2E", "λ* (2E)"},
+  {"linearity", "λ(2E)/λ(E)-1"}, {"eps", "ε"},
+  {"eps0", "ε0"},         {"coll_freq", "grain coll. rate/ν"},
+  {"coll_freq0", "intruder coll. rate/ν"},
+};
+#define NEST (sizeof EST / sizeof EST[0])
+
+static const sonine_dsmc_estimate *est_of(const sonine_dsmc_result *r, size_t i) {
+  const sonine_dsmc_estimate *all[NEST] = {&r->T_star,   &r->c,           &r->T0_over_T,
+                                          &r->c0,       &r->D_star,      &r->D_star_gk,
+                                          &r->lambda_star, &r->lambda_star_2E, &r->linearity,
+                                          &r->eps,      &r->eps0,        &r->coll_freq,
+                                          &r->coll_freq0};
+  return all[i];
+}
+
+static int write_csv_json(tool_format fmt, const sonine_params *p, const sonine_dsmc_options *o,
+                          const sonine_dsmc_result *r) {
+  tool_table *t = tool_table_alloc(fmt);
+  if (!t) return -1;
+  int bad = tool_table_row(t);
+  bad |= tool_phys_record(p, t);
+  for (size_t i = 0; i < NEST; i++) {
+    char k[64];
+    const sonine_dsmc_estimate *e = est_of(r, i);
+    snprintf(k, sizeof k, "%s.value", EST[i].key);
+    bad |= tool_table_set_num(t, k, e->value);
+    snprintf(k, sizeof k, "%s.stderr", EST[i].key);
+    bad |= tool_table_set_num(t, k, e->err);
+  }
+  bad |= tool_table_set_num(t, "perf.collisions", (double)r->collisions);
+  bad |= tool_table_set_num(t, "perf.collisions0", (double)r->collisions0);
+  bad |= tool_table_set_num(t, "perf.candidates", (double)r->candidates);
+  bad |= tool_table_set_num(t, "perf.candidates0", (double)r->candidates0);
+  bad |= tool_table_set_num(t, "perf.raises", (double)r->raises);
+  bad |= tool_table_set_num(t, "perf.raises0", (double)r->raises0);
+  bad |= tool_table_set_num(t, "perf.raises_measured", (double)(r->raises_measured + r->raises0_measured));
+  bad |= tool_table_set_num(t, "perf.wall_s", r->wall_s);
+  bad |= tool_table_set_num(t, "perf.steps", (double)r->steps);
+  bad |= tool_table_set_int(t, "run.grains", (long)o->grains);
+  bad |= tool_table_set_int(t, "run.intruders", (long)o->intruders);
+  bad |= tool_table_set_int(t, "run.replicas", o->replicas);
+  bad |= tool_table_set_num(t, "run.time", r->measured_time);
+  bad |= tool_table_set_num(t, "run.dt", o->dt);
+  bad |= tool_table_set_num(t, "run.field", o->field);
+  bad |= tool_table_set_str(t, "run.bath", o->bath == SONINE_DSMC_BATH_EXACT ? "exact" : "paper");
+  bad |= tool_table_set_num(t, "run.seed", (double)o->seed);
+  bad |= tool_table_set_num(t, "run.gamma", r->gamma);
+  bad |= tool_table_set_num(t, "run.gamma0", r->gamma0);
+  bad |= tool_table_set_num(t, "run.nu", r->nu);
+  bad |= tool_table_set_num(t, "run.n", r->n);
+  bad |= tool_table_set_int(t, "interrupted", r->interrupted);
+  if (!bad) bad = tool_table_write(t, stdout);
+  tool_table_free(t);
+  return bad ? -1 : 0;
+}
+
+static void write_text(const sonine_params *p, const sonine_dsmc_options *o,
+                       const sonine_dsmc_result *r) {
+  printf("# DSMC: d = %d, phi = %g, Tb* = %g, alpha = %g, alpha0 = %g, m0/m = %g, sigma0/sigma = %g\n",
+         p->d, p->phi, p->Tb_star, p->alpha, p->alpha0, p->mass_ratio, p->size_ratio);
+  printf("# N = %zu grains, N0 = %zu intruders, %d replicas, %.0f mean free times measured, "
+         "dt = %g, field E* = %g, bath %s, seed %llu%s\n",
+         o->grains, o->intruders, o->replicas, r->measured_time, o->dt, o->field,
+         o->bath == SONINE_DSMC_BATH_EXACT ? "exact" : "paper", (unsigned long long)o->seed,
+         r->interrupted ? " (INTERRUPTED: partial)" : "");
+  for (size_t i = 0; i < NEST; i++) {
+    const sonine_dsmc_estimate *e = est_of(r, i);
+    if (e->n)
+      printf("%-22s %12.6g +- %.2g\n", EST[i].label, e->value, e->err);
+    else
+      printf("%-22s %12s\n", EST[i].label, "-");
+  }
+  printf("# gamma = %g, gamma0 = %g, n = %g, nu(T) = %g; collisions %lld + %lld (acceptance "
+         "%.3f, %.3f); g_max raised %lld + %lld times (%lld while measuring); %.1f s\n",
+         r->gamma, r->gamma0, r->n, r->nu, r->collisions, r->collisions0,
+         r->candidates ? (double)r->collisions / (double)r->candidates : 0.0,
+         r->candidates0 ? (double)r->collisions0 / (double)r->candidates0 : 0.0, r->raises,
+         r->raises0, r->raises_measured + r->raises0_measured, r->wall_s);
+}
+
+static int write_histograms(const char *path, const sonine_dsmc *w, const sonine_params *p,
+                            const sonine_dsmc_options *o, const sonine_dsmc_result *r) {
+  FILE *f = fopen(path, "w");
+  if (!f) return -1;
+  const size_t nb = o->hist_bins;
+  double *x = malloc(nb * sizeof *x), *g = malloc(nb * sizeof *g), *ge = malloc(nb * sizeof *ge),
+         *h = malloc(nb * sizeof *h), *he = malloc(nb * sizeof *he);
+  int bad = !x || !g || !ge || !h || !he;
+  if (!bad) bad = sonine_dsmc_histogram(w, 0, x, g, ge, nb) || sonine_dsmc_histogram(w, 1, NULL, h, he, nb);
+  if (!bad) {
+    fprintf(f, "# speed densities in xi = v/v_th (own temperature of each species)\n");
+    fprintf(f, "# xi grains grains_err sonine_grains(c=%g) intruders intruders_err "
+               "sonine_intruders(c0=%g) maxwellian\n", r->c.value, r->c0.value);
+    for (size_t j = 0; j < nb; j++)
+      fprintf(f, "%.6g %.6g %.3g %.6g %.6g %.3g %.6g %.6g\n", x[j], g[j], ge[j],
+              sonine_dsmc_sonine_pdf(p->d, r->c.value, x[j]), h[j], he[j],
+              sonine_dsmc_sonine_pdf(p->d, r->c0.value, x[j]), sonine_dsmc_sonine_pdf(p->d, 0.0, x[j]));
+  }
+  free(x); free(g); free(ge); free(h); free(he);
+  if (fclose(f)) bad = 1;
+  return bad ? -1 : 0;
+}
+
+static int write_series(const char *path, const sonine_dsmc *w, const sonine_dsmc_result *r) {
+  FILE *f = fopen(path, "w");
+  if (!f) return -1;
+  const size_t n = sonine_dsmc_series_length(w);
+  double *t = malloc(n * sizeof *t), *c = malloc(n * sizeof *c), *ce = malloc(n * sizeof *ce),
+         *m = malloc(n * sizeof *m);
+  int bad = !t || !c || !ce || !m;
+  if (!bad) bad = sonine_dsmc_series(w, t, c, ce, m, n);
+  if (!bad) {
+    const double nu = r->nu_b;
+    fprintf(f, "# VACF C(t) = <v(0).v(t)>/d and the MSD it implies; t in mean free times 1/nu_b,"
+               " C and MSD in simulation units (m = sigma = gamma_St = 1)\n# t C C_err MSD\n");
+    for (size_t j = 0; j < n; j++) fprintf(f, "%.6g %.8g %.3g %.8g\n", t[j] * nu, c[j], ce[j], m[j]);
+    double tm[4], mm[4], me[4];
+    sonine_dsmc_msd_direct(w, tm, mm, me);
+    fprintf(f, "\n\n# direct MSD of all field-free intruders\n# t MSD MSD_err\n");
+    for (int j = 0; j < 4; j++) fprintf(f, "%.6g %.8g %.3g\n", tm[j] * nu, mm[j], me[j]);
+  }
+  free(t); free(c); free(ce); free(m);
+  if (fclose(f)) bad = 1;
+  return bad ? -1 : 0;
+}
+
+static int parse_size(const char *opt, const char *arg, long lo, long *out, char *msg, size_t len) {
+  if (tool_parse_long(arg, out) != 0 || *out < lo) {
+    snprintf(msg, len, "--%s: '%s' is not an integer >= %ld", opt, arg, lo);
+    return -1;
+  }
+  return 0;
+}
+
+static int parse_num(const char *opt, const char *arg, double *out, char *msg, size_t len) {
+  if (tool_parse_double(arg, out) != 0) {
+    snprintf(msg, len, "--%s: '%s' is not a finite number", opt, arg);
+    return -1;
+  }
+  return 0;
+}
+
+int main(int argc, char **argv) {
+  sonine_set_error_handler_off();
+  struct option opts[TOOL_PHYS_COUNT + 20];
+  int nopt = tool_phys_long_options(opts, OPT_PHYS0);
+  static const struct { const char *name; int val; } own[] = {
+    {"grains", OPT_GRAINS}, {"intruders", OPT_INTRUDERS}, {"time", OPT_TIME},
+    {"warmup", OPT_WARMUP}, {"dt", OPT_DT}, {"seed", OPT_SEED}, {"threads", OPT_THREADS},
+    {"replicas", OPT_REPLICAS}, {"field", OPT_FIELD}, {"bath", OPT_BATH},
+    {"splitting", OPT_SPLITTING}, {"format", OPT_FORMAT}, {"histograms", OPT_HIST},
+    {"series", OPT_SERIES},
+  };
+  for (size_t i = 0; i < sizeof own / sizeof own[0]; i++)
+    opts[nopt++] = (struct option){own[i].name, required_argument, NULL, own[i].val};
+  opts[nopt++] = (struct option){"help", no_argument, NULL, 'h'};
+  opts[nopt] = (struct option){NULL, 0, NULL, 0};
+
+  tool_phys ph;
+  tool_phys_init(&ph);
+  sonine_dsmc_options o;
+  sonine_dsmc_options_default(&o);
+  tool_format fmt = TOOL_FORMAT_TEXT;
+  const char *hist_path = NULL, *series_path = NULL;
+  char msg[1024];
+  int status = 0;
+  long lv;
+  double dv;
+  opterr = 0;
+  int c;
+  while (status == 0 && (c = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
+    if (c >= OPT_PHYS0 && c < OPT_PHYS0 + TOOL_PHYS_COUNT) {
+      if (tool_phys_parse(&ph, c - OPT_PHYS0, optarg, msg, sizeof msg) != 0)
+        status = usage_error(msg);
+      continue;
+    }
+    int bad = 0;
+    switch (c) {
+    case 'h':
+      usage(stdout);
+      tool_phys_free(&ph);
+      return 0;
+    case OPT_GRAINS: bad = parse_size("grains", optarg, 2, &lv, msg, sizeof msg); o.grains = (size_t)lv; break;
+    case OPT_INTRUDERS: bad = parse_size("intruders", optarg, 1, &lv, msg, sizeof msg); o.intruders = (size_t)lv; break;
+    case OPT_SEED: bad = parse_size("seed", optarg, 0, &lv, msg, sizeof msg); o.seed = (uint64_t)lv; break;
+    case OPT_THREADS: bad = parse_size("threads", optarg, 0, &lv, msg, sizeof msg); o.threads = (int)(lv > 4097 ? 4097 : lv); break;
+    case OPT_REPLICAS: bad = parse_size("replicas", optarg, 1, &lv, msg, sizeof msg); o.replicas = (int)(lv > 4097 ? 4097 : lv); break;
+    case OPT_TIME: bad = parse_num("time", optarg, &o.time, msg, sizeof msg); break;
+    case OPT_WARMUP: bad = parse_num("warmup", optarg, &o.warmup, msg, sizeof msg); break;
+    case OPT_DT: bad = parse_num("dt", optarg, &o.dt, msg, sizeof msg); break;
+    case OPT_FIELD: bad = parse_num("field", optarg, &o.field, msg, sizeof msg); break;
+    case OPT_BATH:
+      if (!strcmp(optarg, "exact")) o.bath = SONINE_DSMC_BATH_EXACT;
+      else if (!strcmp(optarg, "paper")) o.bath = SONINE_DSMC_BATH_PAPER;
+      else { snprintf(msg, sizeof msg, "--bath: '%s' is not a bath rule (valid: exact, paper)", optarg); bad = 1; }
+      break;
+    case OPT_SPLITTING:
+      if (!strcmp(optarg, "strang")) o.splitting = SONINE_DSMC_SPLIT_STRANG;
+      else if (!strcmp(optarg, "sequential")) o.splitting = SONINE_DSMC_SPLIT_SEQUENTIAL;
+      else { snprintf(msg, sizeof msg, "--splitting: '%s' is not a splitting (valid: strang, sequential)", optarg); bad = 1; }
+      break;
+    case OPT_FORMAT:
+      if (tool_format_parse(optarg, &fmt) != 0) {
+        snprintf(msg, sizeof msg, "--format: '%s' is not a format (valid: text, csv, json)", optarg);
+        bad = 1;
+      }
+      break;
+    case OPT_HIST: hist_path = optarg; o.histograms = 1; break;
+    case OPT_SERIES: series_path = optarg; break;
+    case ':':
+      snprintf(msg, sizeof msg, "option '%s' needs a value (see --help)", argv[optind - 1]);
+      bad = 1;
+      break;
+    default:
+      snprintf(msg, sizeof msg, "unknown option '%s' (see --help)", argv[optind - 1]);
+      bad = 1;
+      break;
+    }
+    (void)dv;
+    if (bad) status = usage_error(msg);
+  }
+  if (status == 0 && optind < argc) {
+    snprintf(msg, sizeof msg, "unexpected argument '%s' (see --help)", argv[optind]);
+    status = usage_error(msg);
+  }
+  sonine_params p;
+  if (status == 0 && tool_phys_finish(&ph, msg, sizeof msg) != 0) status = usage_error(msg);
+  if (status == 0 && ph.npoints != 1)
+    status = usage_error("sweeps are not supported here: give one value per physical option");
+  if (status == 0) {
+    tool_phys_point(&ph, 0, &p);
+    if (sonine_dsmc_check(&p, &o) != 0) {
+      snprintf(msg, sizeof msg, "%s", sonine_last_error());
+      status = usage_error(msg);
+    }
+  }
+  tool_phys_free(&ph);
+  if (status) return status;
+
+  const int tty = isatty(STDERR_FILENO);
+  o.progress = progress_cb;
+  o.progress_ctx = (void *)&tty;
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_sigint;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+
+  sonine_dsmc *w = sonine_dsmc_alloc(&p, &o);
+  if (!w) {
+    fprintf(stderr, PROG ": %s\n", sonine_last_error());
+    return EXIT_NUMERIC;
+  }
+  sonine_dsmc_result r;
+  const int st = sonine_dsmc_run(w, &r);
+  if (tty) fprintf(stderr, "\r%*s\r", 20, "");
+  if (st && st != SONINE_EINTR) {
+    fprintf(stderr, PROG ": %s\n", sonine_last_error());
+    sonine_dsmc_free(w);
+    return EXIT_NUMERIC;
+  }
+  if (st == SONINE_EINTR) fprintf(stderr, PROG ": interrupted; printing what was measured so far\n");
+  int out = 0;
+  if (fmt == TOOL_FORMAT_TEXT)
+    write_text(&p, &o, &r);
+  else
+    out = write_csv_json(fmt, &p, &o, &r);
+  if (hist_path && write_histograms(hist_path, w, &p, &o, &r)) {
+    fprintf(stderr, PROG ": cannot write the histograms to '%s'\n", hist_path);
+    out = -1;
+  }
+  if (series_path && write_series(series_path, w, &r)) {
+    fprintf(stderr, PROG ": cannot write the series to '%s'\n", series_path);
+    out = -1;
+  }
+  sonine_dsmc_free(w);
+  return (st || out) ? EXIT_NUMERIC : 0;
+}
