@@ -1,0 +1,22 @@
+/* Shared helpers of the DSMC tests: run a simulation and compare an estimate with an
+ * expectation within Z standard errors plus an allowance (the theory's own truncation). */
+#ifndef SONINE_TEST_DSMC_CHECK_H
+#define SONINE_TEST_DSMC_CHECK_H
+
+#include "sonine.h"
+
+/* Four standard errors: two-sided probability 6e-5 for a Gaussian estimate. */
+#define DSMC_Z_TOL 4.0
+
+/* Run p with o into r; fails the test on any error. */
+void dsmc_run_ok(const sonine_params *p, const sonine_dsmc_options *o, sonine_dsmc_result *r);
+
+/* |e − expect| ≤ DSMC_Z_TOL e.err + extra, with a message naming what. */
+void dsmc_within(const char *what, sonine_dsmc_estimate e, double expect, double extra);
+
+/* Compare a run with sonine_state_solve and sonine_closed_form_eval; rel_T, rel_tau, abs_c:
+ * allowances for the theory's truncation; rel_tr for D* and λ* vs the second Sonine forms. */
+void dsmc_vs_theory(const sonine_params *p, const sonine_dsmc_result *r, double rel_T,
+                    double abs_c, double rel_tau, double rel_tr);
+
+#endif
