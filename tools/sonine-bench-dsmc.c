@@ -6,9 +6,18 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "sonine.h"
 #include "../lib/dsmc/dsmc_internal.h"
+
+/* CPU time of the calling thread: on a shared machine it leaves out the time the thread
+ * waits for a core, which wall time would count. */
+static double cpu_time(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 static int cmp(const void *a, const void *b) {
   const double x = *(const double *)a, y = *(const double *)b;
@@ -59,27 +68,39 @@ int main(int argc, char **argv) {
   for (int s = 0; s < 200; s++) {
     sonine_dsmc_bath_grains(r, w->m.dt);
     sonine_dsmc_collide_grains(r, w->m.dt);
+    sonine_dsmc_bath_intruders(r, w->m.dt, 0);
+    sonine_dsmc_collide_intruders(r, w->m.dt);
   }
   double *tc = malloc((size_t)reps * sizeof *tc), *tb = malloc((size_t)reps * sizeof *tb),
          *ti = malloc((size_t)reps * sizeof *ti);
   for (int k = 0; k < reps; k++) {
+    /* collisions timed alone, interleaved with untimed bath steps so that the gas stays
+     * in its steady state (the acceptance ⟨|g|⟩/g_max depends on T) */
     const long long c0 = r->coll;
-    double t = sonine_dsmc_wtime();
-    for (int s = 0; s < 50; s++) sonine_dsmc_collide_grains(r, w->m.dt);
-    t = sonine_dsmc_wtime() - t;
+    double t = 0.0;
+    for (int s = 0; s < 50; s++) {
+      const double t1 = cpu_time();
+      sonine_dsmc_collide_grains(r, w->m.dt);
+      t += cpu_time() - t1;
+      sonine_dsmc_bath_grains(r, w->m.dt);
+    }
     tc[k] = (double)(r->coll - c0) / t;
-    t = sonine_dsmc_wtime();
+    t = cpu_time();
     for (int s = 0; s < 50; s++) sonine_dsmc_bath_grains(r, w->m.dt);
-    t = sonine_dsmc_wtime() - t;
+    t = cpu_time() - t;
     tb[k] = 50.0 * (double)w->m.N / t;
     const long long i0 = r->coll0;
-    t = sonine_dsmc_wtime();
-    for (int s = 0; s < 50; s++) sonine_dsmc_collide_intruders(r, w->m.dt);
-    t = sonine_dsmc_wtime() - t;
+    t = 0.0;
+    for (int s = 0; s < 50; s++) {
+      const double t1 = cpu_time();
+      sonine_dsmc_collide_intruders(r, w->m.dt);
+      t += cpu_time() - t1;
+      sonine_dsmc_bath_intruders(r, w->m.dt, 0);
+    }
     ti[k] = (double)(r->coll0 - i0) / t;
   }
   const double acc = (double)r->coll / (double)r->cand;
-  printf("# DSMC kernels, d = 3, N = %zu grains, one core (median of %d; shared machine: noisy)\n",
+  printf("# DSMC kernels, d = 3, N = %zu grains, one core, per second of thread CPU time (median of %d; shared machine: noisy)\n",
          w->m.N, reps);
   printf("grain collisions per second (accepted)    %.3g   (acceptance %.3f)\n",
          median(tc, reps), acc);
@@ -104,7 +125,7 @@ int main(int argc, char **argv) {
   w = sonine_dsmc_alloc(&p, &o);
   if (!w) return 1;
   sonine_dsmc_result res;
-  if (sonine_dsmc_run(w, &res)) return 1;
+  if (sonine_dsmc_run(w, &res)) return 1; /* its wall_s is wall-clock time */
   const double rel = res.D_star.err / res.D_star.value;
   const double tneed = res.measured_time * (rel / 0.003) * (rel / 0.003);
   const double wall_per_t = res.wall_s / (o.warmup + o.time);

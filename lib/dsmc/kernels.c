@@ -25,8 +25,7 @@ static void ou_loop(sonine_dsmc_replica *r, double *restrict v, size_t len, doub
   for (size_t off = 0; off < len; off += ZCHUNK) {
     const size_t n = len - off < ZCHUNK ? len - off : ZCHUNK;
     sonine_dsmc_nrng_fill(&r->nrng, z, (n + SONINE_DSMC_NBLOCK - 1) / SONINE_DSMC_NBLOCK);
-    double *restrict w = v + off;
-    for (size_t j = 0; j < n; j++) w[j] = a * w[j] + b * (double)z[j];
+    sonine_dsmc_ou_apply(v + off, z, n, a, b);
   }
 }
 
@@ -59,7 +58,7 @@ void sonine_dsmc_bath_intruders(sonine_dsmc_replica *r, double h, int move) {
       for (size_t j = 0; j < n; j++) z[j] = 0.0f;
     for (size_t g = 0; g < G; g++) {
       double *restrict w = r->v0 + g * len + off;
-      for (size_t j = 0; j < n; j++) w[j] = a * w[j] + b * (double)z[j];
+      sonine_dsmc_ou_apply(w, z, n, a, b);
       if (g > 0) {
         const double dv = (double)g * F;
         for (size_t j = (d - off % d) % d; j < n; j += d) w[j] += dv;
@@ -75,11 +74,10 @@ void sonine_dsmc_bath_intruders(sonine_dsmc_replica *r, double h, int move) {
 }
 
 /* Uniform unit vector in d = 3 (Marsaglia 1972). */
-static inline void unit3(sonine_dsmc_rng *g, double w[3]) {
+static inline void unit3(sonine_dsmc_ubuf *g, double w[3]) {
   for (;;) {
-    const uint64_t u = sonine_dsmc_rng_next(g);
-    const double x1 = (double)(uint32_t)u * 0x1.0p-31 - 1.0;
-    const double x2 = (double)(uint32_t)(u >> 32) * 0x1.0p-31 - 1.0;
+    const double x1 = (double)sonine_dsmc_ubuf_next(g) * 0x1.0p-31 - 1.0;
+    const double x2 = (double)sonine_dsmc_ubuf_next(g) * 0x1.0p-31 - 1.0;
     const double s = x1 * x1 + x2 * x2;
     if (s < 1.0) {
       const double q = 2.0 * sqrt(1.0 - s);
@@ -96,11 +94,11 @@ static inline void unit3(sonine_dsmc_rng *g, double w[3]) {
  * isotropically).  d = 2: sin θ = s uniform in (−1, 1) for the angle θ between σ̂ and ĝ, so
  * (σ̂·g)σ̂ = (1 − s²) g + s √(1 − s²) g⊥.  The random part (w, or s in rnd[0]) is drawn
  * first so that twins can share it. */
-static inline void impulse_draw(int d, sonine_dsmc_rng *rng, double rnd[3]) {
+static inline void impulse_draw(int d, sonine_dsmc_ubuf *rng, double rnd[3]) {
   if (d == 3)
     unit3(rng, rnd);
   else
-    rnd[0] = 2.0 * sonine_dsmc_rng_uniform(rng) - 1.0;
+    rnd[0] = 2.0 * sonine_dsmc_ubuf_uniform(rng) - 1.0;
 }
 
 static inline void impulse_apply(int d, const double rnd[3], const double g[3], double g2,
@@ -116,7 +114,7 @@ static inline void impulse_apply(int d, const double rnd[3], const double g[3], 
   }
 }
 
-static inline void impulse(int d, sonine_dsmc_rng *rng, const double g[3], double g2,
+static inline void impulse(int d, sonine_dsmc_ubuf *rng, const double g[3], double g2,
                            double out[3]) {
   double rnd[3];
   impulse_draw(d, rng, rnd);
@@ -125,9 +123,10 @@ static inline void impulse(int d, sonine_dsmc_rng *rng, const double g[3], doubl
 
 #define PIPE 8 /* candidates drawn ahead so that their particles can be prefetched */
 
-void sonine_dsmc_collide_grains(sonine_dsmc_replica *r, double h) {
+/* d is a compile-time constant in each instance (see the dispatchers below). */
+static inline __attribute__((always_inline)) void collide_grains_d(sonine_dsmc_replica *r,
+                                                                    double h, const int d) {
   const sonine_dsmc_model *m = r->m;
-  const int d = m->d;
   const uint32_t N = (uint32_t)m->N;
   double *restrict v = r->v;
   /* N/2 pairs per grain, each grain meets others at rate n χ σ^{d−1} S g_max (before the
@@ -137,10 +136,10 @@ void sonine_dsmc_collide_grains(sonine_dsmc_replica *r, double h) {
   r->carry = want - (double)ncand;
   const double fac = 0.5 * (1.0 + m->alpha);
   uint32_t pi[PIPE], pj[PIPE];
+  sonine_dsmc_ubuf *ub = r->ub;
   for (int k = 0; k < PIPE; k++) {
-    const uint64_t u = sonine_dsmc_rng_next(&r->rng);
-    pi[k] = sonine_dsmc_rng_index((uint32_t)u, N);
-    uint32_t j = sonine_dsmc_rng_index((uint32_t)(u >> 32), N - 1);
+    pi[k] = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), N);
+    const uint32_t j = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), N - 1);
     pj[k] = j >= pi[k] ? j + 1 : j;
   }
   double gmax2 = r->gmax * r->gmax;
@@ -149,9 +148,8 @@ void sonine_dsmc_collide_grains(sonine_dsmc_replica *r, double h) {
     const int slot = (int)(c % PIPE);
     const uint32_t i = pi[slot], j = pj[slot];
     {
-      const uint64_t u = sonine_dsmc_rng_next(&r->rng);
-      const uint32_t a = sonine_dsmc_rng_index((uint32_t)u, N);
-      const uint32_t b = sonine_dsmc_rng_index((uint32_t)(u >> 32), N - 1);
+      const uint32_t a = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), N);
+      const uint32_t b = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), N - 1);
       pi[slot] = a;
       pj[slot] = b >= a ? b + 1 : b;
       __builtin_prefetch(v + (size_t)a * d, 1);
@@ -160,7 +158,7 @@ void sonine_dsmc_collide_grains(sonine_dsmc_replica *r, double h) {
     double *vi = v + (size_t)i * d, *vj = v + (size_t)j * d;
     double g[3] = {vi[0] - vj[0], vi[1] - vj[1], d == 3 ? vi[2] - vj[2] : 0.0};
     const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
-    const double u = sonine_dsmc_rng_uniform(&r->rng);
+    const double u = sonine_dsmc_ubuf_uniform(ub);
     if (g2 > gmax2) {
       /* accept with probability 1 (≥ |g|/g_max) and raise g_max for the next candidates */
       r->gmax = sqrt(g2);
@@ -170,7 +168,7 @@ void sonine_dsmc_collide_grains(sonine_dsmc_replica *r, double h) {
       continue;
     }
     double dv[3];
-    impulse(d, &r->rng, g, g2, dv);
+    impulse(d, ub, g, g2, dv);
     for (int k = 0; k < d; k++) {
       vi[k] -= fac * dv[k];
       vj[k] += fac * dv[k];
@@ -181,9 +179,9 @@ void sonine_dsmc_collide_grains(sonine_dsmc_replica *r, double h) {
   r->coll += acc;
 }
 
-void sonine_dsmc_collide_intruders(sonine_dsmc_replica *r, double h) {
+static inline __attribute__((always_inline)) void collide_intruders_d(sonine_dsmc_replica *r,
+                                                                       double h, const int d) {
   const sonine_dsmc_model *m = r->m;
-  const int d = m->d;
   const size_t G = m->ngroups, gs = m->group_size;
   const uint32_t N = (uint32_t)m->N, NS = (uint32_t)gs;
   const double *restrict v = r->v;
@@ -195,10 +193,10 @@ void sonine_dsmc_collide_intruders(sonine_dsmc_replica *r, double h) {
   r->carry0 = want - (double)ncand;
   const double fac = m->mu * (1.0 + m->alpha0);
   uint32_t pi[PIPE], pj[PIPE];
+  sonine_dsmc_ubuf *ub = r->ub;
   for (int k = 0; k < PIPE; k++) {
-    const uint64_t u = sonine_dsmc_rng_next(&r->rng);
-    pi[k] = sonine_dsmc_rng_index((uint32_t)u, NS);
-    pj[k] = sonine_dsmc_rng_index((uint32_t)(u >> 32), N);
+    pi[k] = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), NS);
+    pj[k] = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), N);
   }
   double gmax2 = r->g0max * r->g0max;
   long long acc = 0;
@@ -206,16 +204,15 @@ void sonine_dsmc_collide_intruders(sonine_dsmc_replica *r, double h) {
     const int slot = (int)(c % PIPE);
     const uint32_t i = pi[slot], j = pj[slot];
     {
-      const uint64_t u = sonine_dsmc_rng_next(&r->rng);
-      pi[slot] = sonine_dsmc_rng_index((uint32_t)u, NS);
-      pj[slot] = sonine_dsmc_rng_index((uint32_t)(u >> 32), N);
+      pi[slot] = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), NS);
+      pj[slot] = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), N);
       __builtin_prefetch(v0 + (size_t)pi[slot] * d, 1);
       __builtin_prefetch(v + (size_t)pj[slot] * d, 0);
     }
     const double *vj = v + (size_t)j * d;
-    const double u = sonine_dsmc_rng_uniform(&r->rng);
+    const double u = sonine_dsmc_ubuf_uniform(ub);
     int drawn = 0;
-    double rnd[3];
+    double rnd[3] = {0.0, 0.0, 0.0};
     for (size_t t = 0; t < G; t++) {
       double *vi = v0 + (t * gs + i) * d;
       double g[3] = {vi[0] - vj[0], vi[1] - vj[1], d == 3 ? vi[2] - vj[2] : 0.0};
@@ -228,7 +225,7 @@ void sonine_dsmc_collide_intruders(sonine_dsmc_replica *r, double h) {
         continue;
       }
       if (!drawn) {
-        impulse_draw(d, &r->rng, rnd);
+        impulse_draw(d, ub, rnd);
         drawn = 1;
       }
       double dv[3];
@@ -239,4 +236,23 @@ void sonine_dsmc_collide_intruders(sonine_dsmc_replica *r, double h) {
   }
   r->cand0 += ncand * (long long)G;
   r->coll0 += acc;
+}
+
+static void collide_grains_3(sonine_dsmc_replica *r, double h) { collide_grains_d(r, h, 3); }
+static void collide_grains_2(sonine_dsmc_replica *r, double h) { collide_grains_d(r, h, 2); }
+static void collide_intruders_3(sonine_dsmc_replica *r, double h) { collide_intruders_d(r, h, 3); }
+static void collide_intruders_2(sonine_dsmc_replica *r, double h) { collide_intruders_d(r, h, 2); }
+
+void sonine_dsmc_collide_grains(sonine_dsmc_replica *r, double h) {
+  if (r->m->d == 3)
+    collide_grains_3(r, h);
+  else
+    collide_grains_2(r, h);
+}
+
+void sonine_dsmc_collide_intruders(sonine_dsmc_replica *r, double h) {
+  if (r->m->d == 3)
+    collide_intruders_3(r, h);
+  else
+    collide_intruders_2(r, h);
 }

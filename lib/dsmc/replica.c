@@ -24,6 +24,7 @@ int sonine_dsmc_replica_alloc(sonine_dsmc *w, sonine_dsmc_replica *r) {
   r->v0 = malloc(m->N0 * d * sizeof *r->v0);
   r->r0 = malloc(m->N0 * d * sizeof *r->r0);
   r->z = malloc(r->zcap * sizeof *r->z);
+  r->ub = malloc(sizeof *r->ub);
   r->blocks = calloc((size_t)r->nblocks, sizeof *r->blocks);
   r->snap = malloc(5 * r->n_msd * d * sizeof *r->snap);
   r->qsum = calloc(r->n_msd, sizeof *r->qsum);
@@ -42,7 +43,7 @@ int sonine_dsmc_replica_alloc(sonine_dsmc *w, sonine_dsmc_replica *r) {
     r->hist_0 = calloc((size_t)r->nblocks * r->hbins, sizeof *r->hist_0);
     if (!r->hist_g || !r->hist_0) return SONINE_ENOMEM;
   }
-  if (!r->v || !r->v0 || !r->r0 || !r->z || !r->blocks || !r->snap || !r->qsum || !r->vbuf ||
+  if (!r->ub || !r->v || !r->v0 || !r->r0 || !r->z || !r->blocks || !r->snap || !r->qsum || !r->vbuf ||
       !r->fft_in || !r->fft_out || !r->cbuf || !r->power || !r->vacf_sum || !r->vacf_sum2 ||
       !r->dgk)
     return SONINE_ENOMEM;
@@ -54,6 +55,7 @@ void sonine_dsmc_replica_free(sonine_dsmc_replica *r) {
   free(r->v0);
   free(r->r0);
   free(r->z);
+  free(r->ub);
   free(r->blocks);
   free(r->snap);
   free(r->qsum);
@@ -74,6 +76,8 @@ void sonine_dsmc_replica_reset(sonine_dsmc *w, sonine_dsmc_replica *r, int strea
   const size_t d = (size_t)m->d;
   sonine_dsmc_rng_seed(&r->rng, w->o.seed, (uint64_t)stream);
   sonine_dsmc_nrng_seed(&r->nrng, &r->rng);
+  sonine_dsmc_nrng_seed(&r->ub->lanes, &r->rng);
+  r->ub->pos = SONINE_DSMC_UBUF;
   const double sg = sqrt(m->Tb), s0 = sqrt(m->Tb / m->m0);
   for (size_t j = 0; j < m->N * d; j++) r->v[j] = sg * sonine_dsmc_rng_normal(&r->rng);
   const size_t gd = m->group_size * d;

@@ -47,7 +47,8 @@ typedef struct {
 
 typedef struct {
   const sonine_dsmc_model *m;
-  sonine_dsmc_rng rng;        /* collisions */
+  sonine_dsmc_rng rng;        /* initial state, seeding */
+  sonine_dsmc_ubuf *ub;       /* collisions */
   sonine_dsmc_nrng nrng;      /* bath */
   double *v;                  /* grains, N·d (particle-major) */
   double *v0;                 /* intruders, N0·d */

@@ -64,6 +64,35 @@ void sonine_dsmc_nrng_seed(sonine_dsmc_nrng *ng, sonine_dsmc_rng *g);
  * |z| ≤ 5.9, the tail beyond having probability 4e-9). */
 void sonine_dsmc_nrng_fill(sonine_dsmc_nrng *ng, float *out, size_t nblocks);
 
+/* Fill out[0 .. nblocks·SONINE_DSMC_NBLOCK) with random 32-bit words (the same lanes). */
+void sonine_dsmc_nrng_bits(sonine_dsmc_nrng *ng, uint32_t *restrict out, size_t nblocks);
+
+/* A buffer of random words refilled in blocks from its own lanes: cheap scalar draws for the
+ * collision loop, whose serial dependence on one generator state would cost more. */
+#define SONINE_DSMC_UBUF 4096
+typedef struct {
+  sonine_dsmc_nrng lanes;
+  size_t pos;
+  uint32_t w[SONINE_DSMC_UBUF];
+} sonine_dsmc_ubuf;
+
+static inline uint32_t sonine_dsmc_ubuf_next(sonine_dsmc_ubuf *u) {
+  if (u->pos == SONINE_DSMC_UBUF) {
+    sonine_dsmc_nrng_bits(&u->lanes, u->w, SONINE_DSMC_UBUF / SONINE_DSMC_NBLOCK);
+    u->pos = 0;
+  }
+  return u->w[u->pos++];
+}
+
+/* Uniform in [0, 1) with 32 bits. */
+static inline double sonine_dsmc_ubuf_uniform(sonine_dsmc_ubuf *u) {
+  return (double)sonine_dsmc_ubuf_next(u) * 0x1.0p-32;
+}
+
+/* v[j] ← a v[j] + b z[j] for j < n (the Ornstein–Uhlenbeck update of a block). */
+void sonine_dsmc_ou_apply(double *restrict v, const float *restrict z, size_t n, double a,
+                          double b);
+
 /* One standard normal in double precision by the polar method (slow path, initial states). */
 double sonine_dsmc_rng_normal(sonine_dsmc_rng *g);
 
