@@ -55,7 +55,8 @@ typedef struct {
   int bath;              /* SONINE_DSMC_BATH_EXACT or _PAPER */
   int splitting;         /* SONINE_DSMC_SPLIT_STRANG or _SEQUENTIAL */
   double msd_window;     /* MSD window W in mean free times; D from the slope between W/4
-                            and W with time origins every W/4 (default 20) */
+                            and W with time origins every W/4 (default 32: the slope is
+                            biased low by ~τ_c C(W/4)/(3W/4 C(0)), e^{−W/(4τ_c)} in effect) */
   double vacf_time;      /* Green–Kubo cut-off in mean free times (default 10) */
   size_t vacf_intruders; /* group-0 intruders whose velocities enter the VACF (default 1024) */
   int sample_every;      /* steps between samples of the grains' moments (default 10) */

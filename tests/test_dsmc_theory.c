@@ -34,11 +34,39 @@ START_TEST(test_default_case) {
 }
 END_TEST
 
+/* d = 2 with user-given drag R = R0 = 2 at φ = 0.2, m0/m = 2: the same comparison (the theory
+ * is written for any d; χ, χ0 are the d = 2 defaults). */
+START_TEST(test_2d_case) {
+  sonine_params p;
+  sonine_params_default(&p);
+  p.d = 2;
+  p.phi = 0.2;
+  p.mass_ratio = 2.0;
+  p.R.kind = p.R0.kind = SONINE_CLOSURE_VALUE;
+  p.R.value = p.R0.value = 2.0;
+  sonine_dsmc_options o;
+  sonine_dsmc_options_default(&o);
+  o.grains = 5000;
+  o.intruders = 6000;
+  o.time = 80.0;
+  o.warmup = 5.0;
+  o.msd_window = 16.0;
+  o.vacf_time = 5.0;
+  o.vacf_intruders = 500;
+  o.field = 0.1;
+  o.seed = 77;
+  sonine_dsmc_result r;
+  dsmc_run_ok(&p, &o, &r);
+  dsmc_vs_theory(&p, &r, 1e-3, 5e-4, 1e-3, 0.03);
+}
+END_TEST
+
 int main(void) {
   Suite *s = suite_create("dsmc_theory");
   TCase *tc = tcase_create("default");
   tcase_set_timeout(tc, 900);
   tcase_add_test(tc, test_default_case);
+  tcase_add_test(tc, test_2d_case);
   suite_add_tcase(s, tc);
   SRunner *sr = srunner_create(s);
   srunner_run_all(sr, CK_NORMAL);

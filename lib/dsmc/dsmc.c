@@ -26,7 +26,7 @@ void sonine_dsmc_options_default(sonine_dsmc_options *o) {
   o->field = 0.05;
   o->bath = SONINE_DSMC_BATH_EXACT;
   o->splitting = SONINE_DSMC_SPLIT_STRANG;
-  o->msd_window = 20.0;
+  o->msd_window = 32.0;
   o->vacf_time = 10.0;
   o->vacf_intruders = 1024;
   o->sample_every = 10;
