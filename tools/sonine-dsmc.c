@@ -20,6 +20,7 @@ enum { EXIT_NUMERIC = 1, EXIT_USAGE = 2 };
 enum {
   OPT_GRAINS = 256, OPT_INTRUDERS, OPT_TIME, OPT_WARMUP, OPT_DT, OPT_SEED, OPT_THREADS,
   OPT_REPLICAS, OPT_FIELD, OPT_BATH, OPT_SPLITTING, OPT_FORMAT, OPT_HIST, OPT_SERIES,
+  OPT_MSD_WINDOW, OPT_VACF_TIME, OPT_VACF_INTRUDERS,
   OPT_PHYS0 = 1000
 };
 
@@ -66,6 +67,11 @@ static void usage(FILE *out) {
         "  --field E          E* = E/(ν_b √(m0 T_b)) >= 0; 0: no mobility (default 0.05)\n"
         "  --bath B           exact (default) or paper (first order, heats by ~γΔt)\n"
         "  --splitting S      strang (default) or sequential\n"
+        "  --msd-window W     MSD window in mean free times: D from the slope between W/4\n"
+        "                     and W (default 32, or --time if shorter)\n"
+        "  --vacf-time T      Green-Kubo cut-off in mean free times (default 10, shrunk to\n"
+        "                     fit two VACF segments into short runs)\n"
+        "  --vacf-intruders K intruders whose VACF is computed (default 1024)\n"
         "\nOutput:\n"
         "  --format F         text (default), csv (header + one row) or json (one object):\n"
         "                     T_star, c, T0_over_T, c0, D_star, D_star_gk, lambda_star,\n"
@@ -245,7 +251,8 @@ int main(int argc, char **argv) {
     {"warmup", OPT_WARMUP}, {"dt", OPT_DT}, {"seed", OPT_SEED}, {"threads", OPT_THREADS},
     {"replicas", OPT_REPLICAS}, {"field", OPT_FIELD}, {"bath", OPT_BATH},
     {"splitting", OPT_SPLITTING}, {"format", OPT_FORMAT}, {"histograms", OPT_HIST},
-    {"series", OPT_SERIES},
+    {"series", OPT_SERIES}, {"msd-window", OPT_MSD_WINDOW}, {"vacf-time", OPT_VACF_TIME},
+    {"vacf-intruders", OPT_VACF_INTRUDERS},
   };
   for (size_t i = 0; i < sizeof own / sizeof own[0]; i++)
     opts[nopt++] = (struct option){own[i].name, required_argument, NULL, own[i].val};
@@ -262,6 +269,7 @@ int main(int argc, char **argv) {
   int status = 0;
   long lv;
   double dv;
+  int set_w = 0, set_v = 0;
   opterr = 0;
   int c;
   while (status == 0 && (c = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
@@ -301,6 +309,9 @@ int main(int argc, char **argv) {
         bad = 1;
       }
       break;
+    case OPT_MSD_WINDOW: bad = parse_num("msd-window", optarg, &o.msd_window, msg, sizeof msg); set_w = 1; break;
+    case OPT_VACF_TIME: bad = parse_num("vacf-time", optarg, &o.vacf_time, msg, sizeof msg); set_v = 1; break;
+    case OPT_VACF_INTRUDERS: bad = parse_size("vacf-intruders", optarg, 1, &lv, msg, sizeof msg); o.vacf_intruders = (size_t)lv; break;
     case OPT_HIST: hist_path = optarg; o.histograms = 1; break;
     case OPT_SERIES: series_path = optarg; break;
     case ':':
@@ -314,6 +325,12 @@ int main(int argc, char **argv) {
     }
     (void)dv;
     if (bad) status = usage_error(msg);
+  }
+  /* short runs: shrink the default windows to fit (explicit values are checked as given) */
+  if (!set_w && isfinite(o.time) && o.time > 0.0 && o.msd_window > o.time) o.msd_window = o.time;
+  if (!set_v && isfinite(o.time) && o.time > 0.0 && o.replicas > 0) {
+    const double fit = 0.5 * o.time * (o.replicas >= 2 ? 1.0 : 0.5);
+    if (o.vacf_time > fit) o.vacf_time = fit;
   }
   if (status == 0 && optind < argc) {
     snprintf(msg, sizeof msg, "unexpected argument '%s' (see --help)", argv[optind]);

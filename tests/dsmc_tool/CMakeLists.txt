@@ -1,0 +1,14 @@
+# Script tests of sonine-dsmc (label "tool"): exit codes for bad input, JSON keys and
+# CSV/JSON agreement on a tiny run.
+if(NOT TARGET sonine-dsmc)
+  return()
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  foreach(case usage_errors json_keys csv_json_agree)
+    add_test(NAME tool_dsmc_${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_dsmc.py
+                     $<TARGET_FILE:sonine-dsmc> ${case})
+    set_tests_properties(tool_dsmc_${case} PROPERTIES LABELS "tool" TIMEOUT 120)
+  endforeach()
+endif()
