@@ -16,7 +16,9 @@
  * Independent replicas (each with its own N grains and N0 intruders and its own random stream)
  * run on OpenMP threads; results depend on the seed and the number of replicas only, not on
  * the number of threads.  The intruders are split into groups: group 0 feels no field and
- * gives T0, c0 and D; groups 1 and 2 feel the fields E and 2E along x and give λ. */
+ * gives T0, c0 and D; groups 1 and 2 feel the fields E and 2E along x and give λ.  Intruder i
+ * of groups 1 and 2 is a twin of intruder i of group 0 (same start, bath noise and collision
+ * candidates), so the velocity difference measures the response with little noise. */
 #ifndef SONINE_DSMC_H
 #define SONINE_DSMC_H
 
@@ -44,7 +46,8 @@ typedef int (*sonine_dsmc_progress_fn)(double fraction, void *ctx);
 
 typedef struct {
   size_t grains;         /* N per replica (default 100000) */
-  size_t intruders;      /* N0 per replica, split evenly over the groups (default 30000) */
+  size_t intruders;      /* N0 per replica, split evenly over the groups, the remainder of
+                            N0/3 left out (default 30000) */
   int replicas;          /* independent systems (default 2) */
   int threads;           /* OpenMP threads, 0: as many as replicas (default 0) */
   uint64_t seed;         /* random seed (default 1) */

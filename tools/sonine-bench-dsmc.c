@@ -108,9 +108,10 @@ int main(int argc, char **argv) {
   printf("bath particle updates per second          %.3g\n", median(tb, reps));
   const size_t d = 3;
   const double bg = (double)(d * sizeof(double));
-  const double bi = (double)(2 * d * sizeof(double)) /* v, r */ +
-                    5.0 * (double)(d * sizeof(double)) / 3.0 /* MSD snapshots (group 0) */ +
-                    (double)sizeof(double) / 3.0;        /* per-intruder MSD sums */
+  /* every intruder has a velocity; group 0 (a third) also a position, five MSD snapshots
+   * and an MSD sum */
+  const double bi = (double)(d * sizeof(double)) +
+                    (6.0 * (double)(d * sizeof(double)) + (double)sizeof(double)) / 3.0;
   printf("bytes per grain                           %.0f\n", bg);
   printf("bytes per intruder                        %.0f (with the field groups)\n", bi);
   sonine_dsmc_free(w);

@@ -76,7 +76,6 @@ void sonine_dsmc_reduce(const sonine_dsmc *w, sonine_dsmc_result *res) {
         stat_add(&mu2, B->svx[2] / B->nvx[2] / (2.0 * m->E));
       }
     }
-    res->steps = 0;
     res->collisions += r->coll;
     res->collisions0 += r->coll0;
     res->candidates += r->cand;
@@ -220,13 +219,10 @@ int sonine_dsmc_histogram(const sonine_dsmc *w, int species, double *xi, double 
       const sonine_dsmc_replica *r = &w->rep[k];
       const double *h = species == 0 ? r->hist_g : r->hist_0;
       for (int b = 0; b < r->nblocks; b++) {
-        double tot = 0.0;
-        for (size_t i = 0; i < bins; i++) tot += h[(size_t)b * bins + i];
         /* normalise by the samples taken (all particles, including those beyond hist_max) */
         const double np = (species == 0 ? r->blocks[b].grain.count
                                         : r->blocks[b].grain.count / (double)w->m.N *
                                               (double)r->n_msd);
-        (void)tot;
         if (np > 0.0) {
           stat_add(&s, h[(size_t)b * bins + j] / (np * dx));
           tot_all += h[(size_t)b * bins + j];

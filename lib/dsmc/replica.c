@@ -22,7 +22,7 @@ int sonine_dsmc_replica_alloc(sonine_dsmc *w, sonine_dsmc_replica *r) {
   r->zcap = 4096;
   r->v = malloc(m->N * d * sizeof *r->v);
   r->v0 = malloc(m->N0 * d * sizeof *r->v0);
-  r->r0 = malloc(m->N0 * d * sizeof *r->r0);
+  r->r0 = malloc(r->n_msd * d * sizeof *r->r0);
   r->z = malloc(r->zcap * sizeof *r->z);
   r->ub = malloc(sizeof *r->ub);
   r->blocks = calloc((size_t)r->nblocks, sizeof *r->blocks);
@@ -84,7 +84,7 @@ void sonine_dsmc_replica_reset(sonine_dsmc *w, sonine_dsmc_replica *r, int strea
   for (size_t j = 0; j < gd; j++) r->v0[j] = s0 * sonine_dsmc_rng_normal(&r->rng);
   /* twins start from their group-0 partner's velocity */
   for (size_t g = 1; g < m->ngroups; g++) memcpy(r->v0 + g * gd, r->v0, gd * sizeof *r->v0);
-  memset(r->r0, 0, m->N0 * d * sizeof *r->r0);
+  memset(r->r0, 0, r->n_msd * d * sizeof *r->r0);
   /* relative speeds are Maxwellian with variance T/m + T0/m0 per component: start g_max
    * beyond most of them and let the selection raise it when a pair exceeds it */
   r->gmax = 4.0 * sqrt(2.0 * m->Tb);
@@ -219,7 +219,6 @@ static void progress(sonine_dsmc *w, sonine_dsmc_shared *sh, long long steps) {
   done = sh->done += steps;
   if (!w->o.progress) return;
   const double now = sonine_dsmc_wtime();
-  int call = 0;
   double frac = (double)done / (double)sh->total;
 #ifdef _OPENMP
 #pragma omp critical(sonine_dsmc_progress)
@@ -227,7 +226,6 @@ static void progress(sonine_dsmc *w, sonine_dsmc_shared *sh, long long steps) {
   {
     if (now - sh->t_last >= w->o.progress_every) {
       sh->t_last = now;
-      call = 1;
       if (w->o.progress(frac > 1.0 ? 1.0 : frac, w->o.progress_ctx)) {
 #ifdef _OPENMP
 #pragma omp atomic write
@@ -236,7 +234,6 @@ static void progress(sonine_dsmc *w, sonine_dsmc_shared *sh, long long steps) {
       }
     }
   }
-  (void)call;
 }
 
 int sonine_dsmc_replica_run(sonine_dsmc *w, sonine_dsmc_replica *r, sonine_dsmc_shared *sh) {
@@ -264,7 +261,7 @@ int sonine_dsmc_replica_run(sonine_dsmc *w, sonine_dsmc_replica *r, sonine_dsmc_
     if (s == nw) {
       /* start measuring: positions from the origin, counters from here */
       r->measuring = 1;
-      memset(r->r0, 0, m->N0 * d * sizeof *r->r0);
+      memset(r->r0, 0, r->n_msd * d * sizeof *r->r0);
       r->raises_at_start = r->raises;
       r->raises0_at_start = r->raises0;
       msd_tick(r);

@@ -39,8 +39,8 @@ typedef struct {
 
 typedef struct {
   sonine_dsmc_moments grain, intr;  /* grains; group-0 intruders */
-  double svx[3];                    /* Σ v_x per group, and the particle-samples */
-  double nvx[3];
+  double svx[3];                    /* Σ v_x(twin in group g) − v_x(group-0 partner) */
+  double nvx[3];                    /* and the particle-samples */
   double time;                      /* simulation time in the block */
   long long coll, coll0;            /* accepted collisions in the block */
 } sonine_dsmc_block;
@@ -52,7 +52,7 @@ typedef struct {
   sonine_dsmc_nrng nrng;      /* bath */
   double *v;                  /* grains, N·d (particle-major) */
   double *v0;                 /* intruders, N0·d */
-  double *r0;                 /* intruder positions, N0·d (unwrapped, no box) */
+  double *r0;                 /* group-0 intruder positions, n_msd·d (unwrapped, no box) */
   float *z;                   /* normal deviates buffer */
   size_t zcap;
   double gmax, g0max;
