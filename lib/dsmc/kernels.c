@@ -124,6 +124,10 @@ static inline void impulse(int d, sonine_dsmc_ubuf *rng, const double g[3], doub
 #define PIPE 8 /* candidates drawn ahead so that their particles can be prefetched */
 
 /* d is a compile-time constant in each instance (see the dispatchers below). */
+/* Candidates are drawn in chunks: three random words each (i, j, acceptance number) come from
+ * one vectorised fill, so the serial loop only reads them. */
+#define CHUNK 1024
+
 static inline __attribute__((always_inline)) void collide_grains_d(sonine_dsmc_replica *r,
                                                                     double h, const int d) {
   const sonine_dsmc_model *m = r->m;
@@ -135,45 +139,44 @@ static inline __attribute__((always_inline)) void collide_grains_d(sonine_dsmc_r
   const long long ncand = (long long)want;
   r->carry = want - (double)ncand;
   const double fac = 0.5 * (1.0 + m->alpha);
-  uint32_t pi[PIPE], pj[PIPE];
   sonine_dsmc_ubuf *ub = r->ub;
-  for (int k = 0; k < PIPE; k++) {
-    pi[k] = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), N);
-    const uint32_t j = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), N - 1);
-    pj[k] = j >= pi[k] ? j + 1 : j;
-  }
+  uint32_t *restrict cw = r->cw;
   double gmax2 = r->gmax * r->gmax;
   long long acc = 0;
-  for (long long c = 0; c < ncand; c++) {
-    const int slot = (int)(c % PIPE);
-    const uint32_t i = pi[slot], j = pj[slot];
-    {
-      const uint32_t a = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), N);
-      const uint32_t b = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), N - 1);
-      pi[slot] = a;
-      pj[slot] = b >= a ? b + 1 : b;
-      __builtin_prefetch(v + (size_t)a * d, 1);
-      __builtin_prefetch(v + (size_t)pj[slot] * d, 1);
+  for (long long c0 = 0; c0 < ncand; c0 += CHUNK) {
+    const int nc = (int)(ncand - c0 < CHUNK ? ncand - c0 : CHUNK);
+    sonine_dsmc_nrng_bits(&ub->lanes, cw, (size_t)(3 * nc + SONINE_DSMC_NBLOCK - 1) / SONINE_DSMC_NBLOCK);
+    for (int k = 0; k < nc; k++) {
+      const uint32_t i = sonine_dsmc_rng_index(cw[3 * k], N);
+      const uint32_t j0 = sonine_dsmc_rng_index(cw[3 * k + 1], N - 1);
+      cw[3 * k] = i;
+      cw[3 * k + 1] = j0 >= i ? j0 + 1 : j0;
     }
-    double *vi = v + (size_t)i * d, *vj = v + (size_t)j * d;
-    double g[3] = {vi[0] - vj[0], vi[1] - vj[1], d == 3 ? vi[2] - vj[2] : 0.0};
-    const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
-    const double u = sonine_dsmc_ubuf_uniform(ub);
-    if (g2 > gmax2) {
-      /* accept with probability 1 (≥ |g|/g_max) and raise g_max for the next candidates */
-      r->gmax = sqrt(g2);
-      gmax2 = g2;
-      r->raises++;
-    } else if (u * u * gmax2 >= g2) {
-      continue;
+    for (int k = 0; k < nc; k++) {
+      if (k + PIPE < nc) {
+        __builtin_prefetch(v + (size_t)cw[3 * (k + PIPE)] * d, 1);
+        __builtin_prefetch(v + (size_t)cw[3 * (k + PIPE) + 1] * d, 1);
+      }
+      double *vi = v + (size_t)cw[3 * k] * d, *vj = v + (size_t)cw[3 * k + 1] * d;
+      double g[3] = {vi[0] - vj[0], vi[1] - vj[1], d == 3 ? vi[2] - vj[2] : 0.0};
+      const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+      const double u = (double)cw[3 * k + 2] * 0x1.0p-32;
+      if (g2 > gmax2) {
+        /* accept with probability 1 (≥ |g|/g_max) and raise g_max for the next candidates */
+        r->gmax = sqrt(g2);
+        gmax2 = g2;
+        r->raises++;
+      } else if (u * u * gmax2 >= g2) {
+        continue;
+      }
+      double dv[3];
+      impulse(d, ub, g, g2, dv);
+      for (int q = 0; q < d; q++) {
+        vi[q] -= fac * dv[q];
+        vj[q] += fac * dv[q];
+      }
+      acc++;
     }
-    double dv[3];
-    impulse(d, ub, g, g2, dv);
-    for (int k = 0; k < d; k++) {
-      vi[k] -= fac * dv[k];
-      vj[k] += fac * dv[k];
-    }
-    acc++;
   }
   r->cand += ncand;
   r->coll += acc;
@@ -192,46 +195,47 @@ static inline __attribute__((always_inline)) void collide_intruders_d(sonine_dsm
   const long long ncand = (long long)want;
   r->carry0 = want - (double)ncand;
   const double fac = m->mu * (1.0 + m->alpha0);
-  uint32_t pi[PIPE], pj[PIPE];
   sonine_dsmc_ubuf *ub = r->ub;
-  for (int k = 0; k < PIPE; k++) {
-    pi[k] = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), NS);
-    pj[k] = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), N);
-  }
+  uint32_t *restrict cw = r->cw;
   double gmax2 = r->g0max * r->g0max;
   long long acc = 0;
-  for (long long c = 0; c < ncand; c++) {
-    const int slot = (int)(c % PIPE);
-    const uint32_t i = pi[slot], j = pj[slot];
-    {
-      pi[slot] = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), NS);
-      pj[slot] = sonine_dsmc_rng_index(sonine_dsmc_ubuf_next(ub), N);
-      __builtin_prefetch(v0 + (size_t)pi[slot] * d, 1);
-      __builtin_prefetch(v + (size_t)pj[slot] * d, 0);
+  for (long long c0 = 0; c0 < ncand; c0 += CHUNK) {
+    const int nc = (int)(ncand - c0 < CHUNK ? ncand - c0 : CHUNK);
+    sonine_dsmc_nrng_bits(&ub->lanes, cw, (size_t)(3 * nc + SONINE_DSMC_NBLOCK - 1) / SONINE_DSMC_NBLOCK);
+    for (int k = 0; k < nc; k++) {
+      cw[3 * k] = sonine_dsmc_rng_index(cw[3 * k], NS);
+      cw[3 * k + 1] = sonine_dsmc_rng_index(cw[3 * k + 1], N);
     }
-    const double *vj = v + (size_t)j * d;
-    const double u = sonine_dsmc_ubuf_uniform(ub);
-    int drawn = 0;
-    double rnd[3] = {0.0, 0.0, 0.0};
-    for (size_t t = 0; t < G; t++) {
-      double *vi = v0 + (t * gs + i) * d;
-      double g[3] = {vi[0] - vj[0], vi[1] - vj[1], d == 3 ? vi[2] - vj[2] : 0.0};
-      const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
-      if (g2 > gmax2) {
-        r->g0max = sqrt(g2);
-        gmax2 = g2;
-        r->raises0++;
-      } else if (u * u * gmax2 >= g2) {
-        continue;
+    for (int k = 0; k < nc; k++) {
+      if (k + PIPE < nc) {
+        __builtin_prefetch(v0 + (size_t)cw[3 * (k + PIPE)] * d, 1);
+        __builtin_prefetch(v + (size_t)cw[3 * (k + PIPE) + 1] * d, 0);
       }
-      if (!drawn) {
-        impulse_draw(d, ub, rnd);
-        drawn = 1;
+      const uint32_t i = cw[3 * k];
+      const double *vj = v + (size_t)cw[3 * k + 1] * d;
+      const double u = (double)cw[3 * k + 2] * 0x1.0p-32;
+      int drawn = 0;
+      double rnd[3] = {0.0, 0.0, 0.0};
+      for (size_t t = 0; t < G; t++) {
+        double *vi = v0 + (t * gs + i) * d;
+        double g[3] = {vi[0] - vj[0], vi[1] - vj[1], d == 3 ? vi[2] - vj[2] : 0.0};
+        const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+        if (g2 > gmax2) {
+          r->g0max = sqrt(g2);
+          gmax2 = g2;
+          r->raises0++;
+        } else if (u * u * gmax2 >= g2) {
+          continue;
+        }
+        if (!drawn) {
+          impulse_draw(d, ub, rnd);
+          drawn = 1;
+        }
+        double dv[3];
+        impulse_apply(d, rnd, g, g2, dv);
+        for (int q = 0; q < d; q++) vi[q] -= fac * dv[q];
+        acc++;
       }
-      double dv[3];
-      impulse_apply(d, rnd, g, g2, dv);
-      for (int k = 0; k < d; k++) vi[k] -= fac * dv[k];
-      acc++;
     }
   }
   r->cand0 += ncand * (long long)G;

@@ -25,6 +25,7 @@ int sonine_dsmc_replica_alloc(sonine_dsmc *w, sonine_dsmc_replica *r) {
   r->r0 = malloc(r->n_msd * d * sizeof *r->r0);
   r->z = malloc(r->zcap * sizeof *r->z);
   r->ub = malloc(sizeof *r->ub);
+  r->cw = malloc((3 * 1024 + SONINE_DSMC_NBLOCK) * sizeof *r->cw);
   r->blocks = calloc((size_t)r->nblocks, sizeof *r->blocks);
   r->snap = malloc(5 * r->n_msd * d * sizeof *r->snap);
   r->qsum = calloc(r->n_msd, sizeof *r->qsum);
@@ -43,7 +44,7 @@ int sonine_dsmc_replica_alloc(sonine_dsmc *w, sonine_dsmc_replica *r) {
     r->hist_0 = calloc((size_t)r->nblocks * r->hbins, sizeof *r->hist_0);
     if (!r->hist_g || !r->hist_0) return SONINE_ENOMEM;
   }
-  if (!r->ub || !r->v || !r->v0 || !r->r0 || !r->z || !r->blocks || !r->snap || !r->qsum || !r->vbuf ||
+  if (!r->ub || !r->cw || !r->v || !r->v0 || !r->r0 || !r->z || !r->blocks || !r->snap || !r->qsum || !r->vbuf ||
       !r->fft_in || !r->fft_out || !r->cbuf || !r->power || !r->vacf_sum || !r->vacf_sum2 ||
       !r->dgk)
     return SONINE_ENOMEM;
@@ -56,6 +57,7 @@ void sonine_dsmc_replica_free(sonine_dsmc_replica *r) {
   free(r->r0);
   free(r->z);
   free(r->ub);
+  free(r->cw);
   free(r->blocks);
   free(r->snap);
   free(r->qsum);

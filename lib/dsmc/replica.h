@@ -49,6 +49,7 @@ typedef struct {
   const sonine_dsmc_model *m;
   sonine_dsmc_rng rng;        /* initial state, seeding */
   sonine_dsmc_ubuf *ub;       /* collisions */
+  uint32_t *cw;               /* candidate words, 3 per candidate of a chunk */
   sonine_dsmc_nrng nrng;      /* bath */
   double *v;                  /* grains, N·d (particle-major) */
   double *v0;                 /* intruders, N0·d */
