@@ -2,9 +2,11 @@
  * (B11)–(B12); the Einstein ratios against (4.31) and the general form of (4.30); exact
  * anchors of the collision frequencies (self-diffusion 59/58, Lorentz 13/12, Rayleigh 1);
  * the elastic limit; the inelastic Maxwell model; the paper's qualitative statements about
- * Figs. 5–7; and the default case's numbers, printed for the record. */
+ * Figs. 5–7; the default case's numbers, printed for the record; and ν1*–ν4*, (A1)–(A6)
+ * against an exact quadrature of the collision integrals from first principles. */
 #include <check.h>
 #include <float.h>
+#include <gsl/gsl_integration.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_sf_gamma.h>
 #include <gsl/gsl_math.h> /* M_PI, M_LN2 outside POSIX modes */
@@ -14,6 +16,150 @@
 #include "sonine.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
+
+/* ---- First-principles check of (B14)–(B19) and (A1)–(A6) by exact quadrature of the weak
+ * form of the Boltzmann–Lorentz operator (direct collisions, v1' = v1 − μ(1+α0)(σ̂·g)σ̂). */
+
+enum { NU1, NU2, NU3, NU4, ZETA, SIGMA };
+typedef struct { int d, which; double M, tau0, alpha0, c0, c; } qctx;
+
+static double dot(int d, const double *a, const double *b) { double s = 0; for (int i = 0; i < d; i++) s += a[i] * b[i]; return s; }
+static void S0(const qctx *q, const double *v, double *out) {
+  const double f = 0.5 * q->M * dot(q->d, v, v) - 0.5 * (q->d + 2) * q->tau0;
+  for (int i = 0; i < q->d; i++) out[i] = f * v[i];
+}
+static double sonine2(int d, double x) { return 0.5 * (x * x - (d + 2) * x + d * (d + 2) / 4.0); }
+
+static double kernel(const qctx *q, const double *v1, const double *v2, const double *v1p) {
+  const int d = q->d;
+  double a[3], b[3], e[3];
+  switch (q->which) {
+  case NU1: { double s = 0; for (int i = 0; i < d; i++) s += v1[i] * (v1p[i] - v1[i]); return s; }
+  case NU2: { S0(q, v1, a); double s = 0; for (int i = 0; i < d; i++) s += a[i] * (v1p[i] - v1[i]); return s; }
+  case NU3: { S0(q, v1p, b); S0(q, v1, e); double s = 0; for (int i = 0; i < d; i++) s += v1[i] * (b[i] - e[i]); return s; }
+  case NU4: { S0(q, v1, a); S0(q, v1p, b); S0(q, v1, e); double s = 0; for (int i = 0; i < d; i++) s += a[i] * (b[i] - e[i]); return s; }
+  default: {
+    const double x1 = q->M * dot(d, v1, v1) / (2 * q->tau0), y2 = dot(d, v2, v2) / 2;
+    const double w = (1 + q->c0 * sonine2(d, x1)) * (1 + q->c * sonine2(d, y2));
+    const double p2 = dot(d, v1p, v1p), o2 = dot(d, v1, v1);
+    return q->which == ZETA ? w * (p2 - o2) : w * (p2 * p2 - o2 * o2);
+  }
+  }
+}
+
+/* I = ∫dv1 dv2 f0M(v1) fM(v2) K ∫dσ Θ(σ·g)(σ·g)[...] in units m = T = σ̄ = 1, n0 = n = 1,
+ * χ0 = χ = 1.  With v1 = G + a g, v2 = G − b g the Maxwellians factor; G by Gauss–Hermite,
+ * |g| by generalised Gauss–Laguerre (t = κg², weight t^{(d−1)/2}e^{−t}), σ̂ by Gauss–Legendre
+ * in cos θ times the trapezoid rule in the azimuth (d = 3) or Gauss–Legendre in θ (d = 2),
+ * with g along the last axis by rotational invariance.  Every factor is a polynomial of low
+ * degree in these variables, so the rules are exact up to roundoff (d = 3) or converge
+ * spectrally (d = 2, trigonometric integrand in θ). */
+static double weak_integral(const qctx *q) {
+  const int d = q->d, nG = 6, nt = 6, nu = 6, nphi = 12, nth2 = 24;
+  const double th0 = q->M / (2 * q->tau0), th = 0.5, lam = th0 + th, kap = th0 * th / lam;
+  const double a = th / lam, b = th0 / lam, mu = 1 / (1 + q->M), k1 = mu * (1 + q->alpha0);
+  gsl_integration_fixed_workspace *wh = gsl_integration_fixed_alloc(gsl_integration_fixed_hermite, nG, 0, 1, 0, 0);
+  gsl_integration_fixed_workspace *wl = gsl_integration_fixed_alloc(gsl_integration_fixed_laguerre, nt, 0, 1, 0.5 * (d - 1), 0);
+  gsl_integration_fixed_workspace *wu = d == 3 ? gsl_integration_fixed_alloc(gsl_integration_fixed_legendre, nu, 0, 1, 0, 0)
+                                              : gsl_integration_fixed_alloc(gsl_integration_fixed_legendre, nth2, -M_PI / 2, M_PI / 2, 0, 0);
+  const double *xh = gsl_integration_fixed_nodes(wh), *whh = gsl_integration_fixed_weights(wh);
+  const double *xl = gsl_integration_fixed_nodes(wl), *wll = gsl_integration_fixed_weights(wl);
+  const double *xu = gsl_integration_fixed_nodes(wu), *wuu = gsl_integration_fixed_weights(wu);
+  double sig[72][3], wsig[72];
+  int ns = 0;
+  if (d == 3) {
+    for (int i = 0; i < nu; i++) for (int j = 0; j < nphi; j++) {
+      const double u = xu[i], s = sqrt(1 - u * u), ph = 2 * M_PI * j / nphi;
+      sig[ns][0] = s * cos(ph); sig[ns][1] = s * sin(ph); sig[ns][2] = u; wsig[ns++] = wuu[i] * 2 * M_PI / nphi;
+    }
+  } else {
+    for (int i = 0; i < nth2; i++) { sig[ns][0] = sin(xu[i]); sig[ns][1] = cos(xu[i]); sig[ns][2] = 0; wsig[ns++] = wuu[i]; }
+  }
+  double total = 0;
+  int idx[3] = {0, 0, 0};
+  const int nGd = d == 3 ? nG * nG * nG : nG * nG;
+  for (int k = 0; k < nt; k++) {
+    const double t = xl[k], gm = sqrt(t / kap);
+    double acc = 0;
+    for (int m = 0; m < nGd; m++) {
+      idx[0] = m % nG; idx[1] = (m / nG) % nG; idx[2] = m / (nG * nG);
+      double G[3] = {0, 0, 0}, wG = 1;
+      for (int i = 0; i < d; i++) { G[i] = xh[idx[i]] / sqrt(lam); wG *= whh[idx[i]]; }
+      double g[3] = {0, 0, 0}; g[d - 1] = gm;
+      double v1[3], v2[3];
+      for (int i = 0; i < d; i++) { v1[i] = G[i] + a * g[i]; v2[i] = G[i] - b * g[i]; }
+      double sacc = 0;
+      for (int s = 0; s < ns; s++) {
+        const double sg = dot(d, sig[s], g); /* > 0 on this hemisphere */
+        double v1p[3];
+        for (int i = 0; i < d; i++) v1p[i] = v1[i] - k1 * sg * sig[s][i];
+        sacc += wsig[s] * sg * kernel(q, v1, v2, v1p);
+      }
+      acc += wG * sacc;
+    }
+    /* ∫ g^{d−1} e^{−κg²} H dg = Σ w_k t_k^{−1/2} H / (2 κ^{d/2}); G rule carries λ^{−d/2} */
+    total += wll[k] / sqrt(t) * acc / (2 * pow(kap, d / 2.0));
+  }
+  total *= pow(lam, -d / 2.0);
+  const double Sd = 2 * pow(M_PI, d / 2.0) / gsl_sf_gamma(d / 2.0);
+  total *= Sd * pow(th0 * th / (M_PI * M_PI), d / 2.0);
+  gsl_integration_fixed_free(wh); gsl_integration_fixed_free(wl); gsl_integration_fixed_free(wu);
+  return total;
+}
+
+START_TEST(test_quadrature_of_collision_integrals) {
+  /* two mixtures with T0 ≠ T (so ϖ ≠ 0 and every term of A_c, A_d contributes) */
+  const double Ms[] = {2.7, 0.4}, taus[] = {1.3, 0.8}, al0s[] = {0.6, 0.95};
+  double worst_nu = 0, worst_A = 0;
+  for (int d = 2; d <= 3; d++)
+    for (int k = 0; k < 2; k++) {
+      const double M = Ms[k], tau0 = taus[k], al0 = al0s[k];
+      const double nu = 2 * pow(M_PI, (d - 1) / 2.0) / gsl_sf_gamma(d / 2.0); /* (2.17) */
+      qctx q = {d, 0, M, tau0, al0, 0, 0};
+      /* (B5), (B9) reduced by ν */
+      const double pref[4] = {-M / (d * tau0), -M / (d * tau0 * tau0),
+                              -2.0 / (d * (d + 2)) * M / (tau0 * tau0),
+                              -2.0 / (d * (d + 2)) * M / (tau0 * tau0 * tau0)};
+      double nf[4];
+      ck_assert_int_eq(sonine_collision_frequencies(d, 1 / (1 + M), M / tau0, al0, tau0, 1, 1, nf),
+                       SONINE_SUCCESS);
+      for (int w = 0; w < 4; w++) {
+        q.which = w;
+        const double nq = pref[w] * weak_integral(&q) / nu;
+        if (fabs(nq / nf[w] - 1) > worst_nu) worst_nu = fabs(nq / nf[w] - 1);
+        /* exact rules, ~1e5 terms: roundoff ~1e-15; 1e-13 */
+        ck_assert_msg(fabs(nq / nf[w] - 1) < 1e-13, "d = %d nu%d*: quadrature %.16g, (B14)-(B19) %.16g",
+                      d, w + 1, nq, nf[w]);
+      }
+      sonine_intruder_moments A;
+      ck_assert_int_eq(sonine_intruder_moments_eval(d, 1 / (1 + M), M / tau0, al0, 1, 1, &A),
+                       SONINE_SUCCESS);
+      /* (3.3) and (3.12) with f0 of (3.6) and f of (2.14); the coefficients of c0 and c are
+       * differences of two quadratures (exact, since the moments are linear in each) */
+      const double pz = -M / (d * tau0) / nu, ps = M * M / (4.0 * d * (d + 2) * tau0 * tau0) / nu;
+      double z[3], s[3];
+      for (int j = 0; j < 3; j++) {
+        q.c0 = j == 1;
+        q.c = j == 2;
+        q.which = ZETA;
+        z[j] = pz * weak_integral(&q);
+        q.which = SIGMA;
+        s[j] = ps * weak_integral(&q);
+      }
+      const double got[6] = {z[0], z[1] - z[0], z[2] - z[0], s[0], s[1] - s[0], s[2] - s[0]};
+      const double want[6] = {A.zeta00, A.zeta01, A.zeta02, A.Sigma00, A.Sigma01, A.Sigma02};
+      for (int j = 0; j < 6; j++) {
+        const double dev = fabs(got[j] - want[j]) / (fabs(want[j]) + fabs(z[0]) + fabs(s[0]));
+        if (dev > worst_A) worst_A = dev;
+        /* the differences lose up to a digit against the O(1) terms: 1e-12 of the largest */
+        ck_assert_msg(fabs(got[j] - want[j]) < 1e-12 * (fabs(want[j]) + fabs(z[0]) + fabs(s[0])),
+                      "d = %d (A%d): quadrature %.16g, formula %.16g", d, j + 1, got[j], want[j]);
+      }
+    }
+  fprintf(stderr, "quadrature vs (B14)-(B19): max rel. dev. %.2e; vs (A1)-(A6): %.2e\n", worst_nu,
+          worst_A);
+}
+END_TEST
 
 static void d2_drag(sonine_params *p) {
   p->R.kind = SONINE_CLOSURE_VALUE;
@@ -308,6 +454,7 @@ int main(void) {
   tcase_add_test(tc, test_elastic_ratio_dimensional);
   tcase_add_test(tc, test_paper_figures_qualitative);
   tcase_add_test(tc, test_default_case_numbers);
+  tcase_add_test(tc, test_quadrature_of_collision_integrals);
   tcase_add_test(tc, test_bad_arguments);
   suite_add_tcase(s, tc);
   SRunner *sr = srunner_create(s);
