@@ -46,7 +46,7 @@ int sonine_state_solve(const sonine_params *p, sonine_state *s);
  * of the absolute error (may be NULL).  Uses the default or supplied χ and R of p; ignores
  * the c override (the cubic is c = 0 by definition).  Exceptions: SONINE_EINVAL when
  * gamma_star is overridden (no cubic then); SONINE_ELOSS when fewer than 3 digits would
- * survive (1 − α ≲ 1e-13). */
+ * survive (in the default case 1 − α ≲ 2e-12). */
 int sonine_grain_temperature_cubic(const sonine_params *p, double *T_star, double *err);
 
 /* Coefficients of (A1)–(A6) at the given state variables.  sigma_ratio_pow = (σ̄/σ)^{d−1},
