@@ -113,6 +113,7 @@ int sonine_internal_intruder_solve(const sonine_params *p, const sonine_closure_
                        : sonine_internal_brent(intruder_balance, &g, lo, hi, flo, fhi,
                                                      SONINE_ROOT_EPSREL, 0.0, &u, &iters);
     if (st == SONINE_ENOMEM) return SONINE_ERROR(st, "root solver allocation failed");
+    if (g.bad) return SONINE_ERROR(SONINE_ESANITY, "collision moments failed while refining (3.15)");
     if (st)
       return SONINE_ERROR(st,
                           "root of (3.15) not converged to relative %g in %d iterations at "
