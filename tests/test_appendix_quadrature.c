@@ -11,6 +11,7 @@
 #include <stdio.h>
 
 #include "direct_collision.h"
+#include "sonine.h"
 
 /* ---- callbacks for hand-checkable integrals ---------------------------------------------- */
 static void one(int d, const double *v, double *out, void *ctx) {
@@ -166,15 +167,16 @@ START_TEST(test_mechanically_equal_limit) {
 }
 END_TEST
 
-static double maxrel_change(int d, const direct_rule *a, const direct_rule *b) {
-  double za[6], zb[6], na[4], nb[4], m = 0.0;
-  const double mu = 0.2, beta = 3.0, a0 = 0.3;
-  ck_assert_int_eq(direct_intruder_moments(d, mu, beta, a0, 1.0, a, za, NULL), 0);
-  ck_assert_int_eq(direct_intruder_moments(d, mu, beta, a0, 1.0, b, zb, NULL), 0);
-  ck_assert_int_eq(direct_collision_frequencies(d, mu, beta, a0, 1.0, a, na, NULL), 0);
-  ck_assert_int_eq(direct_collision_frequencies(d, mu, beta, a0, 1.0, b, nb, NULL), 0);
-  for (int k = 0; k < 6; k++) m = fmax(m, fabs(za[k] / zb[k] - 1));
-  for (int k = 0; k < 4; k++) m = fmax(m, fabs(na[k] / nb[k] - 1));
+/* The ten moments of the paper at one generic point (μ = 0.2, β = 3, α0 = 0.3). */
+static void ten_moments(int d, const direct_rule *r, double out[10]) {
+  ck_assert_int_eq(direct_intruder_moments(d, 0.2, 3.0, 0.3, 1.0, r, out, NULL), 0);
+  ck_assert_int_eq(direct_collision_frequencies(d, 0.2, 3.0, 0.3, 1.0, r, out + 6, NULL), 0);
+}
+
+static double maxrel_change(int d, const direct_rule *a, const double ref[10]) {
+  double x[10], m = 0.0;
+  ten_moments(d, a, x);
+  for (int k = 0; k < 10; k++) m = fmax(m, fabs(x[k] / ref[k] - 1));
   return m;
 }
 
@@ -184,23 +186,33 @@ START_TEST(test_rule_converged) {
    * Gauss–Laguerre agrees as well.  Too few nodes must show (the check can fail). */
   for (int d = 2; d <= 3; d++) {
     direct_rule def = direct_rule_default(d), big = def;
-    big.n_hermite += 4;
+    big.n_hermite += 3;
     big.n_polar += 8;
-    big.n_azimuth += 8;
+    big.n_azimuth += 6;
     big.n_laguerre += 6;
-    ck_assert_double_le(maxrel_change(d, &def, &big), 1e-12);
+    double ref[10];
+    ten_moments(d, &big, ref);
+    ck_assert_double_le(maxrel_change(d, &def, ref), 1e-12);
+    /* QAGIU costs ~30× the Laguerre rule per moment: pair it with the smallest angular and
+     * G rules measured to be exact (4 nodes each), plus one for margin. */
     direct_rule q = def;
     q.radial = DIRECT_RADIAL_QAGIU;
-    ck_assert_double_le(maxrel_change(d, &q, &big), 1e-12);
+    q.n_hermite = 5;
+    if (d == 3) q.n_polar = 5, q.n_azimuth = 6;
+    ck_assert_double_le(maxrel_change(d, &q, ref), 1e-12);
     direct_rule few = def;
     few.n_hermite = 3;
-    ck_assert_double_ge(maxrel_change(d, &few, &big), 1e-3);
+    ck_assert_double_ge(maxrel_change(d, &few, ref), 1e-3);
+    few = def;
+    few.n_laguerre = 2;
+    ck_assert_double_ge(maxrel_change(d, &few, ref), 1e-3);
+    if (d == 2) {
+      /* the angle rule is not exact in d = 2: 8 nodes leave ~5e-6 */
+      few = def;
+      few.n_polar = 8;
+      ck_assert_double_ge(maxrel_change(d, &few, ref), 1e-7);
+    }
   }
-  /* d = 2: the angle rule is not exact; 8 nodes leave ~5e-6, the default none. */
-  direct_rule few = direct_rule_default(2), big = few;
-  few.n_polar = 8;
-  big.n_polar = 40;
-  ck_assert_double_ge(maxrel_change(2, &few, &big), 1e-7);
 }
 END_TEST
 
@@ -218,8 +230,139 @@ Suite *integrator_suite(void) {
   return s;
 }
 
+/* ---- the library's closed forms against the quadrature ------------------------------------
+ *
+ * Grid: d = 2, 3; m0/m ∈ {0.1, 0.5, 1, 2, 10}; σ0/σ ∈ {0.5, 1, 2}; α0 ∈ {0.2, 0.5, 0.9, 1};
+ * τ0 = T0/T ∈ {0.8, 1.3} (so T0 ≠ T and ϖ ≠ 0); β = (m0/m)/τ0 as (3.7) requires; χ0/χ = 1.17.
+ * The definitions depend on σ0 and χ0 only through the prefactor P = (σ̄/σ)^{d−1} χ0/χ of
+ * (3.1.1), so the quadrature is done once per (d, m0/m, α0, τ0) at P = 1 and scaled.
+ *
+ * Tolerance: |lib − quad| ≤ 1e-10 |quad| + ROUNDOFF · scale.  The quadrature is exact up to
+ * roundoff (test_rule_converged), ≤ ~5e-15 · scale measured; the closed forms lose at most a
+ * few ulps times their own cancellation.  Measured maxima are printed in a table (run the test
+ * binary directly); they are ~1e-13 relative, so the 1e-10 bound has a wide margin while any
+ * error in a coefficient of the printed formulas (≥ 1e-3 relative) is caught. */
+
+static const double mass_ratios[] = {0.1, 0.5, 1.0, 2.0, 10.0};
+static const double size_ratios[] = {0.5, 1.0, 2.0};
+static const double alpha0s[] = {0.2, 0.5, 0.9, 1.0};
+static const double tau0s[] = {0.8, 1.3};
+#define LEN(a) (int)(sizeof a / sizeof a[0])
+static const double chi_ratio = 1.17;
+
+typedef struct {
+  const char *name;
+  double max_rel; /* max |lib − quad| / |quad| */
+  double max_sc;  /* max |lib − quad| / scale */
+} dev_row;
+
+static void record(dev_row *row, double lib, double q, double scale, const char *where) {
+  double dev = fabs(lib - q);
+  row->max_rel = fmax(row->max_rel, dev / fabs(q));
+  row->max_sc = fmax(row->max_sc, dev / scale);
+  ck_assert_msg(isfinite(lib) && dev <= 1e-10 * fabs(q) + ROUNDOFF * scale,
+                "%s at %s: library %.16g, quadrature %.16g", row->name, where, lib, q);
+}
+
+static void print_rows(const char *title, const dev_row *rows, int n) {
+  printf("%s\n  %-8s %-22s %-22s\n", title, "quantity", "max |lib-quad|/|quad|",
+         "max |lib-quad|/scale");
+  for (int k = 0; k < n; k++)
+    printf("  %-8s %-22.2e %-22.2e\n", rows[k].name, rows[k].max_rel, rows[k].max_sc);
+}
+
+START_TEST(test_library_intruder_moments) {
+  dev_row rows[6] = {{"zeta00", 0, 0}, {"zeta01", 0, 0}, {"zeta02", 0, 0},
+                     {"Sigma00", 0, 0}, {"Sigma01", 0, 0}, {"Sigma02", 0, 0}};
+  for (int d = 2; d <= 3; d++) {
+    direct_rule r = direct_rule_default(d);
+    for (int im = 0; im < LEN(mass_ratios); im++)
+      for (int ia = 0; ia < LEN(alpha0s); ia++)
+        for (int it = 0; it < LEN(tau0s); it++) {
+          double mr = mass_ratios[im], mu = 1.0 / (1.0 + mr), beta = mr / tau0s[it];
+          double a0 = alpha0s[ia], q[6], sc[6];
+          ck_assert_int_eq(direct_intruder_moments(d, mu, beta, a0, 1.0, &r, q, sc), 0);
+          for (int is = 0; is < LEN(size_ratios); is++) {
+            double P = pow(0.5 * (1.0 + size_ratios[is]), d - 1);
+            sonine_intruder_moments m;
+            ck_assert_int_eq(sonine_intruder_moments_eval(d, mu, beta, a0, P, chi_ratio, &m),
+                             SONINE_SUCCESS);
+            double lib[6] = {m.zeta00, m.zeta01, m.zeta02, m.Sigma00, m.Sigma01, m.Sigma02};
+            char where[128];
+            snprintf(where, sizeof where, "d=%d m0/m=%g s0/s=%g alpha0=%g tau0=%g", d, mr,
+                     size_ratios[is], a0, tau0s[it]);
+            double f = P * chi_ratio;
+            for (int k = 0; k < 6; k++) record(&rows[k], lib[k], f * q[k], f * sc[k], where);
+          }
+        }
+  }
+  print_rows("(A1)-(A6) against quadrature of (3.3), (3.12):", rows, 6);
+}
+END_TEST
+
+START_TEST(test_library_collision_frequencies) {
+  dev_row rows[4] = {{"nu1*", 0, 0}, {"nu2*", 0, 0}, {"nu3*", 0, 0}, {"nu4*", 0, 0}};
+  for (int d = 2; d <= 3; d++) {
+    direct_rule r = direct_rule_default(d);
+    for (int im = 0; im < LEN(mass_ratios); im++)
+      for (int ia = 0; ia < LEN(alpha0s); ia++)
+        for (int it = 0; it < LEN(tau0s); it++) {
+          double mr = mass_ratios[im], mu = 1.0 / (1.0 + mr), tau0 = tau0s[it], beta = mr / tau0;
+          double a0 = alpha0s[ia], q[4], sc[4];
+          ck_assert_int_eq(direct_collision_frequencies(d, mu, beta, a0, 1.0, &r, q, sc), 0);
+          for (int is = 0; is < LEN(size_ratios); is++) {
+            double P = pow(0.5 * (1.0 + size_ratios[is]), d - 1), nu[4];
+            ck_assert_int_eq(
+                sonine_collision_frequencies(d, mu, beta, a0, tau0, P, chi_ratio, nu),
+                SONINE_SUCCESS);
+            char where[128];
+            snprintf(where, sizeof where, "d=%d m0/m=%g s0/s=%g alpha0=%g tau0=%g", d, mr,
+                     size_ratios[is], a0, tau0);
+            double f = P * chi_ratio;
+            for (int k = 0; k < 4; k++) record(&rows[k], nu[k], f * q[k], f * sc[k], where);
+          }
+        }
+  }
+  print_rows("(B14)-(B19) against quadrature of (B5), (B9):", rows, 4);
+}
+END_TEST
+
+START_TEST(test_library_mechanically_equal) {
+  /* The same (2.15)/(2.18) relations as test_mechanically_equal_limit, now on the library's
+   * closed forms: exact algebra, so only roundoff of the formulas (~1e-15) is allowed. */
+  for (int d = 2; d <= 3; d++)
+    for (double al = 0.1; al <= 1.0 + 1e-12; al += 0.3) {
+      sonine_intruder_moments m;
+      ck_assert_int_eq(sonine_intruder_moments_eval(d, 0.5, 1.0, al, 1.0, 1.0, &m),
+                       SONINE_SUCCESS);
+      double e1 = 1 - al * al;
+      double ex[4] = {e1 / d, 3 * e1 / (16.0 * d),
+                      e1 * (1 - 2 * al * al) / (4.0 * d * (d + 2)) - e1 / (2.0 * d),
+                      -(1 + al) * (73 + 56 * d - 3 * al * (35 + 8 * d) + 30 * (1 - al) * al * al) /
+                              (64.0 * d * (d + 2)) -
+                          3 * e1 / (32.0 * d)};
+      double got[4] = {m.zeta00, m.zeta01 + m.zeta02, m.Sigma00, m.Sigma01 + m.Sigma02};
+      for (int k = 0; k < 4; k++)
+        ck_assert_msg(fabs(got[k] - ex[k]) <= 1e-14 * (1.0 + fabs(ex[k])),
+                      "d=%d alpha=%g item %d: %.16g vs %.16g", d, al, k, got[k], ex[k]);
+    }
+}
+END_TEST
+
+Suite *library_suite(void) {
+  Suite *s = suite_create("appendix closed forms");
+  TCase *tc = tcase_create("grid");
+  tcase_set_timeout(tc, 300);
+  tcase_add_test(tc, test_library_intruder_moments);
+  tcase_add_test(tc, test_library_collision_frequencies);
+  tcase_add_test(tc, test_library_mechanically_equal);
+  suite_add_tcase(s, tc);
+  return s;
+}
+
 int main(void) {
   SRunner *sr = srunner_create(integrator_suite());
+  srunner_add_suite(sr, library_suite());
   srunner_run_all(sr, CK_NORMAL);
   int nf = srunner_ntests_failed(sr);
   srunner_free(sr);
