@@ -61,7 +61,7 @@ START_TEST(test_loss_collision_frequency) {
   for (int d = 2; d <= 3; d++)
     for (size_t c = 0; c < NCASES; c++) {
       direct_problem p = {d, cases[c][0], cases[c][1], cases[c][2], cases[c][3], 1, one, NULL,
-                          one, NULL, DIRECT_LOSS};
+                          one, NULL, DIRECT_LOSS, DIRECT_KERNEL_HARD};
       direct_rule r = direct_rule_default(d);
       double K, s;
       ck_assert_int_eq(direct_collision_integral(&p, &r, &K, &s), 0);
@@ -82,8 +82,8 @@ START_TEST(test_momentum_and_energy_transfer) {
       double th0 = cases[c][0], th = cases[c][1], mu = cases[c][2], a0 = cases[c][3];
       double kappa = th0 * th / (th0 + th), a = th / (th0 + th), k = mu * (1 + a0);
       direct_rule r = direct_rule_default(d);
-      direct_problem pm = {d, th0, th, mu, a0, d, ident, NULL, ident, NULL, DIRECT_FULL};
-      direct_problem pe = {d, th0, th, mu, a0, 1, one, NULL, vsq, NULL, DIRECT_FULL};
+      direct_problem pm = {d, th0, th, mu, a0, d, ident, NULL, ident, NULL, DIRECT_FULL, DIRECT_KERNEL_HARD};
+      direct_problem pe = {d, th0, th, mu, a0, 1, one, NULL, vsq, NULL, DIRECT_FULL, DIRECT_KERNEL_HARD};
       double Km, sm, Ke, se;
       ck_assert_int_eq(direct_collision_integral(&pm, &r, &Km, &sm), 0);
       ck_assert_int_eq(direct_collision_integral(&pe, &r, &Ke, &se), 0);
@@ -104,9 +104,9 @@ START_TEST(test_detailed_balance) {
     for (int inel = 0; inel <= 1; inel++) {
       double mu = 0.3, th = 1.3, th0 = th * (1 - mu) / mu, a0 = inel ? 0.9 : 1.0;
       direct_rule r = direct_rule_default(d);
-      direct_problem p4 = {d, th0, th, mu, a0, 1, one, NULL, v4, NULL, DIRECT_FULL};
-      direct_problem pvs = {d, th0, th, mu, a0, d, ident, NULL, svec, &th0, DIRECT_FULL};
-      direct_problem psv = {d, th0, th, mu, a0, d, svec, NULL, ident, &th0, DIRECT_FULL};
+      direct_problem p4 = {d, th0, th, mu, a0, 1, one, NULL, v4, NULL, DIRECT_FULL, DIRECT_KERNEL_HARD};
+      direct_problem pvs = {d, th0, th, mu, a0, d, ident, NULL, svec, &th0, DIRECT_FULL, DIRECT_KERNEL_HARD};
+      direct_problem psv = {d, th0, th, mu, a0, d, svec, NULL, ident, &th0, DIRECT_FULL, DIRECT_KERNEL_HARD};
       double K4, s4, Kvs, svs, Ksv, ssv;
       ck_assert_int_eq(direct_collision_integral(&p4, &r, &K4, &s4), 0);
       ck_assert_int_eq(direct_collision_integral(&pvs, &r, &Kvs, &svs), 0);
@@ -131,7 +131,7 @@ START_TEST(test_gain_minus_loss) {
     direct_rule r = direct_rule_default(d);
     double K[3], s[3];
     for (int t = 0; t < 3; t++) {
-      direct_problem p = {d, th0, 1.0, 0.4, 0.7, d, svec, NULL, svec, &th0, t};
+      direct_problem p = {d, th0, 1.0, 0.4, 0.7, d, svec, NULL, svec, &th0, t, DIRECT_KERNEL_HARD};
       ck_assert_int_eq(direct_collision_integral(&p, &r, &K[t], &s[t]), 0);
     }
     ck_assert_msg(fabs(K[0] - (K[1] - K[2])) <= ROUNDOFF * (s[1] + s[2]), "d=%d", d);
@@ -163,6 +163,40 @@ START_TEST(test_mechanically_equal_limit) {
       for (int k = 0; k < 4; k++)
         ck_assert_msg(fabs(got[k] - ex[k]) <= ROUNDOFF * sc[k], "d=%d alpha=%g item %d: %.16g vs %.16g",
                       d, al, k, got[k], ex[k]);
+    }
+}
+END_TEST
+
+START_TEST(test_maxwell_kernel_appendix_c) {
+  /* Inelastic Maxwell model, (C2) without its prefactor ν_{M,0}/(n S_d): over the whole sphere
+   * ∫dσ̂ (σ̂·g)σ̂ = S_d g/d and ∫dσ̂ (σ̂·g)² = S_d g²/d, so with k = μ(1+α0)
+   *   K[1; v²] = (S_d/2)[−2k/θ0 + k²(1/θ0 + 1/θ)]   (→ (C3) in reduced units, θ = 1, θ0 = β),
+   *   K[X; v]  = −(k S_d/d) ∫M0 X·v:  K[v; v] = −k S_d/(2θ0),  K[s; v] = 0.
+   * The last identity is the one behind (C5): with (4.15) it gives ∫v·J[A] = +ν_{M,0}μ(1+α0)D
+   * but ∫v·J[B] = −ν_{M,0}μ(1+α0)λ; and K[s; v] = 0 is why the first Sonine order is exact (C6).
+   * The hard-sphere kernel has K[s; v] ≠ 0 (it gives ν2* of (B14)): a check that can fail. */
+  for (int d = 2; d <= 3; d++)
+    for (size_t c = 0; c < NCASES; c++) {
+      double th0 = cases[c][0], th = cases[c][1], mu = cases[c][2], a0 = cases[c][3];
+      double k = mu * (1 + a0), Sd = 2 * pow(M_PI, 0.5 * d) / gsl_sf_gamma(0.5 * d);
+      direct_rule r = direct_rule_default(d);
+      direct_problem pe = {d, th0, th, mu, a0, 1, one, NULL, vsq, NULL, DIRECT_FULL,
+                           DIRECT_KERNEL_MAXWELL};
+      direct_problem pv = {d, th0, th, mu, a0, d, ident, NULL, ident, NULL, DIRECT_FULL,
+                           DIRECT_KERNEL_MAXWELL};
+      direct_problem ps = {d, th0, th, mu, a0, d, svec, NULL, ident, &th0, DIRECT_FULL,
+                           DIRECT_KERNEL_MAXWELL};
+      double Ke, se, Kv, sv, Ks, ss;
+      ck_assert_int_eq(direct_collision_integral(&pe, &r, &Ke, &se), 0);
+      ck_assert_int_eq(direct_collision_integral(&pv, &r, &Kv, &sv), 0);
+      ck_assert_int_eq(direct_collision_integral(&ps, &r, &Ks, &ss), 0);
+      double ee = 0.5 * Sd * (-2 * k / th0 + k * k * (1 / th0 + 1 / th)), ev = -k * Sd / (2 * th0);
+      ck_assert_msg(fabs(Ke - ee) <= ROUNDOFF * se, "d=%d case %zu: %.16g vs %.16g", d, c, Ke, ee);
+      ck_assert_msg(fabs(Kv - ev) <= ROUNDOFF * sv, "d=%d case %zu: %.16g vs %.16g", d, c, Kv, ev);
+      ck_assert_msg(fabs(Ks) <= ROUNDOFF * ss, "d=%d case %zu: K[s;v] = %g", d, c, Ks);
+      ps.kernel = DIRECT_KERNEL_HARD;
+      ck_assert_int_eq(direct_collision_integral(&ps, &r, &Ks, &ss), 0);
+      ck_assert_msg(fabs(Ks) > 1e-3 * ss, "d=%d case %zu: hard-sphere K[s;v] = %g", d, c, Ks);
     }
 }
 END_TEST
@@ -225,6 +259,7 @@ Suite *integrator_suite(void) {
   tcase_add_test(tc, test_detailed_balance);
   tcase_add_test(tc, test_gain_minus_loss);
   tcase_add_test(tc, test_mechanically_equal_limit);
+  tcase_add_test(tc, test_maxwell_kernel_appendix_c);
   tcase_add_test(tc, test_rule_converged);
   suite_add_tcase(s, tc);
   return s;

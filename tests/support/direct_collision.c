@@ -12,7 +12,10 @@
  * trigonometric degree < n, then Gauss–Legendre exact in cos ϑ; d = 2: Gauss–Legendre in ϑ,
  * not exact but converging geometrically for this entire integrand), and the radial integrand is
  * g^{d−1}·g·poly(g²)·e^{−κg²}: with t = κg² this is t^{(d−1)/2} e^{−t} poly(t), exact for the
- * generalised Gauss–Laguerre rule with α = (d−1)/2.  QAGIU is the non-polynomial alternative. */
+ * generalised Gauss–Laguerre rule with α = (d−1)/2.  QAGIU is the non-polynomial alternative.
+ * The Maxwell kernel (constant rate, whole sphere) lacks the factor g: α = d/2 − 1 there, and the
+ * sphere is covered by Gauss–Legendre in cos ϑ ∈ [−1, 1] × trapezoid (d = 3) or by the
+ * trapezoid rule over the circle (d = 2, exact for trigonometric polynomials). */
 #include "direct_collision.h"
 
 #include <gsl/gsl_errno.h>
@@ -40,6 +43,7 @@ typedef struct {
   double *sig, *sw;          /* ns hemisphere nodes (d components each), weights */
   double a, b, kick;         /* kick = μ(1+α0) */
   double last_abs;           /* absolute-value sum of the last inner evaluation */
+  int maxwell;               /* kernel is DIRECT_KERNEL_MAXWELL */
 } inner_ws;
 
 /* F(|g|) = ∫dG N(G) f(v2) ∫dσ̂ Θ (σ̂·g) h(v1)·[ψ(v1') − ψ(v1)]  with g = |g| e_d. */
@@ -74,7 +78,7 @@ static double inner(double gmod, inner_ws *w) {
     double acc = 0.0, aacc = 0.0;
     for (int k = 0; k < w->ns; k++) {
       const double *s = w->sig + d * k;
-      double sg = gmod * s[d - 1]; /* σ̂·g > 0 on the nodes */
+      double sg = gmod * s[d - 1]; /* σ̂·g: > 0 on the hemisphere nodes of the hard kernel */
       double term;
       if (p->term == DIRECT_LOSS) {
         term = loss;
@@ -85,7 +89,7 @@ static double inner(double gmod, inner_ws *w) {
         for (int c = 0; c < nc; c++) gain += hv[c] * p2[c];
         term = (p->term == DIRECT_GAIN) ? gain : gain - loss;
       }
-      double val = w->sw[k] * sg * term;
+      double val = w->sw[k] * (w->maxwell ? 1.0 : sg) * term;
       acc += val;
       aacc += fabs(val);
     }
@@ -125,7 +129,8 @@ static int fill_fixed(const gsl_integration_fixed_type *T, int n, double a, doub
 int direct_collision_integral(const direct_problem *p, const direct_rule *r, double *result,
                               double *abs_scale) {
   if (!p || !r || !result || (p->d != 2 && p->d != 3) || !(p->theta0 > 0) || !(p->theta > 0) ||
-      (p->ncomp != 1 && p->ncomp != p->d) || !p->h || !p->psi || r->n_hermite < 1 ||
+      (p->ncomp != 1 && p->ncomp != p->d) || !p->h || !p->psi ||
+      (p->kernel != DIRECT_KERNEL_HARD && p->kernel != DIRECT_KERNEL_MAXWELL) || r->n_hermite < 1 ||
       r->n_hermite > 64 || r->n_polar < 1 || r->n_polar > 64 || r->n_laguerre < 1 ||
       r->n_laguerre > 64 || (p->d == 3 && r->n_azimuth < 1))
     return 1;
@@ -137,6 +142,7 @@ int direct_collision_integral(const direct_problem *p, const direct_rule *r, dou
   w.a = p->theta / lamG;
   w.b = p->theta0 / lamG;
   w.kick = p->mu * (1.0 + p->alpha0);
+  w.maxwell = p->kernel == DIRECT_KERNEL_MAXWELL;
 
   /* G: weight e^{−x²} with G = x/√λ; normalising each direction by √π gives N_λ. */
   w.nG = r->n_hermite;
@@ -146,11 +152,13 @@ int direct_collision_integral(const direct_problem *p, const direct_rule *r, dou
     w.Gw[i] /= sqrt(M_PI);
   }
 
-  /* σ̂ on the hemisphere around e_d. */
+  /* σ̂ on the hemisphere around e_d (hard spheres) or on the whole sphere (Maxwell). */
   double px[64], pw[64];
   int status = 1;
   if (d == 3) {
-    if (fill_fixed(gsl_integration_fixed_legendre, r->n_polar, 0.0, 1.0, 0.0, px, pw)) return 1;
+    if (fill_fixed(gsl_integration_fixed_legendre, r->n_polar, w.maxwell ? -1.0 : 0.0, 1.0, 0.0,
+                   px, pw))
+      return 1;
     w.ns = r->n_polar * r->n_azimuth;
     w.sig = malloc((size_t)w.ns * 3 * sizeof(double));
     w.sw = malloc((size_t)w.ns * sizeof(double));
@@ -164,9 +172,16 @@ int direct_collision_integral(const direct_problem *p, const direct_rule *r, dou
         w.sig[3 * k + 2] = u;
         w.sw[k] = pw[i] * 2.0 * M_PI / r->n_azimuth;
       }
+  } else if (w.maxwell) {
+    for (int i = 0; i < r->n_polar; i++) {
+      px[i] = 2.0 * M_PI * i / r->n_polar;
+      pw[i] = 2.0 * M_PI / r->n_polar;
+    }
   } else {
     if (fill_fixed(gsl_integration_fixed_legendre, r->n_polar, -M_PI / 2, M_PI / 2, 0.0, px, pw))
       return 1;
+  }
+  if (d == 2) {
     w.ns = r->n_polar;
     w.sig = malloc((size_t)w.ns * 2 * sizeof(double));
     w.sw = malloc((size_t)w.ns * sizeof(double));
@@ -183,15 +198,17 @@ int direct_collision_integral(const direct_problem *p, const direct_rule *r, dou
 
   /* Laguerre pass: gives the result (LAGUERRE) and, in either mode, the roundoff scale. */
   double lx[64], lw[64];
-  if (fill_fixed(gsl_integration_fixed_laguerre, r->n_laguerre, 0.0, 1.0, 0.5 * (d - 1), lx, lw))
+  /* hard: g^{d−1}dg · F = ½κ^{−(d+1)/2} t^{(d−1)/2} (F/g) dt;  Maxwell: ½κ^{−d/2} t^{d/2−1} F dt */
+  const double lag_alpha = w.maxwell ? 0.5 * d - 1.0 : 0.5 * (d - 1);
+  if (fill_fixed(gsl_integration_fixed_laguerre, r->n_laguerre, 0.0, 1.0, lag_alpha, lx, lw))
     goto done;
   double lag = 0.0, lag_abs = 0.0;
-  const double lagpre = normg * 0.5 * pow(kappa, -0.5 * (d + 1));
+  const double lagpre = normg * 0.5 * pow(kappa, -0.5 * d - (w.maxwell ? 0.0 : 0.5));
   for (int i = 0; i < r->n_laguerre; i++) {
-    double g = sqrt(lx[i] / kappa);
+    double g = sqrt(lx[i] / kappa), div = w.maxwell ? 1.0 : g;
     double F = inner(g, &w);
-    lag += lw[i] * F / g;
-    lag_abs += lw[i] * w.last_abs / g;
+    lag += lw[i] * F / div;
+    lag_abs += lw[i] * w.last_abs / div;
   }
   lag *= lagpre;
   lag_abs *= lagpre;
@@ -298,7 +315,7 @@ int direct_intruder_moments(int d, double mu, double beta, double alpha0, double
     int is_sigma = k >= 3, part = k % 3;
     mom_ctx c = {beta, part == 1, is_sigma};
     direct_problem p = {d, beta, 1.0, mu, alpha0, 1, h_scalar, part == 2 ? f_sonine : NULL,
-                        psi_scalar, &c, DIRECT_FULL};
+                        psi_scalar, &c, DIRECT_FULL, DIRECT_KERNEL_HARD};
     double K, Ks;
     if (direct_collision_integral(&p, r, &K, &Ks)) return 1;
     double pre = is_sigma ? beta * beta / (d * (d + 2.0)) * P * Nd(d) : -2.0 * beta / d * P * Nd(d);
@@ -314,7 +331,8 @@ int direct_collision_frequencies(int d, double mu, double beta, double alpha0, d
   static const int hw[4] = {0, 1, 0, 1}, pw[4] = {0, 0, 1, 1};
   for (int k = 0; k < 4; k++) {
     mom_ctx c = {beta, hw[k], pw[k]};
-    direct_problem p = {d, beta, 1.0, mu, alpha0, d, h_vector, NULL, psi_vector, &c, DIRECT_FULL};
+    direct_problem p = {d, beta, 1.0, mu, alpha0, d, h_vector, NULL, psi_vector, &c,
+                        DIRECT_FULL, DIRECT_KERNEL_HARD};
     double K, Ks;
     if (direct_collision_integral(&p, r, &K, &Ks)) return 1;
     double pre = (k < 2 ? -2.0 * beta / d : -4.0 * beta / (d * (d + 2.0))) * P * Nd(d);

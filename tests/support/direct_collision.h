@@ -15,6 +15,10 @@
 
 enum { DIRECT_FULL = 0, DIRECT_GAIN = 1, DIRECT_LOSS = 2 };
 enum { DIRECT_RADIAL_LAGUERRE = 0, DIRECT_RADIAL_QAGIU = 1 };
+/* Collision kernel: hard spheres Θ(σ̂·g)(σ̂·g) over the hemisphere, as in (3.1.1), or the
+ * inelastic Maxwell model's constant rate over the whole sphere, as in (C2) (then I carries no
+ * factor ν_{M,0}/(n S_d)). */
+enum { DIRECT_KERNEL_HARD = 0, DIRECT_KERNEL_MAXWELL = 1 };
 
 typedef struct {
   int d;          /* 2 or 3 */
@@ -28,11 +32,13 @@ typedef struct {
   void (*psi)(int d, const double *v, double *out, void *ctx); /* out[ncomp] */
   void *ctx;
   int term;       /* DIRECT_FULL (ψ(v1') − ψ(v1)), DIRECT_GAIN (ψ(v1')), DIRECT_LOSS (ψ(v1)) */
+  int kernel;     /* DIRECT_KERNEL_HARD (0, the default) or DIRECT_KERNEL_MAXWELL */
 } direct_problem;
 
 typedef struct {
   int n_hermite;  /* nodes per Cartesian direction of G */
-  int n_polar;    /* Gauss–Legendre nodes in cos ϑ (d = 3) or in ϑ (d = 2) */
+  int n_polar;    /* Gauss–Legendre nodes in cos ϑ (d = 3) or in ϑ (d = 2; trapezoid over the
+                     whole circle for the Maxwell kernel) */
   int n_azimuth;  /* trapezoid nodes in the azimuth (d = 3 only) */
   int radial;     /* DIRECT_RADIAL_LAGUERRE or DIRECT_RADIAL_QAGIU */
   int n_laguerre; /* nodes of the Laguerre rule */
