@@ -30,8 +30,8 @@ direct_rule direct_rule_default(int d) {
   /* Measured on the moments below (test_appendix_quadrature, test_rule_converged): results stop
    * changing beyond roundoff from 4 Hermite, 3 Laguerre, 4 × 4 hemisphere nodes in d = 3 and
    * 14 angle nodes in d = 2 (there the error falls ~×1e-3 per 2 nodes).  The defaults keep a
-   * margin of at least 50 % on each. */
-  direct_rule r = {6, d == 2 ? 22 : 10, 12, DIRECT_RADIAL_LAGUERRE, 8, 1e-13};
+   * margin of at least one node (two for the angles, six for the d = 2 angle) on each. */
+  direct_rule r = {5, d == 2 ? 20 : 6, 8, DIRECT_RADIAL_LAGUERRE, 6, 1e-13};
   return r;
 }
 
