@@ -148,7 +148,8 @@ START_TEST(test_mechanically_equal_limit) {
    *   Σ01 + Σ02 = −(1+α)[73 + 56d − 3α(35+8d) + 30(1−α)α²]/(64d(d+2)) − 3(1−α²)/(32d),
    *   ζ00 = (1−α²)/d,  ζ01 + ζ02 = 3(1−α²)/(16d). */
   for (int d = 2; d <= 3; d++)
-    for (double al = 0.1; al <= 1.0 + 1e-12; al += 0.3) {
+    for (int ia = 0; ia < 4; ia++) {
+      const double al = ia == 3 ? 1.0 : 0.1 + 0.3 * ia;
       direct_rule r = direct_rule_default(d);
       double z[6], s[6];
       ck_assert_int_eq(direct_intruder_moments(d, 0.5, 1.0, al, 1.0, &r, z, s), 0);
@@ -366,7 +367,8 @@ START_TEST(test_library_mechanically_equal) {
   /* The same (2.15)/(2.18) relations as test_mechanically_equal_limit, now on the library's
    * closed forms: exact algebra, so only roundoff of the formulas (~1e-15) is allowed. */
   for (int d = 2; d <= 3; d++)
-    for (double al = 0.1; al <= 1.0 + 1e-12; al += 0.3) {
+    for (int ia = 0; ia < 4; ia++) {
+      const double al = ia == 3 ? 1.0 : 0.1 + 0.3 * ia;
       sonine_intruder_moments m;
       ck_assert_int_eq(sonine_intruder_moments_eval(d, 0.5, 1.0, al, 1.0, 1.0, &m),
                        SONINE_SUCCESS);
