@@ -1,0 +1,85 @@
+/* sonine_reference.h: the steady homogeneous reference state to arbitrary Sonine order P.
+ *
+ * Grains: f = f_M Σ_{p≤P} a_p L_p^{(d/2−1)}(m v²/2T), a_0 = 1, a_1 = 0 (T is f's temperature),
+ * a_2 = c.  Intruders: f0 = f0M Σ_{p≤P} b_p L_p^{(d/2−1)}(m0 v²/2T0), b_0 = 1, b_1 = 0, b_2 = c0.
+ * The moments p = 1…P of (2.1) and (3.1) against L_p close the system: p = 1 is the temperature
+ * balance (2.11) / (3.2), p ≥ 2 fix the coefficients.  The collision moments of the nonlinear
+ * Enskog operator (quadratic in a) and of the Enskog–Lorentz operator (bilinear in b, a) are
+ * computed by exact Gauss product rules; the Fokker–Planck moments are exact in closed form.
+ *
+ * SONINE_REFERENCE_PAPER keeps only terms linear in the coefficients (the paper's choice: at
+ * P = 2 it is (2.15), (2.18)–(2.19), (3.14)–(3.15) with (A1)–(A6)); SONINE_REFERENCE_FULL keeps
+ * every term. */
+#ifndef SONINE_REFERENCE_H
+#define SONINE_REFERENCE_H
+
+#include <stddef.h>
+
+#include "sonine_params.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define SONINE_REFERENCE_PMAX 16
+
+enum {
+  SONINE_REFERENCE_PAPER = 0, /* linear in a_p, b_p */
+  SONINE_REFERENCE_FULL = 1   /* the complete polynomial moment equations */
+};
+
+typedef struct {
+  int d;
+  size_t P;               /* Sonine order of both reference distributions */
+  int model;              /* SONINE_REFERENCE_PAPER or SONINE_REFERENCE_FULL */
+  double T_star;          /* grains' T/𝒯 */
+  double gamma_star;      /* γ/ν at T_star */
+  double tau0;            /* T0/T */
+  double T0_star;         /* T0/𝒯 */
+  double gamma0_star;     /* γ0/ν */
+  double beta;            /* m0 T/(m T0) */
+  double a[SONINE_REFERENCE_PMAX + 1]; /* grains' coefficients a_0…a_P (a_0 = 1, a_1 = 0) */
+  double b[SONINE_REFERENCE_PMAX + 1]; /* intruders' coefficients b_0…b_P */
+  double residual;        /* max |moment equation residual| after the solve */
+  int iterations;         /* Newton (grains) + secant (intruders) iterations */
+} sonine_reference;
+
+/* Solve the reference state of p at order P (2 ≤ P ≤ SONINE_REFERENCE_PMAX).  Overrides of p
+ * apply: gamma_star, gamma0_star, tau0 (then b_p solve the p ≥ 2 moments at that τ0), c and c0
+ * (then a_2, b_2 are held at those values and the p = 2 moment is dropped).
+ * Exceptions: statuses of sonine_params_check; SONINE_EMAXITER (Newton failed), SONINE_ENOROOT
+ * (τ0 not bracketed), SONINE_ESING (singular moment system), SONINE_ENOSTEADY (α < 1, γ* = 0). */
+int sonine_reference_solve(const sonine_params *p, size_t P, int model, sonine_reference *out);
+
+/* Convergence in P: the solutions at P = 2…P_max and a verdict. */
+typedef struct {
+  size_t P_max;
+  sonine_reference order[SONINE_REFERENCE_PMAX + 1]; /* order[P] for 2 ≤ P ≤ P_max */
+  double dT_rel;          /* |T*(P_max) − T*(P_max−1)| / T*(P_max) */
+  double dtau0;           /* |τ0(P_max) − τ0(P_max−1)| */
+  double a_last, b_last;  /* |a_P_max|, |b_P_max| */
+  double a_ratio, b_ratio; /* |a_P_max / a_(P_max−2)|, the same for b (decay over two orders,
+                              robust to alternating signs); 0 when the denominator is 0 */
+  int decaying;           /* 1 if the coefficients and T, τ0 still decay at P_max */
+  double T_over_Tb;       /* T/T_b: below 1/2 the series cannot converge in L²(f_M) */
+} sonine_reference_series;
+
+/* Solve P = 2…P_max and judge convergence.  Returns SONINE_ENOCONV (with every order filled
+ * in) when the last coefficients stop decaying: |x_P| ≥ |x_(P−2)| and |x_P| above roundoff. */
+int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
+                                  sonine_reference_series *out);
+
+/* The collision moments used above, for users who want the moment equations themselves:
+ * K[(p*(Q+1) + q)*(R+1) + r] = (1/(n_1 ν)) ∫ L_p^{(d/2−1)}(x1) J_{12}[f_{1,q}, f_{2,r}] with
+ * f_{1,q} = f_{1M} L_q(x1), f_{2,r} = f_{2M} L_r(x2), for a test species of reduced temperature
+ * ratio β = m1 T2/(m2 T1) colliding with a field species (μ = m2/(m1+m2), restitution alpha):
+ * the grains' tensor is beta = 1, mu = 1/2; the intruders' is beta = β, mu = m/(m+m0).
+ * scale multiplies the whole tensor (χ0/χ (σ̄/σ)^{d−1} for intruders, 1 for grains).
+ * 0 ≤ p ≤ P, 0 ≤ q ≤ Q, 0 ≤ r ≤ R; K must hold (P+1)(Q+1)(R+1) doubles. */
+int sonine_reference_collision_tensor(int d, double beta, double mu, double alpha, double scale,
+                                      size_t P, size_t Q, size_t R, double *K);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
