@@ -58,14 +58,15 @@ typedef struct {
   double dT_rel;          /* |T*(P_max) − T*(P_max−1)| / T*(P_max) */
   double dtau0;           /* |τ0(P_max) − τ0(P_max−1)| */
   double a_last, b_last;  /* |a_P_max|, |b_P_max| */
-  double a_ratio, b_ratio; /* |a_P_max / a_(P_max−2)|, the same for b (decay over two orders,
-                              robust to alternating signs); 0 when the denominator is 0 */
+  double a_ratio, b_ratio; /* max(|a_P|,|a_(P−1)|) / max(|a_(P−2)|,|a_(P−3)|) at P = P_max, the
+                              same for b: an envelope over two orders, robust to sign changes
+                              and zero crossings (P_max ≥ 5; 0 otherwise) */
   int decaying;           /* 1 if the coefficients and T, τ0 still decay at P_max */
   double T_over_Tb;       /* T/T_b: below 1/2 the series cannot converge in L²(f_M) */
 } sonine_reference_series;
 
 /* Solve P = 2…P_max and judge convergence.  Returns SONINE_ENOCONV (with every order filled
- * in) when the last coefficients stop decaying: |x_P| ≥ |x_(P−2)| and |x_P| above roundoff. */
+ * in) when the last coefficients stop decaying: envelope ratio ≥ 1 with |x_P| above roundoff. */
 int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
                                   sonine_reference_series *out);
 

@@ -428,7 +428,13 @@ static int series_fill(const sonine_params *p, size_t Pmax, int model, int all_o
   return st;
 }
 
-static double decay_ratio(double last, double before) { return before != 0.0 ? fabs(last / before) : 0.0; }
+/* Envelope of the last two coefficients over the envelope two orders earlier: a coefficient
+ * passing through zero (as a_6 does for α ≈ 0.4) must not fake a divergence, nor alternating
+ * signs hide one. */
+static double envelope_ratio(const double *x, size_t P) {
+  const double now = fmax(fabs(x[P]), fabs(x[P - 1])), before = fmax(fabs(x[P - 2]), fabs(x[P - 3]));
+  return before > 0.0 ? now / before : 0.0;
+}
 
 int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
                                   sonine_reference_series *out) {
@@ -445,16 +451,16 @@ int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int mode
     out->dT_rel = fabs(L->T_star - M->T_star) / L->T_star;
     out->dtau0 = fabs(L->tau0 - M->tau0);
   }
-  if (P_max >= 4) {
-    /* Two orders back, so that alternating signs do not hide or fake a decay. */
-    out->a_ratio = decay_ratio(L->a[P_max], L->a[P_max - 2]);
-    out->b_ratio = decay_ratio(L->b[P_max], L->b[P_max - 2]);
+  if (P_max >= 5) {
+    out->a_ratio = envelope_ratio(L->a, P_max);
+    out->b_ratio = envelope_ratio(L->b, P_max);
     const double floor = 1e-13; /* below this the coefficients are at roundoff of O(1) moments */
     if ((out->a_last > floor && out->a_ratio >= 1.0) || (out->b_last > floor && out->b_ratio >= 1.0)) {
       out->decaying = 0;
       return SONINE_ERROR(SONINE_ENOCONV,
-                          "reference Sonine series does not converge at P = %zu: |a_P/a_(P-2)| = %.3g, "
-                          "|b_P/b_(P-2)| = %.3g, T/T_b = %.3g (L2 convergence needs T/T_b > 1/2)",
+                          "reference Sonine series does not converge at P = %zu: the last coefficients grow "
+                          "(envelope ratio over two orders: a %.3g, b %.3g), T/T_b = %.3g "
+                          "(L2 convergence needs T/T_b > 1/2)",
                           P_max, out->a_ratio, out->b_ratio, out->T_over_Tb);
     }
   }
