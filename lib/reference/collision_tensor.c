@@ -7,10 +7,10 @@
  *     on the transverse velocities only through s1 = β|v1⊥|² and s2 = |v2⊥|², each a radial
  *     Gauss–Laguerre variable with α = (d−3)/2 (exact: polynomial in s).
  *  3. (v1z, v2z) → centre of mass G and relative g in one dimension (Jacobian 1): the Gaussian
- *     factorises into exp(−(1+β)G²) exp(−κ g²), κ = β/(1+β).  G: Gauss–Hermite.  The flux
- *     g Θ(g) times a polynomial Q(g) of either parity: the part even in g, integrated against
- *     g e^{−κg²} on (0,∞), is a polynomial in t = κg² (Gauss–Laguerre, α = 0); the odd part makes
- *     g·Q_odd even, i.e. half its full-line Gauss–Hermite integral.
+ *     factorises into exp(−(1+β)G²) exp(−κ g²), κ = β/(1+β).  G: Gauss–Hermite.  The integrand
+ *     depends on v1z², v1z'², v2z², all invariant under (G, g) → (−G, −g), so after the
+ *     (symmetric) G rule it is even in g: against the flux g e^{−κg²} on (0,∞) it is a polynomial
+ *     in t = κg², exact with Gauss–Laguerre (α = 0).
  * Velocities are in units of the field species' thermal speed √(2T2/m2); x1 = β v1², x2 = v2².
  * The normalisation N_d S_d = √(2π) combines S_d with the reduction by ν of (2.17). */
 #include <gsl/gsl_integration.h>
@@ -111,7 +111,7 @@ static int tensor_eval(int d, double beta, double mu, double alpha, double scale
   const double alpha_s = 0.5 * (d - 3);
   tensor_ctx c = {.d = d, .beta = beta, .a = 1.0 / (1.0 + beta), .b = beta / (1.0 + beta),
                   .kick = mu * (1.0 + alpha), .P = P, .Q = Q, .R = R, .avec = avec};
-  rule hG = {0}, lg = {0}; /* the odd part reuses hG: same degree */
+  rule hG = {0}, lg = {0};
   int status = SONINE_SUCCESS;
   size_t nmax = (P > Q ? P : Q) > R ? (P > Q ? P : Q) : R;
   double *buf = calloc(4 * (nmax + 1) + (P + 1) * (Q + 1) + (R + 1), sizeof *buf);
@@ -138,13 +138,7 @@ static int tensor_eval(int d, double beta, double mu, double alpha, double scale
   const double kappa = beta / (1.0 + beta), sG = 1.0 / sqrt(1.0 + beta), sk = 1.0 / sqrt(kappa);
   for (size_t i = 0; i < hG.n; i++) {
     const double G = hG.x[i] * sG, wG = hG.w[i];
-    for (size_t j = 0; j < lg.n; j++) { /* even part: ½[Q(g) + Q(−g)] */
-      const double g = sqrt(lg.x[j]) * sk, w = 0.5 * wG * lg.w[j];
-      accumulate(&c, G, g, w, K);
-      accumulate(&c, G, -g, w, K);
-    }
-    for (size_t j = 0; j < hG.n; j++) /* odd part: ½ ∫_ℝ y Q(y/√κ) e^{−y²} dy */
-      accumulate(&c, G, hG.x[j] * sk, wG * hG.w[j] * hG.x[j], K);
+    for (size_t j = 0; j < lg.n; j++) accumulate(&c, G, sqrt(lg.x[j]) * sk, wG * lg.w[j], K);
   }
   const double pref = scale * sqrt(2.0 * M_PI) * sqrt(beta) / M_PI * sG / (2.0 * kappa);
   for (size_t i = 0; i < ntot; i++) K[i] *= pref;
