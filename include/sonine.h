@@ -8,5 +8,6 @@
 #include "sonine_params.h"
 #include "sonine_state.h"
 #include "sonine_closed_form.h"
+#include "sonine_engine.h"
 
 #endif

@@ -1,0 +1,153 @@
+/* sonine_engine.h: D and λ of the intruders to arbitrary Sonine order N (paper §4, App. B).
+ *
+ * Basis.  With x = m0 v²/(2T0), a = d/2 and the Laguerre polynomials L_k = L_k^{(a)}, the
+ * Chapman–Enskog unknowns of (4.11)–(4.12) are expanded as
+ *   A(v) = −f0M(v) v Σ_{k<N} â_k L̂_k(x),   B(v) = −f0M(v) v Σ_{k<N} b̂_k L̂_k(x),
+ * f0M the Maxwellian at T0 (4.21), L̂_k = L_k/√h_k orthonormal,
+ *   h_k = Γ(k+a+1)/(k! Γ(a)),   (1/Γ(a)) ∫0^∞ x^a e^{−x} L̂_j L̂_k dx = δ_jk.
+ * Order n uses the leading n functions (the basis is hierarchical).
+ *
+ * Normalisation.  Multiplying (4.11)–(4.12) by v L̂_j(x) and integrating gives
+ *   K â = r_D,   K b̂' = r_λ   with   K_jk = θ0/(n0 ν) ∫dv v L̂_j · 𝓛[f0M v L̂_k],
+ * 𝓛 the left-hand operator of (4.11), θ0 = m0/(2T0), ν of (2.17), b̂' = −T0 ν b̂.  In this
+ * normalisation (all dimensionless):
+ *   K = K_FP + K_coll,
+ *   K_FP[j][j] = γ0* (1+2j),   K_FP[j][j−1] = −2 γ0* (1 − T_b* / T0*) √(j (j+a)),
+ *   r_D[j] = √h_j (b_j − b_{j+1}),   r_λ[j] = √h_j b_j,
+ *   D*[n] = τ0 (K_n^{−1} r_D)_0 / √a,   λ*[n] = (K_n^{−1} r_λ)_0 / √a,
+ * with D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 (4.26), K_n the leading n×n block, and b_p the
+ * reference intruder Sonine coefficients, f0^(0) = f0M Σ_p b_p L_p^{(a−1)}(x) (default b0 = 1,
+ * b1 = 0, b2 = c0 of the state, as (3.6)).  In this basis ν1* = K_coll[0][0],
+ * ν2* = −√(a+1) K_coll[0][1], ν3* = −K_coll[1][0]/√(a+1), ν4* = K_coll[1][1] of (B14)–(B17).
+ * Einstein ratios: ε = (T* / T_b*) D* / λ*, ε0 = D* / (τ0 λ*).
+ *
+ * Collision block.  K_coll is the weak form of χ0 J0^B (direct collisions) evaluated by
+ * product Gauss rules that are exact for the polynomial degree of order N (docs/engine.md).
+ * Grains are Maxwellian in the collision integrals unless the plan enables their Sonine
+ * series f = fM (1 + Σ_{p≥2} a_p L_p^{(a−1)}(m v²/2T)).
+ *
+ * Plans.  A plan depends only on (d, N, options), holds the quadrature rules and is
+ * read-only during execution: one plan may serve many threads at once.  Each call allocates
+ * its own scratch. */
+#ifndef SONINE_ENGINE_H
+#define SONINE_ENGINE_H
+
+#include <stddef.h>
+
+#include "sonine_params.h"
+#include "sonine_state.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Collision kernels. */
+enum {
+  SONINE_ENGINE_HARD_SPHERES = 0, /* inelastic hard spheres/disks, the paper's model */
+  SONINE_ENGINE_MAXWELL = 1       /* inelastic Maxwell model, App. C: rate independent of g,
+                                     ν_M0 of (C4), times χ0/χ like the hard-sphere block */
+};
+
+/* How the collision block is evaluated. */
+enum {
+  SONINE_ENGINE_FAST = 0,    /* σ̂ = ẑ reduction: 3 (or 4) variable exact product rule */
+  SONINE_ENGINE_ANGULAR = 1, /* second exact rule: g = |g| ẑ, G in R^d, σ̂ by Gauss rules */
+  SONINE_ENGINE_MC = 2       /* as ANGULAR but σ̂ sampled; each element with a standard error */
+};
+
+/* σ̂ samplers of the Monte Carlo estimator. */
+enum {
+  SONINE_ENGINE_MC_PRNG = 0,  /* gsl_rng (mt19937) seeded with mc_seed */
+  SONINE_ENGINE_MC_SOBOL = 1  /* gsl_qrng_sobol with mc_replicas random shifts */
+};
+
+/* Orders above this are outside the tested range and are reported as SONINE_ELOSS. */
+#define SONINE_ENGINE_N_TESTED 40
+/* Largest order a plan accepts at all. */
+#define SONINE_ENGINE_N_MAX 128
+
+typedef struct {
+  int kernel;          /* SONINE_ENGINE_HARD_SPHERES (default) or SONINE_ENGINE_MAXWELL */
+  int method;          /* SONINE_ENGINE_FAST (default), _ANGULAR or _MC */
+  size_t grain_order;  /* 0 (default): Maxwellian grains in the collision integrals (paper);
+                          P ≥ 2: grains f = fM(1 + Σ_{p=2..P} a_p L_p^{(d/2−1)}) */
+  int self_check;      /* 1 (default): rebuild K_coll with extra nodes and compare */
+  size_t extra_nodes;  /* nodes added per rule by the self-check (default 4) */
+  double check_tol;    /* largest accepted self-check change, relative to max|K_jj| (1e-11) */
+  double cond_max;     /* largest accepted 2-norm condition number of K_n (default 1e12) */
+  size_t mc_samples;   /* σ̂ samples per replica (default 1024) */
+  size_t mc_replicas;  /* independent replicas for the error estimate (default 8) */
+  int mc_sampler;      /* SONINE_ENGINE_MC_PRNG (default) or SONINE_ENGINE_MC_SOBOL */
+  unsigned long mc_seed; /* seed of the pseudo-random numbers and of the Sobol shifts (default 1) */
+} sonine_engine_options;
+
+/* Per-call Sonine coefficients (all optional). */
+typedef struct {
+  size_t nb;          /* number of reference intruder coefficients in b (0: b0 = 1, b1 = 0, b2 = c0) */
+  const double *b;    /* b_0…b_{nb−1}; later ones are 0.  b_0 must be 1 (normalisation) */
+  size_t na;          /* number of grain coefficients in a (0: a_2 = c of the state, rest 0) */
+  const double *a;    /* a_0…a_{na−1}; a_0, a_1 are ignored (1 and 0 by definition) */
+} sonine_engine_coeffs;
+
+typedef struct sonine_engine sonine_engine;
+
+/* Results of one parameter point, caller-owned (sonine_engine_result_alloc).  Arrays are
+ * indexed by order: entry n−1 holds the order-n value. */
+typedef struct {
+  size_t N;              /* largest order */
+  size_t n_valid;        /* orders 1…n_valid passed the conditioning and self-check tests */
+  double *D_star;        /* D*[n] */
+  double *lambda_star;   /* λ*[n] */
+  double *eps;           /* ε[n] = (T* / T_b*) D*[n] / λ*[n] */
+  double *eps0;          /* ε0[n] = D*[n] / (τ0 λ*[n]) */
+  double *cond;          /* 2-norm condition number of K_n */
+  double *check;         /* self-check: max |ΔK_jk| over the leading n×n block / max_j |K_jj| */
+  double *coef_D;        /* order-N solution â (N values, orthonormal basis) */
+  double *coef_lambda;   /* order-N solution b̂' of K b̂' = r_λ (N values) */
+  double D1_closed;      /* τ0/K[0][0] = D*[1] (a cross-check of the table's first entry) */
+} sonine_engine_result;
+
+/* Default options (see the field comments). */
+void sonine_engine_options_default(sonine_engine_options *opt);
+
+/* Build a plan for dimension d (2 or 3) and largest order N (1…SONINE_ENGINE_N_MAX); opt may be
+ * NULL for the defaults.  Returns NULL (error reported) on bad arguments or no memory. */
+sonine_engine *sonine_engine_alloc(int d, size_t N, const sonine_engine_options *opt);
+
+/* Release a plan (NULL is allowed). */
+void sonine_engine_free(sonine_engine *e);
+
+/* Order and dimension of a plan. */
+size_t sonine_engine_order(const sonine_engine *e);
+int sonine_engine_dim(const sonine_engine *e);
+
+/* Allocate / free a result for orders 1…N. */
+sonine_engine_result *sonine_engine_result_alloc(size_t N);
+void sonine_engine_result_free(sonine_engine_result *r);
+
+/* The N×N blocks (row-major, row j = test function, column k = expansion function) and the
+ * right-hand sides in the normalisation above, at the state s of p.  coll_err receives the
+ * standard errors of the MC method (zeros for the exact methods) and may be NULL; coeffs may
+ * be NULL.  Exceptions: SONINE_EINVAL (NULL, size or option mismatch), SONINE_EDIM, SONINE_EDOM
+ * (b_0 ≠ 1), SONINE_ENONFINITE (a non-finite state value or element), SONINE_ENOMEM. */
+int sonine_engine_matrix(const sonine_engine *e, const sonine_params *p, const sonine_state *s,
+                         const sonine_engine_coeffs *coeffs, double *fp, double *coll,
+                         double *coll_err, double *rhs_D, double *rhs_lambda);
+
+/* D*, λ*, ε, ε0 at every order 1…N with the default coefficients (b0 = 1, b1 = 0, b2 = c0). */
+int sonine_engine_solve(const sonine_engine *e, const sonine_params *p, const sonine_state *s,
+                        sonine_engine_result *r);
+
+/* As sonine_engine_solve with caller-supplied b_p (and a_p when the plan has grain_order ≥ 2).
+ * Exceptions: those of sonine_engine_matrix; SONINE_EINVAL for the MC method (use
+ * sonine_engine_matrix); SONINE_ESING if K_1 is singular; SONINE_ELOSS if some order fails
+ * the tests (condition number above cond_max, self-check above check_tol, order above
+ * SONINE_ENGINE_N_TESTED): r is then filled for orders 1…n_valid and NaN beyond. */
+int sonine_engine_solve_coeffs(const sonine_engine *e, const sonine_params *p,
+                               const sonine_state *s, const sonine_engine_coeffs *coeffs,
+                               sonine_engine_result *r);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,230 @@
+/* Collision block by a second, independent route: the relative velocity on the z axis,
+ * g = |g| ẑ (rotation invariance), the centre of mass G over R^d by a product Gauss–Hermite
+ * rule, |g| by Gauss–Laguerre (α = (d−1)/2) in t = κg², and σ̂ over the hemisphere σ̂·ẑ > 0
+ * either by Gauss rules (exact: Legendre in σ̂_z and trapezoid in the azimuth for d = 3,
+ * Legendre in σ̂_x for d = 2) or sampled (Monte Carlo: pseudo-random or Sobol points with
+ * random shifts).  It shares no variable change with coll_fast.c beyond the weak form. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_qrng.h>
+#include <gsl/gsl_rng.h>
+
+#include "engine_internal.h"
+#include "sonine_errno.h"
+
+typedef struct {
+  const sonine_engine *e;
+  const engine_phys *ph;
+  const engine_angular_rules *r;
+  double theta, kappa, ca, cb, c, sG;
+  double *A, *B, *Lp;
+  size_t nGd; /* number of G nodes in R^d */
+} ang_ctx;
+
+/* F += Σ_{G,g} weight × integrand at fixed σ̂ (times wsig). */
+static void accumulate_sigma(ang_ctx *cx, const double sig[3], double wsig, double *F) {
+  const sonine_engine *e = cx->e;
+  const size_t N = e->N, nG = cx->r->G.n;
+  const int d = e->d;
+  const int grains = cx->ph->na > 2 && cx->r->s2.n > 0;
+  const size_t ns2 = grains ? cx->r->s2.n : 1;
+  for (size_t iG = 0; iG < cx->nGd; iG++) {
+    double G[3] = {0, 0, 0}, wG = wsig;
+    size_t q = iG;
+    for (int c = 0; c < d; c++) {
+      const size_t ic = q % nG;
+      q /= nG;
+      G[c] = cx->r->G.x[ic] * cx->sG;
+      wG *= cx->r->G.w[ic] * cx->sG;
+    }
+    for (size_t it = 0; it < cx->r->g.n; it++) {
+      const double g = sqrt(cx->r->g.x[it] / cx->kappa);
+      const double wg = wG * cx->r->g.w[it] / (2.0 * pow(cx->kappa, 0.5 * (d + 1)));
+      const double sg = g * sig[d - 1]; /* σ̂·g, g along the last axis */
+      double v1[3], v1p[3];
+      double x1 = 0, x1p = 0, dot = 0;
+      for (int c = 0; c < d; c++) {
+        v1[c] = G[c] + (c == d - 1 ? cx->ca * g : 0.0);
+        v1p[c] = v1[c] - cx->c * sg * sig[c];
+        x1 += v1[c] * v1[c];
+        x1p += v1p[c] * v1p[c];
+        dot += v1[c] * v1p[c];
+      }
+      double W = wg;
+      if (grains) {
+        /* the grain's transverse part of θ v2² beyond the G rule is not needed: v2 = G − cb g ẑ
+         * is the full vector here, so the factor is exact without s2 */
+        double v2sq = 0;
+        for (int c = 0; c < d; c++) {
+          const double v2 = G[c] - (c == d - 1 ? cx->cb * g : 0.0);
+          v2sq += v2 * v2;
+        }
+        W *= engine_grain_factor(d, cx->ph->na, cx->ph->a, cx->theta * v2sq);
+      }
+      (void)ns2;
+      engine_laguerre(e, N, x1, cx->A);
+      engine_laguerre(e, N, x1p, cx->Lp);
+      for (size_t j = 0; j < N; j++) cx->B[j] = dot * cx->Lp[j] - x1 * cx->A[j];
+      for (size_t k = 0; k < N; k++) cx->A[k] *= W;
+      for (size_t j = 0; j < N; j++) {
+        const double bj = cx->B[j];
+        double *Fj = F + j * N;
+        for (size_t k = 0; k < N; k++) Fj[k] += bj * cx->A[k];
+      }
+    }
+  }
+}
+
+static int ctx_init(ang_ctx *cx, const sonine_engine *e, const engine_angular_rules *r,
+                    const engine_phys *ph) {
+  cx->e = e;
+  cx->ph = ph;
+  cx->r = r;
+  cx->theta = 1.0 / ph->beta;
+  cx->kappa = cx->theta / (1.0 + cx->theta);
+  cx->ca = cx->theta / (1.0 + cx->theta);
+  cx->cb = 1.0 / (1.0 + cx->theta);
+  cx->c = ph->mu * (1.0 + ph->alpha0);
+  cx->sG = 1.0 / sqrt(1.0 + cx->theta);
+  cx->nGd = 1;
+  for (int c = 0; c < e->d; c++) cx->nGd *= r->G.n;
+  const size_t N = e->N;
+  cx->A = malloc(N * sizeof *cx->A);
+  cx->B = malloc(N * sizeof *cx->B);
+  cx->Lp = malloc(N * sizeof *cx->Lp);
+  if (!cx->A || !cx->B || !cx->Lp) {
+    free(cx->A); free(cx->B); free(cx->Lp);
+    return SONINE_ERROR(SONINE_ENOMEM, "cannot allocate collision scratch for N = %zu", N);
+  }
+  return SONINE_SUCCESS;
+}
+
+static void ctx_free(ang_ctx *cx) {
+  free(cx->A); free(cx->B); free(cx->Lp);
+}
+
+/* −θ0 χ0 σ̄^{d−1} n S_d/ν × (θ0θ)^{d/2}/π^d, θ0 = 1. */
+static double prefactor(const sonine_engine *e, const ang_ctx *cx) {
+  return -cx->ph->pref * sqrt(2.0 * M_PI) * sqrt(cx->theta) * pow(cx->theta, 0.5 * e->d) /
+         pow(M_PI, e->d);
+}
+
+/* σ̂ from two numbers in [0,1): d = 3 cosine-weighted hemisphere (density σ̂_z/π); d = 2
+ * uniform in σ̂_x ∈ (−1, 1) (density cos ϑ dϑ/2). */
+static void sigma_from_unit(int d, const double xi[2], double sig[3], double *w) {
+  if (d == 3) {
+    const double u = sqrt(xi[0]), phi = 2.0 * M_PI * xi[1], st = sqrt(1.0 - u * u);
+    sig[0] = st * cos(phi);
+    sig[1] = st * sin(phi);
+    sig[2] = u;
+    *w = M_PI;
+  } else {
+    const double y = 2.0 * xi[0] - 1.0;
+    sig[0] = y;
+    sig[1] = sqrt(1.0 - y * y);
+    sig[2] = 0.0;
+    *w = 2.0;
+  }
+}
+
+int engine_coll_angular(const sonine_engine *e, const engine_angular_rules *r,
+                        const engine_phys *ph, double *K) {
+  const size_t N = e->N;
+  ang_ctx cx;
+  int st = ctx_init(&cx, e, r, ph);
+  if (st) return st;
+  memset(K, 0, N * N * sizeof *K);
+  if (e->d == 3) {
+    for (size_t iu = 0; iu < r->u.n; iu++) {
+      const double u = r->u.x[iu], stt = sqrt(1.0 - u * u);
+      for (size_t m = 0; m < r->nphi; m++) {
+        const double phi = 2.0 * M_PI * (m + 0.5) / r->nphi;
+        const double sig[3] = {stt * cos(phi), stt * sin(phi), u};
+        accumulate_sigma(&cx, sig, r->u.w[iu] * u * 2.0 * M_PI / r->nphi, K);
+      }
+    }
+  } else {
+    for (size_t iu = 0; iu < r->u.n; iu++) {
+      const double y = r->u.x[iu];
+      const double sig[3] = {y, sqrt(1.0 - y * y), 0.0};
+      accumulate_sigma(&cx, sig, r->u.w[iu], K);
+    }
+  }
+  const double C = prefactor(e, &cx);
+  for (size_t i = 0; i < N * N; i++) K[i] *= C;
+  ctx_free(&cx);
+  for (size_t i = 0; i < N * N; i++)
+    if (!isfinite(K[i]))
+      return SONINE_ERROR(SONINE_ENONFINITE, "collision element (%zu, %zu) is not finite",
+                          i / N, i % N);
+  return SONINE_SUCCESS;
+}
+
+int engine_coll_mc(const sonine_engine *e, const engine_phys *ph, double *K, double *Kerr) {
+  const size_t N = e->N, NN = N * N;
+  const size_t R = e->opt.mc_replicas, n = e->opt.mc_samples;
+  const int sobol = e->opt.mc_sampler == SONINE_ENGINE_MC_SOBOL;
+  ang_ctx cx;
+  int st = ctx_init(&cx, e, &e->ang, ph);
+  if (st) return st;
+  double *F = malloc(NN * sizeof *F), *S1 = calloc(NN, sizeof *S1), *S2 = calloc(NN, sizeof *S2);
+  double *Rm = calloc(NN, sizeof *Rm);
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_qrng *q = sobol ? gsl_qrng_alloc(gsl_qrng_sobol, e->d == 3 ? 2 : 1) : NULL;
+  if (!F || !S1 || !S2 || !Rm || !rng || (sobol && !q)) {
+    st = SONINE_ERROR(SONINE_ENOMEM, "cannot allocate Monte Carlo scratch");
+    goto done;
+  }
+  gsl_rng_set(rng, e->opt.mc_seed);
+  for (size_t rep = 0; rep < R; rep++) {
+    double shift[2] = {gsl_rng_uniform(rng), gsl_rng_uniform(rng)};
+    if (sobol) gsl_qrng_init(q);
+    memset(Rm, 0, NN * sizeof *Rm);
+    for (size_t i = 0; i < n; i++) {
+      double xi[2];
+      if (sobol) {
+        gsl_qrng_get(q, xi);
+        /* Cranley–Patterson rotation: an independent uniform shift per replica */
+        for (int c = 0; c < 2; c++) {
+          xi[c] += shift[c];
+          if (xi[c] >= 1.0) xi[c] -= 1.0;
+        }
+      } else {
+        xi[0] = gsl_rng_uniform(rng);
+        xi[1] = gsl_rng_uniform(rng);
+      }
+      double sig[3], w;
+      sigma_from_unit(e->d, xi, sig, &w);
+      memset(F, 0, NN * sizeof *F);
+      accumulate_sigma(&cx, sig, w, F);
+      for (size_t k = 0; k < NN; k++) {
+        Rm[k] += F[k];
+        if (!sobol) S2[k] += F[k] * F[k];
+      }
+    }
+    for (size_t k = 0; k < NN; k++) {
+      const double mean = Rm[k] / n;
+      S1[k] += sobol ? mean : Rm[k];
+      if (sobol) S2[k] += mean * mean;
+    }
+  }
+  /* PRNG: all R n samples are independent, error from the per-sample variance.  Sobol: the
+   * replicas are independent, error from the spread of their means. */
+  const double C = prefactor(e, &cx);
+  const double M = sobol ? (double)R : (double)(R * n);
+  for (size_t k = 0; k < NN; k++) {
+    const double mean = S1[k] / M;
+    double var = (S2[k] / M - mean * mean) * M / (M - 1.0);
+    if (var < 0.0) var = 0.0;
+    K[k] = C * mean;
+    if (Kerr) Kerr[k] = fabs(C) * sqrt(var / M);
+  }
+done:
+  free(F); free(S1); free(S2); free(Rm);
+  gsl_rng_free(rng);
+  if (q) gsl_qrng_free(q);
+  ctx_free(&cx);
+  return st;
+}
