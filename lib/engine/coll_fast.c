@@ -5,8 +5,9 @@
  * through s2 = θ v2⊥² (only with the grains' Sonine series), and (v1z, v2z) become the
  * centre of mass G and relative velocity g with weight exp(−(θ0+θ)G² − κg²) g Θ(g).  The
  * half-line g integral is split into the part of the integrand even in g (Gauss–Laguerre in
- * t = κg², α = 0) and the odd part (half the full-line Gauss–Hermite integral).  All rules are
- * exact for the polynomial degree of order N, so the block is exact up to roundoff. */
+ * t = κg², α = 0) and the odd part, which cancels exactly against the mirror nodes (G, g) →
+ * (−G, −g) (see gpoints_make).  All rules are exact for the polynomial degree of order N, so
+ * the block is exact up to roundoff. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,9 +21,13 @@ typedef struct {
 } gpoints;
 
 /* The g nodes with their weights for the kernel: ∫0^∞ e^{−κg²} g F(g) dg (hard spheres) or
- * ∫_R e^{−κg²} F(g) dg (Maxwell model; σ̂ over the whole sphere ↔ g over the whole line). */
+ * ∫_R e^{−κg²} F(g) dg (Maxwell model; σ̂ over the whole sphere ↔ g over the whole line).
+ * The integrand is invariant under (G, g) → (−G, −g) (v1z, v1z' and v2z change sign), and the
+ * G rule is symmetric, so after the G sum only the part even in g survives: the hard-sphere
+ * integral is (1/2κ) ∫0^∞ e^{−t} F(√(t/κ)) dt (Laguerre α = 0, exact), the part odd in g
+ * cancels node by node, and the Maxwell-model line integral is twice its half-line part. */
 static int gpoints_make(gpoints *gp, const engine_fast_rules *r, int kernel, double kappa) {
-  const size_t n = kernel == SONINE_ENGINE_MAXWELL ? r->w.n : 2 * r->t.n + r->w.n;
+  const size_t n = kernel == SONINE_ENGINE_MAXWELL ? (r->w.n + 1) / 2 : r->t.n;
   gp->n = n;
   gp->g = malloc(n * sizeof *gp->g);
   gp->w = malloc(n * sizeof *gp->w);
@@ -31,28 +36,21 @@ static int gpoints_make(gpoints *gp, const engine_fast_rules *r, int kernel, dou
     free(gp->w);
     return SONINE_ERROR(SONINE_ENOMEM, "cannot allocate %zu g nodes", n);
   }
-  const double sk = sqrt(kappa);
   size_t m = 0;
   if (kernel == SONINE_ENGINE_MAXWELL) {
-    for (size_t i = 0; i < r->w.n; i++, m++) {
+    /* Hermite nodes ≥ 0; a node at 0 (odd rule sizes) is its own mirror image */
+    const double sk = sqrt(kappa);
+    for (size_t i = 0; i < r->w.n; i++) {
+      if (r->w.x[i] < 0.0) continue;
       gp->g[m] = r->w.x[i] / sk;
-      gp->w[m] = r->w.w[i] / sk;
+      gp->w[m++] = (r->w.x[i] == 0.0 ? 1.0 : 2.0) * r->w.w[i] / sk;
     }
+    gp->n = m;
     return SONINE_SUCCESS;
   }
-  /* even part: (1/2κ) ∫0^∞ e^{−t} [F(g)+F(−g)]/2 dt, g = √(t/κ) */
-  for (size_t i = 0; i < r->t.n; i++) {
-    const double g = sqrt(r->t.x[i] / kappa), w = r->t.w[i] / (4.0 * kappa);
-    gp->g[m] = g;
-    gp->w[m++] = w;
-    gp->g[m] = -g;
-    gp->w[m++] = w;
-  }
-  /* odd part: (1/2) ∫_R e^{−κg²} g F(g) dg (the even part of F integrates to zero here) */
-  for (size_t i = 0; i < r->w.n; i++, m++) {
-    const double g = r->w.x[i] / sk;
-    gp->g[m] = g;
-    gp->w[m] = 0.5 * r->w.w[i] * g / sk;
+  for (size_t i = 0; i < r->t.n; i++, m++) {
+    gp->g[m] = sqrt(r->t.x[i] / kappa);
+    gp->w[m] = r->t.w[i] / (2.0 * kappa);
   }
   return SONINE_SUCCESS;
 }
