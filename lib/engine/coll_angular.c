@@ -18,7 +18,7 @@ typedef struct {
   const sonine_engine *e;
   const engine_phys *ph;
   const engine_angular_rules *r;
-  double theta, kappa, ca, cb, c, sG;
+  double theta, kappa, ca, cb, c, sG, gnorm;
   double *A, *B, *Lp;
   size_t nGd; /* number of G nodes in R^d */
 } ang_ctx;
@@ -41,7 +41,7 @@ static void accumulate_sigma(ang_ctx *cx, const double sig[3], double wsig, doub
     }
     for (size_t it = 0; it < cx->r->g.n; it++) {
       const double g = sqrt(cx->r->g.x[it] / cx->kappa);
-      const double wg = wG * cx->r->g.w[it] / (2.0 * pow(cx->kappa, 0.5 * (d + 1)));
+      const double wg = wG * cx->r->g.w[it] * cx->gnorm;
       const double sg = g * sig[d - 1]; /* σ̂·g, g along the last axis */
       double v1[3], v1p[3];
       double x1 = 0, x1p = 0, dot = 0;
@@ -88,6 +88,7 @@ static int ctx_init(ang_ctx *cx, const sonine_engine *e, const engine_angular_ru
   cx->cb = 1.0 / (1.0 + cx->theta);
   cx->c = ph->mu * (1.0 + ph->alpha0);
   cx->sG = 1.0 / sqrt(1.0 + cx->theta);
+  cx->gnorm = 1.0 / (2.0 * pow(cx->kappa, 0.5 * (e->d + 1))); /* g^d dg = t^{(d−1)/2} dt × this */
   cx->nGd = 1;
   for (int c = 0; c < e->d; c++) cx->nGd *= r->G.n;
   const size_t N = e->N;
