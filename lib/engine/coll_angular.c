@@ -28,8 +28,7 @@ static void accumulate_sigma(ang_ctx *cx, const double sig[3], double wsig, doub
   const sonine_engine *e = cx->e;
   const size_t N = e->N, nG = cx->r->G.n;
   const int d = e->d;
-  const int grains = cx->ph->na > 2 && cx->r->s2.n > 0;
-  const size_t ns2 = grains ? cx->r->s2.n : 1;
+  const int grains = cx->ph->na > 2;
   for (size_t iG = 0; iG < cx->nGd; iG++) {
     double G[3] = {0, 0, 0}, wG = wsig;
     size_t q = iG;
@@ -54,8 +53,8 @@ static void accumulate_sigma(ang_ctx *cx, const double sig[3], double wsig, doub
       }
       double W = wg;
       if (grains) {
-        /* the grain's transverse part of θ v2² beyond the G rule is not needed: v2 = G − cb g ẑ
-         * is the full vector here, so the factor is exact without s2 */
+        /* v2 = G − cb g ẑ is the full vector here: the G rule (sized for the extra degree
+         * 2P) integrates the grains' Sonine factor exactly, no extra variable needed */
         double v2sq = 0;
         for (int c = 0; c < d; c++) {
           const double v2 = G[c] - (c == d - 1 ? cx->cb * g : 0.0);
@@ -63,7 +62,6 @@ static void accumulate_sigma(ang_ctx *cx, const double sig[3], double wsig, doub
         }
         W *= engine_grain_factor(d, cx->ph->na, cx->ph->a, cx->theta * v2sq);
       }
-      (void)ns2;
       engine_laguerre(e, N, x1, cx->A);
       engine_laguerre(e, N, x1p, cx->Lp);
       for (size_t j = 0; j < N; j++) cx->B[j] = dot * cx->Lp[j] - x1 * cx->A[j];

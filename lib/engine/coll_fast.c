@@ -55,6 +55,61 @@ static int gpoints_make(gpoints *gp, const engine_fast_rules *r, int kernel, dou
   return SONINE_SUCCESS;
 }
 
+/* A_q = W_q L̂(x1_q), B_q = dot_q L̂(x1'_q) − x1_q L̂(x1_q) for a batch of points; the
+ * recurrences of the batch run in lock-step (independent chains, so they pipeline). */
+static void batch_points(const sonine_engine *e, size_t N, size_t nb, const double *x1,
+                         const double *x1p, const double *dot, const double *W, double *A,
+                         double *B, double *Lp) {
+  const double a = e->a, l0 = 1.0 / sqrt(a);
+  for (size_t q = 0; q < nb; q++) {
+    A[q * N] = l0;
+    Lp[q * N] = l0;
+  }
+  if (N > 1)
+    for (size_t q = 0; q < nb; q++) {
+      A[q * N + 1] = (1.0 + a - x1[q]) * l0 * e->lag_c1[0];
+      Lp[q * N + 1] = (1.0 + a - x1p[q]) * l0 * e->lag_c1[0];
+    }
+  for (size_t k = 1; k + 1 < N; k++) {
+    const double c1 = e->lag_c1[k], c2 = e->lag_c2[k], t = 2.0 * k + 1.0 + a;
+    for (size_t q = 0; q < nb; q++) {
+      double *Aq = A + q * N, *Pq = Lp + q * N;
+      Aq[k + 1] = ((t - x1[q]) * Aq[k] - c2 * Aq[k - 1]) * c1;
+      Pq[k + 1] = ((t - x1p[q]) * Pq[k] - c2 * Pq[k - 1]) * c1;
+    }
+  }
+  for (size_t q = 0; q < nb; q++) {
+    double *Aq = A + q * N, *Bq = B + q * N;
+    const double *Pq = Lp + q * N;
+    for (size_t j = 0; j < N; j++) Bq[j] = dot[q] * Pq[j] - x1[q] * Aq[j];
+    for (size_t k = 0; k < N; k++) Aq[k] *= W[q];
+  }
+}
+
+/* K += Σ_{q<nb} B_q A_qᵀ (row j: test function at v1', column k: expansion function). */
+static void batch_update(double *K, size_t N, const double *A, const double *B, size_t nb) {
+  if (nb == 8) {
+    const double *A0 = A, *A1 = A + N, *A2 = A + 2 * N, *A3 = A + 3 * N, *A4 = A + 4 * N,
+                 *A5 = A + 5 * N, *A6 = A + 6 * N, *A7 = A + 7 * N;
+    for (size_t j = 0; j < N; j++) {
+      const double b0 = B[j], b1 = B[N + j], b2 = B[2 * N + j], b3 = B[3 * N + j],
+                   b4 = B[4 * N + j], b5 = B[5 * N + j], b6 = B[6 * N + j], b7 = B[7 * N + j];
+      double *Kj = K + j * N;
+      for (size_t k = 0; k < N; k++)
+        Kj[k] += ((b0 * A0[k] + b1 * A1[k]) + (b2 * A2[k] + b3 * A3[k])) +
+                 ((b4 * A4[k] + b5 * A5[k]) + (b6 * A6[k] + b7 * A7[k]));
+    }
+    return;
+  }
+  for (size_t q = 0; q < nb; q++)
+    for (size_t j = 0; j < N; j++) {
+      const double bj = B[q * N + j];
+      double *Kj = K + j * N;
+      const double *Aq = A + q * N;
+      for (size_t k = 0; k < N; k++) Kj[k] += bj * Aq[k];
+    }
+}
+
 int engine_coll_fast(const sonine_engine *e, const engine_fast_rules *r, const engine_phys *ph,
                      double *K) {
   const size_t N = e->N;
@@ -74,13 +129,19 @@ int engine_coll_fast(const sonine_engine *e, const engine_fast_rules *r, const e
   gpoints gp;
   int st = gpoints_make(&gp, r, ph->kernel, kappa);
   if (st) return st;
-  double *A = malloc(N * sizeof *A), *B = malloc(N * sizeof *B), *Lp = malloc(N * sizeof *Lp);
+  /* Points are processed in batches of BATCH: K += Σ_q B_q A_qᵀ as one pass over K per batch
+   * (the inner loop over k vectorises and K is loaded once per BATCH points). */
+  enum { BATCH = 8 };
+  double *A = malloc(BATCH * N * sizeof *A), *B = malloc(BATCH * N * sizeof *B);
+  double *Lp = malloc(BATCH * N * sizeof *Lp);
+  double bx1[BATCH], bx1p[BATCH], bdot[BATCH], bW[BATCH];
   if (!A || !B || !Lp) {
     free(A); free(B); free(Lp); free(gp.g); free(gp.w);
     return SONINE_ERROR(SONINE_ENOMEM, "cannot allocate collision scratch for N = %zu", N);
   }
   memset(K, 0, N * N * sizeof *K);
   const size_t ns2 = grains ? r->s2.n : 1;
+  size_t nb = 0;
   for (size_t is = 0; is < r->s.n; is++) {
     const double s = r->s.x[is], ws = r->s.w[is];
     for (size_t i2 = 0; i2 < ns2; i2++) {
@@ -95,20 +156,22 @@ int engine_coll_fast(const sonine_engine *e, const engine_fast_rules *r, const e
             W *= engine_grain_factor(e->d, ph->na, ph->a, s2 + theta * v2z * v2z);
           }
           const double v1z = G + ca * g, v1zp = v1z - c * g;
-          const double x1 = s + v1z * v1z, x1p = s + v1zp * v1zp, dot = s + v1z * v1zp;
-          engine_laguerre(e, N, x1, A);
-          engine_laguerre(e, N, x1p, Lp);
-          for (size_t j = 0; j < N; j++) B[j] = dot * Lp[j] - x1 * A[j];
-          for (size_t k = 0; k < N; k++) A[k] *= W;
-          /* rank-1 update K += B Aᵀ (row j: test function at v1', column k: expansion) */
-          for (size_t j = 0; j < N; j++) {
-            const double bj = B[j];
-            double *Kj = K + j * N;
-            for (size_t k = 0; k < N; k++) Kj[k] += bj * A[k];
+          bx1[nb] = s + v1z * v1z;
+          bx1p[nb] = s + v1zp * v1zp;
+          bdot[nb] = s + v1z * v1zp;
+          bW[nb] = W;
+          if (++nb == BATCH) {
+            batch_points(e, N, nb, bx1, bx1p, bdot, bW, A, B, Lp);
+            batch_update(K, N, A, B, nb);
+            nb = 0;
           }
         }
       }
     }
+  }
+  if (nb) {
+    batch_points(e, N, nb, bx1, bx1p, bdot, bW, A, B, Lp);
+    batch_update(K, N, A, B, nb);
   }
   for (size_t i = 0; i < N * N; i++) K[i] *= -C0;
   free(A); free(B); free(Lp); free(gp.g); free(gp.w);

@@ -23,9 +23,9 @@ typedef struct {
 
 /* The rules of the second exact route (g = |g| ẑ): G: Hermite per Cartesian component; g:
  * Laguerre α = (d−1)/2 in t = κ g²; u: Gauss–Legendre in σ̂_z (d = 3, on (0,1)) or in σ̂_x
- * (d = 2, on (−1,1)); nphi: trapezoid points in the azimuth (d = 3). s2 as above. */
+ * (d = 2, on (−1,1)); nphi: trapezoid points in the azimuth (d = 3). */
 typedef struct {
-  engine_rule G, g, u, s2;
+  engine_rule G, g, u;
   size_t nphi;
 } engine_angular_rules;
 

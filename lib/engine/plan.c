@@ -101,7 +101,6 @@ static void angular_free(engine_angular_rules *f) {
   engine_rule_free(&f->G);
   engine_rule_free(&f->g);
   engine_rule_free(&f->u);
-  engine_rule_free(&f->s2);
 }
 
 /* Degree count (docs/engine.md): at order N the integrand has total velocity degree
@@ -128,7 +127,6 @@ static int angular_make(engine_angular_rules *f, int d, size_t N, size_t P, size
   if ((st = engine_rule_make(&f->u, d == 3 ? ENGINE_RULE_LEGENDRE01 : ENGINE_RULE_LEGENDRE11,
                              2 * N + P + extra, 0.0)))
     goto fail;
-  if (P >= 2 && (st = rule_normalised_laguerre(&f->s2, P / 2 + 1 + extra, 0.5 * (d - 3)))) goto fail;
   f->nphi = d == 3 ? 4 * N + 2 * P + 2 * extra : 0;
   return SONINE_SUCCESS;
 fail:
