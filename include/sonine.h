@@ -10,5 +10,6 @@
 #include "sonine_closed_form.h"
 #include "sonine_engine.h"
 #include "sonine_reference.h"
+#include "sonine_table.h"
 
 #endif

@@ -1,0 +1,160 @@
+/* The (N, P) table: the reference state at every P fed to one engine plan. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sonine_errno.h"
+#include "sonine_state.h"
+#include "sonine_table.h"
+
+sonine_table *sonine_table_alloc(size_t N_max, size_t P_max) {
+  if (N_max < 1 || N_max > SONINE_ENGINE_N_TESTED) {
+    SONINE_ERROR(SONINE_EDOM, "table order N_max = %zu is outside its valid range [1, %d]", N_max,
+                 SONINE_ENGINE_N_TESTED);
+    return NULL;
+  }
+  if (P_max < 2 || P_max > SONINE_REFERENCE_PMAX) {
+    SONINE_ERROR(SONINE_EDOM, "table reference order P_max = %zu is outside its valid range [2, %d]",
+                 P_max, SONINE_REFERENCE_PMAX);
+    return NULL;
+  }
+  sonine_table *t = calloc(1, sizeof *t);
+  const size_t n = N_max * (P_max - 1);
+  if (t) {
+    t->N_max = N_max;
+    t->P_max = P_max;
+    t->D_star = malloc(4 * n * sizeof *t->D_star);
+    t->n_valid = calloc(P_max - 1, sizeof *t->n_valid);
+    t->reference = malloc(sizeof *t->reference);
+  }
+  if (!t || !t->D_star || !t->n_valid || !t->reference) {
+    sonine_table_free(t);
+    SONINE_ERROR(SONINE_ENOMEM, "cannot allocate a %zu x %zu order table", N_max, P_max);
+    return NULL;
+  }
+  t->lambda_star = t->D_star + n;
+  t->eps = t->lambda_star + n;
+  t->eps0 = t->eps + n;
+  return t;
+}
+
+void sonine_table_free(sonine_table *t) {
+  if (!t) return;
+  free(t->D_star);
+  free(t->n_valid);
+  free(t->reference);
+  free(t);
+}
+
+static double entry(const sonine_table *t, const double *v, size_t N, size_t P) {
+  if (!t || N < 1 || N > t->N_max || P < 2 || P > t->P_max) return NAN;
+  return v[(P - 2) * t->N_max + (N - 1)];
+}
+
+double sonine_table_eps0(const sonine_table *t, size_t N, size_t P) { return t ? entry(t, t->eps0, N, P) : NAN; }
+double sonine_table_D_star(const sonine_table *t, size_t N, size_t P) { return t ? entry(t, t->D_star, N, P) : NAN; }
+double sonine_table_lambda_star(const sonine_table *t, size_t N, size_t P) { return t ? entry(t, t->lambda_star, N, P) : NAN; }
+double sonine_table_eps(const sonine_table *t, size_t N, size_t P) { return t ? entry(t, t->eps, N, P) : NAN; }
+
+int sonine_table_state_from_reference(const sonine_params *p, const sonine_reference *r,
+                                      sonine_state *s) {
+  if (!p || !r || !s) return SONINE_ERROR(SONINE_EINVAL, "state from reference: NULL argument");
+  sonine_closure_values cv;
+  int st = sonine_closures_eval(p, &cv);
+  if (st) return st;
+  memset(s, 0, sizeof *s);
+  s->T_star = r->T_star;
+  s->c = r->P >= 2 ? r->a[2] : 0.0;
+  s->gamma_star = r->gamma_star;
+  s->delta = r->gamma_star * sqrt(r->T_star);
+  /* the temperature balances (2.11), (3.2) hold exactly at the solution: ζ* from them */
+  s->zeta_star = 2.0 * r->gamma_star * (p->Tb_star / r->T_star - 1.0);
+  s->tau0 = r->tau0;
+  s->T0_star = r->T0_star;
+  s->c0 = r->P >= 2 ? r->b[2] : 0.0;
+  s->gamma0_star = r->gamma0_star;
+  s->zeta0_star = 2.0 * r->gamma0_star * (p->Tb_star / r->T0_star - 1.0);
+  s->beta = r->beta;
+  s->mu = 1.0 / (1.0 + p->mass_ratio);
+  s->closures = cv;
+  s->iterations = r->iterations;
+  return SONINE_SUCCESS;
+}
+
+/* Largest |x_k − x_{k−1}| over the last two steps of a sequence (fewer if it is shorter). */
+static double tail_change(const double *x, size_t n, size_t stride) {
+  double m = 0.0;
+  for (size_t k = n; k >= 2 && k + 2 > n; k--) m = fmax(m, fabs(x[(k - 1) * stride] - x[(k - 2) * stride]));
+  return m;
+}
+
+int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt, sonine_table *t) {
+  if (!p || !t) return SONINE_ERROR(SONINE_EINVAL, "order table: NULL argument");
+  sonine_table_options o = {SONINE_REFERENCE_PAPER, 0};
+  if (opt) o = *opt;
+  if (o.reference_model != SONINE_REFERENCE_PAPER && o.reference_model != SONINE_REFERENCE_FULL)
+    return SONINE_ERROR(SONINE_EINVAL, "reference_model = %d is neither SONINE_REFERENCE_PAPER nor SONINE_REFERENCE_FULL",
+                        o.reference_model);
+  t->opt = o;
+  const size_t N = t->N_max, Pm = t->P_max, n = N * (Pm - 1);
+  for (size_t i = 0; i < 4 * n; i++) t->D_star[i] = NAN;
+  memset(t->n_valid, 0, (Pm - 1) * sizeof *t->n_valid);
+  t->eps0_minus_1 = t->eps0_error = t->eps0_change_N = t->eps0_change_P = NAN;
+  t->consistent = Pm >= N + 1;
+
+  int st = sonine_reference_series_solve(p, Pm, o.reference_model, t->reference);
+  if (st && st != SONINE_ENOCONV) return st;
+  t->reference_status = st;
+
+  sonine_engine_options eo;
+  sonine_engine_options_default(&eo);
+  eo.grain_order = o.grains_in_collisions ? Pm : 0;
+  sonine_engine *e = sonine_engine_alloc(p->d, N, &eo);
+  sonine_engine_result *res = sonine_engine_result_alloc(N);
+  if (!e || !res) {
+    sonine_engine_free(e);
+    sonine_engine_result_free(res);
+    return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  }
+  int engine_status = SONINE_SUCCESS;
+  for (size_t P = 2; P <= Pm && !engine_status; P++) {
+    const sonine_reference *r = &t->reference->order[P];
+    sonine_state s;
+    if ((st = sonine_table_state_from_reference(p, r, &s))) { engine_status = st; break; }
+    sonine_engine_coeffs co = {.nb = P + 1, .b = r->b, .na = o.grains_in_collisions ? P + 1 : 0, .a = r->a};
+    st = sonine_engine_solve_coeffs(e, p, &s, &co, res);
+    if (st && st != SONINE_ELOSS) { engine_status = st; break; }
+    if (st == SONINE_ELOSS && P == Pm) engine_status = st;
+    t->n_valid[P - 2] = res->n_valid;
+    for (size_t k = 0; k < res->n_valid; k++) {
+      const size_t i = (P - 2) * N + k;
+      t->D_star[i] = res->D_star[k];
+      t->lambda_star[i] = res->lambda_star[k];
+      t->eps[i] = res->eps[k];
+      t->eps0[i] = res->eps0[k];
+    }
+  }
+  sonine_engine_free(e);
+  sonine_engine_result_free(res);
+  if (engine_status && engine_status != SONINE_ELOSS) return engine_status;
+
+  /* best estimate from the last valid corner */
+  const size_t nv = t->n_valid[Pm - 2];
+  if (nv >= 1) {
+    const double *row = t->eps0 + (Pm - 2) * N; /* fixed P = P_max, along N */
+    t->eps0_minus_1 = row[nv - 1] - 1.0;
+    t->eps0_change_N = tail_change(row, nv, 1);
+    /* along P at N = nv: only the P whose engine run reached nv */
+    double colv[SONINE_REFERENCE_PMAX + 1];
+    size_t m = 0;
+    for (size_t P = 2; P <= Pm; P++)
+      if (t->n_valid[P - 2] >= nv) colv[m++] = t->eps0[(P - 2) * N + nv - 1];
+    t->eps0_change_P = tail_change(colv, m, 1);
+    t->eps0_error = t->eps0_change_N + t->eps0_change_P;
+  }
+  if (engine_status == SONINE_ELOSS)
+    return SONINE_ERROR(SONINE_ELOSS, "order table: the engine is reliable only to N = %zu at P = %zu", nv, Pm);
+  if (t->reference_status)
+    return SONINE_ERROR(SONINE_ENOCONV, "order table: the reference Sonine series does not converge by P = %zu", Pm);
+  return SONINE_SUCCESS;
+}
