@@ -2,7 +2,7 @@
 # the others (benchmarks, figure helpers) stay in the build tree.  tools/common/ holds code
 # shared by the tools (option parsing, output formats).
 file(GLOB SONINE_TOOL_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.c)
-add_library(sonine_tool_common STATIC ${SONINE_TOOL_COMMON} ${CMAKE_CURRENT_SOURCE_DIR}/common/empty.c)
+add_library(sonine_tool_common STATIC ${SONINE_TOOL_COMMON})
 target_include_directories(sonine_tool_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(sonine_tool_common PUBLIC sonine)
 

@@ -1,5 +1,7 @@
 /* sonine-converge: the steady state and the Sonine-order transport of intruders for one
- * parameter point or a sweep (closed forms: orders 1 and 2). */
+ * parameter point or a sweep: closed forms (orders 1, 2), the arbitrary-order engine's
+ * convergence table in N, and optionally the (N, P) table over the reference-state order. */
+#define _POSIX_C_SOURCE 200809L
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -7,55 +9,131 @@
 #include <string.h>
 
 #include "sonine.h"
+#include "sonine_engine.h"
+#include "sonine_reference.h"
+#include "sonine_table.h"
+#include "tool_buf.h"
 #include "tool_number.h"
+#include "tool_orders.h"
 #include "tool_phys.h"
+#include "tool_progress.h"
 #include "tool_table.h"
 
 #define PROG "sonine-converge"
 
-/* Orders with a closed form; higher ones belong to the arbitrary-order engine. */
-#define CONVERGE_ORDER_CLOSED 2
-/* Room for the per-order arrays once the engine provides higher orders. */
-#define CONVERGE_ORDER_CAP 64
+/* Default Sonine order: enough for 6-7 digits of D*, λ* in the paper's range (docs/cli.md). */
+#define CONVERGE_ORDER_DEFAULT 10
+#define CONVERGE_SAMPLES_DEFAULT 1024
+#define CONVERGE_REPLICAS_DEFAULT 8
 
 enum { EXIT_NUMERIC = 1, EXIT_USAGE = 2 };
-enum { OPT_ORDER = 256, OPT_FORMAT, OPT_PHYS0 = 1000 };
+enum {
+  OPT_ORDER = 256, OPT_FORMAT, OPT_ESTIMATOR, OPT_SAMPLES, OPT_REPLICAS, OPT_SEED, OPT_REFERENCE,
+  OPT_REF_ORDER, OPT_GRAINS, OPT_PHYS0 = 1000
+};
 
-/* Transport at Sonine orders 1..n: index k holds order k + 1. */
 typedef struct {
-  int n;
-  double D[CONVERGE_ORDER_CAP];      /* D*[k+1] */
-  double lambda[CONVERGE_ORDER_CAP]; /* λ*[k+1] */
-  double eps[CONVERGE_ORDER_CAP];    /* ε[k+1] = D/(T_b λ) */
-  double eps0[CONVERGE_ORDER_CAP];   /* ε0[k+1] = D/(T0 λ) */
-} converge_orders;
+  size_t N;                /* --order */
+  tool_format fmt;
+  tool_estimator est;
+  int mc_option_given;     /* --samples, --replicas or --seed seen (name in mc_option) */
+  const char *mc_option;
+  int reference;           /* 1: the (N, P) table */
+  int ref_model;           /* SONINE_REFERENCE_PAPER / _FULL */
+  size_t P;                /* --ref-order (0: N + 1, capped) */
+  int grains;              /* --grains-in-collisions */
+} converge_opts;
+
+/* One parameter point and everything computed for it. */
+typedef struct {
+  sonine_params p;
+  sonine_state s;
+  sonine_closed_form cf;
+  int status;               /* SONINE_SUCCESS or the failure of the point */
+  char why[1024];           /* message of the failure */
+  tool_orders *o;           /* engine orders (when status is SUCCESS) */
+  int orders_status;        /* SUCCESS or ELOSS (orders above n_valid refused) */
+  char orders_msg[1024];
+  sonine_table *tab;        /* (N, P) table (reference mode) */
+  int table_status;         /* SUCCESS, ENOCONV or ELOSS */
+  char table_msg[1024];
+} converge_point;
+
+static const char *const QNAME[TOOL_Q_COUNT] = {"D_star", "lambda_star", "eps", "eps0"};
 
 static void usage(FILE *out) {
   fputs("Usage: " PROG " [OPTION]...\n"
         "Steady homogeneous state of grains and intruders in a granular suspension, and the\n"
         "intruders' diffusion D* and mobility λ* with the Einstein ratios ε = D/(T_b λ) and\n"
-        "ε0 = D/(T0 λ) at Sonine orders 1..N (closed forms of the paper, §4 and App. B).\n"
-        "Without options: the paper's default case (d = 3, φ = 0.1, T_b* = 1, σ0 = σ,\n"
-        "m0/m = 0.5, α = α0 = 0.5).\n\n",
+        "ε0 = D/(T0 λ): closed forms at Sonine orders 1, 2 (§4 and App. B of the paper) and the\n"
+        "Sonine engine at every order 1..N.  Without options: the paper's default case (d = 3,\n"
+        "φ = 0.1, T_b* = 1, σ0 = σ, m0/m = 0.5, α = α0 = 0.5) at N = 10.\n\n",
         out);
   tool_phys_help(out);
-  fputs("\nOutput:\n"
-        "  --order N          Sonine orders shown in the text table, 1 <= N <= 2 (default 2);\n"
-        "                     orders above 2 need the arbitrary-order engine.  CSV and JSON\n"
-        "                     always hold both closed-form orders (stable keys).\n"
-        "  --format F         text (default: aligned table, one row per point), csv (header +\n"
-        "                     one row per point, every field) or json (a list, one object per\n"
-        "                     point with keys params{d, phi, Tb_star, alpha, alpha0, mass_ratio,\n"
-        "                     size_ratio}, state{T_star, c, T0_over_T, c0, gamma_star,\n"
-        "                     gamma0_star, chi, chi0, R, R0}, closed_form{nu1, nu2, nu3, nu4,\n"
-        "                     D1, D2, lambda1, lambda2, eps_2, eps0_2}; a failed point has\n"
-        "                     params and error{status, message} instead)\n"
+  fprintf(out,
+          "  The overrides (--gamma-star, --gamma0-star, --tau0, --c0, --c) enter the state,\n"
+          "  hence the closed forms, the engine and the reference table alike.\n\n"
+          "Sonine engine:\n"
+          "  --order N          largest Sonine order, 1 <= N <= %d (default %d).  Orders the\n"
+          "                     engine refuses (ill-conditioned or failing its quadrature\n"
+          "                     self-check) are reported on stderr and in JSON notes, never\n"
+          "                     printed as numbers, and give exit status 1\n"
+          "  --estimator E      exact (default: exact Gauss rules), mc (collision integrals with\n"
+          "                     the collision direction sampled by pseudo-random numbers) or\n"
+          "                     sobol (randomly shifted Sobol points); mc and sobol give every\n"
+          "                     value a standard error from independent replicas\n"
+          "  --samples K        mc/sobol: direction samples per replica half, 2 <= K <= %d\n"
+          "                     (default %d; a replica holds 2K samples)\n"
+          "  --replicas R       mc/sobol: independent replicas, 2 <= R <= %d (default %d); the\n"
+          "                     error is the spread of the R replica solutions over √R\n"
+          "  --seed S           mc/sobol: base seed, 0 <= S <= %lu (default 1)\n\n"
+          "Reference-state table:\n"
+          "  --reference M      paper (linearised moment equations, as the paper) or full (every\n"
+          "                     term): solve the reference state to Sonine order P = 2..P_max and\n"
+          "                     give the (N, P) table of D*, λ*, ε, ε0 with a best estimate of\n"
+          "                     ε0 - 1 and its error from the tail of the table.  Exact\n"
+          "                     estimator only.  Default: no table (engine on the paper's state)\n"
+          "  --ref-order P      largest reference order, 2 <= P <= %d (default N + 1, at most\n"
+          "                     %d; P >= N + 1 makes the table complete at N); implies\n"
+          "                     --reference paper if --reference is not given\n"
+          "  --grains-in-collisions\n"
+          "                     put the grains' Sonine coefficients a_2..a_P inside the collision\n"
+          "                     integrals too (default: Maxwellian grains there, as the paper)\n\n",
+          SONINE_ENGINE_N_TESTED, CONVERGE_ORDER_DEFAULT, TOOL_ORDERS_SAMPLES_MAX,
+          CONVERGE_SAMPLES_DEFAULT, TOOL_ORDERS_REPLICAS_MAX, CONVERGE_REPLICAS_DEFAULT,
+          TOOL_ORDERS_SEED_MAX, SONINE_REFERENCE_PMAX, SONINE_REFERENCE_PMAX);
+  fputs("Output:\n"
+        "  --format F         text (default), csv or json:\n"
+        "                     text, one point: a header block with the state and the closed\n"
+        "                       forms, then one row per order N with D*, λ*, ε, ε0 - 1 and the\n"
+        "                       change Δ of each from order N - 1 (with --reference: the table\n"
+        "                       of ε0 - 1, rows N, columns P, then the best estimate, the\n"
+        "                       reference verdict and its last changes);\n"
+        "                     text, a sweep: one row per point with the state, the order-N\n"
+        "                       values and their change from order N - 1 (and the best ε0 - 1);\n"
+        "                     csv: one row per (point, N), and with --reference also one per\n"
+        "                       (point, N, P); params, state and closed_form repeated on each;\n"
+        "                     json: a list, one object per point with keys params{d, phi,\n"
+        "                       Tb_star, alpha, alpha0, mass_ratio, size_ratio}, state{T_star,\n"
+        "                       c, T0_over_T, c0, gamma_star, gamma0_star, chi, chi0, R, R0},\n"
+        "                       closed_form{nu1, nu2, nu3, nu4, D1, D2, lambda1, lambda2,\n"
+        "                       eps_2, eps0_2}, orders[{N, D_star, lambda_star, eps, eps0}]\n"
+        "                       (mc/sobol: also D_star_stderr, lambda_star_stderr, eps_stderr,\n"
+        "                       eps0_stderr), engine{estimator, N, n_valid, cond[], check[]},\n"
+        "                       notes[] when orders were refused; with --reference also\n"
+        "                       reference{model, order, grains_in_collisions, a[], b[], T_star,\n"
+        "                       T0_over_T, verdict, ...}, table[{N, P, D_star, lambda_star, eps,\n"
+        "                       eps0}], eps0_best{value, error} (value: ε0); a failed point has\n"
+        "                       params and error{status, message} instead\n"
         "  --help             this help\n"
         "  --version          version of the tool and of the library\n\n"
-        "Units: T* = T/(m σ² γ_St²); D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 as in (4.26).\n\n"
-        "Exit status: 0 success; 1 a point failed numerically (reported on stderr and, in\n"
-        "JSON, as an error object; the other points are still computed); 2 bad option or\n"
-        "value (nothing is computed).\n",
+        "Units: T* = T/(m σ² γ_St²); D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 as in (4.26).\n"
+        "A progress line is shown on stderr during long sweeps when stderr is a terminal.\n\n"
+        "Exit status: 0 success; 1 a point failed numerically or the engine refused some of\n"
+        "the requested orders (reported on stderr and, in JSON, as an error object or notes;\n"
+        "the other points are still computed); 2 bad option or value (nothing is computed).\n"
+        "A reference series that does not converge is a verdict, not a failure: it is\n"
+        "reported on stderr and in the output, with exit status 0.\n",
         out);
 }
 
@@ -64,37 +142,25 @@ static int usage_error(const char *msg) {
   return EXIT_USAGE;
 }
 
-/* Fill the per-order arrays for orders 1..n from the closed forms. */
-static void orders_from_closed_form(const sonine_closed_form *cf, int n, converge_orders *o) {
-  o->n = n;
-  const double D[CONVERGE_ORDER_CLOSED] = {cf->D1, cf->D2};
-  const double lambda[CONVERGE_ORDER_CLOSED] = {cf->lambda1, cf->lambda2};
-  const double eps[CONVERGE_ORDER_CLOSED] = {cf->eps_1, cf->eps_2};
-  const double eps0[CONVERGE_ORDER_CLOSED] = {cf->eps0_1, cf->eps0_2};
-  for (int k = 0; k < n; k++) {
-    o->D[k] = D[k];
-    o->lambda[k] = lambda[k];
-    o->eps[k] = eps[k];
-    o->eps0[k] = eps0[k];
-  }
-}
+/* ---------------------------------------------------------------------------------------- */
+/* Columns shared by every format */
 
 /* JSON key, text label (NULL: not in the text table unless the option varies), option whose
  * variation labels it (-1: none). */
 static const struct {
-  const char *key, *label;
+  const char *key, *label, *sym;
   int opt;
 } STATE_COLUMNS[] = {
-  {"state.T_star", "T*", -1},
-  {"state.c", "c", -1},
-  {"state.T0_over_T", "T0/T", -1},
-  {"state.c0", "c0", -1},
-  {"state.gamma_star", "γ*", TOOL_PHYS_GAMMA_STAR},
-  {"state.gamma0_star", "γ0*", TOOL_PHYS_GAMMA0_STAR},
-  {"state.chi", "χ", TOOL_PHYS_CHI},
-  {"state.chi0", "χ0", TOOL_PHYS_CHI0},
-  {"state.R", "R", TOOL_PHYS_R},
-  {"state.R0", "R0", TOOL_PHYS_R0},
+  {"state.T_star", "T*", "T*", -1},
+  {"state.c", "c", "c", -1},
+  {"state.T0_over_T", "T0/T", "T0/T", -1},
+  {"state.c0", "c0", "c0", -1},
+  {"state.gamma_star", "γ*", "γ*", TOOL_PHYS_GAMMA_STAR},
+  {"state.gamma0_star", "γ0*", "γ0*", TOOL_PHYS_GAMMA0_STAR},
+  {"state.chi", "χ", "χ", TOOL_PHYS_CHI},
+  {"state.chi0", "χ0", "χ0", TOOL_PHYS_CHI0},
+  {"state.R", "R", "R", TOOL_PHYS_R},
+  {"state.R0", "R0", "R0", TOOL_PHYS_R0},
 };
 
 static const char *const CLOSED_FORM_KEYS[] = {
@@ -105,65 +171,66 @@ static const char *const CLOSED_FORM_KEYS[] = {
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
-static int declare_columns(const tool_phys *ph, int order, tool_table *t) {
+static void state_values(const sonine_state *s, double v[COUNT(STATE_COLUMNS)]) {
+  const double x[] = {s->T_star, s->c, s->tau0, s->c0, s->gamma_star, s->gamma0_star,
+                      s->closures.chi, s->closures.chi0, s->closures.R, s->closures.R0};
+  memcpy(v, x, sizeof x);
+}
+
+/* params, state and closed_form columns; text labels only on what varies (sweeps) unless
+ * state_labels is set. */
+static int declare_point_columns(const tool_phys *ph, int state_labels, tool_table *t) {
   if (tool_phys_columns(ph, t) != 0) return -1;
   for (size_t i = 0; i < COUNT(STATE_COLUMNS); i++) {
     int opt = STATE_COLUMNS[i].opt;
-    const char *label = (opt < 0 || tool_phys_varies(ph, opt)) ? STATE_COLUMNS[i].label : NULL;
+    const char *label =
+        state_labels && (opt < 0 || tool_phys_varies(ph, opt)) ? STATE_COLUMNS[i].label : NULL;
     if (tool_table_column(t, STATE_COLUMNS[i].key, label) != 0) return -1;
   }
   for (size_t i = 0; i < COUNT(CLOSED_FORM_KEYS); i++)
     if (tool_table_column(t, CLOSED_FORM_KEYS[i], NULL) != 0) return -1;
-  for (int n = 1; n <= order; n++) {
-    char key[64], label[64];
-    static const char *const what[4] = {"D", "lambda", "eps", "eps0m1"};
-    static const char *const sym[4] = {"D*[%d]", "λ*[%d]", "ε[%d]", "ε0[%d]-1"};
-    for (int w = 0; w < 4; w++) {
-      snprintf(key, sizeof key, "order.%s%d", what[w], n);
-      snprintf(label, sizeof label, sym[w], n);
-      if (tool_table_text_column(t, key, label) != 0) return -1;
-    }
-  }
-  if (tool_table_column(t, "error.status", NULL) != 0) return -1;
-  if (tool_table_column(t, "error.message", "error") != 0) return -1;
-  return tool_table_note(t, "T* = T/(m σ² γ_St²); D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 (4.26); "
-                            "ε = D/(T_b λ), ε0 = D/(T0 λ); [n]: Sonine order n");
+  return 0;
 }
 
-static int record_point(tool_table *t, const sonine_state *s, const sonine_closed_form *cf,
-                        const converge_orders *o) {
-  const double state[] = {s->T_star, s->c, s->tau0, s->c0, s->gamma_star, s->gamma0_star,
-                          s->closures.chi, s->closures.chi0, s->closures.R, s->closures.R0};
+static int record_point_fields(tool_table *t, const converge_point *pt) {
+  int bad = tool_phys_record(&pt->p, t) != 0;
+  if (pt->status != SONINE_SUCCESS) {
+    bad |= tool_table_set_int(t, "error.status", pt->status) != 0;
+    bad |= tool_table_set_str(t, "error.message", pt->why) != 0;
+    return bad ? -1 : 0;
+  }
+  double state[COUNT(STATE_COLUMNS)];
+  state_values(&pt->s, state);
+  const sonine_closed_form *cf = &pt->cf;
   const double closed[] = {cf->nu1, cf->nu2, cf->nu3, cf->nu4, cf->D1,
                            cf->D2, cf->lambda1, cf->lambda2, cf->eps_2, cf->eps0_2};
-  int bad = 0;
   for (size_t i = 0; i < COUNT(STATE_COLUMNS); i++)
-    bad |= tool_table_set_num(t, STATE_COLUMNS[i].key, state[i]);
+    bad |= tool_table_set_num(t, STATE_COLUMNS[i].key, state[i]) != 0;
   for (size_t i = 0; i < COUNT(CLOSED_FORM_KEYS); i++)
-    bad |= tool_table_set_num(t, CLOSED_FORM_KEYS[i], closed[i]);
-  for (int k = 0; k < o->n; k++) {
-    char key[64];
-    snprintf(key, sizeof key, "order.D%d", k + 1);
-    bad |= tool_table_set_num(t, key, o->D[k]);
-    snprintf(key, sizeof key, "order.lambda%d", k + 1);
-    bad |= tool_table_set_num(t, key, o->lambda[k]);
-    snprintf(key, sizeof key, "order.eps%d", k + 1);
-    bad |= tool_table_set_num(t, key, o->eps[k]);
-    snprintf(key, sizeof key, "order.eps0m1%d", k + 1);
-    bad |= tool_table_set_num(t, key, o->eps0[k] - 1.0);
-  }
+    bad |= tool_table_set_num(t, CLOSED_FORM_KEYS[i], closed[i]) != 0;
   return bad ? -1 : 0;
 }
 
-/* Solve one point; on failure returns the library status (its message in sonine_last_error). */
-static int compute(const sonine_params *p, int order, sonine_state *s, sonine_closed_form *cf,
-                   converge_orders *o) {
-  sonine_clear_error();
-  int status = sonine_state_solve(p, s);
-  if (status == SONINE_SUCCESS) status = sonine_closed_form_eval(p, s, cf);
-  if (status == SONINE_SUCCESS) orders_from_closed_form(cf, order, o);
-  if (status != SONINE_SUCCESS) return status;
-  /* A success with a non-finite number would be a library defect; never print it as data. */
+static const char *estimator_name(int est) {
+  return est == TOOL_EST_MC ? "mc" : est == TOOL_EST_SOBOL ? "sobol" : "exact";
+}
+
+static const char *model_name(int model) {
+  return model == SONINE_REFERENCE_FULL ? "full" : "paper";
+}
+
+/* Text of a value with its standard error ("0.2967 ± 3.1e-06"), or the plain value. */
+static void value_text(char *buf, size_t len, double v, const double *err, int digits) {
+  if (err) snprintf(buf, len, "%.*g ± %.2g", digits, v, *err);
+  else snprintf(buf, len, "%.*g", digits, v);
+}
+
+/* ---------------------------------------------------------------------------------------- */
+/* Computation */
+
+static int check_finite_point(const converge_point *pt) {
+  const sonine_state *s = &pt->s;
+  const sonine_closed_form *cf = &pt->cf;
   const double all[] = {s->T_star, s->c, s->tau0, s->c0, s->gamma_star, s->gamma0_star,
                         s->closures.chi, s->closures.chi0, s->closures.R, s->closures.R0,
                         cf->nu1, cf->nu2, cf->nu3, cf->nu4, cf->D1, cf->D2, cf->lambda1,
@@ -174,115 +241,676 @@ static int compute(const sonine_params *p, int order, sonine_state *s, sonine_cl
   return SONINE_SUCCESS;
 }
 
-int main(int argc, char **argv) {
-  sonine_set_error_handler_off();
+static void keep_message(char *dst, size_t len, int status) {
+  const char *why = sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(status);
+  snprintf(dst, len, "%s", why);
+}
 
-  struct option opts[TOOL_PHYS_COUNT + 5];
+/* Solve one point: state, closed forms, engine orders, and (reference mode) the table. */
+static void compute_point(const converge_opts *co, tool_engines *te, converge_point *pt) {
+  sonine_clear_error();
+  pt->status = sonine_state_solve(&pt->p, &pt->s);
+  if (pt->status == SONINE_SUCCESS) pt->status = sonine_closed_form_eval(&pt->p, &pt->s, &pt->cf);
+  if (pt->status == SONINE_SUCCESS) pt->status = check_finite_point(pt);
+  if (pt->status == SONINE_SUCCESS) {
+    sonine_clear_error();
+    int st = tool_engines_solve(te, &pt->p, &pt->s, pt->o);
+    pt->orders_status = st;
+    pt->orders_msg[0] = '\0';
+    if (st == SONINE_ELOSS) keep_message(pt->orders_msg, sizeof pt->orders_msg, st);
+    else if (st != SONINE_SUCCESS) pt->status = st;
+  }
+  if (pt->status == SONINE_SUCCESS && co->reference) {
+    sonine_table_options to = {co->ref_model, co->grains};
+    sonine_clear_error();
+    int st = sonine_table_compute(&pt->p, &to, pt->tab);
+    pt->table_status = st;
+    pt->table_msg[0] = '\0';
+    if (st == SONINE_ELOSS || st == SONINE_ENOCONV)
+      keep_message(pt->table_msg, sizeof pt->table_msg, st);
+    else if (st != SONINE_SUCCESS)
+      pt->status = st;
+  }
+  if (pt->status != SONINE_SUCCESS) keep_message(pt->why, sizeof pt->why, pt->status);
+}
+
+/* The reference series' verdict in words. */
+static void reference_verdict(const sonine_table *tab, char *buf, size_t len) {
+  const sonine_reference_series *r = tab->reference;
+  if (tab->reference_status == SONINE_SUCCESS)
+    snprintf(buf, len, "converging (the last coefficients still decay: envelope ratios a %.3g, b %.3g)",
+             r->a_ratio, r->b_ratio);
+  else
+    snprintf(buf, len,
+             "SONINE_ENOCONV (%s): the coefficients stop decaying by P = %zu (envelope ratios "
+             "a %.3g, b %.3g)%s",
+             sonine_strerror(SONINE_ENOCONV), tab->P_max, r->a_ratio, r->b_ratio,
+             r->T_over_Tb < 0.5 ? "; T/T_b < 1/2, where the series cannot converge in L²(f_M)" : "");
+}
+
+/* ---------------------------------------------------------------------------------------- */
+/* JSON: one row per point; lists built as raw JSON */
+
+static void json_orders(tool_buf *b, const tool_orders *o) {
+  tool_buf_printf(b, "[");
+  for (size_t n = 0; n < o->n_valid; n++) {
+    tool_buf_printf(b, "%s{\"N\": %zu", n ? ", " : "", n + 1);
+    for (int q = 0; q < TOOL_Q_COUNT; q++) {
+      tool_buf_printf(b, ", \"%s\": ", QNAME[q]);
+      tool_buf_json_num(b, o->v[q][n]);
+    }
+    if (o->has_err)
+      for (int q = 0; q < TOOL_Q_COUNT; q++) {
+        tool_buf_printf(b, ", \"%s_stderr\": ", QNAME[q]);
+        tool_buf_json_num(b, o->err[q][n]);
+      }
+    tool_buf_printf(b, "}");
+  }
+  tool_buf_printf(b, "]");
+}
+
+static void json_engine(tool_buf *b, const converge_opts *co, const tool_orders *o) {
+  tool_buf_printf(b, "{\"estimator\": \"%s\", \"N\": %zu, \"n_valid\": %zu, \"cond\": ",
+                  estimator_name(co->est.estimator), o->N, o->n_valid);
+  tool_buf_json_list(b, o->cond, o->n_valid);
+  tool_buf_printf(b, ", \"check\": ");
+  tool_buf_json_list(b, o->check, o->n_valid);
+  if (co->est.estimator != TOOL_EST_EXACT)
+    tool_buf_printf(b, ", \"samples\": %zu, \"replicas\": %zu, \"seed\": %lu", co->est.samples,
+                    co->est.replicas, co->est.seed);
+  tool_buf_printf(b, "}");
+}
+
+static void json_reference(tool_buf *b, const converge_opts *co, const sonine_table *tab) {
+  const sonine_reference_series *rs = tab->reference;
+  const sonine_reference *r = &rs->order[tab->P_max];
+  char verdict[512];
+  reference_verdict(tab, verdict, sizeof verdict);
+  tool_buf_printf(b, "{\"model\": \"%s\", \"order\": %zu, \"grains_in_collisions\": %s, \"a\": ",
+                  model_name(co->ref_model), tab->P_max, co->grains ? "true" : "false");
+  tool_buf_json_list(b, r->a, r->P + 1);
+  tool_buf_printf(b, ", \"b\": ");
+  tool_buf_json_list(b, r->b, r->P + 1);
+  tool_buf_printf(b, ", \"T_star\": ");
+  tool_buf_json_num(b, r->T_star);
+  tool_buf_printf(b, ", \"T0_over_T\": ");
+  tool_buf_json_num(b, r->tau0);
+  tool_buf_printf(b, ", \"converging\": %s, \"verdict\": ",
+                  tab->reference_status == SONINE_SUCCESS ? "true" : "false");
+  tool_buf_json_str(b, verdict);
+  const double diag[] = {rs->dT_rel, rs->dtau0, rs->a_last, rs->b_last, rs->a_ratio, rs->b_ratio,
+                         rs->T_over_Tb};
+  static const char *const dkey[] = {"dT_rel", "dT0_over_T", "a_last", "b_last", "a_ratio",
+                                     "b_ratio", "T_over_Tb"};
+  for (size_t i = 0; i < COUNT(diag); i++) {
+    tool_buf_printf(b, ", \"%s\": ", dkey[i]);
+    tool_buf_json_num(b, diag[i]);
+  }
+  tool_buf_printf(b, ", \"consistent\": %s}", tab->consistent ? "true" : "false");
+}
+
+static void json_table(tool_buf *b, const sonine_table *tab) {
+  int first = 1;
+  tool_buf_printf(b, "[");
+  for (size_t P = 2; P <= tab->P_max; P++)
+    for (size_t N = 1; N <= tab->n_valid[P - 2] && N <= tab->N_max; N++) {
+      const double v[] = {sonine_table_D_star(tab, N, P), sonine_table_lambda_star(tab, N, P),
+                          sonine_table_eps(tab, N, P), sonine_table_eps0(tab, N, P)};
+      tool_buf_printf(b, "%s{\"N\": %zu, \"P\": %zu", first ? "" : ", ", N, P);
+      for (int q = 0; q < TOOL_Q_COUNT; q++) {
+        tool_buf_printf(b, ", \"%s\": ", QNAME[q]);
+        tool_buf_json_num(b, v[q]);
+      }
+      tool_buf_printf(b, "}");
+      first = 0;
+    }
+  tool_buf_printf(b, "]");
+}
+
+static int record_json(tool_table *t, const converge_opts *co, const converge_point *pt,
+                       tool_buf *b) {
+  if (record_point_fields(t, pt) != 0) return -1;
+  if (pt->status != SONINE_SUCCESS) return 0;
+  int bad = 0;
+  tool_buf_clear(b);
+  json_orders(b, pt->o);
+  bad |= !tool_buf_text(b) || tool_table_set_raw(t, "orders", tool_buf_text(b)) != 0;
+  tool_buf_clear(b);
+  json_engine(b, co, pt->o);
+  bad |= !tool_buf_text(b) || tool_table_set_raw(t, "engine", tool_buf_text(b)) != 0;
+  if (co->reference) {
+    tool_buf_clear(b);
+    json_reference(b, co, pt->tab);
+    bad |= !tool_buf_text(b) || tool_table_set_raw(t, "reference", tool_buf_text(b)) != 0;
+    tool_buf_clear(b);
+    json_table(b, pt->tab);
+    bad |= !tool_buf_text(b) || tool_table_set_raw(t, "table", tool_buf_text(b)) != 0;
+    if (isfinite(pt->tab->eps0_minus_1)) {
+      bad |= tool_table_set_num(t, "eps0_best.value", 1.0 + pt->tab->eps0_minus_1) != 0;
+      bad |= tool_table_set_num(t, "eps0_best.error", pt->tab->eps0_error) != 0;
+    }
+  }
+  if (pt->orders_msg[0] || pt->table_msg[0]) {
+    tool_buf_clear(b);
+    tool_buf_printf(b, "[");
+    if (pt->orders_msg[0]) tool_buf_json_str(b, pt->orders_msg);
+    if (pt->orders_msg[0] && pt->table_msg[0]) tool_buf_printf(b, ", ");
+    if (pt->table_msg[0]) tool_buf_json_str(b, pt->table_msg);
+    tool_buf_printf(b, "]");
+    bad |= !tool_buf_text(b) || tool_table_set_raw(t, "notes", tool_buf_text(b)) != 0;
+  }
+  return bad ? -1 : 0;
+}
+
+static int declare_json(const tool_phys *ph, tool_table *t) {
+  if (declare_point_columns(ph, 0, t) != 0) return -1;
+  static const char *const keys[] = {"orders", "engine", "reference", "table",
+                                     "eps0_best.value", "eps0_best.error", "notes",
+                                     "error.status", "error.message"};
+  for (size_t i = 0; i < COUNT(keys); i++)
+    if (tool_table_column(t, keys[i], NULL) != 0) return -1;
+  return 0;
+}
+
+/* ---------------------------------------------------------------------------------------- */
+/* CSV: one row per (point, N) and, with a reference table, one per (point, N, P) */
+
+static int declare_csv(const converge_opts *co, const tool_phys *ph, tool_table *t) {
+  if (declare_point_columns(ph, 0, t) != 0) return -1;
+  int bad = tool_table_column(t, "N", NULL) != 0;
+  if (co->reference) bad |= tool_table_column(t, "P", NULL) != 0;
+  for (int q = 0; q < TOOL_Q_COUNT; q++) bad |= tool_table_column(t, QNAME[q], NULL) != 0;
+  if (co->est.estimator != TOOL_EST_EXACT)
+    for (int q = 0; q < TOOL_Q_COUNT; q++) {
+      char key[64];
+      snprintf(key, sizeof key, "%s_stderr", QNAME[q]);
+      bad |= tool_table_column(t, key, NULL) != 0;
+    }
+  bad |= tool_table_column(t, "cond", NULL) != 0 || tool_table_column(t, "check", NULL) != 0;
+  if (co->reference)
+    bad |= tool_table_column(t, "eps0_best.value", NULL) != 0 ||
+           tool_table_column(t, "eps0_best.error", NULL) != 0;
+  bad |= tool_table_column(t, "note", NULL) != 0 || tool_table_column(t, "error.status", NULL) != 0 ||
+         tool_table_column(t, "error.message", NULL) != 0;
+  return bad ? -1 : 0;
+}
+
+static int record_csv(tool_table *t, const converge_opts *co, const converge_point *pt) {
+  int bad = 0;
+  if (pt->status != SONINE_SUCCESS)
+    return tool_table_row(t) != 0 || record_point_fields(t, pt) != 0 ? -1 : 0;
+  const tool_orders *o = pt->o;
+  for (size_t n = 1; n <= co->N; n++) {
+    bad |= tool_table_row(t) != 0 || record_point_fields(t, pt) != 0;
+    bad |= tool_table_set_int(t, "N", (long)n) != 0;
+    if (n > o->n_valid) {
+      bad |= tool_table_set_str(t, "note", pt->orders_msg) != 0;
+      continue;
+    }
+    for (int q = 0; q < TOOL_Q_COUNT; q++) {
+      bad |= tool_table_set_num(t, QNAME[q], o->v[q][n - 1]) != 0;
+      if (o->has_err) {
+        char key[64];
+        snprintf(key, sizeof key, "%s_stderr", QNAME[q]);
+        bad |= tool_table_set_num(t, key, o->err[q][n - 1]) != 0;
+      }
+    }
+    bad |= tool_table_set_num(t, "cond", o->cond[n - 1]) != 0;
+    bad |= tool_table_set_num(t, "check", o->check[n - 1]) != 0;
+  }
+  if (!co->reference) return bad ? -1 : 0;
+  const sonine_table *tab = pt->tab;
+  for (size_t P = 2; P <= tab->P_max; P++)
+    for (size_t n = 1; n <= tab->N_max; n++) {
+      bad |= tool_table_row(t) != 0 || record_point_fields(t, pt) != 0;
+      bad |= tool_table_set_int(t, "N", (long)n) != 0 || tool_table_set_int(t, "P", (long)P) != 0;
+      if (isfinite(tab->eps0_minus_1)) {
+        bad |= tool_table_set_num(t, "eps0_best.value", 1.0 + tab->eps0_minus_1) != 0;
+        bad |= tool_table_set_num(t, "eps0_best.error", tab->eps0_error) != 0;
+      }
+      if (n > tab->n_valid[P - 2]) {
+        bad |= tool_table_set_str(t, "note", pt->table_msg[0] ? pt->table_msg : "order refused") != 0;
+        continue;
+      }
+      const double v[] = {sonine_table_D_star(tab, n, P), sonine_table_lambda_star(tab, n, P),
+                          sonine_table_eps(tab, n, P), sonine_table_eps0(tab, n, P)};
+      for (int q = 0; q < TOOL_Q_COUNT; q++) bad |= tool_table_set_num(t, QNAME[q], v[q]) != 0;
+    }
+  return bad ? -1 : 0;
+}
+
+/* ---------------------------------------------------------------------------------------- */
+/* Text, a sweep: one row per point */
+
+static const char *const SWEEP_SYM[TOOL_Q_COUNT] = {"D*", "λ*", "ε", "ε0"};
+
+static int declare_sweep_text(const converge_opts *co, const tool_phys *ph, tool_table *t) {
+  if (declare_point_columns(ph, 1, t) != 0) return -1;
+  int bad = 0;
+  for (int q = 0; q < TOOL_Q_COUNT; q++) {
+    char key[64], label[64];
+    snprintf(key, sizeof key, "text.v%d", q);
+    snprintf(label, sizeof label, q == TOOL_Q_EPS0 ? "%s[%zu]-1" : "%s[%zu]", SWEEP_SYM[q], co->N);
+    bad |= tool_table_text_column(t, key, label) != 0 || tool_table_digits(t, key, 8) != 0;
+    snprintf(key, sizeof key, "text.d%d", q);
+    snprintf(label, sizeof label, "Δ%s", SWEEP_SYM[q]);
+    bad |= tool_table_text_column(t, key, co->N > 1 ? label : NULL) != 0 ||
+           tool_table_digits(t, key, 3) != 0;
+  }
+  if (co->reference) {
+    bad |= tool_table_text_column(t, "text.best", "ε0-1 (best)") != 0 ||
+           tool_table_digits(t, "text.best", 8) != 0;
+    bad |= tool_table_text_column(t, "text.best_err", "±") != 0 ||
+           tool_table_digits(t, "text.best_err", 2) != 0;
+    bad |= tool_table_text_column(t, "text.ref", "reference") != 0;
+  }
+  bad |= tool_table_text_column(t, "text.note", "note") != 0;
+  bad |= tool_table_column(t, "error.status", NULL) != 0;
+  bad |= tool_table_column(t, "error.message", "error") != 0;
+  bad |= tool_table_note(t, "T* = T/(m σ² γ_St²); D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 (4.26); "
+                            "ε = D/(T_b λ), ε0 = D/(T0 λ); [%zu]: Sonine order %zu%s%s",
+                         co->N, co->N, co->N > 1 ? "; Δ: change from order N - 1" : "",
+                         co->est.estimator != TOOL_EST_EXACT ? "; ±: standard error" : "") != 0;
+  if (co->reference)
+    bad |= tool_table_note(t, "best ε0-1: corner of the (N, P) table, %s reference to P = %zu",
+                           model_name(co->ref_model), co->P) != 0;
+  return bad ? -1 : 0;
+}
+
+static int record_sweep_text(tool_table *t, const converge_opts *co, const converge_point *pt) {
+  if (tool_table_row(t) != 0 || record_point_fields(t, pt) != 0) return -1;
+  if (pt->status != SONINE_SUCCESS) return 0;
+  const tool_orders *o = pt->o;
+  const size_t N = co->N;
+  int bad = 0;
+  char key[64], buf[128];
+  if (o->n_valid >= N) {
+    for (int q = 0; q < TOOL_Q_COUNT; q++) {
+      const double shift = q == TOOL_Q_EPS0 ? 1.0 : 0.0;
+      snprintf(key, sizeof key, "text.v%d", q);
+      if (o->has_err) {
+        value_text(buf, sizeof buf, o->v[q][N - 1] - shift, &o->err[q][N - 1], 8);
+        bad |= tool_table_set_str(t, key, buf) != 0;
+      } else {
+        bad |= tool_table_set_num(t, key, o->v[q][N - 1] - shift) != 0;
+      }
+      if (N > 1) {
+        snprintf(key, sizeof key, "text.d%d", q);
+        bad |= tool_table_set_num(t, key, o->v[q][N - 1] - o->v[q][N - 2]) != 0;
+      }
+    }
+  } else {
+    snprintf(buf, sizeof buf, "orders > %zu refused", o->n_valid);
+    bad |= tool_table_set_str(t, "text.note", buf) != 0;
+  }
+  if (co->reference) {
+    const sonine_table *tab = pt->tab;
+    if (isfinite(tab->eps0_minus_1)) {
+      bad |= tool_table_set_num(t, "text.best", tab->eps0_minus_1) != 0;
+      bad |= tool_table_set_num(t, "text.best_err", tab->eps0_error) != 0;
+    }
+    bad |= tool_table_set_str(t, "text.ref", tab->reference_status == SONINE_SUCCESS
+                                                 ? "converging" : "ENOCONV") != 0;
+    if (pt->table_status == SONINE_ELOSS)
+      bad |= tool_table_set_str(t, "text.note", "table orders refused") != 0;
+  }
+  return bad ? -1 : 0;
+}
+
+/* ---------------------------------------------------------------------------------------- */
+/* Text, one point: header block, then the order table or the (N, P) table */
+
+static int header_notes(tool_table *t, const converge_opts *co, const converge_point *pt) {
+  const sonine_state *s = &pt->s;
+  const sonine_closed_form *cf = &pt->cf;
+  int bad = 0;
+  bad |= tool_table_note(t, "state: T* = %.10g, c = %.6g, T0/T = %.10g, c0 = %.6g", s->T_star,
+                         s->c, s->tau0, s->c0) != 0;
+  bad |= tool_table_note(t, "       γ* = %.6g, γ0* = %.6g, χ = %.6g, χ0 = %.6g, R = %.6g, R0 = %.6g",
+                         s->gamma_star, s->gamma0_star, s->closures.chi, s->closures.chi0,
+                         s->closures.R, s->closures.R0) != 0;
+  bad |= tool_table_note(t, "closed forms: D*[2] = %.10g, λ*[2] = %.10g, ε[2] = %.10g, "
+                            "ε0[2]-1 = %.6g", cf->D2, cf->lambda2, cf->eps_2, cf->eps0_2 - 1.0) != 0;
+  const tool_orders *o = pt->o;
+  if (co->est.estimator == TOOL_EST_EXACT)
+    bad |= tool_table_note(t, "engine: exact quadrature, orders 1..%zu", co->N) != 0;
+  else
+    bad |= tool_table_note(t, "engine: %s estimator, %zu replicas of 2 x %zu collision "
+                              "directions, seed %lu; ±: standard error",
+                           estimator_name(co->est.estimator), co->est.replicas, co->est.samples,
+                           co->est.seed) != 0;
+  if (o->n_valid >= 1)
+    bad |= tool_table_note(t, "        cond(K_%zu) = %.3g, quadrature self-check %.2g", o->n_valid,
+                           o->cond[o->n_valid - 1], o->check[o->n_valid - 1]) != 0;
+  if (o->n_valid < co->N)
+    bad |= tool_table_note(t, "REFUSED: orders %zu..%zu: %s", o->n_valid + 1, co->N,
+                           pt->orders_msg) != 0;
+  bad |= tool_table_note(t, "D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 (4.26); ε = D/(T_b λ), "
+                            "ε0 = D/(T0 λ); Δ: change from order N - 1") != 0;
+  return bad ? -1 : 0;
+}
+
+static int write_single_orders(const tool_phys *ph, const converge_opts *co,
+                               const converge_point *pt, FILE *out) {
+  tool_table *t = tool_table_alloc(TOOL_FORMAT_TEXT);
+  int bad = t == NULL || tool_phys_columns(ph, t) != 0 || header_notes(t, co, pt) != 0;
+  static const char *const sym[TOOL_Q_COUNT] = {"D*", "λ*", "ε", "ε0-1"};
+  static const char *const dsym[TOOL_Q_COUNT] = {"ΔD*", "Δλ*", "Δε", "Δε0"};
+  char key[64];
+  bad = bad || tool_table_column(t, "N", "N") != 0;
+  for (int q = 0; q < TOOL_Q_COUNT && !bad; q++) {
+    snprintf(key, sizeof key, "v%d", q);
+    bad |= tool_table_column(t, key, sym[q]) != 0 || tool_table_digits(t, key, 10) != 0;
+    snprintf(key, sizeof key, "d%d", q);
+    bad |= tool_table_column(t, key, dsym[q]) != 0 || tool_table_digits(t, key, 3) != 0;
+  }
+  const tool_orders *o = pt->o;
+  for (size_t n = 1; n <= o->n_valid && !bad; n++) {
+    bad |= tool_table_row(t) != 0 || tool_table_set_int(t, "N", (long)n) != 0;
+    for (int q = 0; q < TOOL_Q_COUNT; q++) {
+      const double shift = q == TOOL_Q_EPS0 ? 1.0 : 0.0;
+      snprintf(key, sizeof key, "v%d", q);
+      if (o->has_err) {
+        char buf[128];
+        value_text(buf, sizeof buf, o->v[q][n - 1] - shift, &o->err[q][n - 1], 10);
+        bad |= tool_table_set_str(t, key, buf) != 0;
+      } else {
+        bad |= tool_table_set_num(t, key, o->v[q][n - 1] - shift) != 0;
+      }
+      snprintf(key, sizeof key, "d%d", q);
+      if (n > 1) bad |= tool_table_set_num(t, key, o->v[q][n - 1] - o->v[q][n - 2]) != 0;
+    }
+  }
+  int st = bad ? -1 : tool_table_write(t, out);
+  tool_table_free(t);
+  return st;
+}
+
+static int write_single_reference(const tool_phys *ph, const converge_opts *co,
+                                  const converge_point *pt, FILE *out) {
+  const sonine_table *tab = pt->tab;
+  tool_table *t = tool_table_alloc(TOOL_FORMAT_TEXT);
+  int bad = t == NULL || tool_phys_columns(ph, t) != 0 || header_notes(t, co, pt) != 0;
+  bad = bad || tool_table_note(t, "ε0 - 1 on the (N, P) grid: rows N (engine order), columns P "
+                                  "(%s reference state to order P%s)",
+                               model_name(co->ref_model),
+                               co->grains ? ", grains' a_p inside the collisions" : "") != 0;
+  bad = bad || tool_table_column(t, "N", "N") != 0;
+  char key[32], label[32];
+  for (size_t P = 2; P <= tab->P_max && !bad; P++) {
+    snprintf(key, sizeof key, "P%zu", P);
+    snprintf(label, sizeof label, "P=%zu", P);
+    bad |= tool_table_column(t, key, label) != 0 || tool_table_digits(t, key, 9) != 0;
+  }
+  for (size_t N = 1; N <= tab->N_max && !bad; N++) {
+    bad |= tool_table_row(t) != 0 || tool_table_set_int(t, "N", (long)N) != 0;
+    for (size_t P = 2; P <= tab->P_max; P++) {
+      if (N > tab->n_valid[P - 2]) continue;
+      snprintf(key, sizeof key, "P%zu", P);
+      bad |= tool_table_set_num(t, key, sonine_table_eps0(tab, N, P) - 1.0) != 0;
+    }
+  }
+  int st = bad ? -1 : tool_table_write(t, out);
+  tool_table_free(t);
+  if (st) return st;
+  const sonine_reference_series *rs = tab->reference;
+  const sonine_reference *r = &rs->order[tab->P_max];
+  char verdict[512];
+  reference_verdict(tab, verdict, sizeof verdict);
+  const size_t nv = tab->n_valid[tab->P_max - 2];
+  if (isfinite(tab->eps0_minus_1))
+    fprintf(out, "best estimate: ε0 - 1 = %.10g ± %.2g (corner N = %zu, P = %zu; tail changes "
+                 "along N %.2g, along P %.2g)\n",
+            tab->eps0_minus_1, tab->eps0_error, nv, tab->P_max, tab->eps0_change_N,
+            tab->eps0_change_P);
+  else
+    fputs("best estimate: none (no valid engine order at P_max)\n", out);
+  if (!tab->consistent)
+    fprintf(out, "warning: P = %zu < N + 1 = %zu: the reference is incomplete at the largest N "
+                 "(order N needs b_p up to p = N + 1); the error bar does not cover that\n",
+            tab->P_max, tab->N_max + 1);
+  fprintf(out, "reference (%s, P = 2..%zu): %s\n", model_name(co->ref_model), tab->P_max, verdict);
+  fprintf(out, "  at P = %zu: T* = %.12g, T0/T = %.12g; change from P = %zu: |ΔT*|/T* = %.2g, "
+               "|Δ(T0/T)| = %.2g\n",
+          tab->P_max, r->T_star, r->tau0, tab->P_max - 1, rs->dT_rel, rs->dtau0);
+  fprintf(out, "  last coefficients: |a_%zu| = %.2g, |b_%zu| = %.2g\n", tab->P_max, rs->a_last,
+          tab->P_max, rs->b_last);
+  if (pt->table_status == SONINE_ELOSS) fprintf(out, "REFUSED: %s\n", pt->table_msg);
+  return ferror(out) ? -1 : 0;
+}
+
+static int write_single_failure(const tool_phys *ph, const converge_point *pt, FILE *out) {
+  tool_table *t = tool_table_alloc(TOOL_FORMAT_TEXT);
+  int bad = t == NULL || tool_phys_columns(ph, t) != 0 || tool_table_row(t) != 0 ||
+            tool_table_column(t, "error.message", "error") != 0 ||
+            tool_table_set_str(t, "error.message", pt->why) != 0;
+  int st = bad ? -1 : tool_table_write(t, out);
+  tool_table_free(t);
+  return st;
+}
+
+/* ---------------------------------------------------------------------------------------- */
+/* Options */
+
+static int parse_size(const char *arg, const char *name, long lo, long hi, size_t *out,
+                      char *msg, size_t len) {
+  long v;
+  if (tool_parse_long(arg, &v) != 0 || v < lo || v > hi) {
+    snprintf(msg, len, "--%s: '%s' is not valid (valid: an integer %ld <= %s <= %ld)", name, arg,
+             lo, name, hi);
+    return -1;
+  }
+  *out = (size_t)v;
+  return 0;
+}
+
+static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co) {
+  struct option opts[TOOL_PHYS_COUNT + 12];
   int nopt = tool_phys_long_options(opts, OPT_PHYS0);
   opts[nopt++] = (struct option){"order", required_argument, NULL, OPT_ORDER};
   opts[nopt++] = (struct option){"format", required_argument, NULL, OPT_FORMAT};
+  opts[nopt++] = (struct option){"estimator", required_argument, NULL, OPT_ESTIMATOR};
+  opts[nopt++] = (struct option){"samples", required_argument, NULL, OPT_SAMPLES};
+  opts[nopt++] = (struct option){"replicas", required_argument, NULL, OPT_REPLICAS};
+  opts[nopt++] = (struct option){"seed", required_argument, NULL, OPT_SEED};
+  opts[nopt++] = (struct option){"reference", required_argument, NULL, OPT_REFERENCE};
+  opts[nopt++] = (struct option){"ref-order", required_argument, NULL, OPT_REF_ORDER};
+  opts[nopt++] = (struct option){"grains-in-collisions", no_argument, NULL, OPT_GRAINS};
   opts[nopt++] = (struct option){"help", no_argument, NULL, 'h'};
   opts[nopt++] = (struct option){"version", no_argument, NULL, 'V'};
   opts[nopt] = (struct option){NULL, 0, NULL, 0};
 
-  tool_phys ph;
-  tool_phys_init(&ph);
-  long order = CONVERGE_ORDER_CLOSED;
-  tool_format fmt = TOOL_FORMAT_TEXT;
   char msg[1024];
-  int status = 0;
-
+  int reference_given = 0;
   opterr = 0; /* messages are printed here, in one format */
   int c;
-  while (status == 0 && (c = getopt_long(argc, argv, ":hV", opts, NULL)) != -1) {
+  while ((c = getopt_long(argc, argv, ":hV", opts, NULL)) != -1) {
     if (c >= OPT_PHYS0 && c < OPT_PHYS0 + TOOL_PHYS_COUNT) {
-      if (tool_phys_parse(&ph, c - OPT_PHYS0, optarg, msg, sizeof msg) != 0)
-        status = usage_error(msg);
+      if (tool_phys_parse(ph, c - OPT_PHYS0, optarg, msg, sizeof msg) != 0) return usage_error(msg);
       continue;
     }
+    size_t v;
     switch (c) {
     case OPT_ORDER:
-      if (tool_parse_long(optarg, &order) != 0 || order < 1) {
-        snprintf(msg, sizeof msg, "--order: '%s' is not a Sonine order (valid: 1 <= N <= %d)",
-                 optarg, CONVERGE_ORDER_CLOSED);
-        status = usage_error(msg);
-      } else if (order > CONVERGE_ORDER_CLOSED) {
-        snprintf(msg, sizeof msg,
-                 "--order %ld: orders above %d need the arbitrary-order Sonine engine, which "
-                 "this tool does not use yet (valid: 1 <= N <= %d)",
-                 order, CONVERGE_ORDER_CLOSED, CONVERGE_ORDER_CLOSED);
-        status = usage_error(msg);
+      if (parse_size(optarg, "order", 1, SONINE_ENGINE_N_TESTED, &co->N, msg, sizeof msg) != 0) {
+        snprintf(msg, sizeof msg, "--order: '%s' is not a Sonine order (valid: 1 <= N <= %d, the "
+                 "engine's tested range)", optarg, SONINE_ENGINE_N_TESTED);
+        return usage_error(msg);
       }
       break;
     case OPT_FORMAT:
-      if (tool_format_parse(optarg, &fmt) != 0) {
-        snprintf(msg, sizeof msg, "--format: '%s' is not a format (valid: text, csv, json)",
-                 optarg);
-        status = usage_error(msg);
+      if (tool_format_parse(optarg, &co->fmt) != 0) {
+        snprintf(msg, sizeof msg, "--format: '%s' is not a format (valid: text, csv, json)", optarg);
+        return usage_error(msg);
       }
+      break;
+    case OPT_ESTIMATOR:
+      if (strcmp(optarg, "exact") == 0) co->est.estimator = TOOL_EST_EXACT;
+      else if (strcmp(optarg, "mc") == 0) co->est.estimator = TOOL_EST_MC;
+      else if (strcmp(optarg, "sobol") == 0) co->est.estimator = TOOL_EST_SOBOL;
+      else {
+        snprintf(msg, sizeof msg, "--estimator: '%s' is not an estimator (valid: exact, mc, sobol)",
+                 optarg);
+        return usage_error(msg);
+      }
+      break;
+    case OPT_SAMPLES:
+      if (parse_size(optarg, "samples", 2, TOOL_ORDERS_SAMPLES_MAX, &co->est.samples, msg, sizeof msg))
+        return usage_error(msg);
+      co->mc_option_given = 1, co->mc_option = "--samples";
+      break;
+    case OPT_REPLICAS:
+      if (parse_size(optarg, "replicas", 2, TOOL_ORDERS_REPLICAS_MAX, &co->est.replicas, msg,
+                     sizeof msg))
+        return usage_error(msg);
+      co->mc_option_given = 1, co->mc_option = "--replicas";
+      break;
+    case OPT_SEED:
+      if (parse_size(optarg, "seed", 0, (long)TOOL_ORDERS_SEED_MAX, &v, msg, sizeof msg))
+        return usage_error(msg);
+      co->est.seed = (unsigned long)v;
+      co->mc_option_given = 1, co->mc_option = "--seed";
+      break;
+    case OPT_REFERENCE:
+      if (strcmp(optarg, "paper") == 0) co->ref_model = SONINE_REFERENCE_PAPER;
+      else if (strcmp(optarg, "full") == 0) co->ref_model = SONINE_REFERENCE_FULL;
+      else {
+        snprintf(msg, sizeof msg, "--reference: '%s' is not a reference model (valid: paper, full)",
+                 optarg);
+        return usage_error(msg);
+      }
+      co->reference = reference_given = 1;
+      break;
+    case OPT_REF_ORDER:
+      if (parse_size(optarg, "ref-order", 2, SONINE_REFERENCE_PMAX, &co->P, msg, sizeof msg))
+        return usage_error(msg);
+      co->reference = 1;
+      break;
+    case OPT_GRAINS:
+      co->grains = 1;
       break;
     case 'h':
       usage(stdout);
-      tool_phys_free(&ph);
-      return 0;
+      return -1;
     case 'V':
       printf(PROG " (sonine) %s\n", sonine_version());
-      tool_phys_free(&ph);
-      return 0;
+      return -1;
     case ':':
       snprintf(msg, sizeof msg, "option '%s' needs a value", argv[optind - 1]);
-      status = usage_error(msg);
-      break;
+      return usage_error(msg);
     default:
       snprintf(msg, sizeof msg, "unknown option '%s' (see --help)", argv[optind - 1]);
-      status = usage_error(msg);
-      break;
+      return usage_error(msg);
     }
   }
-  if (status == 0 && optind < argc) {
+  (void)reference_given;
+  if (optind < argc) {
     snprintf(msg, sizeof msg, "unexpected argument '%s' (all input is given by options)",
              argv[optind]);
-    status = usage_error(msg);
+    return usage_error(msg);
   }
-  if (status == 0 && tool_phys_finish(&ph, msg, sizeof msg) != 0) status = usage_error(msg);
+  if (co->mc_option_given && co->est.estimator == TOOL_EST_EXACT) {
+    snprintf(msg, sizeof msg, "%s: only the sampled estimators use it (give --estimator mc or sobol)",
+             co->mc_option);
+    return usage_error(msg);
+  }
+  if (co->reference && co->est.estimator != TOOL_EST_EXACT)
+    return usage_error("--estimator: the reference table (--reference, --ref-order) is computed "
+                       "with the exact estimator only (valid: --estimator exact)");
+  if (co->grains && !co->reference)
+    return usage_error("--grains-in-collisions: needs the reference table (give --reference "
+                       "paper|full)");
+  if (co->reference && co->P == 0)
+    co->P = co->N + 1 < SONINE_REFERENCE_PMAX ? co->N + 1 : SONINE_REFERENCE_PMAX;
+  if (tool_phys_finish(ph, msg, sizeof msg) != 0) return usage_error(msg);
+  return 0;
+}
+
+/* ---------------------------------------------------------------------------------------- */
+
+static void report_point(const tool_phys *ph, size_t k, const converge_point *pt) {
+  char where[512];
+  tool_phys_describe(ph, &pt->p, where, sizeof where);
+  char at[600];
+  snprintf(at, sizeof at, "point %zu of %zu%s%s%s", k + 1, ph->npoints, where[0] ? " (" : "",
+           where, where[0] ? ")" : "");
+  if (pt->status != SONINE_SUCCESS) {
+    fprintf(stderr, PROG ": %s: %s (%s)\n", at, pt->why, sonine_strerror(pt->status));
+    return;
+  }
+  if (pt->orders_status == SONINE_ELOSS)
+    fprintf(stderr, PROG ": %s: orders %zu..%zu refused: %s\n", at, pt->o->n_valid + 1,
+            pt->o->N, pt->orders_msg);
+  if (pt->table_status == SONINE_ELOSS)
+    fprintf(stderr, PROG ": %s: reference table: %s\n", at, pt->table_msg);
+  else if (pt->table_status == SONINE_ENOCONV)
+    fprintf(stderr, PROG ": %s: warning: %s\n", at, pt->table_msg);
+}
+
+int main(int argc, char **argv) {
+  sonine_set_error_handler_off();
+  tool_phys ph;
+  tool_phys_init(&ph);
+  converge_opts co = {.N = CONVERGE_ORDER_DEFAULT, .fmt = TOOL_FORMAT_TEXT,
+                      .est = {TOOL_EST_EXACT, CONVERGE_SAMPLES_DEFAULT, CONVERGE_REPLICAS_DEFAULT, 1},
+                      .ref_model = SONINE_REFERENCE_PAPER};
+  int status = parse_options(argc, argv, &ph, &co);
   if (status != 0) {
     tool_phys_free(&ph);
-    return status;
+    return status < 0 ? 0 : status;
   }
 
-  tool_table *t = tool_table_alloc(fmt);
-  if (t == NULL || declare_columns(&ph, (int)order, t) != 0) {
-    fputs(PROG ": out of memory\n", stderr);
-    tool_table_free(t);
-    tool_phys_free(&ph);
-    return EXIT_NUMERIC;
+  const int single_text = ph.npoints == 1 && co.fmt == TOOL_FORMAT_TEXT;
+  tool_table *t = single_text ? NULL : tool_table_alloc(co.fmt);
+  tool_engines *te = tool_engines_alloc(co.N, &co.est);
+  converge_point pt;
+  memset(&pt, 0, sizeof pt);
+  pt.o = tool_orders_alloc(co.N);
+  if (co.reference) pt.tab = sonine_table_alloc(co.N, co.P);
+  tool_buf b;
+  tool_buf_init(&b);
+  int oom = (!single_text && t == NULL) || te == NULL || pt.o == NULL || (co.reference && !pt.tab);
+  if (!oom && t) {
+    if (co.fmt == TOOL_FORMAT_JSON) oom = declare_json(&ph, t) != 0;
+    else if (co.fmt == TOOL_FORMAT_CSV) oom = declare_csv(&co, &ph, t) != 0;
+    else oom = declare_sweep_text(&co, &ph, t) != 0;
   }
-  int failed = 0, oom = 0;
-  for (size_t k = 0; k < ph.npoints; k++) {
-    sonine_params p;
-    sonine_state s;
-    sonine_closed_form cf;
-    converge_orders o;
-    tool_phys_point(&ph, k, &p);
-    oom |= tool_table_row(t) != 0 || tool_phys_record(&p, t) != 0;
-    int st = compute(&p, (int)order, &s, &cf, &o);
-    if (st == SONINE_SUCCESS) {
-      oom |= record_point(t, &s, &cf, &o) != 0;
-      continue;
+  int failed = 0, werr = 0;
+  tool_progress pg;
+  tool_progress_start(&pg, PROG, ph.npoints);
+  for (size_t k = 0; k < ph.npoints && !oom; k++) {
+    tool_phys_point(&ph, k, &pt.p);
+    pt.orders_status = pt.table_status = SONINE_SUCCESS;
+    pt.orders_msg[0] = pt.table_msg[0] = '\0';
+    compute_point(&co, te, &pt);
+    tool_progress_update(&pg, k + 1);
+    if (pt.status != SONINE_SUCCESS || pt.orders_status == SONINE_ELOSS ||
+        pt.table_status == SONINE_ELOSS)
+      failed = 1;
+    tool_progress_end(&pg);
+    report_point(&ph, k, &pt);
+    if (single_text) {
+      if (pt.status != SONINE_SUCCESS) werr = write_single_failure(&ph, &pt, stdout);
+      else if (co.reference) werr = write_single_reference(&ph, &co, &pt, stdout);
+      else werr = write_single_orders(&ph, &co, &pt, stdout);
+      if (werr == 0 && (fflush(stdout) != 0 || ferror(stdout))) werr = -1;
+    } else if (co.fmt == TOOL_FORMAT_JSON) {
+      oom = tool_table_row(t) != 0 || record_json(t, &co, &pt, &b) != 0;
+    } else if (co.fmt == TOOL_FORMAT_CSV) {
+      oom = record_csv(t, &co, &pt) != 0;
+    } else {
+      oom = record_sweep_text(t, &co, &pt) != 0;
     }
-    const char *why = sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(st);
-    char where[512];
-    tool_phys_describe(&ph, &p, where, sizeof where);
-    fprintf(stderr, PROG ": point %zu of %zu%s%s%s: %s (%s)\n", k + 1, ph.npoints,
-            where[0] ? " (" : "", where, where[0] ? ")" : "", why, sonine_strerror(st));
-    oom |= tool_table_set_int(t, "error.status", st) != 0 ||
-           tool_table_set_str(t, "error.message", why) != 0;
-    failed = 1;
   }
-  int werr = oom ? -1 : tool_table_write(t, stdout);
+  tool_progress_end(&pg);
+  if (!oom && t) werr = tool_table_write(t, stdout);
   if (oom) fputs(PROG ": out of memory\n", stderr);
   else if (werr) fputs(PROG ": error writing the output\n", stderr);
+  tool_buf_free(&b);
+  tool_orders_free(pt.o);
+  sonine_table_free(pt.tab);
+  tool_engines_free(te);
   tool_table_free(t);
   tool_phys_free(&ph);
-  return (failed || werr) ? EXIT_NUMERIC : 0;
+  return (failed || werr || oom) ? EXIT_NUMERIC : 0;
 }

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { CELL_EMPTY = 0, CELL_NUM, CELL_INT, CELL_STR };
+enum { CELL_EMPTY = 0, CELL_NUM, CELL_INT, CELL_STR, CELL_RAW };
 
 typedef struct {
   int type;
@@ -20,6 +20,8 @@ typedef struct {
   char *key;
   char *label;
   int text_only;
+  int json_only; /* raw JSON cells: neither CSV nor text shows them */
+  int digits;    /* significant digits of numbers in the text table (0: 6) */
 } column;
 
 typedef struct {
@@ -104,6 +106,8 @@ static int declare(tool_table *t, const char *key, const char *label, int text_o
   t->cols[t->ncols].key = nk;
   t->cols[t->ncols].label = nl;
   t->cols[t->ncols].text_only = text_only;
+  t->cols[t->ncols].json_only = 0;
+  t->cols[t->ncols].digits = 0;
   t->ncols++;
   return 0;
 }
@@ -169,6 +173,24 @@ int tool_table_set_str(tool_table *t, const char *key, const char *value) {
   return 0;
 }
 
+int tool_table_set_raw(tool_table *t, const char *key, const char *json) {
+  cell *c = slot(t, key);
+  if (c == NULL || (c->str = strdup(json)) == NULL) return -1;
+  c->type = CELL_RAW;
+  t->cols[find_column(t, key)].json_only = 1;
+  return 0;
+}
+
+int tool_table_digits(tool_table *t, const char *key, int digits) {
+  long i = find_column(t, key);
+  if (i < 0) {
+    if (tool_table_column(t, key, NULL) != 0) return -1;
+    i = (long)t->ncols - 1;
+  }
+  t->cols[i].digits = digits > 0 && digits <= 17 ? digits : 0;
+  return 0;
+}
+
 int tool_table_note(tool_table *t, const char *fmt, ...) {
   char buf[1024];
   va_list ap;
@@ -201,9 +223,9 @@ static size_t text_width(const char *s) {
   return w;
 }
 
-static void text_cell(const cell *c, char *buf, size_t len) {
+static void text_cell(const cell *c, int digits, char *buf, size_t len) {
   switch (c->type) {
-  case CELL_NUM: snprintf(buf, len, "%.6g", c->num); break;
+  case CELL_NUM: snprintf(buf, len, "%.*g", digits ? digits : 6, c->num); break;
   case CELL_INT: snprintf(buf, len, "%ld", c->integer); break;
   case CELL_STR: snprintf(buf, len, "%s", c->str); break;
   default: snprintf(buf, len, "-"); break;
@@ -225,14 +247,14 @@ static int write_text(const tool_table *t, FILE *out) {
   }
   char buf[1100];
   for (size_t c = 0; c < t->ncols; c++) {
-    if (t->cols[c].label == NULL) continue;
+    if (t->cols[c].label == NULL || t->cols[c].json_only) continue;
     width[c] = text_width(t->cols[c].label);
     for (size_t r = 0; r < t->nrows; r++) {
       const cell *x = get(t, r, c);
       if (x->type == CELL_EMPTY) continue;
       shown[c] = 1;
       if (x->type == CELL_STR) left[c] = 1;
-      text_cell(x, buf, sizeof buf);
+      text_cell(x, t->cols[c].digits, buf, sizeof buf);
       size_t w = text_width(buf);
       if (w > width[c]) width[c] = w;
     }
@@ -257,7 +279,7 @@ static int write_text(const tool_table *t, FILE *out) {
     for (size_t c = 0; c < t->ncols; c++) {
       if (!shown[c]) continue;
       if (!first) fputs("  ", out);
-      text_cell(get(t, r, c), buf, sizeof buf);
+      text_cell(get(t, r, c), t->cols[c].digits, buf, sizeof buf);
       size_t w = text_width(buf);
       if (left[c]) fputs(buf, out), pad(out, c == last ? 0 : width[c] - w);
       else pad(out, width[c] - w), fputs(buf, out);
@@ -287,7 +309,7 @@ static void csv_string(FILE *out, const char *s) {
 static int write_csv(const tool_table *t, FILE *out) {
   int first = 1;
   for (size_t c = 0; c < t->ncols; c++) {
-    if (t->cols[c].text_only) continue;
+    if (t->cols[c].text_only || t->cols[c].json_only) continue;
     if (!first) fputc(',', out);
     csv_string(out, t->cols[c].key);
     first = 0;
@@ -296,7 +318,7 @@ static int write_csv(const tool_table *t, FILE *out) {
   for (size_t r = 0; r < t->nrows; r++) {
     first = 1;
     for (size_t c = 0; c < t->ncols; c++) {
-      if (t->cols[c].text_only) continue;
+      if (t->cols[c].text_only || t->cols[c].json_only) continue;
       if (!first) fputc(',', out);
       first = 0;
       const cell *x = get(t, r, c);
@@ -335,6 +357,7 @@ static void json_value(FILE *out, const cell *x) {
     break;
   case CELL_INT: fprintf(out, "%ld", x->integer); break;
   case CELL_STR: json_string(out, x->str); break;
+  case CELL_RAW: fputs(x->str, out); break;
   default: fputs("null", out); break;
   }
 }

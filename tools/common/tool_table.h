@@ -42,6 +42,14 @@ int tool_table_set_num(tool_table *t, const char *key, double value);
 int tool_table_set_int(tool_table *t, const char *key, long value);
 int tool_table_set_str(tool_table *t, const char *key, const char *value);
 
+/* Set a field of the current row to a JSON value written verbatim (a list or an object built
+ * by the caller); the column becomes JSON-only: CSV and text leave it out. */
+int tool_table_set_raw(tool_table *t, const char *key, const char *json);
+
+/* Significant digits of the column's numbers in the text table (default 6; CSV and JSON always
+ * use %.17g).  Declares the column without a label if it does not exist. */
+int tool_table_digits(tool_table *t, const char *key, int digits);
+
 /* Add a note line printed above a text table (ignored by CSV and JSON). */
 int tool_table_note(tool_table *t, const char *fmt, ...)
 #if defined(__GNUC__)

@@ -1,2 +1,0 @@
-/* Keeps the tool support library non-empty before any shared code exists. */
-typedef int sonine_tool_common_empty;
