@@ -16,6 +16,10 @@ STATE_KEYS = {"T_star", "c", "T0_over_T", "c0", "gamma_star", "gamma0_star",
               "chi", "chi0", "R", "R0"}
 CLOSED_KEYS = {"nu1", "nu2", "nu3", "nu4", "D1", "D2", "lambda1", "lambda2",
                "eps_2", "eps0_2"}
+POINT_KEYS = {"params", "state", "closed_form", "orders", "engine"}
+ORDER_KEYS = {"N", "D_star", "lambda_star", "eps", "eps0"}
+STDERR_KEYS = {k + "_stderr" for k in ("D_star", "lambda_star", "eps", "eps0")}
+ENGINE_KEYS = {"estimator", "N", "n_valid", "cond", "check"}
 
 failures = []
 
@@ -87,6 +91,22 @@ def case_usage_errors():
         (["--Tb-star", "0"], "--Tb-star"),
         (["--phi", "0.9"], "--phi"),
         (["--d", "4"], "--d"),
+        # the engine and reference options
+        (["--order", "41"], "--order"),                 # above SONINE_ENGINE_N_TESTED
+        (["--estimator", "exactly"], "--estimator"),
+        (["--estimator", "mc", "--samples", "1"], "--samples"),
+        (["--estimator", "mc", "--samples", "ten"], "--samples"),
+        (["--estimator", "mc", "--replicas", "1"], "--replicas"),
+        (["--estimator", "sobol", "--seed", "-1"], "--seed"),
+        (["--estimator", "sobol", "--seed", "65536"], "--seed"),
+        (["--samples", "100"], "--samples"),            # exact estimator samples nothing
+        (["--seed", "3"], "--seed"),
+        (["--reference", "linear"], "--reference"),
+        (["--ref-order", "1"], "--ref-order"),
+        (["--ref-order", "17"], "--ref-order"),         # above SONINE_REFERENCE_PMAX
+        (["--ref-order", "3.5"], "--ref-order"),
+        (["--grains-in-collisions"], "--grains-in-collisions"),  # needs a reference table
+        (["--reference", "full", "--estimator", "mc"], "--estimator"),
     ]
     for args, name in cases:
         rc, out, err = run(*args)
@@ -98,8 +118,8 @@ def case_usage_errors():
     # The library's message carries the valid range of a physical value.
     rc, out, err = run("--alpha", "1.5")
     check("(0, 1]" in err, f"alpha=1.5: no valid range in {err.strip()}")
-    rc, out, err = run("--order", "3")
-    check(rc == 2 and "engine" in err, f"--order 3: exit {rc}, {err.strip()}")
+    rc, out, err = run("--order", "41")
+    check("1 <= N <= 40" in err, f"--order 41: no valid range in {err.strip()}")
     finish()
 
 
@@ -112,7 +132,7 @@ def case_numeric_failure():
     data = json.loads(out, parse_constant=reject_constant)
     check(len(data) == 2, f"{len(data)} points, expected 2")
     ok, bad = data
-    check(set(ok) == {"params", "state", "closed_form"}, f"good point keys {set(ok)}")
+    check(set(ok) == POINT_KEYS, f"good point keys {set(ok)}")
     check(set(bad) == {"params", "error"}, f"failed point keys {set(bad)}")
     check(set(bad["params"]) == PARAMS_KEYS, f"failed point params {set(bad['params'])}")
     check(set(bad["error"]) == {"status", "message"}, f"error keys {set(bad['error'])}")
@@ -127,11 +147,14 @@ def case_numeric_failure():
         check(rc == 1, f"{fmt}: exit {rc}, expected 1")
         check(msg in err, f"{fmt}: stderr lacks the message")
         if fmt == "csv":
+            # one row per order of the good point (default N = 10), one for the failed point
             rows = list(csv.DictReader(io.StringIO(out)))
-            check(len(rows) == 2, f"csv: {len(rows)} rows")
-            check(rows[0]["error.message"] == "" and rows[0]["state.T_star"] != "", "csv good row")
-            check(rows[1]["error.message"] == msg and rows[1]["state.T_star"] == ""
-                  and int(rows[1]["error.status"]) == bad["error"]["status"], "csv error row")
+            check(len(rows) == 11, f"csv: {len(rows)} rows")
+            check(all(r["error.message"] == "" and r["state.T_star"] != "" for r in rows[:10]),
+                  "csv good rows")
+            check(rows[10]["error.message"] == msg and rows[10]["state.T_star"] == ""
+                  and rows[10]["N"] == ""
+                  and int(rows[10]["error.status"]) == bad["error"]["status"], "csv error row")
         else:
             check(msg in out, "text table lacks the message")
     finish()
@@ -143,7 +166,7 @@ def case_json_keys():
         data = run_json(*args)
         check(isinstance(data, list) and len(data) >= 1, f"{args}: not a non-empty list")
         for point in data:
-            check(set(point) == {"params", "state", "closed_form"}, f"{args}: keys {set(point)}")
+            check(set(point) == POINT_KEYS, f"{args}: keys {set(point)}")
             for group, keys in (("params", PARAMS_KEYS), ("state", STATE_KEYS),
                                 ("closed_form", CLOSED_KEYS)):
                 got = set(point.get(group, {}))
@@ -214,18 +237,30 @@ def case_csv_json_agree():
     data = run_json(*args)
     rc, out, err = run("--format", "csv", *args)
     check(rc == 0, f"csv exit {rc}")
+    # CSV is long: one row per (point, N), the point's fields repeated on each.
     rows = list(csv.DictReader(io.StringIO(out)))
-    check(len(rows) == len(data) == 4, f"{len(rows)} CSV rows, {len(data)} JSON points")
+    check(len(data) == 4 and len(rows) == 4 * 10, f"{len(rows)} CSV rows, {len(data)} JSON points")
     flat_keys = {f"{g}.{k}" for g, keys in (("params", PARAMS_KEYS), ("state", STATE_KEYS),
                                           ("closed_form", CLOSED_KEYS)) for k in keys}
     header = set(rows[0]) if rows else set()
     check(flat_keys <= header, f"CSV lacks {flat_keys - header}")
-    check(header - flat_keys <= {"error.status", "error.message"}, f"CSV extra {header - flat_keys}")
-    for row, point in zip(rows, data):
+    extra = {"N", "D_star", "lambda_star", "eps", "eps0", "cond", "check", "note",
+             "error.status", "error.message"}
+    check(header - flat_keys == extra, f"CSV extra {header - flat_keys}")
+    for i, row in enumerate(rows):
+        point = data[i // 10]
         for g in ("params", "state", "closed_form"):
             for k, v in point[g].items():
                 check(float(row[f"{g}.{k}"]) == v, f"{g}.{k}: CSV {row[f'{g}.{k}']} JSON {v}")
-        check(row["error.status"] == "" and row["error.message"] == "", "error fields set")
+        order = point["orders"][i % 10]
+        check(int(row["N"]) == order["N"] == i % 10 + 1, f"row {i}: N {row['N']}")
+        for k in ("D_star", "lambda_star", "eps", "eps0"):
+            check(float(row[k]) == order[k], f"row {i}: {k} CSV {row[k]} JSON {order[k]}")
+        for k, v in (("cond", point["engine"]["cond"][i % 10]),
+                     ("check", point["engine"]["check"][i % 10])):
+            check(float(row[k]) == v, f"row {i}: {k}")
+        check(row["error.status"] == "" and row["error.message"] == "" and row["note"] == "",
+              "error fields set")
     finish()
 
 
@@ -295,32 +330,297 @@ def case_c0_zero():
 
 
 def case_text_table():
-    """Text: note lines, one header, one aligned row per point; --order selects the columns."""
+    """Text, one point: note lines (state, closed forms, engine), then a header N, D*, ΔD*, λ*,
+    Δλ*, ε, Δε, ε0-1, Δε0 and one aligned row per order.  A sweep: one row per point with the
+    order-N values and their change from N - 1."""
     rc, out, err = run()
-    check(rc == 0, f"default run exit {rc}: {err.strip()}")
+    check(rc == 0 and err == "", f"default run exit {rc}: {err.strip()}")
+    notes = [l for l in out.splitlines() if l.startswith("#")]
     lines = [l for l in out.splitlines() if not l.startswith("#")]
-    check(len(lines) == 2, f"default run: {len(lines)} non-note lines")
+    check(len(lines) == 11, f"default run: {len(lines)} non-note lines, expected 1 + 10")
     header = lines[0].split()
-    for col in ("T*", "c", "T0/T", "c0", "D*[1]", "λ*[1]", "ε[1]", "ε0[1]-1",
-                "D*[2]", "λ*[2]", "ε[2]", "ε0[2]-1"):
-        check(col in header, f"default header lacks {col}: {header}")
-    check(len(lines[1].split()) == len(header), "row and header widths differ")
+    check(header == ["N", "D*", "ΔD*", "λ*", "Δλ*", "ε", "Δε", "ε0-1", "Δε0"], f"header {header}")
     check(all(line.rstrip() == line for line in out.splitlines()), "trailing blanks")
-    # Right-aligned numeric columns: every line has the same display length.
     check(len({len(line) for line in lines}) == 1, "rows are not aligned")
-    # The text values agree with JSON to the printed 6 digits.
     j = run_json()[0]
-    row = dict(zip(header, lines[1].split()))
-    for col, val in (("T*", j["state"]["T_star"]), ("D*[2]", j["closed_form"]["D2"]),
-                     ("ε0[2]-1", j["closed_form"]["eps0_2"] - 1)):
-        check(float(row[col]) == float(f"{val:.6g}"), f"{col}: text {row[col]} json {val}")
+    check(any(f"T* = {j['state']['T_star']:.10g}" in n for n in notes), "state missing from the notes")
+    check(any(f"D*[2] = {j['closed_form']['D2']:.10g}" in n for n in notes), "closed forms missing")
+    cols = ("D_star", "lambda_star", "eps", "eps0")
+    for k, line in enumerate(lines[1:]):
+        row = line.split()
+        check(len(row) == len(header) and int(row[0]) == k + 1, f"row {k + 1}: {row}")
+        o = j["orders"][k]
+        for c, key in enumerate(cols):
+            want = o[key] - (1 if key == "eps0" else 0)
+            check(float(row[1 + 2 * c]) == float(f"{want:.10g}"), f"N={k + 1} {key}: {row[1 + 2 * c]} vs {want}")
+            if k == 0:
+                check(row[2 + 2 * c] == "-", f"N=1 has a change {row[2 + 2 * c]}")
+            else:
+                d = o[key] - j["orders"][k - 1][key]
+                check(float(row[2 + 2 * c]) == float(f"{d:.3g}"), f"N={k + 1} Δ{key}: {row[2 + 2 * c]} vs {d}")
     rc, out, err = run("--order", "1")
-    check(rc == 0 and "D*[1]" in out and "D*[2]" not in out, "--order 1 columns")
-    # A sweep shows the varying parameters as columns.
-    rc, out, err = run("--alpha", "0.3,0.6", "--mass-ratio", "1,2")
+    lines = [l for l in out.splitlines() if not l.startswith("#")]
+    check(rc == 0 and len(lines) == 2 and lines[1].split()[0] == "1", "--order 1 rows")
+    # A sweep shows the varying parameters, the state and the order-N values as columns.
+    rc, out, err = run("--alpha", "0.3,0.6", "--mass-ratio", "1,2", "--order", "7")
     lines = [l for l in out.splitlines() if not l.startswith("#")]
     check(len(lines) == 5, f"2x2 sweep: {len(lines)} lines")
-    check(lines[0].split()[:3] == ["α", "α0", "m0/m"], f"sweep header {lines[0].split()[:3]}")
+    header = lines[0].split()
+    check(header[:3] == ["α", "α0", "m0/m"], f"sweep header {header[:3]}")
+    for col in ("T*", "c", "T0/T", "c0", "D*[7]", "ΔD*", "λ*[7]", "Δλ*", "ε[7]", "Δε", "ε0[7]-1", "Δε0"):
+        check(col in header, f"sweep header lacks {col}: {header}")
+    data = run_json("--alpha", "0.3,0.6", "--mass-ratio", "1,2", "--order", "7")
+    for line, p in zip(lines[1:], data):
+        row = dict(zip(header, line.split()))
+        check(float(row["D*[7]"]) == float(f"{p['orders'][6]['D_star']:.8g}"), f"sweep D*[7] {row}")
+        d = p["orders"][6]["eps0"] - p["orders"][5]["eps0"]
+        check(float(row["Δε0"]) == float(f"{d:.3g}"), f"sweep Δε0 {row['Δε0']} vs {d}")
+    finish()
+
+
+def case_engine_closed_form():
+    """Orders 1 and 2 of the engine (Gauss quadrature of the collision integrals in the
+    orthonormal Laguerre basis) against the printed algebra of (4.27)-(4.31) with (B14)-(B19):
+    independent routes to the same numbers, over mixtures, d = 2, and every override (which
+    must reach the engine through the state).  1e-12 relative (absolute for ε0 - 1, whose
+    size is ~1e-4): the quadrature is exact for these polynomial degrees, so only rounding
+    separates the routes (measured ≤ 3e-16); a wrong ν or a missed override is O(1e-3) or
+    more."""
+    sets = [
+        ["--alpha", "0.2,0.7,1", "--mass-ratio", "0.1,1,10", "--size-ratio", "0.5,2"],
+        ["--gamma0-star", "0,0.7", "--tau0", "0.8,1.5", "--c0", "-0.05,0.1"],
+        ["--gamma-star", "0.3,2", "--alpha", "0.8"],
+        ["--d", "2", "--R", "1.5", "--R0", "2", "--alpha", "0.4,0.9", "--phi", "0.2,0.4"],
+    ]
+    tol = 1e-12
+    n = 0
+    for args in sets:
+        for p in run_json("--order", "2", *args):
+            cf, o, where = p["closed_form"], p["orders"], p["params"]
+            pairs = [(o[0]["D_star"], cf["D1"]), (o[0]["lambda_star"], cf["lambda1"]),
+                     (o[1]["D_star"], cf["D2"]), (o[1]["lambda_star"], cf["lambda2"]),
+                     (o[1]["eps"], cf["eps_2"])]
+            for a, b in pairs:
+                check(abs(a / b - 1) < tol, f"engine {a!r} vs closed form {b!r} at {where} {args}")
+            check(abs(o[1]["eps0"] - cf["eps0_2"]) < tol,
+                  f"eps0: engine {o[1]['eps0']!r} vs {cf['eps0_2']!r} at {where} {args}")
+            n += 1
+    check(n == 18 + 8 + 2 + 4, f"{n} points")
+    # Control: the overrides change the engine's numbers (so the comparison above sees them).
+    base = run_json("--order", "2")[0]["orders"][1]
+    for opt, val in (("--gamma0-star", "0"), ("--tau0", "1.5"), ("--c0", "0.1"),
+                     ("--gamma-star", "0.3")):
+        o = run_json("--order", "2", opt, val)[0]["orders"][1]
+        check(abs(o["eps0"] - base["eps0"]) > 1e-7 or abs(o["D_star"] / base["D_star"] - 1) > 1e-6,
+              f"{opt} {val} does not reach the engine")
+    finish()
+
+
+def case_engine_elastic():
+    """α = α0 = 1: the reference state is the Maxwellian at T0 = T = T_b, the right-hand sides
+    of the D and λ problems are proportional at every order (fluctuation-dissipation), so
+    ε = ε0 = 1 at every N, not only N = 2.  1e-12: the ratio of two solutions of one linear
+    system, cond ≤ 80, each to a few ulps; any O(1 - α) slip is far larger."""
+    args = ["--alpha", "1", "--Tb-star", "0.5,3", "--mass-ratio", "0.01,1,100",
+            "--size-ratio", "0.5,2", "--order", "20"]
+    data = run_json(*args)
+    check(len(data) == 12, f"{len(data)} points")
+    for p in data:
+        check(len(p["orders"]) == 20, f"{len(p['orders'])} orders at {p['params']}")
+        for o in p["orders"]:
+            check(abs(o["eps"] - 1) < 1e-12 and abs(o["eps0"] - 1) < 1e-12,
+                  f"N={o['N']}: eps = {o['eps']!r}, eps0 = {o['eps0']!r} at {p['params']}")
+    # Control: inelastic collisions break it beyond N = 2 as well.
+    o = run_json("--alpha", "0.5", "--order", "20")[0]["orders"]
+    check(all(abs(x["eps0"] - 1) > 1e-5 for x in o[1:]), "inelastic eps0 = 1 at some N > 1")
+    finish()
+
+
+def case_engine_c0_zero():
+    """--c0 0 makes the intruders' reference Maxwellian (b_p = 0 for p ≥ 1): r_D = r_λ, so
+    D* = τ0 λ* and ε0 = 1 at every order however inelastic.  1e-12 for the same reason as in
+    engine_elastic.  Control: c0 = 0.05 breaks it at N ≥ 2."""
+    data = run_json("--c0", "0", "--alpha", "0.2,0.9", "--mass-ratio", "0.3,3", "--order", "15")
+    check(len(data) == 4, f"{len(data)} points")
+    for p in data:
+        for o in p["orders"]:
+            check(abs(o["eps0"] - 1) < 1e-12, f"N={o['N']}: eps0 - 1 = {o['eps0'] - 1} at {p['params']}")
+    o = run_json("--c0", "0.05", "--order", "15")[0]["orders"]
+    check(all(abs(x["eps0"] - 1) > 1e-4 for x in o[1:]), "c0 = 0.05 gave eps0 = 1")
+    finish()
+
+
+def case_orders_keys():
+    """JSON orders: exactly N entries with exactly the keys N, D_star, lambda_star, eps, eps0
+    (and the *_stderr keys with mc/sobol), N = 1..N in order; engine diagnostics under their
+    own key."""
+    for N, extra in ((10, []), (1, ["--order", "1"]), (25, ["--order", "25"])):
+        for p in run_json(*extra, "--alpha", "0.4,0.8"):
+            o = p["orders"]
+            check(len(o) == N, f"{extra}: {len(o)} orders, expected {N}")
+            check([x["N"] for x in o] == list(range(1, N + 1)), f"{extra}: N values")
+            check(all(set(x) == ORDER_KEYS for x in o), f"{extra}: order keys {set(o[0])}")
+            check(all(isinstance(v, (int, float)) and math.isfinite(v) for x in o for v in x.values()),
+                  f"{extra}: non-finite value")
+            e = p["engine"]
+            check(set(e) == ENGINE_KEYS, f"{extra}: engine keys {set(e)}")
+            check(e["estimator"] == "exact" and e["N"] == N and e["n_valid"] == N
+                  and len(e["cond"]) == N and len(e["check"]) == N, f"{extra}: engine {e}")
+            check(all(c >= 1 for c in e["cond"]), f"{extra}: condition numbers {e['cond']}")
+    p = run_json("--order", "3", "--estimator", "sobol", "--samples", "16", "--replicas", "4")[0]
+    check(len(p["orders"]) == 3 and all(set(x) == ORDER_KEYS | STDERR_KEYS for x in p["orders"]),
+          f"sobol order keys {set(p['orders'][0])}")
+    check(set(p["engine"]) == ENGINE_KEYS | {"samples", "replicas", "seed"}
+          and p["engine"]["estimator"] == "sobol" and p["engine"]["samples"] == 16
+          and p["engine"]["replicas"] == 4, f"sobol engine {p['engine']}")
+    finish()
+
+
+def case_mc_estimator():
+    """The sampled estimators against the exact rule at N = 3: every value within 4 standard
+    errors (R = 16 replicas: the error estimate has 15 degrees of freedom, so a 4σ excursion
+    of one of the ~10 independent comparisons has probability ~1e-2 for a random seed; the
+    seeds here are fixed).  ε[1] and ε0[1] are exact identities of the ratio (ε0[1] = 1), so
+    their errors are rounding: a floor of 1e-14 covers that.  Controls: errors are positive,
+    shrink like 1/√K for pseudo-random samples (4x samples: ratio 0.5; accepted 0.25..0.8,
+    about 2.3 times the ±18% spread of a 15-dof error estimate), Sobol points beat them, and
+    the seed changes the numbers."""
+    exact = run_json("--order", "3")[0]["orders"]
+    keys = ("D_star", "lambda_star", "eps", "eps0")
+    errs = {}
+    for est, seed in (("mc", "1"), ("sobol", "1"), ("mc", "7")):
+        rc, out, err = run("--format", "json", "--order", "3", "--estimator", est, "--samples", "64",
+                           "--replicas", "16", "--seed", seed)
+        check(rc == 0, f"{est}: exit {rc}: {err.strip()}")
+        o = json.loads(out)[0]["orders"]
+        errs[(est, seed)] = o
+        for x, y in zip(o, exact):
+            for k in keys:
+                e = x[k + "_stderr"]
+                check(abs(x[k] - y[k]) <= 4 * e + 1e-14,
+                      f"{est} N={x['N']} {k}: {x[k]!r} vs exact {y[k]!r}, stderr {e!r}")
+            check(x["D_star_stderr"] > 0 and x["lambda_star_stderr"] > 0, f"{est}: zero errors")
+    mc, sob = errs[("mc", "1")], errs[("sobol", "1")]
+    check(all(s["D_star_stderr"] < m["D_star_stderr"] for s, m in zip(sob, mc)), "sobol not better")
+    check(mc[2]["D_star"] != errs[("mc", "7")][2]["D_star"], "the seed has no effect")
+    big = run_json("--order", "3", "--estimator", "mc", "--samples", "256", "--replicas", "16")[0]["orders"]
+    ratio = big[2]["D_star_stderr"] / mc[2]["D_star_stderr"]
+    check(0.25 < ratio < 0.8, f"stderr ratio for 4x samples: {ratio}")
+    finish()
+
+
+def reference_json(*args):
+    return run_json(*args)
+
+
+def case_reference_corner():
+    """The (N, P) table at its corner N = 2, P = 2 with the paper's linearised reference is
+    the paper's state and transport: eps0 there equals closed_form.eps0_2, D*, λ* equal D2,
+    lambda2.  Independent routes: the reference module's moment solver at P = 2 versus the
+    state module's root solve of (3.14)-(3.15) plus the closed forms.  1e-11 (relative; absolute
+    for ε0): both root solves converge to ~1e-15 relative and the transport is well
+    conditioned (measured ≤ 4e-16).  Control: the full reference differs at P = 2 already
+    (the paper drops the c0² terms), by ~1e-9 in ε0."""
+    args = ["--reference", "paper", "--ref-order", "2", "--order", "2", "--alpha", "0.3,0.8",
+            "--mass-ratio", "0.5,3"]
+    data = run_json(*args)
+    check(len(data) == 4, f"{len(data)} points")
+    for p in data:
+        cf, where = p["closed_form"], p["params"]
+        check(set(p) == POINT_KEYS | {"reference", "table", "eps0_best"}, f"keys {set(p)}")
+        corner = [x for x in p["table"] if x["N"] == 2 and x["P"] == 2]
+        check(len(corner) == 1, f"no corner at {where}")
+        c = corner[0]
+        check(abs(c["eps0"] - cf["eps0_2"]) < 1e-11, f"eps0 {c['eps0']!r} vs {cf['eps0_2']!r} at {where}")
+        check(abs(c["D_star"] / cf["D2"] - 1) < 1e-11, f"D* at {where}")
+        check(abs(c["lambda_star"] / cf["lambda2"] - 1) < 1e-11, f"lambda* at {where}")
+    full = run_json("--reference", "full", "--ref-order", "2", "--order", "2")[0]
+    c = [x for x in full["table"] if x["N"] == 2][0]
+    check(abs(c["eps0"] - full["closed_form"]["eps0_2"]) > 1e-10, "full reference equals the paper's")
+    finish()
+
+
+def case_reference_error_bar():
+    """The full-reference best estimate of ε0 - 1 (corner of the table, error from its tail)
+    must cover its difference to the corner of a larger table (N, P) = (6, 7) -> (12, 13).
+    JSON layout: reference{order, a[P+1], b[P+1], T_star, T0_over_T, ...}, table with one entry
+    per (N, P) and the keys N, P, D_star, lambda_star, eps, eps0, eps0_best{value, error}.
+    Control: the error bar is not vacuous, i.e. smaller than the change from N = 2 to 6."""
+    for extra in ([], ["--alpha", "0.3", "--mass-ratio", "2"], ["--alpha", "0.8", "--mass-ratio", "0.2"]):
+        small = run_json("--reference", "full", "--order", "6", "--ref-order", "7", *extra)[0]
+        large = run_json("--reference", "full", "--order", "12", "--ref-order", "13", *extra)[0]
+        r = small["reference"]
+        check(r["order"] == 7 and len(r["a"]) == 8 and len(r["b"]) == 8 and r["a"][0] == 1
+              and r["b"][0] == 1 and r["a"][1] == 0, f"reference {r}")
+        check(r["converging"] is True, f"{extra}: reference not converging")
+        check(abs(r["T_star"] / small["state"]["T_star"] - 1) < 1e-3
+              and abs(r["T0_over_T"] / small["state"]["T0_over_T"] - 1) < 1e-3, "reference T*, T0/T")
+        check(len(small["table"]) == 6 * 6, f"{len(small['table'])} table entries")
+        check(all(set(x) == {"N", "P", "D_star", "lambda_star", "eps", "eps0"} for x in small["table"]),
+              "table keys")
+        b, B = small["eps0_best"], large["eps0_best"]
+        check(set(b) == {"value", "error"}, f"eps0_best keys {set(b)}")
+        diff = abs(b["value"] - B["value"])
+        check(diff <= b["error"], f"{extra}: |best(6,7) - best(12,13)| = {diff:.3g} > error {b['error']:.3g}")
+        t = {(x["N"], x["P"]): x["eps0"] for x in small["table"]}
+        check(b["error"] < abs(t[(6, 7)] - t[(2, 7)]), f"{extra}: error bar {b['error']} is vacuous")
+        check(B["error"] < b["error"], f"{extra}: the larger table is not more precise")
+    finish()
+
+
+def case_refused_orders():
+    """Orders the engine refuses (here τ0 = 0.01: the expansion about a cold intruder
+    Maxwellian is ill-conditioned from order 5 on) are never printed as numbers: exit 1,
+    stderr names them, JSON holds the valid orders and a note, text shows only valid rows,
+    CSV rows of refused orders have no values but a note."""
+    rc, out, err = run("--tau0", "0.01", "--order", "6")
+    check(rc == 1, f"exit {rc}")
+    check("orders 5..6 refused" in err, f"stderr {err.strip()}")
+    rows = [l for l in out.splitlines() if not l.startswith("#")]
+    check(len(rows) == 1 + 4, f"text rows {len(rows)}")
+    check("REFUSED" in out and "nan" not in out.lower(), "text output")
+    data = run_json("--tau0", "0.01", "--order", "6", expect=1)[0]
+    check(len(data["orders"]) == 4 and data["engine"]["n_valid"] == 4, "JSON orders")
+    check(len(data["notes"]) == 1 and "order 5" in data["notes"][0], f"notes {data.get('notes')}")
+    rc, out, err = run("--format", "csv", "--tau0", "0.01", "--order", "6")
+    r = list(csv.DictReader(io.StringIO(out)))
+    check(rc == 1 and len(r) == 6, f"csv rows {len(r)}")
+    check(all(x["D_star"] != "" and x["note"] == "" for x in r[:4]), "csv valid rows")
+    check(all(x["D_star"] == "" and "order 5" in x["note"] for x in r[4:]), "csv refused rows")
+    # Control: the same point at a lower order is accepted.
+    rc, out, err = run("--tau0", "0.01", "--order", "4")
+    check(rc == 0 and err == "", f"--order 4 exit {rc}: {err.strip()}")
+    finish()
+
+
+def case_progress_line():
+    """The progress line appears only when stderr is a terminal and is erased at the end: with
+    a pseudo-terminal as stderr a sweep that takes more than half a second draws it (carriage
+    returns, 'point k of n') and ends with the line blanked; without one nothing is printed."""
+    import os
+    import pty
+    args = [BIN, "--format", "csv", "--alpha", "0.1:1:0.005", "--order", "20"]
+    p = subprocess.run(args, capture_output=True, text=True, timeout=60)
+    check(p.returncode == 0 and p.stderr == "", f"no tty: stderr {p.stderr[:80]!r}")
+    master, slave = pty.openpty()
+    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    chunks = []
+    while True:
+        try:
+            data = os.read(master, 4096)
+        except OSError:
+            break
+        if not data:
+            break
+        chunks.append(data)
+    proc.wait(timeout=60)
+    os.close(master)
+    text = b"".join(chunks).decode("utf-8", "replace")
+    check(proc.returncode == 0, f"tty run exit {proc.returncode}")
+    check("point " in text and " of 181" in text, f"no progress line: {text[:120]!r}")
+    tail = text.rstrip(" ")
+    check(text.endswith("\r") and tail.endswith("\r"), f"progress line not erased: {text[-60:]!r}")
     finish()
 
 
@@ -330,8 +630,10 @@ def case_help_version():
     for opt in ("--d", "--alpha", "--alpha0", "--mass-ratio", "--size-ratio", "--phi",
                 "--Tb-star", "--chi", "--chi0", "--R", "--R0", "--gamma-star",
                 "--gamma0-star", "--tau0", "--c0", "--c", "--order", "--format", "--help",
-                "--version"):
+                "--version", "--estimator", "--samples", "--replicas", "--seed", "--reference",
+                "--ref-order"):
         check(f"  {opt} " in out, f"--help does not document {opt}")
+    check("  --grains-in-collisions\n" in out, "--help does not document --grains-in-collisions")
     rc, out, err = run("--version")
     check(rc == 0 and out.startswith("sonine-converge") and any(ch.isdigit() for ch in out),
           f"--version: {out!r}")
