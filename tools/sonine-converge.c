@@ -277,7 +277,10 @@ static void compute_point(const converge_opts *co, tool_engines *te, converge_po
 /* The reference series' verdict in words. */
 static void reference_verdict(const sonine_table *tab, char *buf, size_t len) {
   const sonine_reference_series *r = tab->reference;
-  if (tab->reference_status == SONINE_SUCCESS)
+  if (tab->reference_status == SONINE_SUCCESS && tab->P_max < 5)
+    snprintf(buf, len, "converging (no envelope ratio below P = 5: judged by the decay of T*, "
+                       "T0/T and the coefficients only)");
+  else if (tab->reference_status == SONINE_SUCCESS)
     snprintf(buf, len, "converging (the last coefficients still decay: envelope ratios a %.3g, b %.3g)",
              r->a_ratio, r->b_ratio);
   else

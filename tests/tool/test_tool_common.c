@@ -7,7 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "tool_buf.h"
 #include "tool_number.h"
+#include "tool_orders.h"
 #include "tool_sweep.h"
 #include "tool_table.h"
 
@@ -150,6 +152,67 @@ START_TEST(test_table_text) {
 }
 END_TEST
 
+START_TEST(test_table_raw_and_digits) {
+  /* A raw cell is JSON-only and written verbatim; digits apply to the text table only. */
+  tool_format fmts[3] = {TOOL_FORMAT_JSON, TOOL_FORMAT_CSV, TOOL_FORMAT_TEXT};
+  const char *want[3] = {"[\n  {\"v\": 0.12345678901234566, \"orders\": [{\"N\": 1}]}\n]\n",
+                         "v\n0.12345678901234566\n",
+                         "          v\n0.123456789\n"}; /* %.10g drops the trailing zero */
+  for (int f = 0; f < 3; f++) {
+    tool_table *t = tool_table_alloc(fmts[f]);
+    ck_assert_ptr_nonnull(t);
+    ck_assert_int_eq(tool_table_column(t, "v", "v"), 0);
+    ck_assert_int_eq(tool_table_digits(t, "v", 10), 0);
+    ck_assert_int_eq(tool_table_row(t), 0);
+    ck_assert_int_eq(tool_table_set_num(t, "v", 0.12345678901234566), 0);
+    ck_assert_int_eq(tool_table_set_raw(t, "orders", "[{\"N\": 1}]"), 0);
+    char *out = render(t);
+    ck_assert_str_eq(out, want[f]);
+    free(out);
+    tool_table_free(t);
+  }
+}
+END_TEST
+
+START_TEST(test_buf_json) {
+  tool_buf b;
+  tool_buf_init(&b);
+  ck_assert_str_eq(tool_buf_text(&b), "");
+  const double x[3] = {0.1, NAN, -INFINITY};
+  tool_buf_json_list(&b, x, 3);
+  tool_buf_printf(&b, " ");
+  tool_buf_json_str(&b, "a\"b\\c\n\x01");
+  ck_assert_str_eq(tool_buf_text(&b), "[0.10000000000000001, null, null] \"a\\\"b\\\\c\\n\\u0001\"");
+  tool_buf_clear(&b);
+  for (int i = 0; i < 1000; i++) tool_buf_printf(&b, "%d,", i % 10); /* growth past the first block */
+  ck_assert_uint_eq(b.len, 2000);
+  ck_assert_int_eq(tool_buf_text(&b)[1998], '9');
+  tool_buf_free(&b);
+}
+END_TEST
+
+START_TEST(test_nested_solve) {
+  /* K = [[2, 1], [1, 3]], r_D = (1, 1/2), r_λ = (1, 0) by hand (Cramer, det = 5):
+   * order 1: x0 = y0 = 1/2; order 2: x0 = (3 - 1/2)/5 = 1/2, y0 = 3/5.  d = 3: √(d/2) = √1.5. */
+  const double K[4] = {2, 1, 1, 3}, rD[2] = {1, 0.5}, rL[2] = {1, 0};
+  double buf[4][2], *v[TOOL_Q_COUNT] = {buf[0], buf[1], buf[2], buf[3]};
+  const double tau0 = 1.25, TT = 0.8, sa = sqrt(1.5);
+  ck_assert_uint_eq(tool_nested_solve(K, 2, 2, rD, rL, 3, tau0, TT, v), 2);
+  const double want[2][2] = {{0.5, 0.5}, {0.5, 0.6}}; /* (x0, y0) per order */
+  for (int n = 0; n < 2; n++) {
+    const double D = tau0 * want[n][0] / sa, L = want[n][1] / sa;
+    /* 1e-15: a 2x2 elimination with pivoting, a few roundings */
+    ck_assert_double_eq_tol(buf[TOOL_Q_D][n], D, 1e-15);
+    ck_assert_double_eq_tol(buf[TOOL_Q_LAMBDA][n], L, 1e-15);
+    ck_assert_double_eq_tol(buf[TOOL_Q_EPS][n], TT * D / L, 1e-15);
+    ck_assert_double_eq_tol(buf[TOOL_Q_EPS0][n], D / (tau0 * L), 1e-15);
+  }
+  /* A singular second block stops the sequence after order 1. */
+  const double S[4] = {1, 2, 2, 4};
+  ck_assert_uint_eq(tool_nested_solve(S, 2, 2, rD, rL, 3, tau0, TT, v), 1);
+}
+END_TEST
+
 START_TEST(test_format_parse) {
   tool_format f;
   ck_assert_int_eq(tool_format_parse("csv", &f), 0);
@@ -169,6 +232,9 @@ int main(void) {
   tcase_add_test(tc, test_table_csv);
   tcase_add_test(tc, test_table_text);
   tcase_add_test(tc, test_format_parse);
+  tcase_add_test(tc, test_table_raw_and_digits);
+  tcase_add_test(tc, test_buf_json);
+  tcase_add_test(tc, test_nested_solve);
   suite_add_tcase(s, tc);
   SRunner *sr = srunner_create(s);
   srunner_run_all(sr, CK_NORMAL);
