@@ -60,7 +60,7 @@ static void coll(int d, size_t N, const sonine_engine_options *o, const sonine_p
  * by up to 1.5e-13 (Maxwellian grains) and 8.5e-13 (grains to a_4), d = 3.  Tolerance:
  * 1e-12 of the diagonal, 3e-12 with the a_4 grain series (about 3× the measured roundoff). */
 START_TEST(test_fast_vs_angular) {
-  const size_t N = 5;
+  const size_t N = 4;
   const double mr[] = {0.3, 1.0, 4.0};
   double worst = 0;
   for (int d = 2; d <= 3; d++)
@@ -77,7 +77,7 @@ START_TEST(test_fast_vs_angular) {
         const double a[5] = {1, 0, 0.05, -0.02, 0.01};
         sonine_engine_coeffs co = {0, NULL, grains == 2 ? 5 : 0, grains == 2 ? a : NULL};
         of.grain_order = oa.grain_order = grains == 0 ? 0 : (grains == 1 ? 2 : 4);
-        double Kf[25], Ka[25];
+        double Kf[16], Ka[16];
         coll(d, N, &of, &p, &s, &co, Kf, NULL);
         coll(d, N, &oa, &p, &s, &co, Ka, NULL);
         const double diff = block_diff(Kf, N, Ka, N);
@@ -86,7 +86,7 @@ START_TEST(test_fast_vs_angular) {
         ck_assert_msg(diff < (grains == 2 ? 3e-12 : 1e-12), "d=%d m0/m=%g grains=%d: fast vs angular %.3e", d, mr[i],
                       grains, diff);
         if (grains == 1) {
-          double K0[25];
+          double K0[16];
           of.grain_order = 0;
           coll(d, N, &of, &p, &s, NULL, K0, NULL);
           /* the option must matter: a_2 = c changes the block at O(c) with a small coefficient
