@@ -1,7 +1,8 @@
 /* Order 1 and 2 of the engine against the paper's closed forms: ν1*…ν4* of (B14)–(B19) read
  * off the numerically integrated collision block, D*[2] (4.27), λ*[2] (4.29), ε0[2] (4.31),
  * the general ε[2], and D*[1], λ*[1], over a grid of mixtures in d = 2 and 3 with τ0 ≠ 1.
- * The engine's block comes from exact Gauss rules on the weak form of J0 (no formula of
+ * The engine's block comes from exact Gauss rules on the weak form of J0, by both the fast
+ * and the angular route (no formula of
  * App. B enters), so agreement to roundoff checks (B14)–(B19) and every normalisation of the
  * engine (basis, FP block, right-hand sides, reduction D* = m0 ν D/(T n0)). */
 #include <check.h>
@@ -38,6 +39,11 @@ START_TEST(test_second_order_grid) {
   for (int d = 2; d <= 3; d++) {
     sonine_engine *e = sonine_engine_alloc(d, 2, NULL);
     sonine_engine *e1 = sonine_engine_alloc(d, 1, NULL);
+    sonine_engine_options oa;
+    sonine_engine_options_default(&oa);
+    oa.method = SONINE_ENGINE_ANGULAR; /* the second exact route must agree as well */
+    sonine_engine *ea = sonine_engine_alloc(d, 2, &oa);
+    ck_assert(ea != NULL);
     sonine_engine_result *r = sonine_engine_result_alloc(2), *r1 = sonine_engine_result_alloc(1);
     ck_assert(e && e1 && r && r1);
     for (int i = 0; i < 5; i++)
@@ -67,12 +73,16 @@ START_TEST(test_second_order_grid) {
             ck_assert_int_eq(sonine_engine_matrix(e, &p, &s, NULL, fp, K, NULL, rD, rL),
                              SONINE_SUCCESS);
             const double a = 0.5 * d;
-            const double nu[4] = {K[0], -sqrt(a + 1.0) * K[1], -K[2] / sqrt(a + 1.0), K[3]};
-            const double ref[4] = {cf.nu1, cf.nu2, cf.nu3, cf.nu4};
-            for (int m = 0; m < 4; m++) {
+            double Ka[4];
+            ck_assert_int_eq(sonine_engine_matrix(ea, &p, &s, NULL, NULL, Ka, NULL, NULL, NULL),
+                             SONINE_SUCCESS);
+            const double nu[8] = {K[0], -sqrt(a + 1.0) * K[1], -K[2] / sqrt(a + 1.0), K[3],
+                                  Ka[0], -sqrt(a + 1.0) * Ka[1], -Ka[2] / sqrt(a + 1.0), Ka[3]};
+            const double ref[8] = {cf.nu1, cf.nu2, cf.nu3, cf.nu4, cf.nu1, cf.nu2, cf.nu3, cf.nu4};
+            for (int m = 0; m < 8; m++) {
               ck_assert_msg(rel(nu[m], ref[m]) < TOL, "d=%d m0/m=%g s0/s=%g a0=%g t0=%g: nu%d* "
                             "engine %.16g closed form %.16g", d, mr[i], sr[j], a0[k], t0[l],
-                            m + 1, nu[m], ref[m]);
+                            m % 4 + 1, nu[m], ref[m]);
               worst = fmax(worst, rel(nu[m], ref[m]));
             }
             /* FP block: γ0* diagonal (1, 3) and 2γ0*(1 − T_b/T0) of (B11) below it */
@@ -101,6 +111,7 @@ START_TEST(test_second_order_grid) {
           }
     sonine_engine_free(e);
     sonine_engine_free(e1);
+    sonine_engine_free(ea);
     sonine_engine_result_free(r);
     sonine_engine_result_free(r1);
   }
