@@ -35,6 +35,7 @@
 #include <stddef.h>
 
 #include "sonine_params.h"
+#include "sonine_reference.h"
 #include "sonine_state.h"
 
 #ifdef __cplusplus
@@ -146,6 +147,15 @@ int sonine_engine_solve(const sonine_engine *e, const sonine_params *p, const so
 int sonine_engine_solve_coeffs(const sonine_engine *e, const sonine_params *p,
                                const sonine_state *s, const sonine_engine_coeffs *coeffs,
                                sonine_engine_result *r);
+
+/* As sonine_engine_solve_coeffs with the reference state ref of sonine_reference_solve():
+ * T*, γ*, τ0, T0*, γ0*, β and the coefficients b_0…b_P (and a_0…a_P for a plan with
+ * grain_order ≥ 2, truncated to grain_order) come from ref; the closures and μ from s (solved
+ * for the same p).  Exceptions: those of sonine_engine_solve_coeffs; SONINE_EINVAL if
+ * ref->d differs from the plan's d. */
+int sonine_engine_solve_reference(const sonine_engine *e, const sonine_params *p,
+                                  const sonine_state *s, const sonine_reference *ref,
+                                  sonine_engine_result *r);
 
 #ifdef __cplusplus
 }
