@@ -52,9 +52,9 @@ int engine_rule_make(engine_rule *r, int type, size_t n, double alpha) {
   case ENGINE_RULE_LEGENDRE11: T = gsl_integration_fixed_legendre; a = -1.0; break;
   default: return SONINE_ERROR(SONINE_EINVAL, "unknown rule type %d", type);
   }
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  /* valid arguments by construction (n ≥ 1, α > −1, b > 0), so GSL reports nothing through
+   * its process-global handler, which the library never touches */
   gsl_integration_fixed_workspace *ws = gsl_integration_fixed_alloc(T, n, a, b, alpha, 0.0);
-  gsl_set_error_handler(old);
   if (!ws) return SONINE_ERROR(SONINE_ENOMEM, "cannot build a %zu-node Gauss rule", n);
   r->x = malloc(n * sizeof *r->x);
   r->w = malloc(n * sizeof *r->w);

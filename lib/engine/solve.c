@@ -251,12 +251,15 @@ int sonine_engine_solve_coeffs(const sonine_engine *e, const sonine_params *p,
     for (size_t j = 0; j < n; j++)
       for (size_t k = 0; k < n; k++) gsl_matrix_set(&m.matrix, j, k, K[j * N + k]);
     int sg;
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    /* GSL's error handler is process-global: never touch it here.  LU_decomp itself does
+     * not fail on a square matrix; a zero pivot (what LU_solve would report through the
+     * handler) is checked first. */
     int lu = gsl_linalg_LU_decomp(&m.matrix, &pv, &sg);
+    for (size_t j = 0; !lu && j < n; j++)
+      if (!(gsl_matrix_get(&m.matrix, j, j) != 0.0)) lu = GSL_ESING;
     gsl_vector_const_view bD = gsl_vector_const_view_array(rD, n), bL = gsl_vector_const_view_array(rL, n);
     if (!lu) lu = gsl_linalg_LU_solve(&m.matrix, &pv, &bD.vector, &xv.vector);
     if (!lu) lu = gsl_linalg_LU_solve(&m.matrix, &pv, &bL.vector, &yv.vector);
-    gsl_set_error_handler(old);
     double D = tau0 * gsl_vector_get(x, 0) / sa, L = gsl_vector_get(y, 0) / sa;
     if (lu || !isfinite(D) || !isfinite(L) || L == 0.0) {
       if (n == 1) {
