@@ -86,7 +86,8 @@ typedef struct {
 typedef struct {
   size_t nb;          /* number of reference intruder coefficients in b (0: b0 = 1, b1 = 0, b2 = c0) */
   const double *b;    /* b_0…b_{nb−1}; later ones are 0.  b_0 must be 1 (normalisation) */
-  size_t na;          /* number of grain coefficients in a (0: a_2 = c of the state, rest 0) */
+  size_t na;          /* number of grain coefficients in a (0: a_2 = c of the state, rest 0);
+                         used only by plans with grain_order ≥ 2, at most grain_order + 1 */
   const double *a;    /* a_0…a_{na−1}; a_0, a_1 are ignored (1 and 0 by definition) */
 } sonine_engine_coeffs;
 
