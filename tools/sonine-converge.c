@@ -663,9 +663,11 @@ static int write_single_reference(const tool_phys *ph, const converge_opts *co,
   const size_t nv = tab->n_valid[tab->P_max - 2];
   if (isfinite(tab->eps0_minus_1))
     fprintf(out, "best estimate: ε0 - 1 = %.10g ± %.2g (corner N = %zu, P = %zu; tail changes "
-                 "along N %.2g, along P %.2g)\n",
+                 "along N %.2g, along P %.2g)%s\n",
             tab->eps0_minus_1, tab->eps0_error, nv, tab->P_max, tab->eps0_change_N,
-            tab->eps0_change_P);
+            tab->eps0_change_P,
+            tab->reference_status == SONINE_SUCCESS
+                ? "" : "; unreliable: the reference series does not converge");
   else
     fputs("best estimate: none (no valid engine order at P_max)\n", out);
   if (!tab->consistent)
@@ -724,7 +726,6 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
   opts[nopt] = (struct option){NULL, 0, NULL, 0};
 
   char msg[1024];
-  int reference_given = 0;
   opterr = 0; /* messages are printed here, in one format */
   int c;
   while ((c = getopt_long(argc, argv, ":hV", opts, NULL)) != -1) {
@@ -782,7 +783,7 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
                  optarg);
         return usage_error(msg);
       }
-      co->reference = reference_given = 1;
+      co->reference = 1;
       break;
     case OPT_REF_ORDER:
       if (parse_size(optarg, "ref-order", 2, SONINE_REFERENCE_PMAX, &co->P, msg, sizeof msg))
@@ -806,7 +807,6 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
       return usage_error(msg);
     }
   }
-  (void)reference_given;
   if (optind < argc) {
     snprintf(msg, sizeof msg, "unexpected argument '%s' (all input is given by options)",
              argv[optind]);
@@ -890,8 +890,11 @@ int main(int argc, char **argv) {
     if (pt.status != SONINE_SUCCESS || pt.orders_status == SONINE_ELOSS ||
         pt.table_status == SONINE_ELOSS)
       failed = 1;
-    tool_progress_end(&pg);
-    report_point(&ph, k, &pt);
+    if (pt.status != SONINE_SUCCESS || pt.orders_status != SONINE_SUCCESS ||
+        pt.table_status != SONINE_SUCCESS) {
+      tool_progress_end(&pg); /* a message of this point: clear the line first */
+      report_point(&ph, k, &pt);
+    }
     if (single_text) {
       if (pt.status != SONINE_SUCCESS) werr = write_single_failure(&ph, &pt, stdout);
       else if (co.reference) werr = write_single_reference(&ph, &co, &pt, stdout);

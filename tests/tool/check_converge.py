@@ -568,6 +568,23 @@ def case_reference_error_bar():
     finish()
 
 
+def case_reference_enoconv():
+    """A reference series that stops converging (α = 0.1 with a weak bath, γ* = 0.001, so
+    T/T_b ≈ 0.006 < 1/2) is a verdict, not a failure: exit 0, a warning on stderr, JSON
+    reference.converging false with the SONINE_ENOCONV verdict, and the text marks the best
+    estimate unreliable.  Control: the default case converges (reference_error_bar)."""
+    args = ["--alpha", "0.1", "--gamma-star", "0.001", "--reference", "full", "--order", "3",
+            "--ref-order", "12"]
+    rc, out, err = run(*args)
+    check(rc == 0, f"exit {rc}")
+    check("warning" in err and "does not converge" in err, f"stderr {err.strip()!r}")
+    check("SONINE_ENOCONV" in out and "unreliable" in out, "text verdict")
+    r = run_json(*args)[0]["reference"]
+    check(r["converging"] is False and r["verdict"].startswith("SONINE_ENOCONV"), f"verdict {r['verdict']}")
+    check(r["T_over_Tb"] < 0.5, f"T/T_b = {r['T_over_Tb']}")
+    finish()
+
+
 def case_refused_orders():
     """Orders the engine refuses (here τ0 = 0.01: the expansion about a cold intruder
     Maxwellian is ill-conditioned from order 5 on) are never printed as numbers: exit 1,
