@@ -21,7 +21,7 @@
 
 #define PROG "sonine-converge"
 
-/* Default Sonine order: enough for 6-7 digits of D*, λ* in the paper's range (docs/cli.md). */
+/* Default Sonine order: D*, λ* of the default case are converged to ~1e-10 there (docs/cli.md). */
 #define CONVERGE_ORDER_DEFAULT 10
 #define CONVERGE_SAMPLES_DEFAULT 1024
 #define CONVERGE_REPLICAS_DEFAULT 8
