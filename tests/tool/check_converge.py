@@ -650,4 +650,20 @@ def case_progress_line():
     finish()
 
 
+def case_help_version():
+    rc, out, err = run("--help")
+    check(rc == 0 and err == "", f"--help exit {rc}")
+    for opt in ("--d", "--alpha", "--alpha0", "--mass-ratio", "--size-ratio", "--phi",
+                "--Tb-star", "--chi", "--chi0", "--R", "--R0", "--gamma-star",
+                "--gamma0-star", "--tau0", "--c0", "--c", "--order", "--format", "--help",
+                "--version", "--estimator", "--samples", "--replicas", "--seed", "--reference",
+                "--ref-order"):
+        check(f"  {opt} " in out, f"--help does not document {opt}")
+    check("  --grains-in-collisions\n" in out, "--help does not document --grains-in-collisions")
+    rc, out, err = run("--version")
+    check(rc == 0 and out.startswith("sonine-converge") and any(ch.isdigit() for ch in out),
+          f"--version: {out!r}")
+    finish()
+
+
 globals()["case_" + sys.argv[2]]()
