@@ -61,11 +61,6 @@ double sonine_table_D_star(const sonine_table *t, size_t N, size_t P);
 double sonine_table_lambda_star(const sonine_table *t, size_t N, size_t P);
 double sonine_table_eps(const sonine_table *t, size_t N, size_t P);
 
-/* The engine state built from a reference solution (T*, τ0, γ*, γ0*, β, c = a_2, c0 = b_2 and
- * the closures of p), so that users can feed the engine themselves. */
-int sonine_table_state_from_reference(const sonine_params *p, const sonine_reference *r,
-                                      sonine_state *s);
-
 #ifdef __cplusplus
 }
 #endif

@@ -80,24 +80,6 @@ START_TEST(test_error_estimate_covers_a_larger_table) {
 }
 END_TEST
 
-START_TEST(test_state_from_reference_round_trip) {
-  /* The engine state built from the P = 2 paper reference equals the state solver's. */
-  sonine_params p;
-  sonine_params_default(&p);
-  sonine_reference r;
-  sonine_state a, b;
-  ck_assert_int_eq(sonine_reference_solve(&p, 2, SONINE_REFERENCE_PAPER, &r), 0);
-  ck_assert_int_eq(sonine_table_state_from_reference(&p, &r, &a), 0);
-  ck_assert_int_eq(sonine_state_solve(&p, &b), 0);
-  ck_assert_double_eq_tol(a.T_star, b.T_star, 1e-13);
-  ck_assert_double_eq_tol(a.tau0, b.tau0, 1e-13);
-  ck_assert_double_eq_tol(a.gamma0_star, b.gamma0_star, 1e-12);
-  ck_assert_double_eq_tol(a.beta, b.beta, 1e-13);
-  ck_assert_double_eq_tol(a.zeta0_star, b.zeta0_star, 1e-12);
-  ck_assert_double_eq_tol(a.c0, b.c0, 1e-14);
-}
-END_TEST
-
 START_TEST(test_bad_sizes) {
   sonine_set_error_handler_off();
   ck_assert_ptr_null(sonine_table_alloc(0, 4));
@@ -123,7 +105,6 @@ int main(void) {
   tcase_add_test(tc, test_corner_2_2_is_the_paper);
   tcase_add_test(tc, test_elastic_every_entry);
   tcase_add_test(tc, test_error_estimate_covers_a_larger_table);
-  tcase_add_test(tc, test_state_from_reference_round_trip);
   tcase_add_test(tc, test_bad_sizes);
   suite_add_tcase(s, tc);
   SRunner *sr = srunner_create(s);

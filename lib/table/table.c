@@ -56,31 +56,6 @@ double sonine_table_D_star(const sonine_table *t, size_t N, size_t P) { return t
 double sonine_table_lambda_star(const sonine_table *t, size_t N, size_t P) { return t ? entry(t, t->lambda_star, N, P) : NAN; }
 double sonine_table_eps(const sonine_table *t, size_t N, size_t P) { return t ? entry(t, t->eps, N, P) : NAN; }
 
-int sonine_table_state_from_reference(const sonine_params *p, const sonine_reference *r,
-                                      sonine_state *s) {
-  if (!p || !r || !s) return SONINE_ERROR(SONINE_EINVAL, "state from reference: NULL argument");
-  sonine_closure_values cv;
-  int st = sonine_closures_eval(p, &cv);
-  if (st) return st;
-  memset(s, 0, sizeof *s);
-  s->T_star = r->T_star;
-  s->c = r->P >= 2 ? r->a[2] : 0.0;
-  s->gamma_star = r->gamma_star;
-  s->delta = r->gamma_star * sqrt(r->T_star);
-  /* the temperature balances (2.11), (3.2) hold exactly at the solution: ζ* from them */
-  s->zeta_star = 2.0 * r->gamma_star * (p->Tb_star / r->T_star - 1.0);
-  s->tau0 = r->tau0;
-  s->T0_star = r->T0_star;
-  s->c0 = r->P >= 2 ? r->b[2] : 0.0;
-  s->gamma0_star = r->gamma0_star;
-  s->zeta0_star = 2.0 * r->gamma0_star * (p->Tb_star / r->T0_star - 1.0);
-  s->beta = r->beta;
-  s->mu = 1.0 / (1.0 + p->mass_ratio);
-  s->closures = cv;
-  s->iterations = r->iterations;
-  return SONINE_SUCCESS;
-}
-
 /* Largest |x_k − x_{k−1}| over the last two steps of a sequence (fewer if it is shorter). */
 static double tail_change(const double *x, size_t n, size_t stride) {
   double m = 0.0;
@@ -116,13 +91,11 @@ int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt
     sonine_engine_result_free(res);
     return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
   }
-  int engine_status = SONINE_SUCCESS;
+  /* closures and μ for the engine; everything else comes from the reference at each P */
+  sonine_state base;
+  int engine_status = sonine_state_solve(p, &base);
   for (size_t P = 2; P <= Pm && !engine_status; P++) {
-    const sonine_reference *r = &t->reference->order[P];
-    sonine_state s;
-    if ((st = sonine_table_state_from_reference(p, r, &s))) { engine_status = st; break; }
-    sonine_engine_coeffs co = {.nb = P + 1, .b = r->b, .na = o.grains_in_collisions ? P + 1 : 0, .a = r->a};
-    st = sonine_engine_solve_coeffs(e, p, &s, &co, res);
+    st = sonine_engine_solve_reference(e, p, &base, &t->reference->order[P], res);
     if (st && st != SONINE_ELOSS) { engine_status = st; break; }
     if (st == SONINE_ELOSS && P == Pm) engine_status = st;
     t->n_valid[P - 2] = res->n_valid;
