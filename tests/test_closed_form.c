@@ -13,6 +13,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "check_run.h"
 #include "sonine.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
@@ -457,9 +458,5 @@ int main(void) {
   tcase_add_test(tc, test_quadrature_of_collision_integrals);
   tcase_add_test(tc, test_bad_arguments);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed ? 1 : 0;
+  return sonine_check_run(s);
 }

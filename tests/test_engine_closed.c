@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "check_run.h"
 #include "sonine.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
@@ -146,9 +147,5 @@ int main(void) {
   tcase_add_test(tc, test_second_order_grid);
   tcase_add_test(tc, test_c0_enters_rhs_only);
   suite_add_tcase(su, tc);
-  SRunner *sr = srunner_create(su);
-  srunner_run_all(sr, CK_NORMAL);
-  int nf = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return nf ? 1 : 0;
+  return sonine_check_run(su);
 }

@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <string.h>
 
+#include "check_run.h"
 #include "sonine.h"
 
 static int handler_calls;
@@ -68,9 +69,5 @@ int main(void) {
   tcase_add_test(tc, test_errors_are_per_thread);
   tcase_add_test(tc, test_version_matches_header);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed ? 1 : 0;
+  return sonine_check_run(s);
 }

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "check_run.h"
 #include "sonine.h"
 
 #define EXPECT_FAIL(call, status, needle)                                              \
@@ -303,9 +304,5 @@ int main(void) {
   tcase_add_test(tc, test_d2_closures_and_missing_drag);
   tcase_add_test(tc, test_callback_closures);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed ? 1 : 0;
+  return sonine_check_run(s);
 }

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "check_run.h"
 #include "sonine.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
@@ -376,9 +377,5 @@ int main(void) {
   tcase_add_test(tc, test_bad_arguments);
   tcase_add_test(tc, test_heavier_intruder_temperature_ordering);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed ? 1 : 0;
+  return sonine_check_run(s);
 }

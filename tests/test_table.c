@@ -4,6 +4,7 @@
 #include <check.h>
 #include <math.h>
 
+#include "check_run.h"
 #include "sonine.h"
 
 START_TEST(test_corner_2_2_is_the_paper) {
@@ -107,9 +108,5 @@ int main(void) {
   tcase_add_test(tc, test_error_estimate_covers_a_larger_table);
   tcase_add_test(tc, test_bad_sizes);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed ? 1 : 0;
+  return sonine_check_run(s);
 }

@@ -6,6 +6,7 @@
 #include <pthread.h>
 #include <string.h>
 
+#include "check_run.h"
 #include "sonine.h"
 
 #define NPOINTS 200
@@ -109,9 +110,5 @@ int main(void) {
   tcase_set_timeout(tc, 60);
   tcase_add_test(tc, test_parallel_equals_serial);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed ? 1 : 0;
+  return sonine_check_run(s);
 }
