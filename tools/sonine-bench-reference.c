@@ -7,25 +7,9 @@
 
 #include "sonine.h"
 #include "sonine_reference.h"
-
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
+#include "tool_bench.h"
 
 #define REPEATS 21
-
-static void report(const char *what, double *t) {
-  qsort(t, REPEATS, sizeof *t, cmp);
-  printf("%-44s median %8.2f ms   min %8.2f   max %8.2f\n", what, 1e3 * t[REPEATS / 2], 1e3 * t[0],
-         1e3 * t[REPEATS - 1]);
-}
 
 int main(void) {
   sonine_params p;
@@ -36,23 +20,23 @@ int main(void) {
   sonine_reference_series *s = malloc(sizeof *s);
   if (!s) return 1;
   for (int i = 0; i < REPEATS; i++) {
-    const double t0 = now();
+    const double t0 = tool_bench_now();
     if (sonine_reference_collision_tensor(3, 0.5, 2.0 / 3.0, 0.5, 1.0, 10, 10, 10, K)) return 1;
-    t[i] = now() - t0;
+    t[i] = tool_bench_now() - t0;
   }
-  report("collision tensor, P = Q = R = 10", t);
+  tool_bench_report("collision tensor, P = Q = R = 10", t, REPEATS);
   for (int i = 0; i < REPEATS; i++) {
-    const double t0 = now();
+    const double t0 = tool_bench_now();
     if (sonine_reference_solve(&p, 10, SONINE_REFERENCE_FULL, &r)) return 1;
-    t[i] = now() - t0;
+    t[i] = tool_bench_now() - t0;
   }
-  report("full reference state, P = 10 (target 100)", t);
+  tool_bench_report("full reference state, P = 10 (target 100 ms)", t, REPEATS);
   for (int i = 0; i < REPEATS; i++) {
-    const double t0 = now();
+    const double t0 = tool_bench_now();
     if (sonine_reference_series_solve(&p, 10, SONINE_REFERENCE_FULL, s)) return 1;
-    t[i] = now() - t0;
+    t[i] = tool_bench_now() - t0;
   }
-  report("convergence series, P = 2..10", t);
+  tool_bench_report("convergence series, P = 2..10", t, REPEATS);
   printf("default case, P = 10: T* = %.12f  T0/T = %.12f  c = %.6e  c0 = %.6e\n", r.T_star, r.tau0,
          r.a[2], r.b[2]);
   free(s);

@@ -13,34 +13,18 @@
 #include <time.h>
 
 #include "sonine.h"
-
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static void report(const char *what, double *t, int n) {
-  qsort(t, n, sizeof *t, cmp);
-  printf("%-52s median %9.3f ms   min %9.3f   max %9.3f\n", what, 1e3 * t[n / 2], 1e3 * t[0],
-         1e3 * t[n - 1]);
-}
+#include "tool_bench.h"
 
 static int table(size_t N, const sonine_engine_options *o, int with_plan, const sonine_engine *e,
                  const sonine_params *p, const sonine_state *s, double *dt) {
-  const double t0 = now();
+  const double t0 = tool_bench_now();
   sonine_engine *own = with_plan ? sonine_engine_alloc(3, N, o) : NULL;
   const sonine_engine *use = with_plan ? own : e;
   sonine_engine_result *r = sonine_engine_result_alloc(N);
   int st = (use && r) ? sonine_engine_solve(use, p, s, r) : SONINE_ENOMEM;
   sonine_engine_result_free(r);
   sonine_engine_free(own);
-  *dt = now() - t0;
+  *dt = tool_bench_now() - t0;
   return st;
 }
 
@@ -69,22 +53,22 @@ int main(int argc, char **argv) {
     const size_t N = Ns[k];
     char what[96];
     for (int i = 0; i < reps; i++) {
-      const double t0 = now();
+      const double t0 = tool_bench_now();
       sonine_engine *e = sonine_engine_alloc(3, N, &o);
-      t[i] = now() - t0;
+      t[i] = tool_bench_now() - t0;
       sonine_engine_free(e);
     }
     snprintf(what, sizeof what, "plan creation, N = %zu", N);
-    report(what, t, reps);
+    tool_bench_report(what, t, reps);
     for (int i = 0; i < reps; i++)
       if (table(N, &o, 1, NULL, &p, &s, &t[i])) return 1;
     snprintf(what, sizeof what, "table N = 1..%zu including plan creation", N);
-    report(what, t, reps);
+    tool_bench_report(what, t, reps);
     sonine_engine *e = sonine_engine_alloc(3, N, &o);
     for (int i = 0; i < reps; i++)
       if (table(N, &o, 0, e, &p, &s, &t[i])) return 1;
     snprintf(what, sizeof what, "table N = 1..%zu, plan reused", N);
-    report(what, t, reps);
+    tool_bench_report(what, t, reps);
     sonine_engine_free(e);
   }
 
@@ -94,7 +78,7 @@ int main(int argc, char **argv) {
   const int sweep_reps = reps < 5 ? reps : 5;
   double eps0_min = 1, eps0_max = -1;
   for (int i = 0; i < sweep_reps; i++) {
-    const double t0 = now();
+    const double t0 = tool_bench_now();
     for (int k = 0; k < 100; k++) {
       sonine_params q = p;
       q.alpha = q.alpha0 = k == 99 ? 1.0 : 0.1 + 0.9 * k / 99.0;
@@ -103,9 +87,9 @@ int main(int argc, char **argv) {
       if (r->eps0[9] < eps0_min) eps0_min = r->eps0[9];
       if (r->eps0[9] > eps0_max) eps0_max = r->eps0[9];
     }
-    t[i] = now() - t0;
+    t[i] = tool_bench_now() - t0;
   }
-  report("alpha sweep, 100 points, N = 10 (state + engine)", t, sweep_reps);
+  tool_bench_report("alpha sweep, 100 points, N = 10 (state + engine)", t, sweep_reps);
   printf("  (eps0[10] over the sweep: %.8f .. %.8f)\n", eps0_min, eps0_max);
   sonine_engine_free(e);
   sonine_engine_result_free(r);

@@ -1,0 +1,14 @@
+/* Timing for the benchmark programs: a monotonic clock and a median/min/max report, since the
+ * machines are noisy and single timings mean little. */
+#ifndef SONINE_TOOL_BENCH_H
+#define SONINE_TOOL_BENCH_H
+
+#include <stddef.h>
+
+/* Seconds on a monotonic clock. */
+double tool_bench_now(void);
+
+/* Sort t[0..n) and print "what  median … ms  min …  max …" on stdout. */
+void tool_bench_report(const char *what, double *t, size_t n);
+
+#endif
