@@ -4,31 +4,18 @@
 
 #include "sonine_closed_form.h"
 #include "sonine_errno.h"
+#include "core/mixture_args.h"
 
 int sonine_collision_frequencies(int d, double mu, double beta, double alpha0, double tau0,
                                  double sigma_ratio_pow, double chi_ratio, double nu[4]) {
   if (!nu) return SONINE_ERROR(SONINE_EINVAL, "output pointer nu is NULL");
-  if (d != 2 && d != 3) return SONINE_ERROR(SONINE_EDIM, "d = %d is outside its valid range {2, 3}", d);
-  if (!(isfinite(mu) && isfinite(beta) && isfinite(alpha0) && isfinite(tau0) &&
-        isfinite(sigma_ratio_pow) && isfinite(chi_ratio)))
-    return SONINE_ERROR(SONINE_ENONFINITE,
-                        "collision-frequency arguments not finite: mu = %g, beta = %g, "
-                        "alpha0 = %g, tau0 = %g, sigma_ratio_pow = %g, chi_ratio = %g",
-                        mu, beta, alpha0, tau0, sigma_ratio_pow, chi_ratio);
-  if (!(mu > 0.0 && mu <= 1.0))
-    return SONINE_ERROR(SONINE_EDOM, "mu = %g is outside its valid range (0, 1]", mu);
-  if (!(beta > 0.0))
-    return SONINE_ERROR(SONINE_EDOM, "beta = %g is outside its valid range (0, inf)", beta);
-  if (!(alpha0 > 0.0 && alpha0 <= 1.0))
-    return SONINE_ERROR(SONINE_EDOM, "alpha0 = %g is outside its valid range (0, 1]", alpha0);
+  int st = sonine_internal_check_mixture("collision-frequency", d, mu, beta, alpha0,
+                                         sigma_ratio_pow, chi_ratio);
+  if (st) return st;
+  if (!isfinite(tau0))
+    return SONINE_ERROR(SONINE_ENONFINITE, "collision-frequency argument tau0 = %g is not finite", tau0);
   if (!(tau0 > 0.0))
     return SONINE_ERROR(SONINE_EDOM, "tau0 = %g is outside its valid range (0, inf)", tau0);
-  if (!(sigma_ratio_pow > 0.0))
-    return SONINE_ERROR(SONINE_EDOM, "sigma_ratio_pow = %g is outside its valid range (0, inf)",
-                        sigma_ratio_pow);
-  if (!(chi_ratio > 0.0))
-    return SONINE_ERROR(SONINE_EDOM, "chi_ratio = %g is outside its valid range (0, inf)",
-                        chi_ratio);
 
   const double a = alpha0, b = beta, b1 = 1.0 + beta;
   const double mu0 = 1.0 - mu;
