@@ -185,8 +185,18 @@ static double cond_leading(const double *K, size_t N, size_t n, gsl_matrix *U, g
   gsl_matrix_view v = gsl_matrix_submatrix(V, 0, 0, n, n);
   gsl_vector_view sv = gsl_vector_subvector(S, 0, n);
   gsl_vector_view wv = gsl_vector_subvector(work, 0, n);
+  /* GSL's SVD reports non-convergence through the process-global handler (abort by default):
+   * feed it only finite entries scaled to max |K| = 1, which removes the overflow that makes
+   * it fail on huge closures; the condition number does not depend on the scale. */
+  double kmax = 0.0;
   for (size_t j = 0; j < n; j++)
-    for (size_t k = 0; k < n; k++) gsl_matrix_set(&u.matrix, j, k, K[j * N + k]);
+    for (size_t k = 0; k < n; k++) {
+      if (!isfinite(K[j * N + k])) return INFINITY;
+      kmax = fmax(kmax, fabs(K[j * N + k]));
+    }
+  if (!(kmax > 0.0)) return INFINITY;
+  for (size_t j = 0; j < n; j++)
+    for (size_t k = 0; k < n; k++) gsl_matrix_set(&u.matrix, j, k, K[j * N + k] / kmax);
   if (gsl_linalg_SV_decomp(&u.matrix, &v.matrix, &sv.vector, &wv.vector)) return INFINITY;
   const double smax = gsl_vector_get(&sv.vector, 0), smin = gsl_vector_get(&sv.vector, n - 1);
   return smin > 0.0 ? smax / smin : INFINITY;

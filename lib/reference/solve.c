@@ -7,7 +7,6 @@
  *   (1/n) ∫ ψ_p FP[f] = γ [ 2p h_p a_p − 2(1 − T_b/T)(p+α) h_{p−1} a_{p−1} ],
  * h_p the norm of L_p.  p = 1 is d γ (T_b/T − 1), so p = 1 of the system is (2.11). */
 #include <gsl/gsl_linalg.h>
-#include <gsl/gsl_roots.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,6 +15,7 @@
 #include "reference_internal.h"
 #include "sonine_errno.h"
 #include "sonine_reference.h"
+#include "state/state_internal.h"
 
 #define KIDX(K, R1, Q1, p, q, r) (K)[((p) * (Q1) + (q)) * (R1) + (r)]
 
@@ -76,6 +76,19 @@ static void grain_residual(const grain_problem *g, const double *a, double T, do
   }
 }
 
+/* LU solve that never reaches GSL's process-global error handler (which aborts by default):
+ * a zero or non-finite pivot is reported here instead of by gsl_linalg_LU_solve. */
+static int lu_solve_checked(gsl_matrix *A, gsl_permutation *perm, const gsl_vector *b, gsl_vector *x) {
+  int signum;
+  for (size_t i = 0; i < A->size1; i++)
+    for (size_t j = 0; j < A->size2; j++)
+      if (!isfinite(gsl_matrix_get(A, i, j))) return 1;
+  if (gsl_linalg_LU_decomp(A, perm, &signum)) return 1;
+  for (size_t i = 0; i < A->size1; i++)
+    if (!(gsl_matrix_get(A, i, i) != 0.0)) return 1;
+  return gsl_linalg_LU_solve(A, perm, b, x) != 0;
+}
+
 static double max_abs(const double *v, size_t n) {
   double m = 0.0;
   for (size_t i = 0; i < n; i++) m = fmax(m, fabs(v[i]));
@@ -91,7 +104,7 @@ static int grain_newton(const grain_problem *g, double *a, double *T, int *iters
   double *Rt = Rv + P, *du = Rt + P, *J = du + P;
   double at[SONINE_REFERENCE_PMAX + 1];
   gsl_permutation *perm = gsl_permutation_alloc(P);
-  int status = SONINE_EMAXITER, signum;
+  int status = SONINE_EMAXITER;
   const double c_fixed = a[2];
   for (int it = 0; it < 60; it++) {
     grain_residual(g, a, *T, Rv, J);
@@ -105,7 +118,7 @@ static int grain_newton(const grain_problem *g, double *a, double *T, int *iters
     if (r0 < 1e-15) { status = SONINE_SUCCESS; break; }
     gsl_matrix_view Jm = gsl_matrix_view_array(J, P, P);
     gsl_vector_view bv = gsl_vector_view_array(Rv, P), xv = gsl_vector_view_array(du, P);
-    if (gsl_linalg_LU_decomp(&Jm.matrix, perm, &signum) || gsl_linalg_LU_solve(&Jm.matrix, perm, &bv.vector, &xv.vector)) {
+    if (lu_solve_checked(&Jm.matrix, perm, &bv.vector, &xv.vector)) {
       status = SONINE_ERROR(SONINE_ESING, "reference state (grains, P = %zu): singular Newton matrix", P);
       break;
     }
@@ -190,8 +203,7 @@ static double intruder_balance(double log_tau0, void *vp) {
     gsl_matrix_view Am = gsl_matrix_view_array(ip->A, m, m);
     gsl_vector_view bv = gsl_vector_view_array(rhs, m), xv = gsl_vector_view_array(x, m);
     gsl_permutation *perm = gsl_permutation_alloc(m);
-    int signum;
-    int bad = gsl_linalg_LU_decomp(&Am.matrix, perm, &signum) || gsl_linalg_LU_solve(&Am.matrix, perm, &bv.vector, &xv.vector);
+    int bad = lu_solve_checked(&Am.matrix, perm, &bv.vector, &xv.vector);
     gsl_permutation_free(perm);
     if (bad) { ip->status = SONINE_ESING; return NAN; }
     for (size_t q = 2; q <= P; q++) ip->b[q] = x[q - 2];
@@ -240,20 +252,13 @@ static int intruder_solve(intruder_problem *ip, int tau0_fixed, double tau0_in, 
   if (ip->status) return SONINE_ERROR(ip->status, "reference state (intruders, P = %zu): moment system failed", ip->P);
   if (!(flo * fhi <= 0))
     return SONINE_ERROR(SONINE_ENOROOT, "reference state (intruders, P = %zu): temperature ratio not bracketed", ip->P);
-  gsl_function F = {intruder_balance, ip};
-  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  gsl_root_fsolver_set(s, &F, lo, hi);
-  int status = GSL_CONTINUE, it = 0;
-  while (status == GSL_CONTINUE && it < 100) {
-    it++;
-    gsl_root_fsolver_iterate(s);
-    status = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 1e-15, 0.0);
-  }
-  const double x = gsl_root_fsolver_root(s);
-  gsl_root_fsolver_free(s);
+  double x = 0.0;
+  int it = 0;
+  const int st = sonine_internal_brent(intruder_balance, ip, lo, hi, flo, fhi, 1e-15, 0.0, &x, &it);
   *iters = it;
-  if (status != GSL_SUCCESS)
-    return SONINE_ERROR(SONINE_EMAXITER, "reference state (intruders, P = %zu): root of the temperature balance did not converge", ip->P);
+  if (st || ip->status)
+    return SONINE_ERROR(st == SONINE_EMAXITER ? SONINE_EMAXITER : SONINE_ENOROOT,
+                        "reference state (intruders, P = %zu): root of the temperature balance not found", ip->P);
   *res_out = fabs(intruder_balance(x, ip)); /* also leaves b at the root */
   *tau0_out = exp(x);
   return ip->status ? SONINE_ERROR(ip->status, "reference state (intruders, P = %zu): moment system failed", ip->P)
@@ -333,19 +338,12 @@ static int grain_start(const grain_problem *g, double *T) {
   if (KIDX(g->K, g->P + 1, g->P + 1, 1, 0, 0) <= 0.0) { *T = g->Tb; return SONINE_SUCCESS; }
   double lo = log(g->Tb) - 1.0, hi = log(g->Tb);
   for (int k = 0; k < 200 && maxwell_balance(lo, (void *)g) < 0; k++) lo -= 1.0;
-  gsl_function F = {maxwell_balance, (void *)g};
-  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  if (gsl_root_fsolver_set(s, &F, lo, hi)) {
-    gsl_root_fsolver_free(s);
+  double x = hi;
+  int it = 0;
+  if (sonine_internal_brent(maxwell_balance, (void *)g, lo, hi, maxwell_balance(lo, (void *)g),
+                            maxwell_balance(hi, (void *)g), 1e-14, 0.0, &x, &it))
     return SONINE_ERROR(SONINE_ENOROOT, "reference state: grain temperature not bracketed");
-  }
-  int status = GSL_CONTINUE;
-  for (int it = 0; it < 200 && status == GSL_CONTINUE; it++) {
-    gsl_root_fsolver_iterate(s);
-    status = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 1e-14, 0.0);
-  }
-  *T = exp(gsl_root_fsolver_root(s));
-  gsl_root_fsolver_free(s);
+  *T = exp(x);
   return SONINE_SUCCESS;
 }
 
