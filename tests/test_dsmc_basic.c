@@ -4,6 +4,7 @@
  * run itself), so a correct code fails with probability ~1e-4 per check and a fixed seed
  * makes the outcome reproducible. */
 #include <check.h>
+#include "check_run.h"
 #include <math.h>
 #include <stdlib.h>
 
@@ -315,9 +316,5 @@ static Suite *suite(void) {
 }
 
 int main(void) {
-  SRunner *sr = srunner_create(suite());
-  srunner_run_all(sr, CK_NORMAL);
-  const int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return sonine_check_run(suite());
 }

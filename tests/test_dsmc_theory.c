@@ -7,6 +7,7 @@
  * coefficients (second Sonine; the long runs put DSMC within 0.3 % of D*[2] and λ*[2]).
  * Also checks the field response is linear. */
 #include <check.h>
+#include "check_run.h"
 #include <stdlib.h>
 
 #include "dsmc_check.h"
@@ -68,9 +69,5 @@ int main(void) {
   tcase_add_test(tc, test_default_case);
   tcase_add_test(tc, test_2d_case);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  const int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return sonine_check_run(s);
 }

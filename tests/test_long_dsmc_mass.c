@@ -5,6 +5,7 @@
  * ~0.15 % is the O(Δt²) step error at Δt = 0.05), and the open
  * question of the paper's §3: with γ0 from (2.27), T0/T < 1 for m0/m = 2 (and > 1 for 0.5). */
 #include <check.h>
+#include "check_run.h"
 #include <stdlib.h>
 
 #include "dsmc_check.h"
@@ -41,9 +42,5 @@ int main(void) {
   tcase_set_timeout(tc, 3600);
   tcase_add_loop_test(tc, test_mass_ratio, 0, 3);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  const int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return sonine_check_run(s);
 }
