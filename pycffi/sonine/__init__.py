@@ -1,0 +1,25 @@
+"""sonine: kinetic theory of intruders in granular suspensions (Python interface).
+
+The steady state of grains and intruders, the intruders' diffusion and mobility in a Sonine
+expansion, and the Einstein ratios, after Gomez Gonzalez & Garzo, "Mobility and diffusion of
+intruders in granular suspensions. Einstein relation".  Every function takes the parameters
+as keyword arguments (numpy arrays broadcast together) and returns a dict of arrays::
+
+    import numpy as np, sonine
+    r = sonine.converge(alpha=np.linspace(0.2, 1, 81), mass_ratio=[[0.5], [1], [2]], order=2)
+    r["orders"]["D_star"].shape      # (3, 81, 2): broadcast shape + Sonine order
+
+Errors of the C library raise ParameterError (a ValueError) for bad input and NumericalError
+(a RuntimeError) for numerical failure, with the library's message.
+"""
+from ._api import closed_form, converge, max_order, state, transport_ratio
+from ._errors import (CancelledError, NumericalError, OutOfMemoryError, ParameterError,
+                      SonineError)
+from ._sonine import ffi as _ffi
+from ._sonine import lib as _lib
+
+__version__ = _ffi.string(_lib.sonine_version()).decode()
+
+__all__ = ["state", "closed_form", "transport_ratio", "converge", "max_order",
+           "SonineError", "ParameterError", "NumericalError", "OutOfMemoryError",
+           "CancelledError", "__version__"]

@@ -1,0 +1,105 @@
+"""The public functions: state, closed_form, transport_ratio, converge."""
+import numpy as np
+
+from ._core import (CLOSED_KEYS, ORDER_KEYS, PARAM_KEYS, RATIO_KEYS, STATE_KEYS, evaluate,
+                    to_mapping)
+from ._sonine import lib
+
+_TOOL_CLOSED_KEYS = CLOSED_KEYS[:10]  # the tool's JSON leaves out eps_1, eps0_1 (eps0_1 = 1)
+
+_PARAMS_DOC = """
+    Parameters (keyword only; each a scalar or an array, all broadcast together)
+    ----------
+    d : int, dimension 2 or 3 (default 3)
+    alpha : grain-grain coefficient of restitution in (0, 1] (default 0.5)
+    alpha0 : intruder-grain coefficient of restitution (default None: same as alpha)
+    mass_ratio : m0/m > 0 (default 0.5)
+    size_ratio : sigma0/sigma > 0 (default 1)
+    phi : solid fraction of the grains (default 0.1)
+    Tb_star : reduced bath temperature T_b* > 0 (default 1)
+    chi, chi0, R, R0 : closures as plain values, or None for the library's default
+        (d = 3: Carnahan-Starling chi, the paper's R, chi0, R0; d = 2 has no default R, R0)
+    gamma_star, gamma0_star, tau0, c0, c : overrides of derived quantities, None to solve
+    errors : "raise" (default) raises at the first failing point; "nan" fills failing points
+        with NaN and adds an integer array "status" (0 = success) to the result
+"""
+
+
+def _add_status(result, out, errors):
+    if errors == "nan":
+        result["status"] = out["status"]
+    return result
+
+
+def state(*, errors="raise", **params):
+    """Steady homogeneous state of grains and intruders.
+
+    Returns a dict with T_star, c, T0_over_T, c0, gamma_star, gamma0_star, chi, chi0, R, R0,
+    each an array of the broadcast shape of the parameters.
+    """
+    _, out = evaluate(params, state=True, errors=errors)
+    return _add_status(to_mapping(STATE_KEYS, out["state"]), out, errors)
+
+
+def closed_form(*, errors="raise", **params):
+    """The paper's closed-form transport quantities at the solved steady state.
+
+    Returns a dict with nu1..nu4, D1, D2, lambda1, lambda2, eps_2, eps0_2 (as in the tool's
+    JSON) and eps_1, eps0_1, each an array of the broadcast shape.
+    """
+    _, out = evaluate(params, closed=True, errors=errors)
+    return _add_status(to_mapping(CLOSED_KEYS, out["closed"]), out, errors)
+
+
+def transport_ratio(*, order=2, errors="raise", **params):
+    """D(alpha)/D(1) and lambda(alpha)/lambda(1) of the paper's Figs. 5-6 at Sonine order 1 or 2.
+
+    The elastic reference sets alpha = alpha0 = 1 and keeps every other parameter (m, m0,
+    sigma, sigma0, n, n0, the gas viscosity and T_b); each order is normalised by its own
+    elastic value.  Returns a dict with D_ratio, lambda_ratio.
+    """
+    order = _check_order(order, 2)
+    _, out = evaluate(params, ratio_order=order, errors=errors)
+    return _add_status(to_mapping(RATIO_KEYS, out["ratio"]), out, errors)
+
+
+def max_order():
+    """Highest Sonine order that :func:`converge` can compute with this build."""
+    return int(lib.sonine_py_max_order())
+
+
+def _check_order(order, highest):
+    try:
+        ok = int(order) == order
+    except (TypeError, ValueError, OverflowError):
+        ok = False
+    if not ok or not 1 <= int(order) <= highest:
+        from ._errors import error_from_status
+        raise error_from_status(lib.SONINE_EDOM, "order = %r is outside its valid range [1, %d]"
+                                % (order, highest))
+    return int(order)
+
+
+def converge(*, order=2, errors="raise", **params):
+    """Transport coefficients at Sonine orders 1..order, with the state they rest on.
+
+    Returns a dict with the keys of the JSON of the tool sonine-converge:
+      params      d, phi, Tb_star, alpha, alpha0, mass_ratio, size_ratio (broadcast shape)
+      state       T_star, c, T0_over_T, c0, gamma_star, gamma0_star, chi, chi0, R, R0
+      closed_form nu1..nu4, D1, D2, lambda1, lambda2, eps_2, eps0_2
+      orders      N (1..order) and D_star, lambda_star, eps, eps0 of shape
+                  broadcast shape + (order,): the Sonine order is the last axis.
+    """
+    order = _check_order(order, max_order())
+    points, out = evaluate(params, state=True, closed=True, order=order, errors=errors)
+    result = {
+        "params": to_mapping(PARAM_KEYS, [points.full(k) for k in PARAM_KEYS]),
+        "state": to_mapping(STATE_KEYS, out["state"]),
+        "closed_form": to_mapping(_TOOL_CLOSED_KEYS, out["closed"][:10]),
+        "orders": dict(N=np.arange(1, order + 1), **to_mapping(ORDER_KEYS, out["orders"])),
+    }
+    return _add_status(result, out, errors)
+
+
+for _f in (state, closed_form, transport_ratio, converge):
+    _f.__doc__ += _PARAMS_DOC

@@ -1,0 +1,195 @@
+"""Vectorised evaluation: numpy broadcasting in Python, the loop over points in C.
+
+Every public function takes the model's parameters as keyword arguments; each may be a scalar
+or an array, and all are broadcast together as numpy does.  The points go to the C function
+``sonine_py_eval`` in chunks (one foreign call per chunk, made without the GIL); the chunks
+keep a long sweep responsive to Ctrl-C and let other Python threads run.
+"""
+import numpy as np
+
+from ._errors import error_from_status
+from ._sonine import ffi, lib
+
+# Order of the double-valued fields in sonine_py_points.f (enum in src/sonine_py.h).
+FIELDS = ("alpha", "alpha0", "mass_ratio", "size_ratio", "phi", "Tb_star",
+          "chi", "chi0", "R", "R0", "gamma_star", "gamma0_star", "tau0", "c0", "c")
+assert len(FIELDS) == lib.SONINE_PY_NFIELDS
+
+DEFAULTS = dict(d=3, alpha=0.5, alpha0=None, mass_ratio=0.5, size_ratio=1.0, phi=0.1,
+                Tb_star=1.0, chi=None, chi0=None, R=None, R0=None, gamma_star=None,
+                gamma0_star=None, tau0=None, c0=None, c=None)
+
+STATE_KEYS = ("T_star", "c", "T0_over_T", "c0", "gamma_star", "gamma0_star",
+              "chi", "chi0", "R", "R0")
+CLOSED_KEYS = ("nu1", "nu2", "nu3", "nu4", "D1", "D2", "lambda1", "lambda2", "eps_2",
+               "eps0_2", "eps_1", "eps0_1")
+ORDER_KEYS = ("D_star", "lambda_star", "eps", "eps0")
+RATIO_KEYS = ("D_ratio", "lambda_ratio")
+# The tool's JSON lists these parameters for every point.
+PARAM_KEYS = ("d", "phi", "Tb_star", "alpha", "alpha0", "mass_ratio", "size_ratio")
+assert len(STATE_KEYS) == lib.SONINE_PY_NSTATE and len(CLOSED_KEYS) == lib.SONINE_PY_NCLOSED
+
+# Points per foreign call: large enough that the call overhead is negligible, small enough
+# that Ctrl-C is honoured within a fraction of a second even at high Sonine order.
+CHUNK = 512
+
+
+def _as_real_array(name, value):
+    arr = np.asarray(value)
+    if arr.dtype == object or arr.dtype.kind not in "biuf":
+        raise TypeError("%s must be a real number or an array of real numbers, not %s"
+                        % (name, type(value).__name__ if arr.dtype == object else arr.dtype))
+    return arr.astype(np.float64, copy=False)
+
+
+def _as_dimension(value):
+    arr = np.asarray(value)
+    if arr.dtype == object or arr.dtype.kind not in "biuf":
+        raise TypeError("d must be an integer (2 or 3) or an array of integers")
+    if arr.dtype.kind == "f":
+        ok = np.isfinite(arr) & (arr == np.round(arr))
+        if not np.all(ok):
+            bad = arr[~ok].flat[0]
+            raise_parameter("d = %r is not an integer: d must be 2 or 3" % float(bad))
+    # Values far outside int range are clipped into it; the library then rejects them (EDIM).
+    return np.clip(arr, -2**31, 2**31 - 1).astype(np.intc)
+
+
+def raise_parameter(message):
+    raise error_from_status(lib.SONINE_EDOM, message)
+
+
+class Points:
+    """Parameters of one call, broadcast to a common shape."""
+
+    def __init__(self, kwargs):
+        unknown = set(kwargs) - set(DEFAULTS)
+        if unknown:
+            raise TypeError("unknown parameter(s): %s" % ", ".join(sorted(unknown)))
+        values = dict(DEFAULTS)
+        values.update(kwargs)
+        self.given = {}
+        self.given["d"] = _as_dimension(values["d"])
+        for name in FIELDS:
+            if values[name] is not None:
+                self.given[name] = _as_real_array(name, values[name])
+        try:
+            self.shape = np.broadcast_shapes(*(a.shape for a in self.given.values()))
+        except ValueError:
+            shapes = ", ".join("%s%s" % (k, a.shape) for k, a in self.given.items() if a.ndim)
+            raise ValueError("parameter shapes do not broadcast together: " + shapes) from None
+        self.size = int(np.prod(self.shape, dtype=np.int64))
+        # Scalars are passed once with stride 0; arrays are expanded to the broadcast shape.
+        self.flat = {}
+        for name, arr in self.given.items():
+            if arr.size == 1:
+                self.flat[name] = np.ascontiguousarray(arr.reshape(1))
+            else:
+                self.flat[name] = np.ascontiguousarray(np.broadcast_to(arr, self.shape)).reshape(-1)
+
+    def value(self, name, i):
+        arr = self.flat.get(name)
+        if arr is None:
+            return None
+        return arr[0] if arr.size == 1 else arr[i]
+
+    def point(self, i):
+        """The parameters of flat point i, as keyword arguments (None: library default)."""
+        out = {}
+        for name in ("d",) + FIELDS:
+            v = self.value(name, i)
+            out[name] = None if v is None else (int(v) if name == "d" else float(v))
+        return out
+
+    def full(self, name):
+        """Parameter `name` broadcast to the full shape (alpha0 defaults to alpha)."""
+        if name == "alpha0" and "alpha0" not in self.given:
+            name = "alpha"
+        arr = self.given[name]
+        arr = np.broadcast_to(arr, self.shape).copy()
+        return arr.astype(int) if name == "d" else arr
+
+    def c_points(self, lo, hi, keep):
+        pts = ffi.new("sonine_py_points *")
+        pts.n = hi - lo
+        d = self.flat["d"]
+        dbuf = ffi.from_buffer("int[]", d if d.size == 1 else d[lo:hi])
+        keep.append(dbuf)
+        pts.d = dbuf
+        pts.d_stride = 0 if d.size == 1 else 1
+        for k, name in enumerate(FIELDS):
+            arr = self.flat.get(name)
+            if arr is None:
+                pts.f[k].values = ffi.NULL
+                pts.f[k].stride = 0
+                continue
+            buf = ffi.from_buffer("double[]", arr if arr.size == 1 else arr[lo:hi])
+            keep.append(buf)
+            pts.f[k].values = buf
+            pts.f[k].stride = 0 if arr.size == 1 else 1
+        return pts
+
+
+def _describe(points, i):
+    p = points.point(i)
+    where = np.unravel_index(i, points.shape) if points.shape else ()
+    text = ", ".join("%s=%s" % (k, v) for k, v in p.items() if v is not None)
+    return p, tuple(int(w) for w in where), text
+
+
+def evaluate(kwargs, state=False, closed=False, order=0, ratio_order=0, errors="raise"):
+    """Run sonine_py_eval over the broadcast points.  Returns (points, dict of arrays)."""
+    if errors not in ("raise", "nan"):
+        raise ValueError("errors must be 'raise' or 'nan', not %r" % (errors,))
+    points = Points(kwargs)
+    n, shape = points.size, points.shape
+    res = {}
+    if state:
+        res["state"] = np.empty((lib.SONINE_PY_NSTATE, n))
+    if closed:
+        res["closed"] = np.empty((lib.SONINE_PY_NCLOSED, n))
+    if order:
+        res["orders"] = np.empty((lib.SONINE_PY_NORDER, n, order))
+    if ratio_order:
+        res["ratio"] = np.empty((lib.SONINE_PY_NRATIO, n))
+    status = np.zeros(n, dtype=np.intc)
+    err = ffi.new("sonine_py_error *")
+    stop = 1 if errors == "raise" else 0
+    for lo in range(0, n, CHUNK):
+        hi = min(n, lo + CHUNK)
+        m = hi - lo
+        keep = []
+        pts = points.c_points(lo, hi, keep)
+        out = ffi.new("sonine_py_out *")
+        bufs = {}
+        for key in res:
+            bufs[key] = np.empty((res[key].shape[0], m) + res[key].shape[2:])
+            keep.append(bufs[key])
+        st = np.zeros(m, dtype=np.intc)
+        out.state = ffi.from_buffer("double[]", bufs["state"]) if state else ffi.NULL
+        out.closed = ffi.from_buffer("double[]", bufs["closed"]) if closed else ffi.NULL
+        out.orders = ffi.from_buffer("double[]", bufs["orders"]) if order else ffi.NULL
+        out.order = order
+        out.ratio = ffi.from_buffer("double[]", bufs["ratio"]) if ratio_order else ffi.NULL
+        out.ratio_order = ratio_order
+        out.status = ffi.from_buffer("int[]", st)
+        lib.sonine_py_eval(pts, out, stop, err)
+        for key in res:
+            res[key][:, lo:hi] = bufs[key]
+        status[lo:hi] = st
+        if err.nfailed and stop:
+            i = lo + err.index
+            message = ffi.string(err.message).decode("utf-8", "replace")
+            p, where, text = _describe(points, i)
+            if n > 1:
+                message += " [at index %s: %s]" % (where, text)
+            raise error_from_status(err.status, message, index=where, params=p)
+    out = {"status": status.reshape(shape)}
+    for key, arr in res.items():
+        out[key] = arr.reshape((arr.shape[0],) + shape + arr.shape[2:])
+    return points, out
+
+
+def to_mapping(keys, block):
+    """Rows of block as a dict; 0-d results become numpy scalars, as numpy's ufuncs return."""
+    return {k: (block[j][()] if block[j].ndim == 0 else block[j]) for j, k in enumerate(keys)}

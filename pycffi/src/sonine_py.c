@@ -1,0 +1,154 @@
+/* Batch evaluation for the Python extension: the loop over parameter points lives in C so that
+ * a numpy sweep costs one foreign call, made with the GIL released. */
+#include "sonine_py.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sonine.h"
+
+static double field_at(const sonine_py_field *f, size_t i) { return f->values[i * f->stride]; }
+
+static void set_closure(sonine_closure *c, const sonine_py_field *f, size_t i) {
+  if (f->values) {
+    c->kind = SONINE_CLOSURE_VALUE;
+    c->value = field_at(f, i);
+  }
+}
+
+static void set_override(sonine_override *o, const sonine_py_field *f, size_t i) {
+  if (f->values) {
+    o->set = 1;
+    o->value = field_at(f, i);
+  }
+}
+
+static void point_params(const sonine_py_points *pts, size_t i, sonine_params *p) {
+  const sonine_py_field *f = pts->f;
+  sonine_params_default(p);
+  if (pts->d) p->d = pts->d[i * pts->d_stride];
+  if (f[SONINE_PY_ALPHA].values) p->alpha = field_at(&f[SONINE_PY_ALPHA], i);
+  /* alpha0 left out means "same as alpha", the paper's common case. */
+  p->alpha0 = f[SONINE_PY_ALPHA0].values ? field_at(&f[SONINE_PY_ALPHA0], i) : p->alpha;
+  if (f[SONINE_PY_MASS_RATIO].values) p->mass_ratio = field_at(&f[SONINE_PY_MASS_RATIO], i);
+  if (f[SONINE_PY_SIZE_RATIO].values) p->size_ratio = field_at(&f[SONINE_PY_SIZE_RATIO], i);
+  if (f[SONINE_PY_PHI].values) p->phi = field_at(&f[SONINE_PY_PHI], i);
+  if (f[SONINE_PY_TB_STAR].values) p->Tb_star = field_at(&f[SONINE_PY_TB_STAR], i);
+  set_closure(&p->chi, &f[SONINE_PY_CHI], i);
+  set_closure(&p->chi0, &f[SONINE_PY_CHI0], i);
+  set_closure(&p->R, &f[SONINE_PY_R], i);
+  set_closure(&p->R0, &f[SONINE_PY_R0], i);
+  set_override(&p->gamma_star, &f[SONINE_PY_GAMMA_STAR], i);
+  set_override(&p->gamma0_star, &f[SONINE_PY_GAMMA0_STAR], i);
+  set_override(&p->tau0, &f[SONINE_PY_TAU0], i);
+  set_override(&p->c0, &f[SONINE_PY_C0], i);
+  set_override(&p->c, &f[SONINE_PY_C], i);
+}
+
+/* A success that carries a non-finite number would reach the user as a silent NaN; report it
+ * as a failed consistency check instead. */
+static int check_finite(const double *v, int n, const char *what) {
+  for (int k = 0; k < n; k++)
+    if (!isfinite(v[k]))
+      return SONINE_ERROR(SONINE_ESANITY, "%s[%d] = %g is not finite although the call succeeded",
+                          what, k, v[k]);
+  return SONINE_SUCCESS;
+}
+
+static int closed_orders(const sonine_closed_form *cf, int N, double *Ds, double *ls, double *e,
+                         double *e0) {
+  if (N == 1) {
+    *Ds = cf->D1; *ls = cf->lambda1; *e = cf->eps_1; *e0 = cf->eps0_1;
+  } else {
+    *Ds = cf->D2; *ls = cf->lambda2; *e = cf->eps_2; *e0 = cf->eps0_2;
+  }
+  return SONINE_SUCCESS;
+}
+
+int sonine_py_max_order(void) { return 2; }
+
+static int eval_point(const sonine_params *p, size_t i, size_t n, sonine_py_out *out) {
+  sonine_state s;
+  int st = sonine_state_solve(p, &s);
+  if (st) return st;
+  if (out->state) {
+    const double v[SONINE_PY_NSTATE] = {s.T_star, s.c, s.tau0, s.c0, s.gamma_star,
+                                        s.gamma0_star, s.closures.chi, s.closures.chi0,
+                                        s.closures.R, s.closures.R0};
+    if ((st = check_finite(v, SONINE_PY_NSTATE, "state"))) return st;
+    for (int k = 0; k < SONINE_PY_NSTATE; k++) out->state[k * n + i] = v[k];
+  }
+  if (out->closed || out->orders) {
+    sonine_closed_form cf;
+    if ((st = sonine_closed_form_eval(p, &s, &cf))) return st;
+    if (out->closed) {
+      const double v[SONINE_PY_NCLOSED] = {cf.nu1, cf.nu2, cf.nu3, cf.nu4, cf.D1, cf.D2,
+                                           cf.lambda1, cf.lambda2, cf.eps_2, cf.eps0_2,
+                                           cf.eps_1, cf.eps0_1};
+      if ((st = check_finite(v, SONINE_PY_NCLOSED, "closed_form"))) return st;
+      for (int k = 0; k < SONINE_PY_NCLOSED; k++) out->closed[k * n + i] = v[k];
+    }
+    if (out->orders) {
+      const size_t N = (size_t)out->order;
+      for (size_t m = 1; m <= N; m++) {
+        double v[SONINE_PY_NORDER];
+        if ((st = closed_orders(&cf, (int)m, &v[0], &v[1], &v[2], &v[3]))) return st;
+        if ((st = check_finite(v, SONINE_PY_NORDER, "orders"))) return st;
+        for (int k = 0; k < SONINE_PY_NORDER; k++) out->orders[(k * n + i) * N + (m - 1)] = v[k];
+      }
+    }
+  }
+  if (out->ratio) {
+    double v[SONINE_PY_NRATIO];
+    if ((st = sonine_transport_elastic_ratio(p, out->ratio_order, &v[0], &v[1]))) return st;
+    if ((st = check_finite(v, SONINE_PY_NRATIO, "ratio"))) return st;
+    for (int k = 0; k < SONINE_PY_NRATIO; k++) out->ratio[k * n + i] = v[k];
+  }
+  return SONINE_SUCCESS;
+}
+
+static void fill_nan(size_t i, size_t n, sonine_py_out *out) {
+  if (out->state)
+    for (int k = 0; k < SONINE_PY_NSTATE; k++) out->state[k * n + i] = NAN;
+  if (out->closed)
+    for (int k = 0; k < SONINE_PY_NCLOSED; k++) out->closed[k * n + i] = NAN;
+  if (out->orders)
+    for (size_t k = 0; k < SONINE_PY_NORDER; k++)
+      for (size_t m = 0; m < (size_t)out->order; m++)
+        out->orders[(k * n + i) * (size_t)out->order + m] = NAN;
+  if (out->ratio)
+    for (int k = 0; k < SONINE_PY_NRATIO; k++) out->ratio[k * n + i] = NAN;
+}
+
+size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_on_error,
+                      sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  if (out->orders && (out->order < 1 || out->order > sonine_py_max_order())) {
+    err->status = SONINE_ERROR(SONINE_EDOM, "order = %d is outside its valid range [1, %d]",
+                               out->order, sonine_py_max_order());
+    snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
+    err->nfailed = pts->n;
+    sonine_set_error_handler(previous);
+    return pts->n;
+  }
+  for (size_t i = 0; i < pts->n; i++) {
+    sonine_params p;
+    point_params(pts, i, &p);
+    sonine_clear_error();
+    int st = eval_point(&p, i, pts->n, out);
+    if (out->status) out->status[i] = st;
+    if (st == SONINE_SUCCESS) continue;
+    if (err->nfailed++ == 0) {
+      err->status = st;
+      err->index = i;
+      const char *msg = sonine_last_error();
+      snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
+    }
+    if (stop_on_error) break;
+    fill_nan(i, pts->n, out);
+  }
+  sonine_set_error_handler(previous);
+  return err->nfailed;
+}

@@ -1,0 +1,64 @@
+/* sonine_py.h: vectorised entry points of the Python extension.  One call evaluates a whole
+ * batch of parameter points in C, so that the Python overhead is paid once per batch and the
+ * loop runs without the GIL.  This header is also the cffi cdef: keep it plain C declarations
+ * (no preprocessor lines other than the guard, which the build script strips). */
+#ifndef SONINE_PY_H
+#define SONINE_PY_H
+
+#include <stddef.h>
+
+/* One input field: values[i * stride] for point i (stride 0 broadcasts one value); a NULL
+ * values pointer means "library default" (closures) or "not overridden" (overrides). */
+typedef struct {
+  const double *values;
+  size_t stride;
+} sonine_py_field;
+
+/* Order of the double-valued fields of sonine_py_points.f. */
+enum {
+  SONINE_PY_ALPHA, SONINE_PY_ALPHA0, SONINE_PY_MASS_RATIO, SONINE_PY_SIZE_RATIO,
+  SONINE_PY_PHI, SONINE_PY_TB_STAR,
+  SONINE_PY_CHI, SONINE_PY_CHI0, SONINE_PY_R, SONINE_PY_R0,
+  SONINE_PY_GAMMA_STAR, SONINE_PY_GAMMA0_STAR, SONINE_PY_TAU0, SONINE_PY_C0, SONINE_PY_C,
+  SONINE_PY_NFIELDS
+};
+
+typedef struct {
+  size_t n;               /* number of points */
+  const int *d;           /* dimension per point, d[i * d_stride] */
+  size_t d_stride;
+  sonine_py_field f[15];  /* SONINE_PY_NFIELDS fields, in the order of the enum */
+} sonine_py_points;
+
+/* Outputs of sonine_py_eval: each pointer may be NULL to skip that part.  Column layout:
+ * quantity k of point i at [k * n + i]; orders at [(k * n + i) * order + (N - 1)]. */
+enum { SONINE_PY_NSTATE = 10, SONINE_PY_NCLOSED = 12, SONINE_PY_NORDER = 4, SONINE_PY_NRATIO = 2 };
+
+typedef struct {
+  double *state;   /* T_star c T0_over_T c0 gamma_star gamma0_star chi chi0 R R0 */
+  double *closed;  /* nu1 nu2 nu3 nu4 D1 D2 lambda1 lambda2 eps_2 eps0_2 eps_1 eps0_1 */
+  double *orders;  /* D_star lambda_star eps eps0, orders 1..order */
+  int order;       /* highest Sonine order for .orders */
+  double *ratio;   /* D(α)/D(1), λ(α)/λ(1) at Sonine order .ratio_order */
+  int ratio_order;
+  int *status;     /* per point status (may be NULL) */
+} sonine_py_out;
+
+/* First failure of a batch. */
+typedef struct {
+  int status;      /* its status code, 0 if none failed */
+  size_t index;    /* its point */
+  char message[512];
+  size_t nfailed;  /* number of failed points */
+} sonine_py_error;
+
+/* Evaluate every point; stop at the first failure when stop_on_error != 0, else fill the
+ * failed points' outputs with NaN and go on (their status says why).  Returns the number of
+ * failed points.  Silences the calling thread's error handler for the duration. */
+size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_on_error,
+                      sonine_py_error *err);
+
+/* Highest Sonine order that sonine_py_eval can give in .orders. */
+int sonine_py_max_order(void);
+
+#endif
