@@ -25,7 +25,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE_DIR = os.path.abspath(os.environ.get("SONINE_SOURCE_DIR") or os.path.join(HERE, ".."))
 BUILD_DIR = os.path.abspath(os.environ.get("SONINE_BUILD_DIR") or os.path.join(SOURCE_DIR, "build"))
 STATIC_LIB = os.path.join(BUILD_DIR, "lib", "libsonine.a")
-SRC = os.path.join(HERE, "src")
+SRC = os.path.join(HERE, "csrc")
+PKG = os.path.join(HERE, "src", "sonine")
 
 
 def _cdef():
@@ -115,9 +116,9 @@ def build_into(dest):
     dest = os.path.abspath(dest)
     pkg = os.path.join(dest, "sonine")
     os.makedirs(pkg, exist_ok=True)
-    for name in os.listdir(os.path.join(HERE, "sonine")):
+    for name in os.listdir(PKG):
         if name.endswith(".py"):
-            shutil.copy2(os.path.join(HERE, "sonine", name), os.path.join(pkg, name))
+            shutil.copy2(os.path.join(PKG, name), os.path.join(pkg, name))
     tmp = os.path.join(dest, "cffi-tmp")
     os.makedirs(tmp, exist_ok=True)
     so = ffibuilder.compile(tmpdir=tmp, verbose=False)

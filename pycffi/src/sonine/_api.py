@@ -58,7 +58,7 @@ def transport_ratio(*, order=2, errors="raise", **params):
     sigma, sigma0, n, n0, the gas viscosity and T_b); each order is normalised by its own
     elastic value.  Returns a dict with D_ratio, lambda_ratio.
     """
-    order = _check_order(order, 2)
+    order = _check_order(order)
     _, out = evaluate(params, ratio_order=order, errors=errors)
     return _add_status(to_mapping(RATIO_KEYS, out["ratio"]), out, errors)
 
@@ -68,16 +68,20 @@ def max_order():
     return int(lib.sonine_py_max_order())
 
 
-def _check_order(order, highest):
+def _check_order(order, highest=None):
+    """order as a C int; a non-integer, or one above `highest`, is a bad option (EINVAL)."""
     try:
-        ok = int(order) == order
+        ok = int(order) == order and not isinstance(order, bool)
     except (TypeError, ValueError, OverflowError):
         ok = False
-    if not ok or not 1 <= int(order) <= highest:
+    if ok and highest is not None:
+        ok = 1 <= int(order) <= highest
+    if not ok:
         from ._errors import error_from_status
-        raise error_from_status(lib.SONINE_EDOM, "order = %r is outside its valid range [1, %d]"
-                                % (order, highest))
-    return int(order)
+        raise error_from_status(lib.SONINE_EINVAL, "order = %r is outside its valid range [1, %s]"
+                                % (order, highest if highest is not None else "max"))
+    # Far out-of-range values stay out of range as a C int; the library rejects them.
+    return int(max(-2**31, min(2**31 - 1, int(order))))
 
 
 def converge(*, order=2, errors="raise", **params):

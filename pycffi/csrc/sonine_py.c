@@ -126,10 +126,14 @@ size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_
   sonine_error_handler_t *previous = sonine_set_error_handler_off();
   memset(err, 0, sizeof *err);
   if (out->orders && (out->order < 1 || out->order > sonine_py_max_order())) {
-    err->status = SONINE_ERROR(SONINE_EDOM, "order = %d is outside its valid range [1, %d]",
+    err->status = SONINE_ERROR(SONINE_EINVAL, "order = %d is outside its valid range [1, %d]",
                                out->order, sonine_py_max_order());
     snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
     err->nfailed = pts->n;
+    for (size_t i = 0; i < pts->n; i++) {
+      if (out->status) out->status[i] = err->status;
+      if (!stop_on_error) fill_nan(i, pts->n, out);
+    }
     sonine_set_error_handler(previous);
     return pts->n;
   }

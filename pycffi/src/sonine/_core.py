@@ -137,7 +137,7 @@ def _describe(points, i):
     return p, tuple(int(w) for w in where), text
 
 
-def evaluate(kwargs, state=False, closed=False, order=0, ratio_order=0, errors="raise"):
+def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, errors="raise"):
     """Run sonine_py_eval over the broadcast points.  Returns (points, dict of arrays)."""
     if errors not in ("raise", "nan"):
         raise ValueError("errors must be 'raise' or 'nan', not %r" % (errors,))
@@ -148,9 +148,9 @@ def evaluate(kwargs, state=False, closed=False, order=0, ratio_order=0, errors="
         res["state"] = np.empty((lib.SONINE_PY_NSTATE, n))
     if closed:
         res["closed"] = np.empty((lib.SONINE_PY_NCLOSED, n))
-    if order:
+    if order is not None:
         res["orders"] = np.empty((lib.SONINE_PY_NORDER, n, order))
-    if ratio_order:
+    if ratio_order is not None:
         res["ratio"] = np.empty((lib.SONINE_PY_NRATIO, n))
     status = np.zeros(n, dtype=np.intc)
     err = ffi.new("sonine_py_error *")
@@ -168,10 +168,10 @@ def evaluate(kwargs, state=False, closed=False, order=0, ratio_order=0, errors="
         st = np.zeros(m, dtype=np.intc)
         out.state = ffi.from_buffer("double[]", bufs["state"]) if state else ffi.NULL
         out.closed = ffi.from_buffer("double[]", bufs["closed"]) if closed else ffi.NULL
-        out.orders = ffi.from_buffer("double[]", bufs["orders"]) if order else ffi.NULL
-        out.order = order
-        out.ratio = ffi.from_buffer("double[]", bufs["ratio"]) if ratio_order else ffi.NULL
-        out.ratio_order = ratio_order
+        out.orders = ffi.from_buffer("double[]", bufs["orders"]) if order is not None else ffi.NULL
+        out.order = order or 0
+        out.ratio = ffi.from_buffer("double[]", bufs["ratio"]) if ratio_order is not None else ffi.NULL
+        out.ratio_order = ratio_order or 0
         out.status = ffi.from_buffer("int[]", st)
         lib.sonine_py_eval(pts, out, stop, err)
         for key in res:

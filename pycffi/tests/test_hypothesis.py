@@ -1,0 +1,91 @@
+"""Random inputs, valid and invalid: the bindings never crash and never hand back a NaN
+silently -- every call either returns finite numbers everywhere or raises a SonineError (or
+marks the failed points in "status" when errors="nan")."""
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import sonine
+
+# Any double, including NaN, infinities, zero, negatives, subnormals and extremes.
+anything = st.floats(allow_nan=True, allow_infinity=True)
+optional = lambda s: st.one_of(st.none(), s)
+
+# Inside (or at the edge of) the valid ranges, so that the solver paths are exercised...
+VALID = {
+    "d": st.just(3),
+    "alpha": st.floats(0.01, 1.0),
+    "alpha0": optional(st.floats(0.01, 1.0)),
+    "mass_ratio": st.floats(0.01, 100.0),
+    "size_ratio": st.floats(0.1, 10.0),
+    "phi": st.floats(0.001, 0.5),
+    "Tb_star": st.floats(0.01, 100.0),
+    "chi": optional(st.floats(0.5, 5.0)),
+    "chi0": optional(st.floats(0.5, 5.0)),
+    "R": optional(st.floats(0.5, 10.0)),
+    "R0": optional(st.floats(0.5, 10.0)),
+    "gamma_star": optional(st.floats(0.0, 10.0)),
+    "gamma0_star": optional(st.floats(0.0, 10.0)),
+    "tau0": optional(st.floats(0.1, 10.0)),
+    "c0": optional(st.floats(-0.5, 0.5)),
+    "c": optional(st.floats(-0.5, 0.5)),
+}
+# ...and then up to two fields replaced by anything at all (d by any small integer).
+WILD = dict({k: anything for k in VALID}, d=st.integers(-5, 8))
+
+
+@st.composite
+def params(draw):
+    kw = {k: draw(s) for k, s in VALID.items()}
+    for name in draw(st.lists(st.sampled_from(sorted(VALID)), max_size=2, unique=True)):
+        kw[name] = draw(WILD[name])
+    return kw
+
+
+SETTINGS = settings(max_examples=300, deadline=None, derandomize=True,
+                    suppress_health_check=[HealthCheck.too_slow])
+
+
+def _all_finite(mapping):
+    for value in mapping.values():
+        if isinstance(value, dict):
+            if not _all_finite(value):
+                return False
+        elif not np.all(np.isfinite(value)):
+            return False
+    return True
+
+
+@SETTINGS
+@given(params())
+def test_scalar_calls_are_finite_or_raise(kw):
+    try:
+        r = sonine.converge(order=2, **kw)
+    except sonine.SonineError as e:
+        assert str(e), "an error without a message"
+        assert isinstance(e, (sonine.ParameterError, sonine.NumericalError)), type(e)
+        return
+    assert _all_finite(r), r
+
+
+@SETTINGS
+@given(params(), st.lists(st.one_of(st.floats(0.01, 1.0), anything), min_size=1, max_size=6))
+def test_vectorised_calls_mark_every_failure(kw, alphas):
+    kw = dict(kw, alpha=alphas)
+    r = sonine.converge(order=2, errors="nan", **kw)
+    ok = r["status"] == 0
+    for section in ("state", "closed_form", "orders"):
+        for key, value in r[section].items():
+            if key == "N":
+                continue
+            v = np.asarray(value)
+            v = v.reshape(ok.shape + (-1,))
+            assert np.isfinite(v[ok]).all(), (section, key)
+            assert np.isnan(v[~ok]).all(), (section, key)
+    # the default errors="raise" raises exactly when some point failed
+    try:
+        sonine.converge(order=2, **kw)
+        assert ok.all()
+    except sonine.SonineError as e:
+        assert not ok.all()
+        assert e.status == r["status"][e.index]

@@ -1,0 +1,41 @@
+"""Exact anchors of the model through the bindings (independent of the code paths inside):
+they also catch a parameter routed to the wrong C field."""
+import numpy as np
+
+import sonine
+
+
+def test_elastic_with_bath_is_at_equilibrium():
+    # alpha = alpha0 = 1: T = T0 = T_b and Maxwellians, so every Einstein ratio is 1.
+    # Tolerances: the state comes from a root finder converged to ~1e-12 relative.
+    Tb = np.array([0.5, 1.0, 4.0])
+    r = sonine.converge(alpha=1.0, Tb_star=Tb, mass_ratio=[[0.5], [2.0]], order=2)
+    np.testing.assert_allclose(r["state"]["T_star"], np.broadcast_to(Tb, (2, 3)), rtol=1e-10)
+    np.testing.assert_allclose(r["state"]["T0_over_T"], 1.0, rtol=1e-10)
+    np.testing.assert_allclose(r["state"]["c"], 0.0, atol=1e-12)
+    np.testing.assert_allclose(r["state"]["c0"], 0.0, atol=1e-12)
+    np.testing.assert_allclose(r["orders"]["eps"], 1.0, rtol=1e-10)
+    np.testing.assert_allclose(r["orders"]["eps0"], 1.0, rtol=1e-10)
+
+
+def test_mechanically_equal_intruders():
+    # m0 = m, sigma0 = sigma, alpha0 = alpha (the default): the intruders are grains, so
+    # T0 = T and c0 = c.  This fails if alpha0 does not follow alpha in the bindings.
+    alpha = np.linspace(0.3, 0.95, 6)
+    s = sonine.state(alpha=alpha, mass_ratio=1.0, size_ratio=1.0)
+    np.testing.assert_allclose(s["T0_over_T"], 1.0, rtol=1e-9)
+    np.testing.assert_allclose(s["c0"], s["c"], rtol=1e-8, atol=1e-12)
+    np.testing.assert_allclose(s["chi0"], s["chi"], rtol=1e-14)
+
+
+def test_overrides_reach_the_library():
+    s = sonine.state(tau0=1.3, c0=0.02, gamma0_star=2.5, chi=1.7, R=3.0)
+    assert s["T0_over_T"] == 1.3 and s["c0"] == 0.02 and s["gamma0_star"] == 2.5
+    assert s["chi"] == 1.7 and s["R"] == 3.0
+
+
+def test_first_order_einstein_ratio_with_zero_c0():
+    # With c0 forced to 0 the reference intruder distribution is Maxwellian and eps0 = 1
+    # at every order (physics notes, sec. 5); rounding only.
+    r = sonine.converge(alpha=np.linspace(0.3, 0.9, 4), c0=0.0, order=2)
+    np.testing.assert_allclose(r["orders"]["eps0"], 1.0, rtol=1e-13)

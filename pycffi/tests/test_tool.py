@@ -1,0 +1,89 @@
+"""The bindings against the command-line tool: both call the same C library, so over a grid
+of parameters every number the tool prints must be what sonine.converge returns for the same
+point.  This checks the parameter mapping of the bindings (keyword -> C field, defaults,
+alpha0 following alpha, overrides, broadcasting order) and the tool's output path, not the
+physics.  The tool prints 17 significant digits, which round-trip a double exactly; the
+tolerance of 4 ulp (rtol 1e-15) only allows for a formatting path through other precision."""
+import numpy as np
+import pytest
+
+import sonine
+from conftest import run_tool
+
+RTOL = 1e-15
+
+ALPHA = np.round(np.arange(0.2, 1.0001, 0.1), 10)
+MASS = np.array([0.5, 1.0, 2.0])
+SIZE = np.array([1.0, 2.0])
+PHI = np.array([0.05, 0.2])
+TB = np.array([1.0, 3.0])
+
+
+def _compare(tool_points, result, shape):
+    flat = {sec: {k: np.broadcast_to(np.asarray(v), shape).reshape(-1)
+                  for k, v in result[sec].items()}
+            for sec in ("params", "state", "closed_form")}
+    n = int(np.prod(shape))
+    assert len(tool_points) == n
+    for i, point in enumerate(tool_points):
+        assert "error" not in point, point
+        for sec in ("params", "state", "closed_form"):
+            assert set(point[sec]) == set(result[sec]), sec
+            for key, value in point[sec].items():
+                np.testing.assert_allclose(flat[sec][key][i], value, rtol=RTOL, atol=0,
+                                           err_msg="%s.%s at point %d" % (sec, key, i))
+        if "orders" in point:
+            orders = result["orders"]
+            idx = np.unravel_index(i, shape)
+            for entry in point["orders"]:
+                N = entry["N"]
+                for key in ("D_star", "lambda_star", "eps", "eps0"):
+                    np.testing.assert_allclose(orders[key][idx + (N - 1,)], entry[key],
+                                               rtol=RTOL, atol=0)
+
+
+def test_grid_matches_tool(converge_tool):
+    # The tool loops phi, Tb*, alpha, mass ratio, size ratio from outermost to innermost;
+    # the same axes in the same order make numpy's C order walk the same sequence.
+    pts = run_tool(converge_tool, "--format", "json",
+                   "--phi", ",".join(map(str, PHI.tolist())), "--Tb-star", ",".join(map(str, TB.tolist())),
+                   "--alpha", "0.2:1:0.1", "--mass-ratio", "0.5,1,2", "--size-ratio", "1,2")
+    res = sonine.converge(phi=PHI[:, None, None, None, None], Tb_star=TB[:, None, None, None],
+                          alpha=ALPHA[:, None, None], mass_ratio=MASS[:, None], size_ratio=SIZE,
+                          order=2)
+    _compare(pts, res, (2, 2, 9, 3, 2))
+
+
+def test_alpha0_and_overrides_match_tool(converge_tool):
+    pts = run_tool(converge_tool, "--format", "json", "--alpha", "0.3,0.7", "--alpha0",
+                   "0.4,0.9", "--chi0", "1.5", "--R", "2.5", "--gamma0-star", "3", "--c0", "0.01")
+    res = sonine.converge(alpha=[[0.3], [0.7]], alpha0=[0.4, 0.9], chi0=1.5, R=2.5,
+                          gamma0_star=3.0, c0=0.01)
+    _compare(pts, res, (2, 2))
+
+
+def test_two_dimensions_match_tool(converge_tool):
+    pts = run_tool(converge_tool, "--format", "json", "--d", "2", "--R", "2", "--R0", "2",
+                   "--alpha", "0.4,0.8", "--phi", "0.3")
+    res = sonine.converge(d=2, R=2.0, R0=2.0, alpha=[0.4, 0.8], phi=0.3)
+    _compare(pts, res, (2,))
+
+
+def test_failed_points_match_tool(converge_tool):
+    """A point the library rejects: same status in the tool's error object and the exception."""
+    pts = run_tool_allow_failure(converge_tool, "--format", "json", "--alpha", "0.5,1",
+                                 "--gamma-star", "0")
+    assert pts[0]["error"]["status"] == 11
+    res = sonine.converge(alpha=[0.5, 1.0], gamma_star=0.0, errors="nan")
+    assert list(res["status"]) == [p["error"]["status"] if "error" in p else 0 for p in pts]
+    with pytest.raises(sonine.ParameterError) as info:
+        sonine.converge(alpha=0.5, gamma_star=0.0)
+    assert str(info.value) == pts[0]["error"]["message"]
+
+
+def run_tool_allow_failure(path, *args):
+    import json
+    import subprocess
+    out = subprocess.run([path] + list(args), capture_output=True, text=True, timeout=120)
+    assert out.returncode in (0, 1), out.stderr
+    return json.loads(out.stdout)
