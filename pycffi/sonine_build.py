@@ -91,24 +91,33 @@ def _check_build_tree():
             "cmake --build build -j2) or point SONINE_BUILD_DIR at the build tree." % STATIC_LIB)
 
 
-_check_build_tree()
-_link = _private_libs()
-ffibuilder = FFI()
-ffibuilder.cdef(_cdef())
-ffibuilder.set_source(
-    "sonine._sonine",
-    '#include "sonine.h"\n#include "sonine_py.h"\n',
-    sources=[os.path.join(SRC, "sonine_py.c")],
-    include_dirs=[SRC, os.path.join(SOURCE_DIR, "include"), os.path.join(BUILD_DIR, "include")],
-    extra_compile_args=["-std=c11", "-O2"],
-    # A rebuilt library must relink the module even when the generated C file is unchanged.
-    depends=[STATIC_LIB, os.path.join(SRC, "sonine_py.h")]
-    + [os.path.join(SOURCE_DIR, "include", h) for h in sorted(os.listdir(os.path.join(SOURCE_DIR, "include")))
-       if h.endswith(".h")],
-    extra_objects=[STATIC_LIB],
-    extra_link_args=[a for a in _link if not a.startswith("-l")],
-    libraries=[a[2:] for a in _link if a.startswith("-l")],
-)
+def make_ffibuilder(relative_sources):
+    """The FFI builder.  setuptools insists on source paths relative to setup.py, while
+    FFI.compile() runs in its own temporary folder and needs them absolute."""
+    _check_build_tree()
+    link = _private_libs()
+    source = os.path.join(SRC, "sonine_py.c")
+    builder = FFI()
+    builder.cdef(_cdef())
+    builder.set_source(
+        "sonine._sonine",
+        '#include "sonine.h"\n#include "sonine_py.h"\n',
+        sources=[os.path.relpath(source, HERE) if relative_sources else source],
+        include_dirs=[SRC, os.path.join(SOURCE_DIR, "include"), os.path.join(BUILD_DIR, "include")],
+        extra_compile_args=["-std=c11", "-O2"],
+        # A rebuilt library must relink the module even when the generated C file is unchanged.
+        depends=[STATIC_LIB, os.path.join(SRC, "sonine_py.h")]
+        + [os.path.join(SOURCE_DIR, "include", h)
+           for h in sorted(os.listdir(os.path.join(SOURCE_DIR, "include"))) if h.endswith(".h")],
+        extra_objects=[STATIC_LIB],
+        extra_link_args=[a for a in link if not a.startswith("-l")],
+        libraries=[a[2:] for a in link if a.startswith("-l")],
+    )
+    return builder
+
+
+# What setup.py's cffi_modules picks up (setuptools runs with setup.py's folder as cwd).
+ffibuilder = make_ffibuilder(relative_sources=True) if __name__ != "__main__" else None
 
 
 def build_into(dest):
@@ -121,7 +130,7 @@ def build_into(dest):
             shutil.copy2(os.path.join(PKG, name), os.path.join(pkg, name))
     tmp = os.path.join(dest, "cffi-tmp")
     os.makedirs(tmp, exist_ok=True)
-    so = ffibuilder.compile(tmpdir=tmp, verbose=False)
+    so = make_ffibuilder(relative_sources=False).compile(tmpdir=tmp, verbose=False)
     for old in os.listdir(pkg):
         if old.startswith("_sonine.") and old.endswith(".so"):
             os.remove(os.path.join(pkg, old))

@@ -16,6 +16,7 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--source", required=True)
 ap.add_argument("--build", required=True)
 args = ap.parse_args()
+args.source, args.build = os.path.abspath(args.source), os.path.abspath(args.build)
 
 missing = [m for m in ("cffi", "numpy", "pytest", "hypothesis", "setuptools")
            if importlib.util.find_spec(m) is None]
