@@ -9,5 +9,6 @@
 #include "sonine_state.h"
 #include "sonine_closed_form.h"
 #include "sonine_engine.h"
+#include "sonine_dsmc.h"
 
 #endif
