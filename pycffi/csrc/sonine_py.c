@@ -56,19 +56,62 @@ static int check_finite(const double *v, int n, const char *what) {
   return SONINE_SUCCESS;
 }
 
-static int closed_orders(const sonine_closed_form *cf, int N, double *Ds, double *ls, double *e,
-                         double *e0) {
-  if (N == 1) {
-    *Ds = cf->D1; *ls = cf->lambda1; *e = cf->eps_1; *e0 = cf->eps0_1;
-  } else {
-    *Ds = cf->D2; *ls = cf->lambda2; *e = cf->eps_2; *e0 = cf->eps0_2;
+/* Orders above the engine's tested range always fail with SONINE_ELOSS: not offered. */
+int sonine_py_max_order(void) { return SONINE_ENGINE_N_TESTED; }
+
+void *sonine_py_plan_alloc(int d, int N, sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  sonine_clear_error();
+  sonine_engine *e = NULL;
+  if (N < 1 || N > sonine_py_max_order())
+    err->status = SONINE_ERROR(SONINE_EINVAL, "order = %d is outside its valid range [1, %d]", N,
+                               sonine_py_max_order());
+  else if (!(e = sonine_engine_alloc(d, (size_t)N, NULL)))
+    err->status = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  if (err->status) {
+    snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
+    err->nfailed = 1;
   }
+  sonine_set_error_handler(previous);
+  return e;
+}
+
+void sonine_py_plan_free(void *plan) { sonine_engine_free(plan); }
+
+/* Per-batch engine resources: the plans (borrowed or owned) and one result reused per point. */
+typedef struct {
+  sonine_engine *plan[2];
+  int owned[2];
+  sonine_engine_result *res;
+} engine_ctx;
+
+static int engine_for(engine_ctx *ec, const sonine_py_out *out, int d, sonine_engine **plan) {
+  if (d != 2 && d != 3)
+    return SONINE_ERROR(SONINE_EDIM, "d = %d is outside its valid range {2, 3}", d);
+  const int k = d - 2;
+  if (!ec->plan[k]) {
+    ec->plan[k] = out->plans[k];
+    if (!ec->plan[k]) {
+      if (!(ec->plan[k] = sonine_engine_alloc(d, (size_t)out->order, NULL)))
+        return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+      ec->owned[k] = 1;
+    }
+  }
+  if (!ec->res && !(ec->res = sonine_engine_result_alloc((size_t)out->order)))
+    return SONINE_ERROR(SONINE_ENOMEM, "cannot allocate an engine result for N = %d", out->order);
+  *plan = ec->plan[k];
   return SONINE_SUCCESS;
 }
 
-int sonine_py_max_order(void) { return 2; }
+static void engine_release(engine_ctx *ec) {
+  for (int k = 0; k < 2; k++)
+    if (ec->owned[k]) sonine_engine_free(ec->plan[k]);
+  sonine_engine_result_free(ec->res);
+}
 
-static int eval_point(const sonine_params *p, size_t i, size_t n, sonine_py_out *out) {
+static int eval_point(const sonine_params *p, size_t i, size_t n, sonine_py_out *out,
+                      engine_ctx *ec) {
   sonine_state s;
   int st = sonine_state_solve(p, &s);
   if (st) return st;
@@ -79,25 +122,26 @@ static int eval_point(const sonine_params *p, size_t i, size_t n, sonine_py_out 
     if ((st = check_finite(v, SONINE_PY_NSTATE, "state"))) return st;
     for (int k = 0; k < SONINE_PY_NSTATE; k++) out->state[k * n + i] = v[k];
   }
-  if (out->closed || out->orders) {
+  if (out->orders) {
+    const size_t N = (size_t)out->order;
+    sonine_engine *plan = NULL;
+    if ((st = engine_for(ec, out, p->d, &plan))) return st;
+    if ((st = sonine_engine_solve(plan, p, &s, ec->res))) return st;
+    const double *cols[SONINE_PY_NORDER] = {ec->res->D_star, ec->res->lambda_star, ec->res->eps,
+                                            ec->res->eps0};
+    for (int k = 0; k < SONINE_PY_NORDER; k++) {
+      if ((st = check_finite(cols[k], (int)N, "orders"))) return st;
+      memcpy(&out->orders[(k * n + i) * N], cols[k], N * sizeof(double));
+    }
+  }
+  if (out->closed) {
     sonine_closed_form cf;
     if ((st = sonine_closed_form_eval(p, &s, &cf))) return st;
-    if (out->closed) {
-      const double v[SONINE_PY_NCLOSED] = {cf.nu1, cf.nu2, cf.nu3, cf.nu4, cf.D1, cf.D2,
-                                           cf.lambda1, cf.lambda2, cf.eps_2, cf.eps0_2,
-                                           cf.eps_1, cf.eps0_1};
-      if ((st = check_finite(v, SONINE_PY_NCLOSED, "closed_form"))) return st;
-      for (int k = 0; k < SONINE_PY_NCLOSED; k++) out->closed[k * n + i] = v[k];
-    }
-    if (out->orders) {
-      const size_t N = (size_t)out->order;
-      for (size_t m = 1; m <= N; m++) {
-        double v[SONINE_PY_NORDER];
-        if ((st = closed_orders(&cf, (int)m, &v[0], &v[1], &v[2], &v[3]))) return st;
-        if ((st = check_finite(v, SONINE_PY_NORDER, "orders"))) return st;
-        for (int k = 0; k < SONINE_PY_NORDER; k++) out->orders[(k * n + i) * N + (m - 1)] = v[k];
-      }
-    }
+    const double v[SONINE_PY_NCLOSED] = {cf.nu1, cf.nu2, cf.nu3, cf.nu4, cf.D1, cf.D2,
+                                         cf.lambda1, cf.lambda2, cf.eps_2, cf.eps0_2,
+                                         cf.eps_1, cf.eps0_1};
+    if ((st = check_finite(v, SONINE_PY_NCLOSED, "closed_form"))) return st;
+    for (int k = 0; k < SONINE_PY_NCLOSED; k++) out->closed[k * n + i] = v[k];
   }
   if (out->ratio) {
     double v[SONINE_PY_NRATIO];
@@ -137,11 +181,12 @@ size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_
     sonine_set_error_handler(previous);
     return pts->n;
   }
+  engine_ctx ec = {{NULL, NULL}, {0, 0}, NULL};
   for (size_t i = 0; i < pts->n; i++) {
     sonine_params p;
     point_params(pts, i, &p);
     sonine_clear_error();
-    int st = eval_point(&p, i, pts->n, out);
+    int st = eval_point(&p, i, pts->n, out, &ec);
     if (out->status) out->status[i] = st;
     if (st == SONINE_SUCCESS) continue;
     if (err->nfailed++ == 0) {
@@ -153,6 +198,7 @@ size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_
     if (stop_on_error) break;
     fill_nan(i, pts->n, out);
   }
+  engine_release(&ec);
   sonine_set_error_handler(previous);
   return err->nfailed;
 }

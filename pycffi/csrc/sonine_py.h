@@ -37,8 +37,10 @@ enum { SONINE_PY_NSTATE = 10, SONINE_PY_NCLOSED = 12, SONINE_PY_NORDER = 4, SONI
 typedef struct {
   double *state;   /* T_star c T0_over_T c0 gamma_star gamma0_star chi chi0 R R0 */
   double *closed;  /* nu1 nu2 nu3 nu4 D1 D2 lambda1 lambda2 eps_2 eps0_2 eps_1 eps0_1 */
-  double *orders;  /* D_star lambda_star eps eps0, orders 1..order */
+  double *orders;  /* D_star lambda_star eps eps0, orders 1..order (arbitrary-order engine) */
   int order;       /* highest Sonine order for .orders */
+  void *plans[2];  /* engine plans for d = 2, 3 at .order (from sonine_py_plan_alloc), or NULL:
+                      then the call builds (and frees) its own */
   double *ratio;   /* D(α)/D(1), λ(α)/λ(1) at Sonine order .ratio_order */
   int ratio_order;
   int *status;     /* per point status (may be NULL) */
@@ -60,5 +62,10 @@ size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_
 
 /* Highest Sonine order that sonine_py_eval can give in .orders. */
 int sonine_py_max_order(void);
+
+/* An engine plan (quadrature rules) for dimension d and orders 1..N, reusable across calls
+ * and threads; NULL with the message in *err on failure. */
+void *sonine_py_plan_alloc(int d, int N, sonine_py_error *err);
+void sonine_py_plan_free(void *plan);
 
 #endif

@@ -36,14 +36,30 @@ def test_elements_equal_scalar_calls():
                 assert np.array_equal(r["orders"][key][i, j], s["orders"][key]), key
 
 
-def test_orders_are_the_closed_forms():
-    r = sonine.converge(alpha=ALPHA, mass_ratio=MASS, order=2)
-    cf = r["closed_form"]
-    assert np.array_equal(r["orders"]["D_star"][..., 0], cf["D1"])
-    assert np.array_equal(r["orders"]["D_star"][..., 1], cf["D2"])
-    assert np.array_equal(r["orders"]["lambda_star"][..., 1], cf["lambda2"])
-    assert np.array_equal(r["orders"]["eps"][..., 1], cf["eps_2"])
-    assert np.array_equal(r["orders"]["eps0"][..., 1], cf["eps0_2"])
+def test_orders_one_and_two_are_the_closed_forms():
+    """Two routes: the engine builds its matrix by exact quadrature, the closed forms are
+    (4.27)-(4.31) with (B14)-(B19).  Observed agreement ~1e-15; 1e-13 leaves room for the
+    conditioning of the 2x2 solve across the grid."""
+    for d, extra in ((3, {}), (2, dict(R=2.0, R0=2.5, phi=0.3))):
+        r = sonine.converge(d=d, alpha=ALPHA, mass_ratio=MASS, size_ratio=[[[0.5]], [[2.0]]],
+                            order=2, **extra)
+        cf, o = r["closed_form"], r["orders"]
+        for got, want in ((o["D_star"][..., 0], cf["D1"]), (o["D_star"][..., 1], cf["D2"]),
+                          (o["lambda_star"][..., 0], cf["lambda1"]),
+                          (o["lambda_star"][..., 1], cf["lambda2"]),
+                          (o["eps"][..., 1], cf["eps_2"]), (o["eps0"][..., 1], cf["eps0_2"])):
+            np.testing.assert_allclose(got, want, rtol=1e-13)
+
+
+def test_high_order_shapes_and_prefix():
+    """Order n uses the leading n basis functions: asking for more orders never changes the
+    lower ones (same plan type, same nested solves)."""
+    r10 = sonine.converge(alpha=[0.3, 0.8], mass_ratio=[[0.5], [2.0]], order=10)
+    r4 = sonine.converge(alpha=[0.3, 0.8], mass_ratio=[[0.5], [2.0]], order=4)
+    assert r10["orders"]["D_star"].shape == (2, 2, 10)
+    assert list(r10["orders"]["N"]) == list(range(1, 11))
+    for key in ("D_star", "lambda_star", "eps", "eps0"):
+        np.testing.assert_allclose(r10["orders"][key][..., :4], r4["orders"][key], rtol=1e-12)
 
 
 def test_order_one_has_one_entry():

@@ -9,7 +9,7 @@ def test_elastic_with_bath_is_at_equilibrium():
     # alpha = alpha0 = 1: T = T0 = T_b and Maxwellians, so every Einstein ratio is 1.
     # Tolerances: the state comes from a root finder converged to ~1e-12 relative.
     Tb = np.array([0.5, 1.0, 4.0])
-    r = sonine.converge(alpha=1.0, Tb_star=Tb, mass_ratio=[[0.5], [2.0]], order=2)
+    r = sonine.converge(alpha=1.0, Tb_star=Tb, mass_ratio=[[0.5], [2.0]], order=6)
     np.testing.assert_allclose(r["state"]["T_star"], np.broadcast_to(Tb, (2, 3)), rtol=1e-10)
     np.testing.assert_allclose(r["state"]["T0_over_T"], 1.0, rtol=1e-10)
     np.testing.assert_allclose(r["state"]["c"], 0.0, atol=1e-12)
@@ -34,8 +34,8 @@ def test_overrides_reach_the_library():
     assert s["chi"] == 1.7 and s["R"] == 3.0
 
 
-def test_first_order_einstein_ratio_with_zero_c0():
+def test_einstein_ratio_with_zero_c0():
     # With c0 forced to 0 the reference intruder distribution is Maxwellian and eps0 = 1
-    # at every order (physics notes, sec. 5); rounding only.
-    r = sonine.converge(alpha=np.linspace(0.3, 0.9, 4), c0=0.0, order=2)
+    # at every order (physics notes, sec. 5); rounding of the order-6 solves only.
+    r = sonine.converge(alpha=np.linspace(0.3, 0.9, 4), c0=0.0, order=6)
     np.testing.assert_allclose(r["orders"]["eps0"], 1.0, rtol=1e-13)

@@ -130,6 +130,26 @@ class Points:
         return pts
 
 
+_PLANS = {}       # (d, N) -> engine plan; plans are read-only, so threads may share them
+_PLANS_KEPT = 8
+
+
+def engine_plan(d, order):
+    """The cached engine plan for dimension d and orders 1..order (built on first use)."""
+    key = (int(d), int(order))
+    plan = _PLANS.get(key)
+    if plan is None:
+        err = ffi.new("sonine_py_error *")
+        raw = lib.sonine_py_plan_alloc(key[0], key[1], err)
+        if raw == ffi.NULL:
+            raise error_from_status(err.status, ffi.string(err.message).decode("utf-8", "replace"))
+        plan = ffi.gc(raw, lib.sonine_py_plan_free)
+        while len(_PLANS) >= _PLANS_KEPT:
+            _PLANS.pop(next(iter(_PLANS)))
+        _PLANS[key] = plan
+    return plan
+
+
 def _describe(points, i):
     p = points.point(i)
     where = np.unravel_index(i, points.shape) if points.shape else ()
@@ -154,6 +174,12 @@ def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, er
         res["ratio"] = np.empty((lib.SONINE_PY_NRATIO, n))
     status = np.zeros(n, dtype=np.intc)
     err = ffi.new("sonine_py_error *")
+    plans = [ffi.NULL, ffi.NULL]
+    if order is not None and n:
+        # Only valid dimensions get a plan; the library reports any other d point by point.
+        for d in np.unique(points.flat["d"]):
+            if d in (2, 3):
+                plans[d - 2] = engine_plan(d, order)
     stop = 1 if errors == "raise" else 0
     for lo in range(0, n, CHUNK):
         hi = min(n, lo + CHUNK)
@@ -170,6 +196,7 @@ def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, er
         out.closed = ffi.from_buffer("double[]", bufs["closed"]) if closed else ffi.NULL
         out.orders = ffi.from_buffer("double[]", bufs["orders"]) if order is not None else ffi.NULL
         out.order = order or 0
+        out.plans[0], out.plans[1] = plans
         out.ratio = ffi.from_buffer("double[]", bufs["ratio"]) if ratio_order is not None else ffi.NULL
         out.ratio_order = ratio_order or 0
         out.status = ffi.from_buffer("int[]", st)
