@@ -31,8 +31,12 @@ PKG = os.path.join(HERE, "src", "sonine")
 
 def _cdef():
     """The declarations cffi needs: our batch header without its preprocessor lines."""
-    with open(os.path.join(SRC, "sonine_py.h"), encoding="utf-8") as fh:
-        body = "".join(line for line in fh if not line.lstrip().startswith("#"))
+    body = ""
+    for name in ("cdef_dsmc.h", "sonine_py.h"):
+        with open(os.path.join(SRC, name), encoding="utf-8") as fh:
+            body += "".join(line for line in fh
+                            if not line.lstrip().startswith(("#include", "#ifndef", "#endif",
+                                                              "#define SONINE_PY_H")))
     return body + """
 const char *sonine_strerror(int status);
 #define SONINE_SUCCESS ...
@@ -106,7 +110,7 @@ def make_ffibuilder(relative_sources):
         include_dirs=[SRC, os.path.join(SOURCE_DIR, "include"), os.path.join(BUILD_DIR, "include")],
         extra_compile_args=["-std=c11", "-O2"],
         # A rebuilt library must relink the module even when the generated C file is unchanged.
-        depends=[STATIC_LIB, os.path.join(SRC, "sonine_py.h")]
+        depends=[STATIC_LIB, os.path.join(SRC, "sonine_py.h"), os.path.join(SRC, "cdef_dsmc.h")]
         + [os.path.join(SOURCE_DIR, "include", h)
            for h in sorted(os.listdir(os.path.join(SOURCE_DIR, "include"))) if h.endswith(".h")],
         extra_objects=[STATIC_LIB],

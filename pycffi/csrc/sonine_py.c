@@ -202,3 +202,28 @@ size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_
   sonine_set_error_handler(previous);
   return err->nfailed;
 }
+
+int sonine_py_dsmc_run(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
+                       sonine_dsmc_result *r, sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  sonine_clear_error();
+  sonine_params p;
+  point_params(pts, i, &p);
+  int st = SONINE_SUCCESS;
+  sonine_dsmc *w = sonine_dsmc_alloc(&p, o);
+  if (!w)
+    st = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  else
+    st = sonine_dsmc_run(w, r);
+  if (st) {
+    err->status = st;
+    err->index = i;
+    err->nfailed = 1;
+    snprintf(err->message, sizeof err->message, "%s",
+             sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(st));
+  }
+  sonine_dsmc_free(w);
+  sonine_set_error_handler(previous);
+  return st;
+}

@@ -7,6 +7,8 @@
 
 #include <stddef.h>
 
+#include "sonine_dsmc.h"
+
 /* One input field: values[i * stride] for point i (stride 0 broadcasts one value); a NULL
  * values pointer means "library default" (closures) or "not overridden" (overrides). */
 typedef struct {
@@ -67,5 +69,11 @@ int sonine_py_max_order(void);
  * and threads; NULL with the message in *err on failure. */
 void *sonine_py_plan_alloc(int d, int N, sonine_py_error *err);
 void sonine_py_plan_free(void *plan);
+
+/* One DSMC run at point i of pts with options o (caller's progress callback included);
+ * returns the status, the message of a failure in *err.  SONINE_EINTR: stopped by the
+ * callback, r holds what was measured so far. */
+int sonine_py_dsmc_run(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
+                       sonine_dsmc_result *r, sonine_py_error *err);
 
 #endif

@@ -13,6 +13,7 @@ Errors of the C library raise ParameterError (a ValueError) for bad input and Nu
 (a RuntimeError) for numerical failure, with the library's message.
 """
 from ._api import closed_form, converge, max_order, state, transport_ratio
+from ._dsmc import Estimate, dsmc
 from ._errors import (CancelledError, NumericalError, OutOfMemoryError, ParameterError,
                       SonineError)
 from ._sonine import ffi as _ffi
@@ -20,6 +21,6 @@ from ._sonine import lib as _lib
 
 __version__ = _ffi.string(_lib.sonine_version()).decode()
 
-__all__ = ["state", "closed_form", "transport_ratio", "converge", "max_order",
+__all__ = ["state", "closed_form", "transport_ratio", "converge", "max_order", "dsmc", "Estimate",
            "SonineError", "ParameterError", "NumericalError", "OutOfMemoryError",
            "CancelledError", "__version__"]
