@@ -6,10 +6,10 @@ granular suspensions. Einstein relation" (Figs. 1-7) from the sonine library.
 
 Writes DIR/fig1.png ... DIR/fig7.png: T* (1) and c (2) of the grains, T0/T (3) and c0 (4) of
 the intruders, D(alpha)/D(1) (5) and lambda(alpha)/lambda(1) (6) at the first and second
-Sonine orders (and converged, when the library has the arbitrary-order engine), and the
-Einstein ratios epsilon, epsilon0 (7); d = 3, T_b* = 1, phi = 0.1, sigma0 = sigma,
-alpha0 = alpha, as in the paper.  --dsmc adds DSMC points with error bars (slow; progress on
-stderr) when the library has the DSMC.
+Sonine orders and converged (the engine at --order, default 10), and the Einstein ratios
+epsilon, epsilon0 (7) at --order; d = 3, T_b* = 1, phi = 0.1, sigma0 = sigma, alpha0 = alpha,
+as in the paper.  --dsmc adds DSMC points with one-standard-error bars (about a minute with
+the default run size; progress on stderr).
 
 Needs the Python package (python3 -m pip install "./pycffi[figures]"); without an installed
 package, the copy that ctest builds in build/python is used.
@@ -78,14 +78,38 @@ def save(fig, out, name):
     print(path)
 
 
-def dsmc_points(args, **params):
-    """DSMC estimates (mean, error) of the figure's quantities, or None without --dsmc."""
-    if not args.dsmc:
+def run_dsmc(args):
+    """DSMC at a few alphas for every mixture of the figures (None without --dsmc)."""
+    if not args.dsmc or getattr(sonine, "dsmc", None) is None:
         return None
-    run = getattr(sonine, "dsmc", None)
-    if run is None:
-        return None
-    return run(progress=True, **params)
+    alphas = np.array(sorted(set(args.dsmc_alpha) | {1.0}))  # alpha = 1: the ratios' reference
+    masses = np.array(sorted({m for m, _, _ in MIXTURES} | {m for m, _ in FIG7_MIXTURES}))
+    print("sonine-figures: DSMC at alpha = %s for m0/m = %s (%d runs)"
+          % (", ".join("%g" % a for a in alphas), ", ".join("%g" % m for m in masses),
+             alphas.size * masses.size), file=sys.stderr)
+    r = sonine.dsmc(alpha=alphas, mass_ratio=masses[:, None], grains=args.dsmc_grains,
+                    intruders=args.dsmc_intruders, time=args.dsmc_time, progress=True, **CASE)
+    return dict(alpha=alphas, mass=list(masses), r=r)
+
+
+def dsmc_series(sim, key, mass=None):
+    """(alpha, value, err) of one DSMC estimate for the mixture m0/m = mass."""
+    k = sim["mass"].index(mass if mass is not None else sim["mass"][0])
+    e = sim["r"][key]
+    return sim["alpha"], e.value[k], e.err[k]
+
+
+def dsmc_ratio(sim, key, mass):
+    """X(alpha)/X(1) with its error (independent runs: relative errors add in quadrature)."""
+    a, v, e = dsmc_series(sim, key, mass)
+    v1, e1 = v[-1], e[-1]
+    ratio = v / v1
+    return a, ratio, ratio * np.hypot(e / v, e1 / v1)
+
+
+def points(ax, a, v, e, color, marker, label=None):
+    ax.errorbar(a, v, yerr=e, fmt=marker, color=color, mfc="none", ms=5, capsize=2, lw=0.8,
+                label=label)
 
 
 def main():
@@ -93,12 +117,21 @@ def main():
     ap.add_argument("--out", required=True, help="folder for the PNG files (created if needed)")
     ap.add_argument("--dsmc", action="store_true", help="add DSMC points with error bars (slow)")
     ap.add_argument("--points", type=int, default=91, help="points on each curve (default 91)")
+    ap.add_argument("--order", type=int, default=10,
+                    help="Sonine order of the converged curves in Figs. 5-7 (default 10)")
+    ap.add_argument("--dsmc-alpha", type=float, nargs="+", default=[0.2, 0.4, 0.6, 0.8],
+                    help="alphas of the DSMC points (alpha = 1 is always added)")
+    ap.add_argument("--dsmc-grains", type=int, default=20000, help="grains per replica")
+    ap.add_argument("--dsmc-intruders", type=int, default=10000, help="intruders per replica")
+    ap.add_argument("--dsmc-time", type=float, default=100.0,
+                    help="measured mean free times per run (default 100)")
     args = ap.parse_args()
     if args.dsmc and getattr(sonine, "dsmc", None) is None:
         print("sonine-figures: this library has no DSMC; drawing the theory only",
               file=sys.stderr)
     os.makedirs(args.out, exist_ok=True)
     alpha = np.linspace(0.1, 1.0, args.points)
+    sim = run_dsmc(args)
 
     # Figs. 1-2: the grains.
     g = sonine.state(alpha=alpha, errors="nan", **CASE)
@@ -106,12 +139,17 @@ def main():
     fig, ax = new_axes(r"$T^*$")
     ax.plot(alpha, masked(g["T_star"], g["status"]), "k-", label="theory, (2.19) with $c$")
     ax.plot(alpha, masked(g0["T_star"], g0["status"]), "k:", label="$c = 0$ (2.16.1)")
+    if sim:
+        points(ax, *dsmc_series(sim, "T_star"), "k", "s", "DSMC")
     ax.legend(fontsize=8, loc="upper left")
     note_case(ax)
     save(fig, args.out, "fig1.png")
 
     fig, ax = new_axes(r"$c$")
-    ax.plot(alpha, masked(g["c"], g["status"]), "k-")
+    ax.plot(alpha, masked(g["c"], g["status"]), "k-", label="theory (2.15)")
+    if sim:
+        points(ax, *dsmc_series(sim, "c"), "k", "s", "DSMC")
+        ax.legend(fontsize=8)
     ax.axhline(0.0, color="0.7", lw=0.6)
     note_case(ax)
     save(fig, args.out, "fig2.png")
@@ -121,25 +159,33 @@ def main():
     s = sonine.state(alpha=alpha, mass_ratio=mass, errors="nan", **CASE)
     for name, key, ylabel in (("fig3.png", "T0_over_T", r"$T_0/T$"), ("fig4.png", "c0", r"$c_0$")):
         fig, ax = new_axes(ylabel)
-        for k, (m, color, _) in enumerate(MIXTURES):
+        for k, (m, color, marker) in enumerate(MIXTURES):
             ax.plot(alpha, masked(s[key][k], s["status"][k]), "-", color=color,
                     label=r"$m_0/m=%g$" % m)
+            if sim:
+                points(ax, *dsmc_series(sim, key, m), color, marker, "DSMC" if k == 0 else None)
         ax.axhline(1.0 if key == "T0_over_T" else 0.0, color="0.7", lw=0.6)
         ax.legend(fontsize=8)
         note_case(ax, r", $\sigma_0=\sigma$")
         save(fig, args.out, name)
 
-    # Figs. 5-6: D and lambda relative to the elastic limit, Sonine orders 1 and 2.
+    # Figs. 5-6: D and lambda relative to the elastic limit: Sonine orders 1, 2 (closed forms)
+    # and converged (the engine at --order).
+    orders = (1, 2, args.order)
     ratios = {N: sonine.transport_ratio(alpha=alpha, mass_ratio=mass, order=N, errors="nan",
-                                        **CASE) for N in (1, 2)}
+                                        **CASE) for N in orders}
+    dsmc_key = {"D_ratio": "D_s", "lambda_ratio": "mu_E"}
     for name, key, ylabel in (("fig5.png", "D_ratio", r"$D(\alpha)/D(1)$"),
                               ("fig6.png", "lambda_ratio", r"$\lambda(\alpha)/\lambda(1)$")):
         fig, ax = new_axes(ylabel)
-        for k, (m, color, _) in enumerate(MIXTURES):
-            for N, style in ((1, "--"), (2, "-")):
+        for k, (m, color, marker) in enumerate(MIXTURES):
+            for N, style in zip(orders, ("--", "-.", "-")):
                 r = ratios[N]
-                ax.plot(alpha, masked(r[key][k], r["status"][k]), style, color=color,
+                ax.plot(alpha, masked(r[key][k], r["status"][k]), style, color=color, lw=1.2,
                         label=r"$m_0/m=%g$, $N=%d$" % (m, N))
+            if sim:
+                points(ax, *dsmc_ratio(sim, dsmc_key[key], m), color, marker,
+                       "DSMC" if k == 0 else None)
         ax.axhline(1.0, color="0.7", lw=0.6)
         ax.legend(fontsize=7)
         note_case(ax, r", $\sigma_0=\sigma$")
@@ -147,15 +193,21 @@ def main():
 
     # Fig. 7: Einstein ratios at the second Sonine order, three mixtures.
     mass7 = np.array([m for m, _ in FIG7_MIXTURES])[:, None]
-    r = sonine.converge(alpha=alpha, mass_ratio=mass7, order=2, errors="nan", **CASE)
+    r = sonine.converge(alpha=alpha, mass_ratio=mass7, order=args.order, errors="nan", **CASE)
     fig, ax = new_axes(r"$\epsilon$, $\epsilon_0$")
     for k, (m, color) in enumerate(FIG7_MIXTURES):
-        ax.plot(alpha, masked(r["orders"]["eps"][k, :, 1], r["status"][k]), "--", color=color,
+        ax.plot(alpha, masked(r["orders"]["eps"][k, :, -1], r["status"][k]), "--", color=color,
                 label=r"$\epsilon$, $m_0/m=%g$" % m)
-        ax.plot(alpha, masked(r["orders"]["eps0"][k, :, 1], r["status"][k]), "-", color=color,
+        ax.plot(alpha, masked(r["orders"]["eps0"][k, :, -1], r["status"][k]), "-", color=color,
                 label=r"$\epsilon_0$, $m_0/m=%g$" % m)
+        if sim:
+            a, v, e = dsmc_series(sim, "eps", m)
+            points(ax, a, v, e, color, "o")
+            a, v, e = dsmc_series(sim, "eps0", m)
+            points(ax, a, v, e, color, "s")
     ax.legend(fontsize=7, ncol=2)
-    note_case(ax, r", $\sigma_0=\sigma$, $N=2$")
+    note_case(ax, r", $\sigma_0=\sigma$, $N=%d$" % args.order
+              + (r"; DSMC: circles $\epsilon$, squares $\epsilon_0$" if sim else ""))
     save(fig, args.out, "fig7.png")
 
 

@@ -39,3 +39,23 @@ def test_einstein_ratio_with_zero_c0():
     # at every order (physics notes, sec. 5); rounding of the order-6 solves only.
     r = sonine.converge(alpha=np.linspace(0.3, 0.9, 4), c0=0.0, order=6)
     np.testing.assert_allclose(r["orders"]["eps0"], 1.0, rtol=1e-13)
+
+
+def test_transport_ratio_routes_agree():
+    """Orders <= 2 come from the library's sonine_transport_elastic_ratio, higher orders from
+    the engine rescaled in Python; the two routes agree at N = 2 when the engine route is
+    forced (observed ~4e-16; 1e-13 covers the 2x2 solves' rounding)."""
+    alpha = np.linspace(0.2, 1.0, 5)
+    m = np.array([[0.5], [2.0]])
+    c_route = sonine.transport_ratio(alpha=alpha, mass_ratio=m, order=2)
+    r = sonine.converge(alpha=alpha, mass_ratio=m, order=2)
+    e = sonine.converge(alpha=1.0, mass_ratio=m, order=2)
+    D = r["orders"]["D_star"][..., 1] * np.sqrt(r["state"]["T_star"])
+    D1 = e["orders"]["D_star"][..., 1] * np.sqrt(e["state"]["T_star"])
+    np.testing.assert_allclose(D / D1, c_route["D_ratio"], rtol=1e-13)
+    hi = sonine.transport_ratio(alpha=alpha, mass_ratio=m, order=6)
+    assert hi["D_ratio"].shape == (2, 5)
+    np.testing.assert_allclose(hi["D_ratio"][:, -1], 1.0, rtol=1e-13)  # alpha = 1 itself
+    # the converged ratio stays near the second-order one (Sonine corrections are small here:
+    # |D[6]/D[2] - 1| < 1e-3 over this grid, see converge's orders)
+    np.testing.assert_allclose(hi["D_ratio"], c_route["D_ratio"], rtol=2e-3)

@@ -52,15 +52,34 @@ def closed_form(*, errors="raise", **params):
 
 
 def transport_ratio(*, order=2, errors="raise", **params):
-    """D(alpha)/D(1) and lambda(alpha)/lambda(1) of the paper's Figs. 5-6 at Sonine order 1 or 2.
+    """D(alpha)/D(1) and lambda(alpha)/lambda(1) of the paper's Figs. 5-6 at Sonine order N.
 
     The elastic reference sets alpha = alpha0 = 1 and keeps every other parameter (m, m0,
     sigma, sigma0, n, n0, the gas viscosity and T_b); each order is normalised by its own
-    elastic value.  Returns a dict with D_ratio, lambda_ratio.
+    elastic value.  Orders 1 and 2 come from the library's closed forms
+    (sonine_transport_elastic_ratio); higher orders from the engine, with D proportional to
+    D* sqrt(T*) and lambda to lambda*/sqrt(T*) at fixed densities (nu ~ chi sqrt(T)).
+    Returns a dict with D_ratio, lambda_ratio.
     """
     order = _check_order(order)
-    _, out = evaluate(params, ratio_order=order, errors=errors)
-    return _add_status(to_mapping(RATIO_KEYS, out["ratio"]), out, errors)
+    if order <= 2:
+        _, out = evaluate(params, ratio_order=order, errors=errors)
+        return _add_status(to_mapping(RATIO_KEYS, out["ratio"]), out, errors)
+    order = _check_order(order, max_order())
+    elastic = dict(params, alpha=1.0, alpha0=1.0)
+    r = converge(order=order, errors=errors, **params)
+    e = converge(order=order, errors=errors, **elastic)
+
+    def scaled(res, key, power):
+        return res["orders"][key][..., -1] * np.sqrt(res["state"]["T_star"]) ** power
+
+    with np.errstate(invalid="ignore"):
+        result = {"D_ratio": scaled(r, "D_star", 1) / scaled(e, "D_star", 1),
+                  "lambda_ratio": scaled(r, "lambda_star", -1) / scaled(e, "lambda_star", -1)}
+    if errors == "nan":
+        s1, s2 = np.broadcast_arrays(r["status"], e["status"])
+        result["status"] = np.where(s1 != 0, s1, s2)
+    return {k: (v[()] if np.ndim(v) == 0 else v) for k, v in result.items()}
 
 
 def max_order():
