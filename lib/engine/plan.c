@@ -52,9 +52,9 @@ int engine_rule_make(engine_rule *r, int type, size_t n, double alpha) {
   case ENGINE_RULE_LEGENDRE11: T = gsl_integration_fixed_legendre; a = -1.0; break;
   default: return SONINE_ERROR(SONINE_EINVAL, "unknown rule type %d", type);
   }
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  /* valid arguments by construction (n ≥ 1, α > −1, b > 0), so GSL reports nothing through
+   * its process-global handler, which the library never touches */
   gsl_integration_fixed_workspace *ws = gsl_integration_fixed_alloc(T, n, a, b, alpha, 0.0);
-  gsl_set_error_handler(old);
   if (!ws) return SONINE_ERROR(SONINE_ENOMEM, "cannot build a %zu-node Gauss rule", n);
   r->x = malloc(n * sizeof *r->x);
   r->w = malloc(n * sizeof *r->w);
@@ -101,7 +101,6 @@ static void angular_free(engine_angular_rules *f) {
   engine_rule_free(&f->G);
   engine_rule_free(&f->g);
   engine_rule_free(&f->u);
-  engine_rule_free(&f->s2);
 }
 
 /* Degree count (docs/engine.md): at order N the integrand has total velocity degree
@@ -128,7 +127,6 @@ static int angular_make(engine_angular_rules *f, int d, size_t N, size_t P, size
   if ((st = engine_rule_make(&f->u, d == 3 ? ENGINE_RULE_LEGENDRE01 : ENGINE_RULE_LEGENDRE11,
                              2 * N + P + extra, 0.0)))
     goto fail;
-  if (P >= 2 && (st = rule_normalised_laguerre(&f->s2, P / 2 + 1 + extra, 0.5 * (d - 3)))) goto fail;
   f->nphi = d == 3 ? 4 * N + 2 * P + 2 * extra : 0;
   return SONINE_SUCCESS;
 fail:
