@@ -12,7 +12,8 @@ import pytest
 import sonine
 
 # Small, fast runs (~0.3 s each on one core): 2 replicas of 2000 grains.
-TINY = dict(grains=2000, intruders=2000, replicas=2, time=20.0, warmup=5.0)
+TINY = dict(grains=2000, intruders=2000, replicas=2, time=20.0, warmup=5.0, msd_window=8.0,
+            vacf_time=5.0)
 
 
 def test_short_run_agrees_with_theory():

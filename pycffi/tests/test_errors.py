@@ -60,8 +60,9 @@ def test_bad_input_raises_value_error_naming_the_parameter(kwargs, code, word):
 
 
 @pytest.mark.parametrize("call", [
-    lambda: sonine.transport_ratio(order=3),  # the library's own range check
-    lambda: sonine.transport_ratio(order=0),
+    lambda: sonine.transport_ratio(order=0),  # the library's own range check
+    lambda: sonine.transport_ratio(order=-7),
+    lambda: sonine.transport_ratio(order=sonine.max_order() + 1),
     lambda: sonine.converge(order=0),
     lambda: sonine.converge(order=2.5),
     lambda: sonine.converge(order=sonine.max_order() + 1),
