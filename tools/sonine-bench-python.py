@@ -2,7 +2,8 @@
 """Python overhead of the bindings: a 100-point alpha sweep at Sonine order N = 10 through
 sonine.converge, against the same sweep written in C (the same library calls in a plain loop,
 one engine plan built outside the timing), compiled here against the build tree's static
-library.  Prints both times, per point, and the ratio Python/C (target <= 1.5).
+library.  Prints both times, per point, and the ratio Python/C (target <= 1.5); with the
+defaults it also runs the engine's benchmark tools/sonine-bench, which times the same sweep.
 
     tools/sonine-bench-python.py [--points 100] [--order 10] [--repeat 7] [--build-dir DIR]
 
@@ -50,7 +51,7 @@ int main(int argc, char **argv) {
       sonine_state s;
       sonine_closed_form cf;
       sonine_params_default(&p);
-      p.alpha = p.alpha0 = 0.2 + 0.8 * i / (n - 1);
+      p.alpha = p.alpha0 = i == n - 1 ? 1.0 : 0.1 + 0.9 * i / (n - 1);
       if (sonine_state_solve(&p, &s) || sonine_engine_solve(plan, &p, &s, res) ||
           sonine_closed_form_eval(&p, &s, &cf))
         return 2;
@@ -101,7 +102,9 @@ def main():
     args = ap.parse_args()
     build = os.path.abspath(args.build_dir)
     sonine = import_sonine(build)
-    alpha = 0.2 + 0.8 * np.arange(args.points) / (args.points - 1)
+    # The sweep of tools/sonine-bench: alpha = alpha0 = 0.1 + 0.9 k/(n-1), the last exactly 1.
+    alpha = 0.1 + 0.9 * np.arange(args.points) / (args.points - 1)
+    alpha[-1] = 1.0
 
     t0 = time.perf_counter()
     r = sonine.converge(alpha=alpha, order=args.order)
@@ -121,14 +124,33 @@ def main():
 
     overhead = python_overhead(sonine, alpha, args.order, args.repeat)
     n = args.points
-    print("sweep: %d points of alpha in [0.2, 1], d = 3, default case, Sonine orders 1..%d"
+    print("sweep: %d points of alpha in [0.1, 1], d = 3, default case, Sonine orders 1..%d"
           % (n, args.order))
     print("C loop          %9.3f ms  (%7.1f us/point)" % (1e3 * best_c, 1e6 * best_c / n))
     print("Python converge %9.3f ms  (%7.1f us/point)" % (1e3 * best_py, 1e6 * best_py / n))
     print("Python first call (builds the plan) %.3f ms" % (1e3 * first))
     print("Python-side overhead (outside the foreign call) %.3f ms" % (1e3 * overhead))
+    bench = engine_bench(build) if args.points == 100 and args.order == 10 else None
+    if bench:
+        print("tools/sonine-bench, same sweep (state + engine), min %.3f ms" % bench)
     print("ratio Python/C  %9.3f  (target <= 1.5)" % (best_py / best_c))
     return 0 if best_py / best_c <= 1.5 else 1
+
+
+def engine_bench(build):
+    """The minimum reported by the engine's own benchmark for this sweep, if it is built."""
+    exe = os.path.join(build, "tools", "sonine-bench")
+    if not os.access(exe, os.X_OK):
+        return None
+    try:
+        out = subprocess.run([exe, "5"], check=True, capture_output=True, text=True,
+                             timeout=600).stdout
+    except (OSError, subprocess.SubprocessError):
+        return None
+    for line in out.splitlines():
+        if line.startswith("alpha sweep, 100 points, N = 10"):
+            return float(line.split("min")[1].split()[0])
+    return None
 
 
 def python_overhead(sonine, alpha, order, repeat):
