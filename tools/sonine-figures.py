@@ -6,8 +6,9 @@ granular suspensions. Einstein relation" (Figs. 1-7) from the sonine library.
 
 Writes DIR/fig1.png ... DIR/fig7.png: T* (1) and c (2) of the grains, T0/T (3) and c0 (4) of
 the intruders, D(alpha)/D(1) (5) and lambda(alpha)/lambda(1) (6) at the first and second
-Sonine orders and converged (the engine at --order, default 10), and the Einstein ratios
-epsilon, epsilon0 (7) at --order; d = 3, T_b* = 1, phi = 0.1, sigma0 = sigma, alpha0 = alpha,
+Sonine orders and converged (the engine at --order, default 10; dotted: on the full
+reference state to Sonine order --reference), and the Einstein ratios epsilon, epsilon0 (7)
+at --order (and fig7_eps0_zoom.png: epsilon0 - 1 alone, which Fig. 7 cannot resolve); d = 3, T_b* = 1, phi = 0.1, sigma0 = sigma, alpha0 = alpha,
 as in the paper.  --dsmc adds DSMC points with one-standard-error bars (about a minute with
 the default run size; progress on stderr).
 
@@ -119,6 +120,9 @@ def main():
     ap.add_argument("--points", type=int, default=91, help="points on each curve (default 91)")
     ap.add_argument("--order", type=int, default=10,
                     help="Sonine order of the converged curves in Figs. 5-7 (default 10)")
+    ap.add_argument("--reference", type=int, default=6,
+                    help="Sonine order P of the full reference state of the dotted curves in "
+                         "Figs. 5-7 (default 6; 0: leave them out)")
     ap.add_argument("--dsmc-alpha", type=float, nargs="+", default=[0.2, 0.4, 0.6, 0.8],
                     help="alphas of the DSMC points (alpha = 1 is always added)")
     ap.add_argument("--dsmc-grains", type=int, default=20000, help="grains per replica")
@@ -174,15 +178,19 @@ def main():
     orders = (1, 2, args.order)
     ratios = {N: sonine.transport_ratio(alpha=alpha, mass_ratio=mass, order=N, errors="nan",
                                         **CASE) for N in orders}
+    curves = [(ratios[N], style, "$N=%d$" % N) for N, style in zip(orders, ("--", "-.", "-"))]
+    if args.reference:
+        full = sonine.transport_ratio(alpha=alpha, mass_ratio=mass, order=args.order,
+                                      reference=args.reference, errors="nan", **CASE)
+        curves.append((full, ":", "$N=%d$, full ref. $P=%d$" % (args.order, args.reference)))
     dsmc_key = {"D_ratio": "D_s", "lambda_ratio": "mu_E"}
     for name, key, ylabel in (("fig5.png", "D_ratio", r"$D(\alpha)/D(1)$"),
                               ("fig6.png", "lambda_ratio", r"$\lambda(\alpha)/\lambda(1)$")):
         fig, ax = new_axes(ylabel)
         for k, (m, color, marker) in enumerate(MIXTURES):
-            for N, style in zip(orders, ("--", "-.", "-")):
-                r = ratios[N]
+            for r, style, what in curves:
                 ax.plot(alpha, masked(r[key][k], r["status"][k]), style, color=color, lw=1.2,
-                        label=r"$m_0/m=%g$, $N=%d$" % (m, N))
+                        label=r"$m_0/m=%g$, %s" % (m, what))
             if sim:
                 points(ax, *dsmc_ratio(sim, dsmc_key[key], m), color, marker,
                        "DSMC" if k == 0 else None)
@@ -194,12 +202,19 @@ def main():
     # Fig. 7: Einstein ratios at the second Sonine order, three mixtures.
     mass7 = np.array([m for m, _ in FIG7_MIXTURES])[:, None]
     r = sonine.converge(alpha=alpha, mass_ratio=mass7, order=args.order, errors="nan", **CASE)
+    if args.reference:
+        full7 = sonine.converge(alpha=alpha, mass_ratio=mass7, order=args.order,
+                                reference=args.reference, errors="nan", **CASE)
     fig, ax = new_axes(r"$\epsilon$, $\epsilon_0$")
     for k, (m, color) in enumerate(FIG7_MIXTURES):
         ax.plot(alpha, masked(r["orders"]["eps"][k, :, -1], r["status"][k]), "--", color=color,
                 label=r"$\epsilon$, $m_0/m=%g$" % m)
         ax.plot(alpha, masked(r["orders"]["eps0"][k, :, -1], r["status"][k]), "-", color=color,
                 label=r"$\epsilon_0$, $m_0/m=%g$" % m)
+        if args.reference:
+            ax.plot(alpha, masked(full7["orders"]["eps0"][k, :, -1], full7["status"][k]), ":",
+                    color=color, lw=1.5,
+                    label=r"$\epsilon_0$, full ref. $P=%d$" % args.reference if k == 0 else None)
         if sim:
             a, v, e = dsmc_series(sim, "eps", m)
             points(ax, a, v, e, color, "o")
@@ -209,6 +224,25 @@ def main():
     note_case(ax, r", $\sigma_0=\sigma$, $N=%d$" % args.order
               + (r"; DSMC: circles $\epsilon$, squares $\epsilon_0$" if sim else ""))
     save(fig, args.out, "fig7.png")
+
+    # Fig. 7 at the scale of epsilon0 - 1, where the three mixtures and the reference states
+    # differ (not in the paper: its Fig. 7 cannot resolve them).
+    r2 = sonine.converge(alpha=alpha, mass_ratio=mass7, order=2, errors="nan", **CASE)
+    fig, ax = new_axes(r"$\epsilon_0 - 1$")
+    for k, (m, color) in enumerate(FIG7_MIXTURES):
+        ax.plot(alpha, masked(r2["orders"]["eps0"][k, :, -1] - 1, r2["status"][k]), "--",
+                color=color, label=r"$m_0/m=%g$, $N=2$" % m)
+        ax.plot(alpha, masked(r["orders"]["eps0"][k, :, -1] - 1, r["status"][k]), "-",
+                color=color, label=r"$m_0/m=%g$, $N=%d$" % (m, args.order))
+        if args.reference:
+            ax.plot(alpha, masked(full7["orders"]["eps0"][k, :, -1] - 1, full7["status"][k]),
+                    ":", color=color, lw=1.5,
+                    label=r"$m_0/m=%g$, full ref. $P=%d$" % (m, args.reference))
+    ax.axhline(0.0, color="0.7", lw=0.6)
+    ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+    ax.legend(fontsize=6, ncol=1)
+    note_case(ax, r", $\sigma_0=\sigma$")
+    save(fig, args.out, "fig7_eps0_zoom.png")
 
 
 if __name__ == "__main__":

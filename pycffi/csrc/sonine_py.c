@@ -59,7 +59,14 @@ static int check_finite(const double *v, int n, const char *what) {
 /* Orders above the engine's tested range always fail with SONINE_ELOSS: not offered. */
 int sonine_py_max_order(void) { return SONINE_ENGINE_N_TESTED; }
 
-void *sonine_py_plan_alloc(int d, int N, sonine_py_error *err) {
+static sonine_engine *plan_alloc(int d, int N, int grain_order) {
+  sonine_engine_options opt;
+  sonine_engine_options_default(&opt);
+  opt.grain_order = grain_order > 0 ? (size_t)grain_order : 0;
+  return sonine_engine_alloc(d, (size_t)N, &opt);
+}
+
+void *sonine_py_plan_alloc(int d, int N, int grain_order, sonine_py_error *err) {
   sonine_error_handler_t *previous = sonine_set_error_handler_off();
   memset(err, 0, sizeof *err);
   sonine_clear_error();
@@ -67,7 +74,11 @@ void *sonine_py_plan_alloc(int d, int N, sonine_py_error *err) {
   if (N < 1 || N > sonine_py_max_order())
     err->status = SONINE_ERROR(SONINE_EINVAL, "order = %d is outside its valid range [1, %d]", N,
                                sonine_py_max_order());
-  else if (!(e = sonine_engine_alloc(d, (size_t)N, NULL)))
+  else if (grain_order < 0 || grain_order == 1 || grain_order > SONINE_REFERENCE_PMAX)
+    err->status = SONINE_ERROR(SONINE_EINVAL,
+                               "grain_order = %d is outside its valid range {0} U [2, %d]",
+                               grain_order, SONINE_REFERENCE_PMAX);
+  else if (!(e = plan_alloc(d, N, grain_order)))
     err->status = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
   if (err->status) {
     snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
@@ -93,7 +104,7 @@ static int engine_for(engine_ctx *ec, const sonine_py_out *out, int d, sonine_en
   if (!ec->plan[k]) {
     ec->plan[k] = out->plans[k];
     if (!ec->plan[k]) {
-      if (!(ec->plan[k] = sonine_engine_alloc(d, (size_t)out->order, NULL)))
+      if (!(ec->plan[k] = plan_alloc(d, out->order, out->grain_order)))
         return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
       ec->owned[k] = 1;
     }
@@ -113,12 +124,20 @@ static void engine_release(engine_ctx *ec) {
 static int eval_point(const sonine_params *p, size_t i, size_t n, sonine_py_out *out,
                       engine_ctx *ec) {
   sonine_state s;
+  sonine_reference ref = {0};
   int st = sonine_state_solve(p, &s);
   if (st) return st;
+  if (out->ref_P > 0 &&
+      (st = sonine_reference_solve(p, (size_t)out->ref_P, out->ref_model, &ref)))
+    return st;
   if (out->state) {
-    const double v[SONINE_PY_NSTATE] = {s.T_star, s.c, s.tau0, s.c0, s.gamma_star,
-                                        s.gamma0_star, s.closures.chi, s.closures.chi0,
-                                        s.closures.R, s.closures.R0};
+    double v[SONINE_PY_NSTATE] = {s.T_star, s.c, s.tau0, s.c0, s.gamma_star,
+                                  s.gamma0_star, s.closures.chi, s.closures.chi0,
+                                  s.closures.R, s.closures.R0};
+    if (out->ref_P > 0) {
+      v[0] = ref.T_star; v[1] = ref.a[2]; v[2] = ref.tau0; v[3] = ref.b[2];
+      v[4] = ref.gamma_star; v[5] = ref.gamma0_star;
+    }
     if ((st = check_finite(v, SONINE_PY_NSTATE, "state"))) return st;
     for (int k = 0; k < SONINE_PY_NSTATE; k++) out->state[k * n + i] = v[k];
   }
@@ -126,7 +145,9 @@ static int eval_point(const sonine_params *p, size_t i, size_t n, sonine_py_out 
     const size_t N = (size_t)out->order;
     sonine_engine *plan = NULL;
     if ((st = engine_for(ec, out, p->d, &plan))) return st;
-    if ((st = sonine_engine_solve(plan, p, &s, ec->res))) return st;
+    st = out->ref_P > 0 ? sonine_engine_solve_reference(plan, p, &s, &ref, ec->res)
+                        : sonine_engine_solve(plan, p, &s, ec->res);
+    if (st) return st;
     const double *cols[SONINE_PY_NORDER] = {ec->res->D_star, ec->res->lambda_star, ec->res->eps,
                                             ec->res->eps0};
     for (int k = 0; k < SONINE_PY_NORDER; k++) {

@@ -43,6 +43,10 @@ typedef struct {
   int order;       /* highest Sonine order for .orders */
   void *plans[2];  /* engine plans for d = 2, 3 at .order (from sonine_py_plan_alloc), or NULL:
                       then the call builds (and frees) its own */
+  int grain_order; /* plans built here: grains' Sonine order in the collision block (0: none) */
+  int ref_P;       /* 0: the paper's reference state (b2 = c0); P >= 2: the reference state to
+                      order P (sonine_reference_solve), which .state then reports */
+  int ref_model;   /* SONINE_REFERENCE_PAPER or SONINE_REFERENCE_FULL */
   double *ratio;   /* D(α)/D(1), λ(α)/λ(1) at Sonine order .ratio_order */
   int ratio_order;
   int *status;     /* per point status (may be NULL) */
@@ -67,7 +71,7 @@ int sonine_py_max_order(void);
 
 /* An engine plan (quadrature rules) for dimension d and orders 1..N, reusable across calls
  * and threads; NULL with the message in *err on failure. */
-void *sonine_py_plan_alloc(int d, int N, sonine_py_error *err);
+void *sonine_py_plan_alloc(int d, int N, int grain_order, sonine_py_error *err);
 void sonine_py_plan_free(void *plan);
 
 /* One DSMC run at point i of pts with options o (caller's progress callback included);

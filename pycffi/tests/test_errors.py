@@ -135,3 +135,16 @@ def test_messages_are_per_thread():
     for t in threads:
         t.join()
     assert not problems, problems[:3]
+
+
+@pytest.mark.parametrize("kwargs, word", [
+    (dict(reference=1), "P"),
+    (dict(reference=2.5), "reference"),
+    (dict(reference=6, reference_model="exact"), "reference_model"),
+    (dict(grain_order=1), "grain_order"),
+    (dict(grain_order=-2), "grain_order"),
+])
+def test_bad_engine_options(kwargs, word):
+    with pytest.raises(sonine.ParameterError) as info:
+        sonine.converge(order=4, **kwargs)
+    assert word in str(info.value)

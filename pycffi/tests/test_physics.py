@@ -59,3 +59,30 @@ def test_transport_ratio_routes_agree():
     # the converged ratio stays near the second-order one (Sonine corrections are small here:
     # |D[6]/D[2] - 1| < 1e-3 over this grid, see converge's orders)
     np.testing.assert_allclose(hi["D_ratio"], c_route["D_ratio"], rtol=2e-3)
+
+
+def test_reference_state_at_p2_paper_model_is_the_default():
+    """The arbitrary-order reference solver, linearised at P = 2, is (2.15) and (3.14)-(3.15)
+    again; it is a different solver (moment equations by quadrature, Newton/secant), so the
+    agreement is that of two root finders converged to ~1e-12."""
+    alpha = np.linspace(0.3, 1.0, 4)
+    m = np.array([[0.5], [2.0]])
+    base = sonine.converge(alpha=alpha, mass_ratio=m, order=6)
+    ref = sonine.converge(alpha=alpha, mass_ratio=m, order=6, reference=2,
+                          reference_model="paper")
+    for key in ("T_star", "T0_over_T"):
+        np.testing.assert_allclose(ref["state"][key], base["state"][key], rtol=1e-10)
+    for key in ("c", "c0"):
+        np.testing.assert_allclose(ref["state"][key], base["state"][key], rtol=1e-8, atol=1e-12)
+    for key in ("D_star", "lambda_star", "eps", "eps0"):
+        np.testing.assert_allclose(ref["orders"][key], base["orders"][key], rtol=1e-10)
+
+
+def test_full_reference_state_moves_eps0_slightly():
+    # b_3 and the nonlinear terms change eps0 - 1 by about 1 % of itself (docs/engine.md:
+    # -1.4585e-4 with b2 only, -1.4759e-4 with the full P = 6 state) but leave eps0 within
+    # 1e-3 of 1 in the default case.
+    base = sonine.converge(order=12)["orders"]["eps0"][-1]
+    full = sonine.converge(order=12, reference=6)["orders"]["eps0"][-1]
+    assert abs(full - base) > 1e-7
+    assert abs(full - 1) < 1e-3 and abs((full - 1) / (base - 1) - 1) < 0.05

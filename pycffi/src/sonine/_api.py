@@ -51,24 +51,28 @@ def closed_form(*, errors="raise", **params):
     return _add_status(to_mapping(CLOSED_KEYS, out["closed"]), out, errors)
 
 
-def transport_ratio(*, order=2, errors="raise", **params):
+def transport_ratio(*, order=2, errors="raise", reference=None, reference_model="full",
+                    grain_order=0, **params):
     """D(alpha)/D(1) and lambda(alpha)/lambda(1) of the paper's Figs. 5-6 at Sonine order N.
 
     The elastic reference sets alpha = alpha0 = 1 and keeps every other parameter (m, m0,
     sigma, sigma0, n, n0, the gas viscosity and T_b); each order is normalised by its own
-    elastic value.  Orders 1 and 2 come from the library's closed forms
-    (sonine_transport_elastic_ratio); higher orders from the engine, with D proportional to
-    D* sqrt(T*) and lambda to lambda*/sqrt(T*) at fixed densities (nu ~ chi sqrt(T)).
+    elastic value.  Orders 1 and 2 on the paper's reference state come from the library's
+    closed forms (sonine_transport_elastic_ratio); otherwise the engine (see converge for
+    reference, reference_model, grain_order), with D proportional to D* sqrt(T*) and lambda
+    to lambda*/sqrt(T*) at fixed densities (nu ~ chi sqrt(T)).
     Returns a dict with D_ratio, lambda_ratio.
     """
     order = _check_order(order)
-    if order <= 2:
+    if order <= 2 and reference is None and not grain_order:
         _, out = evaluate(params, ratio_order=order, errors=errors)
         return _add_status(to_mapping(RATIO_KEYS, out["ratio"]), out, errors)
     order = _check_order(order, max_order())
     elastic = dict(params, alpha=1.0, alpha0=1.0)
-    r = converge(order=order, errors=errors, **params)
-    e = converge(order=order, errors=errors, **elastic)
+    opts = dict(order=order, errors=errors, reference=reference, reference_model=reference_model,
+                grain_order=grain_order)
+    r = converge(**opts, **params)
+    e = converge(**opts, **elastic)
 
     def scaled(res, key, power):
         return res["orders"][key][..., -1] * np.sqrt(res["state"]["T_star"]) ** power
@@ -103,7 +107,8 @@ def _check_order(order, highest=None):
     return int(max(-2**31, min(2**31 - 1, int(order))))
 
 
-def converge(*, order=2, errors="raise", **params):
+def converge(*, order=2, errors="raise", reference=None, reference_model="full", grain_order=0,
+             **params):
     """Transport coefficients at Sonine orders 1..order, with the state they rest on.
 
     Returns a dict with the keys of the JSON of the tool sonine-converge:
@@ -112,9 +117,18 @@ def converge(*, order=2, errors="raise", **params):
       closed_form nu1..nu4, D1, D2, lambda1, lambda2, eps_2, eps0_2
       orders      N (1..order) and D_star, lambda_star, eps, eps0 of shape
                   broadcast shape + (order,): the Sonine order is the last axis.
+    The orders come from the arbitrary-order engine (orders 1 and 2 agree with the closed
+    forms to rounding).  By default the engine rests on the paper's reference state (b2 = c0
+    of (3.14), Maxwellian grains in the collision integrals).  reference=P (2..16) uses the
+    steady reference distributions to Sonine order P instead (sonine_reference_solve with
+    reference_model "full", every nonlinear term, or "paper", linearised); the "state"
+    section then reports that state (c = a_2, c0 = b_2).  grain_order=P (>= 2, with
+    reference) also puts the grains' series a_2..a_P inside the collision block.
     """
     order = _check_order(order, max_order())
-    points, out = evaluate(params, state=True, closed=True, order=order, errors=errors)
+    points, out = evaluate(params, state=True, closed=True, order=order, errors=errors,
+                           reference=reference, reference_model=reference_model,
+                           grain_order=grain_order)
     result = {
         "params": to_mapping(PARAM_KEYS, [points.full(k) for k in PARAM_KEYS]),
         "state": to_mapping(STATE_KEYS, out["state"]),

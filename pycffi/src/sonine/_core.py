@@ -55,6 +55,19 @@ def _as_dimension(value):
     return np.clip(arr, -2**31, 2**31 - 1).astype(np.intc)
 
 
+def _small_int(name, value, allow_none=False):
+    """An int option for the C side (None -> 0 where allowed); EINVAL for anything else."""
+    if value is None and allow_none:
+        return 0
+    try:
+        ok = int(value) == value and not isinstance(value, bool)
+    except (TypeError, ValueError, OverflowError):
+        ok = False
+    if not ok:
+        raise error_from_status(lib.SONINE_EINVAL, "%s = %r is not an integer" % (name, value))
+    return int(max(-2**31, min(2**31 - 1, int(value))))
+
+
 def raise_parameter(message):
     raise error_from_status(lib.SONINE_EDOM, message)
 
@@ -134,13 +147,14 @@ _PLANS = {}       # (d, N) -> engine plan; plans are read-only, so threads may s
 _PLANS_KEPT = 8
 
 
-def engine_plan(d, order):
-    """The cached engine plan for dimension d and orders 1..order (built on first use)."""
-    key = (int(d), int(order))
+def engine_plan(d, order, grain_order=0):
+    """The cached engine plan for dimension d, orders 1..order and the grains' Sonine order
+    in the collision block (built on first use)."""
+    key = (int(d), int(order), int(grain_order))
     plan = _PLANS.get(key)
     if plan is None:
         err = ffi.new("sonine_py_error *")
-        raw = lib.sonine_py_plan_alloc(key[0], key[1], err)
+        raw = lib.sonine_py_plan_alloc(key[0], key[1], key[2], err)
         if raw == ffi.NULL:
             raise error_from_status(err.status, ffi.string(err.message).decode("utf-8", "replace"))
         plan = ffi.gc(raw, lib.sonine_py_plan_free)
@@ -157,10 +171,19 @@ def _describe(points, i):
     return p, tuple(int(w) for w in where), text
 
 
-def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, errors="raise"):
+REFERENCE_MODELS = {"paper": "SONINE_REFERENCE_PAPER", "full": "SONINE_REFERENCE_FULL"}
+
+
+def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, errors="raise",
+             reference=None, reference_model="full", grain_order=0):
     """Run sonine_py_eval over the broadcast points.  Returns (points, dict of arrays)."""
     if errors not in ("raise", "nan"):
         raise ValueError("errors must be 'raise' or 'nan', not %r" % (errors,))
+    if reference_model not in REFERENCE_MODELS:
+        raise error_from_status(lib.SONINE_EINVAL, "reference_model = %r: use 'full' or 'paper'"
+                                % (reference_model,))
+    ref_P = _small_int("reference", reference, allow_none=True)
+    grain_order = _small_int("grain_order", grain_order)
     points = Points(kwargs)
     n, shape = points.size, points.shape
     res = {}
@@ -179,7 +202,7 @@ def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, er
         # Only valid dimensions get a plan; the library reports any other d point by point.
         for d in np.unique(points.flat["d"]):
             if d in (2, 3):
-                plans[d - 2] = engine_plan(d, order)
+                plans[d - 2] = engine_plan(d, order, grain_order)
     stop = 1 if errors == "raise" else 0
     for lo in range(0, n, CHUNK):
         hi = min(n, lo + CHUNK)
@@ -197,6 +220,9 @@ def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, er
         out.orders = ffi.from_buffer("double[]", bufs["orders"]) if order is not None else ffi.NULL
         out.order = order or 0
         out.plans[0], out.plans[1] = plans
+        out.grain_order = grain_order
+        out.ref_P = ref_P
+        out.ref_model = getattr(lib, REFERENCE_MODELS[reference_model])
         out.ratio = ffi.from_buffer("double[]", bufs["ratio"]) if ratio_order is not None else ffi.NULL
         out.ratio_order = ratio_order or 0
         out.status = ffi.from_buffer("int[]", st)
