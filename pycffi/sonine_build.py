@@ -58,6 +58,8 @@ const char *sonine_strerror(int status);
 #define SONINE_REFERENCE_FULL ...
 #define SONINE_REFERENCE_PMAX ...
 const char *sonine_version(void);
+typedef void gsl_error_handler_t(const char *reason, const char *file, int line, int gsl_errno);
+gsl_error_handler_t *gsl_set_error_handler_off(void);
 """
 
 
@@ -108,7 +110,7 @@ def make_ffibuilder(relative_sources):
     builder.cdef(_cdef())
     builder.set_source(
         "sonine._sonine",
-        '#include "sonine.h"\n#include "sonine_py.h"\n',
+        '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n',
         sources=[os.path.relpath(source, HERE) if relative_sources else source],
         include_dirs=[SRC, os.path.join(SOURCE_DIR, "include"), os.path.join(BUILD_DIR, "include")],
         extra_compile_args=["-std=c11", "-O2"],

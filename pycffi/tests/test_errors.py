@@ -148,3 +148,14 @@ def test_bad_engine_options(kwargs, word):
     with pytest.raises(sonine.ParameterError) as info:
         sonine.converge(order=4, **kwargs)
     assert word in str(info.value)
+
+
+def test_gsl_failure_is_an_exception_not_an_abort():
+    """Found by the hypothesis test: with an absurd chi0 the engine's SVD (condition number)
+    fails inside GSL, whose default handler would abort the interpreter.  The bindings turn
+    GSL's handler off, so the call must return or raise a SonineError."""
+    try:
+        r = sonine.converge(order=4, chi0=1e152, mass_ratio=30.0, tau0=4.2)
+    except sonine.SonineError:
+        return
+    assert all(np.isfinite(v).all() for v in r["orders"].values())

@@ -57,10 +57,10 @@ def _all_finite(mapping):
 
 
 @SETTINGS
-@given(params())
-def test_scalar_calls_are_finite_or_raise(kw):
+@given(params(), st.integers(1, 8), st.sampled_from([None, None, 2, 4]))
+def test_scalar_calls_are_finite_or_raise(kw, order, reference):
     try:
-        r = sonine.converge(order=2, **kw)
+        r = sonine.converge(order=order, reference=reference, **kw)
     except sonine.SonineError as e:
         assert str(e), "an error without a message"
         assert isinstance(e, (sonine.ParameterError, sonine.NumericalError)), type(e)

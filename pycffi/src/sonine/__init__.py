@@ -21,6 +21,11 @@ from ._sonine import lib as _lib
 
 __version__ = _ffi.string(_lib.sonine_version()).decode()
 
+# GSL's default error handler aborts the process.  The library checks the status of every
+# GSL call it makes and reports failures through its own codes, so in this process GSL is
+# told to return its errors instead (a process-wide setting, made once at import).
+_lib.gsl_set_error_handler_off()
+
 __all__ = ["state", "closed_form", "transport_ratio", "converge", "max_order", "dsmc", "Estimate",
            "SonineError", "ParameterError", "NumericalError", "OutOfMemoryError",
            "CancelledError", "__version__"]

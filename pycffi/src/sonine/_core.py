@@ -30,8 +30,15 @@ PARAM_KEYS = ("d", "phi", "Tb_star", "alpha", "alpha0", "mass_ratio", "size_rati
 assert len(STATE_KEYS) == lib.SONINE_PY_NSTATE and len(CLOSED_KEYS) == lib.SONINE_PY_NCLOSED
 
 # Points per foreign call: large enough that the call overhead is negligible, small enough
-# that Ctrl-C is honoured within a fraction of a second even at high Sonine order.
+# that Ctrl-C is honoured within about half a second.  A point costs ~1 ms at Sonine order 10
+# and grows about as N^3 beyond (the collision block), so high orders use smaller chunks.
 CHUNK = 512
+
+
+def chunk_size(order):
+    if not order or order <= 10:
+        return CHUNK
+    return max(4, int(CHUNK * (10.0 / order) ** 3))
 
 
 def _as_real_array(name, value):
@@ -204,8 +211,9 @@ def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, er
             if d in (2, 3):
                 plans[d - 2] = engine_plan(d, order, grain_order)
     stop = 1 if errors == "raise" else 0
-    for lo in range(0, n, CHUNK):
-        hi = min(n, lo + CHUNK)
+    step = chunk_size(order)
+    for lo in range(0, n, step):
+        hi = min(n, lo + step)
         m = hi - lo
         keep = []
         pts = points.c_points(lo, hi, keep)
