@@ -10,6 +10,7 @@
 #include "sonine_closed_form.h"
 #include "sonine_engine.h"
 #include "sonine_reference.h"
+#include "sonine_table.h"
 #include "sonine_dsmc.h"
 
 #endif
