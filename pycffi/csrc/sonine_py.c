@@ -248,3 +248,67 @@ int sonine_py_dsmc_run(const sonine_py_points *pts, size_t i, const sonine_dsmc_
   sonine_set_error_handler(previous);
   return st;
 }
+
+static void table_nan(const sonine_py_table_out *out, size_t i, size_t n) {
+  const size_t NP = (size_t)out->N_max * (size_t)(out->P_max - 1);
+  for (size_t k = 0; k < SONINE_PY_NTABLE; k++)
+    for (size_t j = 0; j < NP; j++) out->grid[(k * n + i) * NP + j] = NAN;
+  for (size_t k = 0; k < SONINE_PY_NTABLE_SCALAR; k++) out->scalar[k * n + i] = NAN;
+  for (size_t j = 0; j < (size_t)(out->P_max - 1); j++)
+    out->n_valid[i * (size_t)(out->P_max - 1) + j] = NAN;
+}
+
+static int table_point(const sonine_params *p, const sonine_table_options *opt, sonine_table *t,
+                       const sonine_py_table_out *out, size_t i, size_t n) {
+  int st = sonine_table_compute(p, opt, t);
+  if (st) return st;
+  const size_t N = (size_t)out->N_max, NP = N * (size_t)(out->P_max - 1);
+  const double *cols[SONINE_PY_NTABLE] = {t->D_star, t->lambda_star, t->eps, t->eps0};
+  for (size_t k = 0; k < SONINE_PY_NTABLE; k++) {
+    if ((st = check_finite(cols[k], (int)NP, "table"))) return st;
+    memcpy(&out->grid[(k * n + i) * NP], cols[k], NP * sizeof(double));
+  }
+  const double v[SONINE_PY_NTABLE_SCALAR] = {t->eps0_minus_1, t->eps0_error, t->eps0_change_N,
+                                             t->eps0_change_P, (double)t->consistent};
+  if ((st = check_finite(v, SONINE_PY_NTABLE_SCALAR, "table"))) return st;
+  for (size_t k = 0; k < SONINE_PY_NTABLE_SCALAR; k++) out->scalar[k * n + i] = v[k];
+  for (size_t j = 0; j < (size_t)(out->P_max - 1); j++)
+    out->n_valid[i * (size_t)(out->P_max - 1) + j] = (double)t->n_valid[j];
+  return SONINE_SUCCESS;
+}
+
+size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, int stop_on_error,
+                       sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  sonine_clear_error();
+  sonine_table *t = sonine_table_alloc(out->N_max < 1 ? 0 : (size_t)out->N_max,
+                                       out->P_max < 2 ? 0 : (size_t)out->P_max);
+  if (!t) {
+    err->status = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+    snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
+    err->nfailed = pts->n;
+    sonine_set_error_handler(previous);
+    return pts->n;
+  }
+  sonine_table_options opt = {out->reference_model, out->grains_in_collisions};
+  for (size_t i = 0; i < pts->n; i++) {
+    sonine_params p;
+    point_params(pts, i, &p);
+    sonine_clear_error();
+    int st = table_point(&p, &opt, t, out, i, pts->n);
+    if (out->status) out->status[i] = st;
+    if (st == SONINE_SUCCESS) continue;
+    if (err->nfailed++ == 0) {
+      err->status = st;
+      err->index = i;
+      const char *msg = sonine_last_error();
+      snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
+    }
+    if (stop_on_error) break;
+    table_nan(out, i, pts->n);
+  }
+  sonine_table_free(t);
+  sonine_set_error_handler(previous);
+  return err->nfailed;
+}

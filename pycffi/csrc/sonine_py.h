@@ -74,6 +74,25 @@ int sonine_py_max_order(void);
 void *sonine_py_plan_alloc(int d, int N, int grain_order, sonine_py_error *err);
 void sonine_py_plan_free(void *plan);
 
+/* Outputs of sonine_py_table (column layout as above; grid entries of point i at
+ * [((k * n + i) * (P_max - 1) + (P - 2)) * N_max + (N - 1)]). */
+enum { SONINE_PY_NTABLE = 4, SONINE_PY_NTABLE_SCALAR = 5 };
+
+typedef struct {
+  int N_max, P_max;
+  int reference_model;       /* SONINE_REFERENCE_PAPER or SONINE_REFERENCE_FULL */
+  int grains_in_collisions;  /* 0 or 1 */
+  double *grid;              /* D_star lambda_star eps eps0 on the (P, N) grid */
+  double *scalar;            /* eps0_minus_1 eps0_error eps0_change_N eps0_change_P consistent */
+  double *n_valid;           /* per point and P: orders that passed the engine's checks */
+  int *status;
+} sonine_py_table_out;
+
+/* sonine_table_compute at every point (one table workspace per call); failures as in
+ * sonine_py_eval. */
+size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, int stop_on_error,
+                       sonine_py_error *err);
+
 /* One DSMC run at point i of pts with options o (caller's progress callback included);
  * returns the status, the message of a failure in *err.  SONINE_EINTR: stopped by the
  * callback, r holds what was measured so far. */

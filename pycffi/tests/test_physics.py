@@ -86,3 +86,24 @@ def test_full_reference_state_moves_eps0_slightly():
     full = sonine.converge(order=12, reference=6)["orders"]["eps0"][-1]
     assert abs(full - base) > 1e-7
     assert abs(full - 1) < 1e-3 and abs((full - 1) / (base - 1) - 1) < 0.05
+
+
+def test_table_against_converge():
+    """sonine_table_compute builds the (N, P) grid from the reference solver and the engine;
+    its P = 2 row with the linearised model is the paper's state (root finders ~1e-12, see
+    above), and its corner is converge with reference=P_max (same calls: rounding only)."""
+    alpha = np.array([0.4, 0.9])
+    t = sonine.table(alpha=alpha, N_max=5, P_max=6, reference_model="paper")
+    assert t["D_star"].shape == (2, 5, 5) and list(t["P"]) == [2, 3, 4, 5, 6]
+    base = sonine.converge(alpha=alpha, order=5)
+    np.testing.assert_allclose(t["D_star"][:, 0, :], base["orders"]["D_star"], rtol=1e-10)
+    np.testing.assert_allclose(t["eps0"][:, 0, :], base["orders"]["eps0"], rtol=1e-10)
+    corner = sonine.converge(alpha=alpha, order=5, reference=6, reference_model="paper")
+    np.testing.assert_allclose(t["eps0"][:, -1, :], corner["orders"]["eps0"], rtol=1e-12)
+    np.testing.assert_allclose(t["eps0_minus_1"], t["eps0"][:, -1, -1] - 1, rtol=1e-12)
+    assert np.all(t["consistent"]) and np.all(t["n_valid"] == 5)
+    # The small table's error estimate must cover the distance to a much larger table's
+    # value (observed: 0.3-1.5 % of the estimate, i.e. the estimate is conservative).
+    big = sonine.table(alpha=alpha, N_max=10, P_max=12, reference_model="paper")
+    assert np.all(np.abs(t["eps0_minus_1"] - big["eps0_minus_1"]) <= t["eps0_error"])
+    assert np.all(big["eps0_error"] < t["eps0_error"])

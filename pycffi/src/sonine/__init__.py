@@ -12,7 +12,7 @@ as keyword arguments (numpy arrays broadcast together) and returns a dict of arr
 Errors of the C library raise ParameterError (a ValueError) for bad input and NumericalError
 (a RuntimeError) for numerical failure, with the library's message.
 """
-from ._api import closed_form, converge, max_order, state, transport_ratio
+from ._api import closed_form, converge, max_order, state, table, transport_ratio
 from ._dsmc import Estimate, dsmc
 from ._errors import (CancelledError, NumericalError, OutOfMemoryError, ParameterError,
                       SonineError)
@@ -26,6 +26,7 @@ __version__ = _ffi.string(_lib.sonine_version()).decode()
 # told to return its errors instead (a process-wide setting, made once at import).
 _lib.gsl_set_error_handler_off()
 
-__all__ = ["state", "closed_form", "transport_ratio", "converge", "max_order", "dsmc", "Estimate",
+__all__ = ["state", "closed_form", "transport_ratio", "converge", "table", "max_order", "dsmc",
+           "Estimate",
            "SonineError", "ParameterError", "NumericalError", "OutOfMemoryError",
            "CancelledError", "__version__"]

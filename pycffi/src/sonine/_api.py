@@ -2,7 +2,7 @@
 import numpy as np
 
 from ._core import (CLOSED_KEYS, ORDER_KEYS, PARAM_KEYS, RATIO_KEYS, STATE_KEYS, evaluate,
-                    to_mapping)
+                    evaluate_table, to_mapping)
 from ._sonine import lib
 
 _TOOL_CLOSED_KEYS = CLOSED_KEYS[:10]  # the tool's JSON leaves out eps_1, eps0_1 (eps0_1 = 1)
@@ -138,5 +138,36 @@ def converge(*, order=2, errors="raise", reference=None, reference_model="full",
     return _add_status(result, out, errors)
 
 
-for _f in (state, closed_form, transport_ratio, converge):
+TABLE_SCALARS = ("eps0_minus_1", "eps0_error", "eps0_change_N", "eps0_change_P", "consistent")
+
+
+def table(*, N_max=10, P_max=12, reference_model="full", grains_in_collisions=False,
+          errors="raise", **params):
+    """D*, lambda*, eps, eps0 on the grid of transport order N and reference order P, with the
+    best estimate of eps0 - 1 (sonine_table_compute).
+
+    eps0 - 1 is driven by the non-Gaussian part of the intruders' reference distribution: at
+    transport order N it needs the reference state to order P >= N + 1.  Returns a dict with
+      N (1..N_max), P (2..P_max),
+      D_star, lambda_star, eps, eps0  of shape broadcast shape + (P_max - 1, N_max): entry
+                 [..., P - 2, N - 1] is transport order N on the reference state of order P,
+      n_valid    broadcast shape + (P_max - 1,): orders that passed the engine's checks per P,
+      eps0_minus_1, eps0_error, eps0_change_N, eps0_change_P: the converged corner and its
+                 error (the larger tail change along N and along P, summed),
+      consistent True where P_max >= N_max + 1.
+    A reference series that does not converge (SONINE_ENOCONV) or an order that fails the
+    engine's checks at P_max (SONINE_ELOSS) raises NumericalError (or gives NaN with
+    errors="nan").
+    """
+    _, out = evaluate_table(params, N_max, P_max, reference_model, grains_in_collisions,
+                            errors)
+    result = {"N": np.arange(1, N_max + 1), "P": np.arange(2, P_max + 1)}
+    result.update(to_mapping(ORDER_KEYS, out["grid"]))
+    result.update(to_mapping(TABLE_SCALARS, out["scalar"]))
+    result["consistent"] = np.asarray(result["consistent"] == 1)[()]
+    result["n_valid"] = out["n_valid"].astype(int) if errors == "raise" else out["n_valid"]
+    return _add_status(result, out, errors)
+
+
+for _f in (state, closed_form, transport_ratio, converge, table):
     _f.__doc__ += _PARAMS_DOC

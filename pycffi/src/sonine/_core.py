@@ -254,3 +254,54 @@ def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, er
 def to_mapping(keys, block):
     """Rows of block as a dict; 0-d results become numpy scalars, as numpy's ufuncs return."""
     return {k: (block[j][()] if block[j].ndim == 0 else block[j]) for j, k in enumerate(keys)}
+
+
+def evaluate_table(kwargs, N_max, P_max, reference_model="full", grains_in_collisions=False,
+                   errors="raise", chunk=4):
+    """Run sonine_py_table over the broadcast points (a few points per foreign call: one
+    table costs tens of milliseconds).  Returns (points, dict of arrays)."""
+    if errors not in ("raise", "nan"):
+        raise ValueError("errors must be 'raise' or 'nan', not %r" % (errors,))
+    if reference_model not in REFERENCE_MODELS:
+        raise error_from_status(lib.SONINE_EINVAL, "reference_model = %r: use 'full' or 'paper'"
+                                % (reference_model,))
+    N_max, P_max = _small_int("N_max", N_max), _small_int("P_max", P_max)
+    points = Points(kwargs)
+    n, shape = points.size, points.shape
+    nP = max(P_max - 1, 0)
+    grid = np.empty((lib.SONINE_PY_NTABLE, n, nP, max(N_max, 0)))
+    scalar = np.empty((lib.SONINE_PY_NTABLE_SCALAR, n))
+    n_valid = np.empty((n, nP))
+    status = np.zeros(n, dtype=np.intc)
+    err = ffi.new("sonine_py_error *")
+    stop = 1 if errors == "raise" else 0
+    for lo in range(0, n, chunk):
+        hi = min(n, lo + chunk)
+        m = hi - lo
+        keep = []
+        pts = points.c_points(lo, hi, keep)
+        g = np.empty((lib.SONINE_PY_NTABLE, m, nP, max(N_max, 0)))
+        sc = np.empty((lib.SONINE_PY_NTABLE_SCALAR, m))
+        nv = np.empty((m, nP))
+        st = np.zeros(m, dtype=np.intc)
+        out = ffi.new("sonine_py_table_out *")
+        out.N_max, out.P_max = N_max, P_max
+        out.reference_model = getattr(lib, REFERENCE_MODELS[reference_model])
+        out.grains_in_collisions = 1 if grains_in_collisions else 0
+        out.grid = ffi.from_buffer("double[]", g)
+        out.scalar = ffi.from_buffer("double[]", sc)
+        out.n_valid = ffi.from_buffer("double[]", nv)
+        out.status = ffi.from_buffer("int[]", st)
+        lib.sonine_py_table(pts, out, stop, err)
+        grid[:, lo:hi], scalar[:, lo:hi], n_valid[lo:hi], status[lo:hi] = g, sc, nv, st
+        if err.nfailed and stop:
+            i = lo + err.index if err.index < m else lo
+            message = ffi.string(err.message).decode("utf-8", "replace")
+            p, where, text = _describe(points, i)
+            if n > 1:
+                message += " [at index %s: %s]" % (where, text)
+            raise error_from_status(err.status, message, index=where, params=p)
+    return points, {"grid": grid.reshape((grid.shape[0],) + shape + grid.shape[2:]),
+                    "scalar": scalar.reshape((scalar.shape[0],) + shape),
+                    "n_valid": n_valid.reshape(shape + (nP,)),
+                    "status": status.reshape(shape)}
