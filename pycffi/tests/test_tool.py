@@ -11,6 +11,9 @@ import sonine
 from conftest import run_tool
 
 RTOL = 1e-15
+# Orders (once the tool prints them) may be built on the state through the P = 2 reference
+# solver instead of the paper's state solver; the two root finders agree to ~1e-12.
+RTOL_ORDERS = 1e-9
 
 ALPHA = np.round(np.arange(0.2, 1.0001, 0.1), 10)
 MASS = np.array([0.5, 1.0, 2.0])
@@ -39,7 +42,7 @@ def _compare(tool_points, result, shape):
                 N = entry["N"]
                 for key in ("D_star", "lambda_star", "eps", "eps0"):
                     np.testing.assert_allclose(orders[key][idx + (N - 1,)], entry[key],
-                                               rtol=RTOL, atol=0)
+                                               rtol=RTOL_ORDERS, atol=0)
 
 
 def test_grid_matches_tool(converge_tool):
@@ -87,3 +90,20 @@ def run_tool_allow_failure(path, *args):
     out = subprocess.run([path] + list(args), capture_output=True, text=True, timeout=120)
     assert out.returncode in (0, 1), out.stderr
     return json.loads(out.stdout)
+
+
+def test_engine_orders_match_tool(converge_tool):
+    """Orders above 2 need the tool's engine support; skipped (with the tool's reason) until
+    sonine-converge accepts --order 6."""
+    import json
+    import subprocess
+    args = [converge_tool, "--format", "json", "--order", "6", "--alpha", "0.3,0.8",
+            "--mass-ratio", "0.5,2"]
+    out = subprocess.run(args, capture_output=True, text=True, timeout=120)
+    if out.returncode == 2:
+        pytest.skip("sonine-converge does not give engine orders yet: " + out.stderr.strip())
+    assert out.returncode == 0, out.stderr
+    pts = json.loads(out.stdout)
+    assert all("orders" in p for p in pts), "the tool accepted --order 6 but printed no orders"
+    res = sonine.converge(alpha=[[0.3], [0.8]], mass_ratio=[0.5, 2.0], order=6)
+    _compare(pts, res, (2, 2))
