@@ -11,9 +11,6 @@ import sonine
 from conftest import run_tool
 
 RTOL = 1e-15
-# Orders (once the tool prints them) may be built on the state through the P = 2 reference
-# solver instead of the paper's state solver; the two root finders agree to ~1e-12.
-RTOL_ORDERS = 1e-9
 
 ALPHA = np.round(np.arange(0.2, 1.0001, 0.1), 10)
 MASS = np.array([0.5, 1.0, 2.0])
@@ -42,7 +39,13 @@ def _compare(tool_points, result, shape):
                 N = entry["N"]
                 for key in ("D_star", "lambda_star", "eps", "eps0"):
                     np.testing.assert_allclose(orders[key][idx + (N - 1,)], entry[key],
-                                               rtol=RTOL_ORDERS, atol=0)
+                                               rtol=RTOL, atol=0)
+
+
+def _order(tool_points):
+    """Highest Sonine order the tool printed (its default changes with its version)."""
+    orders = [e["N"] for p in tool_points for e in p.get("orders", [])]
+    return max(orders) if orders else 2
 
 
 def test_grid_matches_tool(converge_tool):
@@ -53,7 +56,7 @@ def test_grid_matches_tool(converge_tool):
                    "--alpha", "0.2:1:0.1", "--mass-ratio", "0.5,1,2", "--size-ratio", "1,2")
     res = sonine.converge(phi=PHI[:, None, None, None, None], Tb_star=TB[:, None, None, None],
                           alpha=ALPHA[:, None, None], mass_ratio=MASS[:, None], size_ratio=SIZE,
-                          order=2)
+                          order=_order(pts))
     _compare(pts, res, (2, 2, 9, 3, 2))
 
 
@@ -61,14 +64,14 @@ def test_alpha0_and_overrides_match_tool(converge_tool):
     pts = run_tool(converge_tool, "--format", "json", "--alpha", "0.3,0.7", "--alpha0",
                    "0.4,0.9", "--chi0", "1.5", "--R", "2.5", "--gamma0-star", "3", "--c0", "0.01")
     res = sonine.converge(alpha=[[0.3], [0.7]], alpha0=[0.4, 0.9], chi0=1.5, R=2.5,
-                          gamma0_star=3.0, c0=0.01)
+                          gamma0_star=3.0, c0=0.01, order=_order(pts))
     _compare(pts, res, (2, 2))
 
 
 def test_two_dimensions_match_tool(converge_tool):
     pts = run_tool(converge_tool, "--format", "json", "--d", "2", "--R", "2", "--R0", "2",
                    "--alpha", "0.4,0.8", "--phi", "0.3")
-    res = sonine.converge(d=2, R=2.0, R0=2.0, alpha=[0.4, 0.8], phi=0.3)
+    res = sonine.converge(d=2, R=2.0, R0=2.0, alpha=[0.4, 0.8], phi=0.3, order=_order(pts))
     _compare(pts, res, (2,))
 
 
@@ -93,8 +96,8 @@ def run_tool_allow_failure(path, *args):
 
 
 def test_engine_orders_match_tool(converge_tool):
-    """Orders above 2 need the tool's engine support; skipped (with the tool's reason) until
-    sonine-converge accepts --order 6."""
+    """Engine orders: the tool and the bindings run the same engine on the same state (observed
+    difference: none); skipped, with the tool's reason, for a tool without --order 6."""
     import json
     import subprocess
     args = [converge_tool, "--format", "json", "--order", "6", "--alpha", "0.3,0.8",
