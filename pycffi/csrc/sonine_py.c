@@ -1,0 +1,314 @@
+/* Batch evaluation for the Python extension: the loop over parameter points lives in C so that
+ * a numpy sweep costs one foreign call, made with the GIL released. */
+#include "sonine_py.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sonine.h"
+
+static double field_at(const sonine_py_field *f, size_t i) { return f->values[i * f->stride]; }
+
+static void set_closure(sonine_closure *c, const sonine_py_field *f, size_t i) {
+  if (f->values) {
+    c->kind = SONINE_CLOSURE_VALUE;
+    c->value = field_at(f, i);
+  }
+}
+
+static void set_override(sonine_override *o, const sonine_py_field *f, size_t i) {
+  if (f->values) {
+    o->set = 1;
+    o->value = field_at(f, i);
+  }
+}
+
+static void point_params(const sonine_py_points *pts, size_t i, sonine_params *p) {
+  const sonine_py_field *f = pts->f;
+  sonine_params_default(p);
+  if (pts->d) p->d = pts->d[i * pts->d_stride];
+  if (f[SONINE_PY_ALPHA].values) p->alpha = field_at(&f[SONINE_PY_ALPHA], i);
+  /* alpha0 left out means "same as alpha", the paper's common case. */
+  p->alpha0 = f[SONINE_PY_ALPHA0].values ? field_at(&f[SONINE_PY_ALPHA0], i) : p->alpha;
+  if (f[SONINE_PY_MASS_RATIO].values) p->mass_ratio = field_at(&f[SONINE_PY_MASS_RATIO], i);
+  if (f[SONINE_PY_SIZE_RATIO].values) p->size_ratio = field_at(&f[SONINE_PY_SIZE_RATIO], i);
+  if (f[SONINE_PY_PHI].values) p->phi = field_at(&f[SONINE_PY_PHI], i);
+  if (f[SONINE_PY_TB_STAR].values) p->Tb_star = field_at(&f[SONINE_PY_TB_STAR], i);
+  set_closure(&p->chi, &f[SONINE_PY_CHI], i);
+  set_closure(&p->chi0, &f[SONINE_PY_CHI0], i);
+  set_closure(&p->R, &f[SONINE_PY_R], i);
+  set_closure(&p->R0, &f[SONINE_PY_R0], i);
+  set_override(&p->gamma_star, &f[SONINE_PY_GAMMA_STAR], i);
+  set_override(&p->gamma0_star, &f[SONINE_PY_GAMMA0_STAR], i);
+  set_override(&p->tau0, &f[SONINE_PY_TAU0], i);
+  set_override(&p->c0, &f[SONINE_PY_C0], i);
+  set_override(&p->c, &f[SONINE_PY_C], i);
+}
+
+/* A success that carries a non-finite number would reach the user as a silent NaN; report it
+ * as a failed consistency check instead. */
+static int check_finite(const double *v, int n, const char *what) {
+  for (int k = 0; k < n; k++)
+    if (!isfinite(v[k]))
+      return SONINE_ERROR(SONINE_ESANITY, "%s[%d] = %g is not finite although the call succeeded",
+                          what, k, v[k]);
+  return SONINE_SUCCESS;
+}
+
+/* Orders above the engine's tested range always fail with SONINE_ELOSS: not offered. */
+int sonine_py_max_order(void) { return SONINE_ENGINE_N_TESTED; }
+
+static sonine_engine *plan_alloc(int d, int N, int grain_order) {
+  sonine_engine_options opt;
+  sonine_engine_options_default(&opt);
+  opt.grain_order = grain_order > 0 ? (size_t)grain_order : 0;
+  return sonine_engine_alloc(d, (size_t)N, &opt);
+}
+
+void *sonine_py_plan_alloc(int d, int N, int grain_order, sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  sonine_clear_error();
+  sonine_engine *e = NULL;
+  if (N < 1 || N > sonine_py_max_order())
+    err->status = SONINE_ERROR(SONINE_EINVAL, "order = %d is outside its valid range [1, %d]", N,
+                               sonine_py_max_order());
+  else if (grain_order < 0 || grain_order == 1 || grain_order > SONINE_REFERENCE_PMAX)
+    err->status = SONINE_ERROR(SONINE_EINVAL,
+                               "grain_order = %d is outside its valid range {0} U [2, %d]",
+                               grain_order, SONINE_REFERENCE_PMAX);
+  else if (!(e = plan_alloc(d, N, grain_order)))
+    err->status = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  if (err->status) {
+    snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
+    err->nfailed = 1;
+  }
+  sonine_set_error_handler(previous);
+  return e;
+}
+
+void sonine_py_plan_free(void *plan) { sonine_engine_free(plan); }
+
+/* Per-batch engine resources: the plans (borrowed or owned) and one result reused per point. */
+typedef struct {
+  sonine_engine *plan[2];
+  int owned[2];
+  sonine_engine_result *res;
+} engine_ctx;
+
+static int engine_for(engine_ctx *ec, const sonine_py_out *out, int d, sonine_engine **plan) {
+  if (d != 2 && d != 3)
+    return SONINE_ERROR(SONINE_EDIM, "d = %d is outside its valid range {2, 3}", d);
+  const int k = d - 2;
+  if (!ec->plan[k]) {
+    ec->plan[k] = out->plans[k];
+    if (!ec->plan[k]) {
+      if (!(ec->plan[k] = plan_alloc(d, out->order, out->grain_order)))
+        return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+      ec->owned[k] = 1;
+    }
+  }
+  if (!ec->res && !(ec->res = sonine_engine_result_alloc((size_t)out->order)))
+    return SONINE_ERROR(SONINE_ENOMEM, "cannot allocate an engine result for N = %d", out->order);
+  *plan = ec->plan[k];
+  return SONINE_SUCCESS;
+}
+
+static void engine_release(engine_ctx *ec) {
+  for (int k = 0; k < 2; k++)
+    if (ec->owned[k]) sonine_engine_free(ec->plan[k]);
+  sonine_engine_result_free(ec->res);
+}
+
+static int eval_point(const sonine_params *p, size_t i, size_t n, sonine_py_out *out,
+                      engine_ctx *ec) {
+  sonine_state s;
+  sonine_reference ref = {0};
+  int st = sonine_state_solve(p, &s);
+  if (st) return st;
+  if (out->ref_P > 0 &&
+      (st = sonine_reference_solve(p, (size_t)out->ref_P, out->ref_model, &ref)))
+    return st;
+  if (out->state) {
+    double v[SONINE_PY_NSTATE] = {s.T_star, s.c, s.tau0, s.c0, s.gamma_star,
+                                  s.gamma0_star, s.closures.chi, s.closures.chi0,
+                                  s.closures.R, s.closures.R0};
+    if (out->ref_P > 0) {
+      v[0] = ref.T_star; v[1] = ref.a[2]; v[2] = ref.tau0; v[3] = ref.b[2];
+      v[4] = ref.gamma_star; v[5] = ref.gamma0_star;
+    }
+    if ((st = check_finite(v, SONINE_PY_NSTATE, "state"))) return st;
+    for (int k = 0; k < SONINE_PY_NSTATE; k++) out->state[k * n + i] = v[k];
+  }
+  if (out->orders) {
+    const size_t N = (size_t)out->order;
+    sonine_engine *plan = NULL;
+    if ((st = engine_for(ec, out, p->d, &plan))) return st;
+    st = out->ref_P > 0 ? sonine_engine_solve_reference(plan, p, &s, &ref, ec->res)
+                        : sonine_engine_solve(plan, p, &s, ec->res);
+    if (st) return st;
+    const double *cols[SONINE_PY_NORDER] = {ec->res->D_star, ec->res->lambda_star, ec->res->eps,
+                                            ec->res->eps0};
+    for (int k = 0; k < SONINE_PY_NORDER; k++) {
+      if ((st = check_finite(cols[k], (int)N, "orders"))) return st;
+      memcpy(&out->orders[(k * n + i) * N], cols[k], N * sizeof(double));
+    }
+  }
+  if (out->closed) {
+    sonine_closed_form cf;
+    if ((st = sonine_closed_form_eval(p, &s, &cf))) return st;
+    const double v[SONINE_PY_NCLOSED] = {cf.nu1, cf.nu2, cf.nu3, cf.nu4, cf.D1, cf.D2,
+                                         cf.lambda1, cf.lambda2, cf.eps_2, cf.eps0_2,
+                                         cf.eps_1, cf.eps0_1};
+    if ((st = check_finite(v, SONINE_PY_NCLOSED, "closed_form"))) return st;
+    for (int k = 0; k < SONINE_PY_NCLOSED; k++) out->closed[k * n + i] = v[k];
+  }
+  if (out->ratio) {
+    double v[SONINE_PY_NRATIO];
+    if ((st = sonine_transport_elastic_ratio(p, out->ratio_order, &v[0], &v[1]))) return st;
+    if ((st = check_finite(v, SONINE_PY_NRATIO, "ratio"))) return st;
+    for (int k = 0; k < SONINE_PY_NRATIO; k++) out->ratio[k * n + i] = v[k];
+  }
+  return SONINE_SUCCESS;
+}
+
+static void fill_nan(size_t i, size_t n, sonine_py_out *out) {
+  if (out->state)
+    for (int k = 0; k < SONINE_PY_NSTATE; k++) out->state[k * n + i] = NAN;
+  if (out->closed)
+    for (int k = 0; k < SONINE_PY_NCLOSED; k++) out->closed[k * n + i] = NAN;
+  if (out->orders)
+    for (size_t k = 0; k < SONINE_PY_NORDER; k++)
+      for (size_t m = 0; m < (size_t)out->order; m++)
+        out->orders[(k * n + i) * (size_t)out->order + m] = NAN;
+  if (out->ratio)
+    for (int k = 0; k < SONINE_PY_NRATIO; k++) out->ratio[k * n + i] = NAN;
+}
+
+size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_on_error,
+                      sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  if (out->orders && (out->order < 1 || out->order > sonine_py_max_order())) {
+    err->status = SONINE_ERROR(SONINE_EINVAL, "order = %d is outside its valid range [1, %d]",
+                               out->order, sonine_py_max_order());
+    snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
+    err->nfailed = pts->n;
+    for (size_t i = 0; i < pts->n; i++) {
+      if (out->status) out->status[i] = err->status;
+      if (!stop_on_error) fill_nan(i, pts->n, out);
+    }
+    sonine_set_error_handler(previous);
+    return pts->n;
+  }
+  engine_ctx ec = {{NULL, NULL}, {0, 0}, NULL};
+  for (size_t i = 0; i < pts->n; i++) {
+    sonine_params p;
+    point_params(pts, i, &p);
+    sonine_clear_error();
+    int st = eval_point(&p, i, pts->n, out, &ec);
+    if (out->status) out->status[i] = st;
+    if (st == SONINE_SUCCESS) continue;
+    if (err->nfailed++ == 0) {
+      err->status = st;
+      err->index = i;
+      const char *msg = sonine_last_error();
+      snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
+    }
+    if (stop_on_error) break;
+    fill_nan(i, pts->n, out);
+  }
+  engine_release(&ec);
+  sonine_set_error_handler(previous);
+  return err->nfailed;
+}
+
+int sonine_py_dsmc_run(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
+                       sonine_dsmc_result *r, sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  sonine_clear_error();
+  sonine_params p;
+  point_params(pts, i, &p);
+  int st = SONINE_SUCCESS;
+  sonine_dsmc *w = sonine_dsmc_alloc(&p, o);
+  if (!w)
+    st = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  else
+    st = sonine_dsmc_run(w, r);
+  if (st) {
+    err->status = st;
+    err->index = i;
+    err->nfailed = 1;
+    snprintf(err->message, sizeof err->message, "%s",
+             sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(st));
+  }
+  sonine_dsmc_free(w);
+  sonine_set_error_handler(previous);
+  return st;
+}
+
+static void table_nan(const sonine_py_table_out *out, size_t i, size_t n) {
+  const size_t NP = (size_t)out->N_max * (size_t)(out->P_max - 1);
+  for (size_t k = 0; k < SONINE_PY_NTABLE; k++)
+    for (size_t j = 0; j < NP; j++) out->grid[(k * n + i) * NP + j] = NAN;
+  for (size_t k = 0; k < SONINE_PY_NTABLE_SCALAR; k++) out->scalar[k * n + i] = NAN;
+  for (size_t j = 0; j < (size_t)(out->P_max - 1); j++)
+    out->n_valid[i * (size_t)(out->P_max - 1) + j] = NAN;
+}
+
+static int table_point(const sonine_params *p, const sonine_table_options *opt, sonine_table *t,
+                       const sonine_py_table_out *out, size_t i, size_t n) {
+  int st = sonine_table_compute(p, opt, t);
+  if (st) return st;
+  const size_t N = (size_t)out->N_max, NP = N * (size_t)(out->P_max - 1);
+  const double *cols[SONINE_PY_NTABLE] = {t->D_star, t->lambda_star, t->eps, t->eps0};
+  for (size_t k = 0; k < SONINE_PY_NTABLE; k++) {
+    if ((st = check_finite(cols[k], (int)NP, "table"))) return st;
+    memcpy(&out->grid[(k * n + i) * NP], cols[k], NP * sizeof(double));
+  }
+  const double v[SONINE_PY_NTABLE_SCALAR] = {t->eps0_minus_1, t->eps0_error, t->eps0_change_N,
+                                             t->eps0_change_P, (double)t->consistent};
+  if ((st = check_finite(v, SONINE_PY_NTABLE_SCALAR, "table"))) return st;
+  for (size_t k = 0; k < SONINE_PY_NTABLE_SCALAR; k++) out->scalar[k * n + i] = v[k];
+  for (size_t j = 0; j < (size_t)(out->P_max - 1); j++)
+    out->n_valid[i * (size_t)(out->P_max - 1) + j] = (double)t->n_valid[j];
+  return SONINE_SUCCESS;
+}
+
+size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, int stop_on_error,
+                       sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  sonine_clear_error();
+  sonine_table *t = sonine_table_alloc(out->N_max < 1 ? 0 : (size_t)out->N_max,
+                                       out->P_max < 2 ? 0 : (size_t)out->P_max);
+  if (!t) {
+    err->status = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+    snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
+    err->nfailed = pts->n;
+    sonine_set_error_handler(previous);
+    return pts->n;
+  }
+  sonine_table_options opt = {out->reference_model, out->grains_in_collisions};
+  for (size_t i = 0; i < pts->n; i++) {
+    sonine_params p;
+    point_params(pts, i, &p);
+    sonine_clear_error();
+    int st = table_point(&p, &opt, t, out, i, pts->n);
+    if (out->status) out->status[i] = st;
+    if (st == SONINE_SUCCESS) continue;
+    if (err->nfailed++ == 0) {
+      err->status = st;
+      err->index = i;
+      const char *msg = sonine_last_error();
+      snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
+    }
+    if (stop_on_error) break;
+    table_nan(out, i, pts->n);
+  }
+  sonine_table_free(t);
+  sonine_set_error_handler(previous);
+  return err->nfailed;
+}

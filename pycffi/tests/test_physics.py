@@ -1,0 +1,109 @@
+"""Exact anchors of the model through the bindings (independent of the code paths inside):
+they also catch a parameter routed to the wrong C field."""
+import numpy as np
+
+import sonine
+
+
+def test_elastic_with_bath_is_at_equilibrium():
+    # alpha = alpha0 = 1: T = T0 = T_b and Maxwellians, so every Einstein ratio is 1.
+    # Tolerances: the state comes from a root finder converged to ~1e-12 relative.
+    Tb = np.array([0.5, 1.0, 4.0])
+    r = sonine.converge(alpha=1.0, Tb_star=Tb, mass_ratio=[[0.5], [2.0]], order=6)
+    np.testing.assert_allclose(r["state"]["T_star"], np.broadcast_to(Tb, (2, 3)), rtol=1e-10)
+    np.testing.assert_allclose(r["state"]["T0_over_T"], 1.0, rtol=1e-10)
+    np.testing.assert_allclose(r["state"]["c"], 0.0, atol=1e-12)
+    np.testing.assert_allclose(r["state"]["c0"], 0.0, atol=1e-12)
+    np.testing.assert_allclose(r["orders"]["eps"], 1.0, rtol=1e-10)
+    np.testing.assert_allclose(r["orders"]["eps0"], 1.0, rtol=1e-10)
+
+
+def test_mechanically_equal_intruders():
+    # m0 = m, sigma0 = sigma, alpha0 = alpha (the default): the intruders are grains, so
+    # T0 = T and c0 = c.  This fails if alpha0 does not follow alpha in the bindings.
+    alpha = np.linspace(0.3, 0.95, 6)
+    s = sonine.state(alpha=alpha, mass_ratio=1.0, size_ratio=1.0)
+    np.testing.assert_allclose(s["T0_over_T"], 1.0, rtol=1e-9)
+    np.testing.assert_allclose(s["c0"], s["c"], rtol=1e-8, atol=1e-12)
+    np.testing.assert_allclose(s["chi0"], s["chi"], rtol=1e-14)
+
+
+def test_overrides_reach_the_library():
+    s = sonine.state(tau0=1.3, c0=0.02, gamma0_star=2.5, chi=1.7, R=3.0)
+    assert s["T0_over_T"] == 1.3 and s["c0"] == 0.02 and s["gamma0_star"] == 2.5
+    assert s["chi"] == 1.7 and s["R"] == 3.0
+
+
+def test_einstein_ratio_with_zero_c0():
+    # With c0 forced to 0 the reference intruder distribution is Maxwellian and eps0 = 1
+    # at every order (physics notes, sec. 5); rounding of the order-6 solves only.
+    r = sonine.converge(alpha=np.linspace(0.3, 0.9, 4), c0=0.0, order=6)
+    np.testing.assert_allclose(r["orders"]["eps0"], 1.0, rtol=1e-13)
+
+
+def test_transport_ratio_routes_agree():
+    """Orders <= 2 come from the library's sonine_transport_elastic_ratio, higher orders from
+    the engine rescaled in Python; the two routes agree at N = 2 when the engine route is
+    forced (observed ~4e-16; 1e-13 covers the 2x2 solves' rounding)."""
+    alpha = np.linspace(0.2, 1.0, 5)
+    m = np.array([[0.5], [2.0]])
+    c_route = sonine.transport_ratio(alpha=alpha, mass_ratio=m, order=2)
+    r = sonine.converge(alpha=alpha, mass_ratio=m, order=2)
+    e = sonine.converge(alpha=1.0, mass_ratio=m, order=2)
+    D = r["orders"]["D_star"][..., 1] * np.sqrt(r["state"]["T_star"])
+    D1 = e["orders"]["D_star"][..., 1] * np.sqrt(e["state"]["T_star"])
+    np.testing.assert_allclose(D / D1, c_route["D_ratio"], rtol=1e-13)
+    hi = sonine.transport_ratio(alpha=alpha, mass_ratio=m, order=6)
+    assert hi["D_ratio"].shape == (2, 5)
+    np.testing.assert_allclose(hi["D_ratio"][:, -1], 1.0, rtol=1e-13)  # alpha = 1 itself
+    # the converged ratio stays near the second-order one (Sonine corrections are small here:
+    # |D[6]/D[2] - 1| < 1e-3 over this grid, see converge's orders)
+    np.testing.assert_allclose(hi["D_ratio"], c_route["D_ratio"], rtol=2e-3)
+
+
+def test_reference_state_at_p2_paper_model_is_the_default():
+    """The arbitrary-order reference solver, linearised at P = 2, is (2.15) and (3.14)-(3.15)
+    again; it is a different solver (moment equations by quadrature, Newton/secant), so the
+    agreement is that of two root finders converged to ~1e-12."""
+    alpha = np.linspace(0.3, 1.0, 4)
+    m = np.array([[0.5], [2.0]])
+    base = sonine.converge(alpha=alpha, mass_ratio=m, order=6)
+    ref = sonine.converge(alpha=alpha, mass_ratio=m, order=6, reference=2,
+                          reference_model="paper")
+    for key in ("T_star", "T0_over_T"):
+        np.testing.assert_allclose(ref["state"][key], base["state"][key], rtol=1e-10)
+    for key in ("c", "c0"):
+        np.testing.assert_allclose(ref["state"][key], base["state"][key], rtol=1e-8, atol=1e-12)
+    for key in ("D_star", "lambda_star", "eps", "eps0"):
+        np.testing.assert_allclose(ref["orders"][key], base["orders"][key], rtol=1e-10)
+
+
+def test_full_reference_state_moves_eps0_slightly():
+    # b_3 and the nonlinear terms change eps0 - 1 by about 1 % of itself (docs/engine.md:
+    # -1.4585e-4 with b2 only, -1.4759e-4 with the full P = 6 state) but leave eps0 within
+    # 1e-3 of 1 in the default case.
+    base = sonine.converge(order=12)["orders"]["eps0"][-1]
+    full = sonine.converge(order=12, reference=6)["orders"]["eps0"][-1]
+    assert abs(full - base) > 1e-7
+    assert abs(full - 1) < 1e-3 and abs((full - 1) / (base - 1) - 1) < 0.05
+
+
+def test_table_against_converge():
+    """sonine_table_compute builds the (N, P) grid from the reference solver and the engine;
+    its P = 2 row with the linearised model is the paper's state (root finders ~1e-12, see
+    above), and its corner is converge with reference=P_max (same calls: rounding only)."""
+    alpha = np.array([0.4, 0.9])
+    t = sonine.table(alpha=alpha, N_max=5, P_max=6, reference_model="paper")
+    assert t["D_star"].shape == (2, 5, 5) and list(t["P"]) == [2, 3, 4, 5, 6]
+    base = sonine.converge(alpha=alpha, order=5)
+    np.testing.assert_allclose(t["D_star"][:, 0, :], base["orders"]["D_star"], rtol=1e-10)
+    np.testing.assert_allclose(t["eps0"][:, 0, :], base["orders"]["eps0"], rtol=1e-10)
+    corner = sonine.converge(alpha=alpha, order=5, reference=6, reference_model="paper")
+    np.testing.assert_allclose(t["eps0"][:, -1, :], corner["orders"]["eps0"], rtol=1e-12)
+    np.testing.assert_allclose(t["eps0_minus_1"], t["eps0"][:, -1, -1] - 1, rtol=1e-12)
+    assert np.all(t["consistent"]) and np.all(t["n_valid"] == 5)
+    # The small table's error estimate must cover the distance to a much larger table's
+    # value (observed: 0.3-1.5 % of the estimate, i.e. the estimate is conservative).
+    big = sonine.table(alpha=alpha, N_max=10, P_max=12, reference_model="paper")
+    assert np.all(np.abs(t["eps0_minus_1"] - big["eps0_minus_1"]) <= t["eps0_error"])
+    assert np.all(big["eps0_error"] < t["eps0_error"])
