@@ -120,9 +120,9 @@ def main():
     ap.add_argument("--points", type=int, default=91, help="points on each curve (default 91)")
     ap.add_argument("--order", type=int, default=10,
                     help="Sonine order of the converged curves in Figs. 5-7 (default 10)")
-    ap.add_argument("--reference", type=int, default=6,
+    ap.add_argument("--reference", type=int, default=None,
                     help="Sonine order P of the full reference state of the dotted curves in "
-                         "Figs. 5-7 (default 6; 0: leave them out)")
+                         "Figs. 5-7 (default --order + 1, which order N needs; 0: leave them out)")
     ap.add_argument("--dsmc-alpha", type=float, nargs="+", default=[0.2, 0.4, 0.6, 0.8],
                     help="alphas of the DSMC points (alpha = 1 is always added)")
     ap.add_argument("--dsmc-grains", type=int, default=20000, help="grains per replica")
@@ -130,6 +130,8 @@ def main():
     ap.add_argument("--dsmc-time", type=float, default=100.0,
                     help="measured mean free times per run (default 100)")
     args = ap.parse_args()
+    if args.reference is None:
+        args.reference = min(args.order + 1, 16)
     if args.dsmc and getattr(sonine, "dsmc", None) is None:
         print("sonine-figures: this library has no DSMC; drawing the theory only",
               file=sys.stderr)
