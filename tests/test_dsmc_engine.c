@@ -30,16 +30,7 @@ START_TEST(test_elastic_transport_vs_engine) {
     sonine_engine_free(e);
 
     sonine_dsmc_options o;
-    sonine_dsmc_options_default(&o);
-    o.grains = 5000;
-    o.intruders = 6000;
-    o.time = 80.0;
-    o.warmup = 5.0;
-    o.msd_window = 12.0;
-    o.vacf_time = 5.0;
-    o.vacf_intruders = 500;
-    o.field = 0.1;
-    o.seed = 77 + i;
+    dsmc_short_options(&o, 12.0, 77 + i);
     sonine_dsmc_result r;
     dsmc_run_ok(&p, &o, &r);
     dsmc_within("D* (MSD) vs engine", r.D_star, D, 3e-3 * D);

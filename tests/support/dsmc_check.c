@@ -5,6 +5,19 @@
 #include <math.h>
 #include <stdio.h>
 
+void dsmc_short_options(sonine_dsmc_options *o, double msd_window, unsigned long seed) {
+  sonine_dsmc_options_default(o);
+  o->grains = 5000;
+  o->intruders = 6000;
+  o->time = 80.0;
+  o->warmup = 5.0;
+  o->msd_window = msd_window;
+  o->vacf_time = 5.0;
+  o->vacf_intruders = 500;
+  o->field = 0.1;
+  o->seed = seed;
+}
+
 void dsmc_run_ok(const sonine_params *p, const sonine_dsmc_options *o, sonine_dsmc_result *r) {
   sonine_dsmc *w = sonine_dsmc_alloc(p, o);
   ck_assert_msg(w != NULL, "alloc: %s", sonine_last_error());

@@ -8,6 +8,10 @@
 /* Four standard errors: two-sided probability 6e-5 for a Gaussian estimate. */
 #define DSMC_Z_TOL 4.0
 
+/* The short-run options of the default suite: 5000 grains, 6000 intruders, 80 mean free times
+ * after 5 of warm-up, field 0.1, a small VACF; msd_window and seed as given.  About a second. */
+void dsmc_short_options(sonine_dsmc_options *o, double msd_window, unsigned long seed);
+
 /* Run p with o into r; fails the test on any error. */
 void dsmc_run_ok(const sonine_params *p, const sonine_dsmc_options *o, sonine_dsmc_result *r);
 
