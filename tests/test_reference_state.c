@@ -176,6 +176,12 @@ START_TEST(test_default_case_converges) {
   ck_assert(s.a_last < 1e-5 && s.b_last < 1e-4);
   ck_assert(s.dT_rel < 1e-10 && s.dtau0 < 1e-8);
   for (size_t P = 2; P <= 10; P++) ck_assert(s.order[P].residual < 1e-12);
+  /* d = 2 (user drag closures) to the same order: also converging, residuals at roundoff */
+  default_d2(&p);
+  ck_assert_int_eq(sonine_reference_series_solve(&p, 10, SONINE_REFERENCE_FULL, &s), 0);
+  ck_assert_int_eq(s.decaying, 1);
+  ck_assert(s.dT_rel < 1e-10 && s.dtau0 < 1e-8);
+  for (size_t P = 2; P <= 10; P++) ck_assert(s.order[P].residual < 1e-12);
 }
 END_TEST
 
