@@ -3,6 +3,7 @@
  * its own error estimate against a larger table. */
 #include <check.h>
 #include <math.h>
+#include <string.h>
 
 #include "check_run.h"
 #include "sonine.h"
@@ -81,6 +82,24 @@ START_TEST(test_error_estimate_covers_a_larger_table) {
 }
 END_TEST
 
+START_TEST(test_diverging_reference_is_reported) {
+  /* T/T_b ≈ 0.006: the reference series stops decaying by P = 12 (tests/test_reference_state.c);
+   * the table is still filled, but the status and message say why it is not a result. */
+  sonine_set_error_handler_off();
+  sonine_params p;
+  sonine_params_default(&p);
+  p.alpha = p.alpha0 = 0.1;
+  p.gamma_star.set = p.gamma0_star.set = 1;
+  p.gamma_star.value = p.gamma0_star.value = 0.001;
+  sonine_table *t = sonine_table_alloc(4, 12);
+  ck_assert_int_eq(sonine_table_compute(&p, NULL, t), SONINE_ENOCONV);
+  ck_assert_int_eq(t->reference_status, SONINE_ENOCONV);
+  ck_assert_ptr_nonnull(strstr(sonine_last_error(), "does not converge at P = 12"));
+  ck_assert(isfinite(sonine_table_eps0(t, 4, 12)));
+  sonine_table_free(t);
+}
+END_TEST
+
 START_TEST(test_bad_sizes) {
   sonine_set_error_handler_off();
   ck_assert_ptr_null(sonine_table_alloc(0, 4));
@@ -106,6 +125,7 @@ int main(void) {
   tcase_add_test(tc, test_corner_2_2_is_the_paper);
   tcase_add_test(tc, test_elastic_every_entry);
   tcase_add_test(tc, test_error_estimate_covers_a_larger_table);
+  tcase_add_test(tc, test_diverging_reference_is_reported);
   tcase_add_test(tc, test_bad_sizes);
   suite_add_tcase(s, tc);
   return sonine_check_run(s);

@@ -1,5 +1,6 @@
 /* The (N, P) table: the reference state at every P fed to one engine plan. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -80,6 +81,9 @@ int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt
   int st = sonine_reference_series_solve(p, Pm, o.reference_model, t->reference);
   if (st && st != SONINE_ENOCONV) return st;
   t->reference_status = st;
+  /* keep the series' own reason (which coefficients stopped decaying) for the final report */
+  char reason[512] = "";
+  if (st) snprintf(reason, sizeof reason, "%s", sonine_last_error());
 
   sonine_engine_options eo;
   sonine_engine_options_default(&eo);
@@ -128,6 +132,6 @@ int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt
   if (engine_status == SONINE_ELOSS)
     return SONINE_ERROR(SONINE_ELOSS, "order table: the engine is reliable only to N = %zu at P = %zu", nv, Pm);
   if (t->reference_status)
-    return SONINE_ERROR(SONINE_ENOCONV, "order table: the reference Sonine series does not converge by P = %zu", Pm);
+    return SONINE_ERROR(SONINE_ENOCONV, "order table: %s", reason);
   return SONINE_SUCCESS;
 }
