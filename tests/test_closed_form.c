@@ -14,6 +14,7 @@
 #include <stdio.h>
 
 #include "check_run.h"
+#include "test_params.h"
 #include "sonine.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
@@ -162,12 +163,8 @@ START_TEST(test_quadrature_of_collision_integrals) {
 }
 END_TEST
 
-static void d2_drag(sonine_params *p) {
-  p->R.kind = SONINE_CLOSURE_VALUE;
-  p->R.value = 1.9;
-  p->R0.kind = SONINE_CLOSURE_VALUE;
-  p->R0.value = 2.3;
-}
+/* the d = 2 drag closures of these tests */
+static void d2_drag(sonine_params *p) { sonine_test_set_drag(p, 1.9, 2.3); }
 
 static void solve_all(const sonine_params *p, sonine_state *s, sonine_closed_form *cf) {
   ck_assert_int_eq(sonine_state_solve(p, s), SONINE_SUCCESS);

@@ -11,18 +11,14 @@
 #include <string.h>
 
 #include "check_run.h"
+#include "test_params.h"
 #include "sonine.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
 
-static void d2_drag(sonine_params *p) {
-  p->R.kind = SONINE_CLOSURE_VALUE;
-  p->R.value = 1.8;
-  p->R0.kind = SONINE_CLOSURE_VALUE;
-  p->R0.value = 2.1;
-}
+/* the d = 2 drag closures of these tests */
+static void d2_drag(sonine_params *p) { sonine_test_set_drag(p, 1.8, 2.1); }
 
-static double rel(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
 
 /* Roundoff bound.  The block elements are sums over ~10^2 nodes of O(1) terms and the closed
  * forms are sums of O(10) terms with cancellations (A_d of (B19) cancels by up to a factor
@@ -81,13 +77,13 @@ START_TEST(test_second_order_grid) {
                                   Ka[0], -sqrt(a + 1.0) * Ka[1], -Ka[2] / sqrt(a + 1.0), Ka[3]};
             const double ref[8] = {cf.nu1, cf.nu2, cf.nu3, cf.nu4, cf.nu1, cf.nu2, cf.nu3, cf.nu4};
             for (int m = 0; m < 8; m++) {
-              ck_assert_msg(rel(nu[m], ref[m]) < TOL, "d=%d m0/m=%g s0/s=%g a0=%g t0=%g: nu%d* "
+              ck_assert_msg(sonine_test_rel(nu[m], ref[m]) < TOL, "d=%d m0/m=%g s0/s=%g a0=%g t0=%g: nu%d* "
                             "engine %.16g closed form %.16g", d, mr[i], sr[j], a0[k], t0[l],
                             m % 4 + 1, nu[m], ref[m]);
-              worst = fmax(worst, rel(nu[m], ref[m]));
+              worst = fmax(worst, sonine_test_rel(nu[m], ref[m]));
             }
             /* FP block: γ0* diagonal (1, 3) and 2γ0*(1 − T_b/T0) of (B11) below it */
-            ck_assert(rel(fp[0], s.gamma0_star) < 1e-15 && rel(fp[3], 3 * s.gamma0_star) < 1e-15);
+            ck_assert(sonine_test_rel(fp[0], s.gamma0_star) < 1e-15 && sonine_test_rel(fp[3], 3 * s.gamma0_star) < 1e-15);
             ck_assert(fp[1] == 0.0);
             const double q = 2 * s.gamma0_star * (1 - p.Tb_star / (s.tau0 * s.T_star));
             ck_assert(fabs(-fp[2] / sqrt(a + 1.0) - q) <= 1e-14 * fabs(s.gamma0_star));
@@ -103,10 +99,10 @@ START_TEST(test_second_order_grid) {
                                   "lambda*[1]", "D*[1] (N=1 plan)", "lambda*[1] (N=1 plan)",
                                   "eps0[1]"};
             for (int m = 0; m < 9; m++) {
-              ck_assert_msg(rel(got[m], want[m]) < TOL, "d=%d m0/m=%g s0/s=%g a0=%g t0=%g: %s "
+              ck_assert_msg(sonine_test_rel(got[m], want[m]) < TOL, "d=%d m0/m=%g s0/s=%g a0=%g t0=%g: %s "
                             "engine %.16g closed form %.16g", d, mr[i], sr[j], a0[k], t0[l],
                             name[m], got[m], want[m]);
-              worst = fmax(worst, rel(got[m], want[m]));
+              worst = fmax(worst, sonine_test_rel(got[m], want[m]));
             }
             count++;
           }
@@ -133,7 +129,7 @@ START_TEST(test_c0_enters_rhs_only) {
   sonine_engine_result *r = sonine_engine_result_alloc(2);
   ck_assert_int_eq(sonine_engine_solve(e, &p, &s, r), SONINE_SUCCESS);
   /* exact identity of two solves of the same matrix: roundoff of a 2×2 LU, 1e-15 */
-  ck_assert(rel(r->D_star[1], s.tau0 * r->lambda_star[1]) < 1e-14);
+  ck_assert(sonine_test_rel(r->D_star[1], s.tau0 * r->lambda_star[1]) < 1e-14);
   sonine_engine_free(e);
   sonine_engine_result_free(r);
 }

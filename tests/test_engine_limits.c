@@ -11,18 +11,14 @@
 #include <gsl/gsl_linalg.h>
 
 #include "check_run.h"
+#include "test_params.h"
 #include "sonine.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
 
-static void d2_drag(sonine_params *p) {
-  p->R.kind = SONINE_CLOSURE_VALUE;
-  p->R.value = 1.8;
-  p->R0.kind = SONINE_CLOSURE_VALUE;
-  p->R0.value = 2.1;
-}
+/* the d = 2 drag closures of these tests */
+static void d2_drag(sonine_params *p) { sonine_test_set_drag(p, 1.8, 2.1); }
 
-static double rel(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
 
 static void solve_ok(const sonine_engine *e, const sonine_params *p, sonine_state *s,
                      sonine_engine_result *r) {
@@ -84,7 +80,7 @@ START_TEST(test_c0_zero_einstein) {
       ck_assert_msg(fabs(r->eps0[n] - 1) < 1e-13, "d=%d N=%zu eps0-1 = %.3g", d, n + 1,
                     r->eps0[n] - 1);
       /* ε differs from 1 through T0 ≠ T_b: ε = T0* / T_b* exactly here */
-      ck_assert(rel(r->eps[n], s.tau0 * s.T_star / p.Tb_star) < 1e-13);
+      ck_assert(sonine_test_rel(r->eps[n], s.tau0 * s.T_star / p.Tb_star) < 1e-13);
     }
     sonine_engine_free(e);
     sonine_engine_result_free(r);
@@ -147,7 +143,7 @@ START_TEST(test_lorentz) {
     double ex[20];
     lorentz_exact(d, N, ex);
     /* the independent route itself reproduces the hand-derived order-2 ratio */
-    ck_assert(rel(ex[1], second[d - 2]) < 1e-14);
+    ck_assert(sonine_test_rel(ex[1], second[d - 2]) < 1e-14);
     sonine_engine *e = sonine_engine_alloc(d, N, NULL);
     sonine_engine_result *r = sonine_engine_result_alloc(N);
     sonine_params p;
@@ -170,10 +166,10 @@ START_TEST(test_lorentz) {
        * and μ = 1 − 1e-5, which change the block at O(β) = O(1e-5) (first order in the grain
        * velocity averages out); 5e-5 relative covers that with margin, while any error of
        * the reduction or normalisation shows at ≥ 1e-3. */
-      ck_assert_msg(rel(q, ex[n - 1]) < 5e-5, "d=%d N=%zu engine %.10f exact %.10f", d, n, q,
+      ck_assert_msg(sonine_test_rel(q, ex[n - 1]) < 5e-5, "d=%d N=%zu engine %.10f exact %.10f", d, n, q,
                     ex[n - 1]);
     }
-    ck_assert(rel(r->D_star[1] / r->D_star[0], second[d - 2]) < 5e-5);
+    ck_assert(sonine_test_rel(r->D_star[1] / r->D_star[0], second[d - 2]) < 5e-5);
     /* Slow convergence to the exact Lorentz value.  D − D[N] is the squared energy-norm error
      * of the best approximation of the exact φ ∝ x^{−1/2} in L²(x^{a+1/2} e^{−x}), which for
      * Laguerre series falls as N^{−(2s+γ+1)} with s = −1/2, γ = a + 1/2: N^{−2} in d = 3,
@@ -204,7 +200,7 @@ START_TEST(test_self_diffusion) {
   p.gamma0_star.value = 0.0;
   sonine_state s;
   solve_ok(e, &p, &s, r);
-  ck_assert_msg(rel(r->D_star[1] / r->D_star[0], 59.0 / 58.0) < 1e-13, "D2/D1 = %.15f",
+  ck_assert_msg(sonine_test_rel(r->D_star[1] / r->D_star[0], 59.0 / 58.0) < 1e-13, "D2/D1 = %.15f",
                 r->D_star[1] / r->D_star[0]);
   printf("self-diffusion d = 3: D[N]/D[1] =");
   for (int n = 0; n < 10; n++) printf(" %.8f", r->D_star[n] / r->D_star[0]);
@@ -285,7 +281,7 @@ START_TEST(test_imm) {
     sonine_engine_coeffs co = {5, b, 0, NULL};
     ck_assert_int_eq(sonine_engine_solve_coeffs(e, &p, &s, &co, r), SONINE_SUCCESS);
     for (size_t n = 0; n < N; n++) {
-      ck_assert_msg(rel(r->D_star[n], D) < 1e-13 && rel(r->lambda_star[n], L) < 1e-13,
+      ck_assert_msg(sonine_test_rel(r->D_star[n], D) < 1e-13 && sonine_test_rel(r->lambda_star[n], L) < 1e-13,
                     "d=%d N=%zu D* %.15g vs %.15g", d, n + 1, r->D_star[n], D);
       ck_assert(fabs(r->eps0[n] - 1) < 1e-13);
     }

@@ -8,11 +8,10 @@
 #include <string.h>
 
 #include "check_run.h"
+#include "test_params.h"
 #include "sonine.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
-
-static double rel(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
 
 START_TEST(test_paper_model_p2) {
   sonine_params p;
@@ -29,7 +28,7 @@ START_TEST(test_paper_model_p2) {
    * their τ0, c0 agree to the root tolerances (~1e-12), which the engine passes on with
    * O(1) factors; ε0 − 1 ~ 1e-4 is a difference, so compare it absolutely */
   for (int i = 0; i < 8; i++) {
-    ck_assert_msg(rel(r1->D_star[i], r0->D_star[i]) < 1e-10, "N=%d D* %.15g vs %.15g", i + 1,
+    ck_assert_msg(sonine_test_rel(r1->D_star[i], r0->D_star[i]) < 1e-10, "N=%d D* %.15g vs %.15g", i + 1,
                   r1->D_star[i], r0->D_star[i]);
     ck_assert(fabs(r1->eps0[i] - r0->eps0[i]) < 1e-11);
   }

@@ -8,16 +8,13 @@
 #include <string.h>
 
 #include "check_run.h"
+#include "test_params.h"
 #include "sonine.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
 
-static void d2_drag(sonine_params *p) {
-  p->R.kind = SONINE_CLOSURE_VALUE;
-  p->R.value = 1.8;
-  p->R0.kind = SONINE_CLOSURE_VALUE;
-  p->R0.value = 2.1;
-}
+/* the d = 2 drag closures of these tests */
+static void d2_drag(sonine_params *p) { sonine_test_set_drag(p, 1.8, 2.1); }
 
 static void make_state(int d, double mr, double sr, double alpha, sonine_params *p,
                        sonine_state *s) {

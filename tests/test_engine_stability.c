@@ -8,11 +8,10 @@
 #include <string.h>
 
 #include "check_run.h"
+#include "test_params.h"
 #include "sonine.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
-
-static double rel(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
 
 /* Default case (paper's Fig. 7 mixture a): d = 3, φ = 0.1, m0/m = 0.5, α = α0 = 0.5. */
 START_TEST(test_default_to_30) {
@@ -41,12 +40,12 @@ START_TEST(test_default_to_30) {
     ck_assert(r->check[i] < 1e-13);
   }
   /* convergence: the last changes are at the roundoff floor (cond × 1e-16 ≈ 1e-14) */
-  ck_assert(rel(r->D_star[N - 1], r->D_star[N - 2]) < 1e-13);
-  ck_assert(rel(r->lambda_star[N - 1], r->lambda_star[N - 2]) < 1e-13);
+  ck_assert(sonine_test_rel(r->D_star[N - 1], r->D_star[N - 2]) < 1e-13);
+  ck_assert(sonine_test_rel(r->lambda_star[N - 1], r->lambda_star[N - 2]) < 1e-13);
   ck_assert(fabs(r->eps0[N - 1] - r->eps0[N - 2]) < 1e-13);
   /* order 1 equals its closed form τ0/K00 computed from the same block (self-consistency of
    * the result struct) and the paper's ε0[1] = 1 */
-  ck_assert(rel(r->D_star[0], r->D1_closed) < 1e-15);
+  ck_assert(sonine_test_rel(r->D_star[0], r->D1_closed) < 1e-15);
   ck_assert(fabs(r->eps0[0] - 1) < 1e-15);
   sonine_engine_free(e);
   sonine_engine_result_free(r);

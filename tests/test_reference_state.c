@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "check_run.h"
+#include "test_params.h"
 #include "sonine.h"
 #include "sonine_reference.h"
 
@@ -74,9 +75,7 @@ END_TEST
 static void default_d2(sonine_params *p) {
   sonine_params_default(p);
   p->d = 2;
-  p->R.kind = p->R0.kind = SONINE_CLOSURE_VALUE;
-  p->R.value = 1.7;
-  p->R0.value = 1.9;
+  sonine_test_set_drag(p, 1.7, 1.9);
 }
 
 /* At P = 2 the paper's linearised system is (2.15), (2.19), (3.14), (3.15) with (A1)–(A6), which

@@ -9,16 +9,10 @@
 #include <string.h>
 
 #include "check_run.h"
+#include "test_params.h"
 #include "sonine.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
-
-static void d2_drag(sonine_params *p, double R, double R0) {
-  p->R.kind = SONINE_CLOSURE_VALUE;
-  p->R.value = R;
-  p->R0.kind = SONINE_CLOSURE_VALUE;
-  p->R0.value = R0;
-}
 
 /* Elastic collisions with the bath: T = T0 = T_b and Maxwellians, whatever the mixture. */
 START_TEST(test_elastic_limit) {
@@ -30,7 +24,7 @@ START_TEST(test_elastic_limit) {
           sonine_params p;
           sonine_params_default(&p);
           p.d = d;
-          if (d == 2) d2_drag(&p, 1.8, 2.2);
+          if (d == 2) sonine_test_set_drag(&p, 1.8, 2.2);
           p.alpha = p.alpha0 = 1.0;
           p.mass_ratio = mr[i];
           p.size_ratio = sr[j];
@@ -63,7 +57,7 @@ START_TEST(test_mechanically_equal) {
           sonine_params p;
           sonine_params_default(&p);
           p.d = d;
-          if (d == 2) d2_drag(&p, 1.8, 1.8);
+          if (d == 2) sonine_test_set_drag(&p, 1.8, 1.8);
           p.alpha = p.alpha0 = alpha[i];
           p.mass_ratio = 1.0;
           p.phi = phi[j];
@@ -98,7 +92,7 @@ START_TEST(test_residuals) {
         sonine_params p;
         sonine_params_default(&p);
         p.d = d;
-        if (d == 2) d2_drag(&p, 2.0, 2.4);
+        if (d == 2) sonine_test_set_drag(&p, 2.0, 2.4);
         p.alpha = alpha[i];
         p.alpha0 = 0.9 * alpha[(i + 1) % 4];
         p.mass_ratio = mr[j];
@@ -165,7 +159,7 @@ START_TEST(test_cubic_vs_root) {
       sonine_params p;
       sonine_params_default(&p);
       p.d = d;
-      if (d == 2) d2_drag(&p, 2.0, 2.0);
+      if (d == 2) sonine_test_set_drag(&p, 2.0, 2.0);
       p.alpha = alpha[i];
       p.Tb_star = 0.7;
       cubic_vs_root(&p, 1e-13);
@@ -301,7 +295,7 @@ START_TEST(test_singular_c0) {
   sonine_params p;
   sonine_params_default(&p);
   p.d = 2;
-  d2_drag(&p, 1.5, 1.5);
+  sonine_test_set_drag(&p, 1.5, 1.5);
   p.mass_ratio = 1e-6;
   p.alpha0 = 0.95;
   p.tau0.set = 1;

@@ -1,0 +1,12 @@
+#include "test_params.h"
+
+#include <math.h>
+
+void sonine_test_set_drag(sonine_params *p, double R, double R0) {
+  p->R.kind = SONINE_CLOSURE_VALUE;
+  p->R.value = R;
+  p->R0.kind = SONINE_CLOSURE_VALUE;
+  p->R0.value = R0;
+}
+
+double sonine_test_rel(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
