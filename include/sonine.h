@@ -3,6 +3,7 @@
 #ifndef SONINE_H
 #define SONINE_H
 
+#include "sonine_api.h"
 #include "sonine_version.h"
 #include "sonine_errno.h"
 #include "sonine_params.h"
