@@ -32,7 +32,7 @@ PKG = os.path.join(HERE, "src", "sonine")
 def _cdef():
     """The declarations cffi needs: our batch header without its preprocessor lines."""
     body = ""
-    for name in ("cdef_dsmc.h", "sonine_py.h"):
+    for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_md.h"):
         with open(os.path.join(SRC, name), encoding="utf-8") as fh:
             body += "".join(line for line in fh
                             if not line.lstrip().startswith(("#include", "#ifndef", "#endif",

@@ -15,3 +15,7 @@ foreach(src ${SONINE_TOOLS})
     install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()
 endforeach()
+
+# sonine-md: molecular dynamics with LAMMPS (Python, module sonine.md); installed beside the
+# compiled tools, it needs the Python package and the lmp executable at run time.
+install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/sonine-md DESTINATION ${CMAKE_INSTALL_BINDIR})
