@@ -5,6 +5,8 @@
 #ifndef SONINE_CLOSED_FORM_H
 #define SONINE_CLOSED_FORM_H
 
+#include "sonine_api.h"
+
 #include "sonine_params.h"
 #include "sonine_state.h"
 
@@ -22,11 +24,11 @@ typedef struct {
 
 /* ν1*…ν4* of (B14)–(B19) for Maxwellian grains.  sigma_ratio_pow = (σ̄/σ)^{d−1},
  * chi_ratio = χ0/χ, tau0 = T0/T (enters through ϖ = μ0(1 − 1/τ0)). Output nu[0..3]. */
-int sonine_collision_frequencies(int d, double mu, double beta, double alpha0, double tau0,
+SONINE_API int sonine_collision_frequencies(int d, double mu, double beta, double alpha0, double tau0,
                                  double sigma_ratio_pow, double chi_ratio, double nu[4]);
 
 /* All closed-form transport quantities at the solved state s of p. */
-int sonine_closed_form_eval(const sonine_params *p, const sonine_state *s,
+SONINE_API int sonine_closed_form_eval(const sonine_params *p, const sonine_state *s,
                             sonine_closed_form *out);
 
 /* D(α)/D(1) and λ(α)/λ(1) as in the paper's Figs. 5–6 at Sonine order 1 or 2.  Held fixed:
@@ -34,7 +36,7 @@ int sonine_closed_form_eval(const sonine_params *p, const sonine_state *s,
  * every other parameter (overrides included); each order is normalised by the same order's
  * elastic value.  Since ν ∝ χ√T at fixed n, D ∝ D* √T* and λ ∝ λ* / √T*.  order: 1 or 2
  * (SONINE_EINVAL otherwise). */
-int sonine_transport_elastic_ratio(const sonine_params *p, int order, double *D_ratio,
+SONINE_API int sonine_transport_elastic_ratio(const sonine_params *p, int order, double *D_ratio,
                                    double *lambda_ratio);
 
 /* The inelastic Maxwell model's exact D* and λ* (App. C, corrected): D* = τ0/(ν1*+γ0*),
@@ -42,7 +44,7 @@ int sonine_transport_elastic_ratio(const sonine_params *p, int order, double *D_
  * (the IMM of App. C is dilute; χ0/χ keeps it comparable with the hard-sphere reduction, and
  * makes it coincide with the first Sonine result); ε0 = 1 exactly.  τ0, β, γ0* are taken
  * from the hard-sphere state s. */
-int sonine_imm_transport(const sonine_params *p, const sonine_state *s, double *D_star,
+SONINE_API int sonine_imm_transport(const sonine_params *p, const sonine_state *s, double *D_star,
                          double *lambda_star);
 
 #ifdef __cplusplus

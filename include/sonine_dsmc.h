@@ -22,6 +22,8 @@
 #ifndef SONINE_DSMC_H
 #define SONINE_DSMC_H
 
+#include "sonine_api.h"
+
 #include <stddef.h>
 #include <stdint.h>
 
@@ -118,48 +120,48 @@ typedef struct {
 typedef struct sonine_dsmc sonine_dsmc;
 
 /* Fill o with the defaults listed above. */
-void sonine_dsmc_options_default(sonine_dsmc_options *o);
+SONINE_API void sonine_dsmc_options_default(sonine_dsmc_options *o);
 
 /* Validate p (sonine_params_check, closures) and o; the message names the bad field. */
-int sonine_dsmc_check(const sonine_params *p, const sonine_dsmc_options *o);
+SONINE_API int sonine_dsmc_check(const sonine_params *p, const sonine_dsmc_options *o);
 
 /* Workspace for one simulation (copies p and o).  NULL on failure, with the status in
  * sonine_last_status().  Exceptions: creates FFTW plans, which FFTW does not allow
  * concurrently with other planning in the same process. */
-sonine_dsmc *sonine_dsmc_alloc(const sonine_params *p, const sonine_dsmc_options *o);
+SONINE_API sonine_dsmc *sonine_dsmc_alloc(const sonine_params *p, const sonine_dsmc_options *o);
 
 /* Release w (NULL allowed). */
-void sonine_dsmc_free(sonine_dsmc *w);
+SONINE_API void sonine_dsmc_free(sonine_dsmc *w);
 
 /* Run the simulation from fresh initial conditions (Maxwellians at T_b) and fill r.
  * Returns SONINE_EINTR when the progress callback stopped it: r then holds what was measured
  * so far (estimates with n == 0 were not reached). */
-int sonine_dsmc_run(sonine_dsmc *w, sonine_dsmc_result *r);
+SONINE_API int sonine_dsmc_run(sonine_dsmc *w, sonine_dsmc_result *r);
 
 /* Number of points of the VACF series of the last run (lags 0 .. len−1 steps). */
-size_t sonine_dsmc_series_length(const sonine_dsmc *w);
+SONINE_API size_t sonine_dsmc_series_length(const sonine_dsmc *w);
 
 /* VACF C(t) = ⟨v(0)·v(t)⟩/d and the MSD that it implies, MSD(t) = 2d ∫_0^t (t−s) C(s) ds
  * (discrete form), at t = k Δt for k < len, in simulation units.  Any output may be NULL. */
-int sonine_dsmc_series(const sonine_dsmc *w, double *t, double *vacf, double *vacf_err,
+SONINE_API int sonine_dsmc_series(const sonine_dsmc *w, double *t, double *vacf, double *vacf_err,
                        double *msd, size_t len);
 
 /* Direct MSD of all group-0 intruders at the lags j W/4, j = 1..4: t[4], msd[4], msd_err[4]. */
-int sonine_dsmc_msd_direct(const sonine_dsmc *w, double t[4], double msd[4], double msd_err[4]);
+SONINE_API int sonine_dsmc_msd_direct(const sonine_dsmc *w, double t[4], double msd[4], double msd_err[4]);
 
 /* Speed histogram of species 0 (grains) or 1 (intruders, group 0) of the last run, as a
  * density of ξ = v/v_th with v_th = √(2T/m) from the measured temperature of that species.
  * xi: bin centres; pdf, pdf_err: density and its standard error; nbins = hist_bins. */
-int sonine_dsmc_histogram(const sonine_dsmc *w, int species, double *xi, double *pdf,
+SONINE_API int sonine_dsmc_histogram(const sonine_dsmc *w, int species, double *xi, double *pdf,
                           double *pdf_err, size_t nbins);
 
 /* Sonine density of ξ = v/v_th, (2.14) and (3.6) in their own thermal speed:
  * Ω_d ξ^{d−1} π^{−d/2} e^{−ξ²} [1 + (c/2)(ξ⁴ − (d+2)ξ² + d(d+2)/4)]. */
-double sonine_dsmc_sonine_pdf(int d, double c, double xi);
+SONINE_API double sonine_dsmc_sonine_pdf(int d, double c, double xi);
 
 /* n of (2.6) at σ = 1 and ν of (2.17) at m = σ = 1: the reduction used in the results. */
-double sonine_dsmc_density(int d, double phi);
-double sonine_dsmc_nu(int d, double n, double chi, double T);
+SONINE_API double sonine_dsmc_density(int d, double phi);
+SONINE_API double sonine_dsmc_nu(int d, double n, double chi, double T);
 
 #ifdef __cplusplus
 }

@@ -32,6 +32,8 @@
 #ifndef SONINE_ENGINE_H
 #define SONINE_ENGINE_H
 
+#include "sonine_api.h"
+
 #include <stddef.h>
 
 #include "sonine_params.h"
@@ -110,34 +112,34 @@ typedef struct {
 } sonine_engine_result;
 
 /* Default options (see the field comments). */
-void sonine_engine_options_default(sonine_engine_options *opt);
+SONINE_API void sonine_engine_options_default(sonine_engine_options *opt);
 
 /* Build a plan for dimension d (2 or 3) and largest order N (1…SONINE_ENGINE_N_MAX); opt may be
  * NULL for the defaults.  Returns NULL (error reported) on bad arguments or no memory. */
-sonine_engine *sonine_engine_alloc(int d, size_t N, const sonine_engine_options *opt);
+SONINE_API sonine_engine *sonine_engine_alloc(int d, size_t N, const sonine_engine_options *opt);
 
 /* Release a plan (NULL is allowed). */
-void sonine_engine_free(sonine_engine *e);
+SONINE_API void sonine_engine_free(sonine_engine *e);
 
 /* Order and dimension of a plan. */
-size_t sonine_engine_order(const sonine_engine *e);
-int sonine_engine_dim(const sonine_engine *e);
+SONINE_API size_t sonine_engine_order(const sonine_engine *e);
+SONINE_API int sonine_engine_dim(const sonine_engine *e);
 
 /* Allocate / free a result for orders 1…N. */
-sonine_engine_result *sonine_engine_result_alloc(size_t N);
-void sonine_engine_result_free(sonine_engine_result *r);
+SONINE_API sonine_engine_result *sonine_engine_result_alloc(size_t N);
+SONINE_API void sonine_engine_result_free(sonine_engine_result *r);
 
 /* The N×N blocks (row-major, row j = test function, column k = expansion function) and the
  * right-hand sides in the normalisation above, at the state s of p.  coll_err receives the
  * standard errors of the MC method (zeros for the exact methods) and may be NULL; coeffs may
  * be NULL.  Exceptions: SONINE_EINVAL (NULL, size or option mismatch), SONINE_EDIM, SONINE_EDOM
  * (b_0 ≠ 1), SONINE_ENONFINITE (a non-finite state value or element), SONINE_ENOMEM. */
-int sonine_engine_matrix(const sonine_engine *e, const sonine_params *p, const sonine_state *s,
+SONINE_API int sonine_engine_matrix(const sonine_engine *e, const sonine_params *p, const sonine_state *s,
                          const sonine_engine_coeffs *coeffs, double *fp, double *coll,
                          double *coll_err, double *rhs_D, double *rhs_lambda);
 
 /* D*, λ*, ε, ε0 at every order 1…N with the default coefficients (b0 = 1, b1 = 0, b2 = c0). */
-int sonine_engine_solve(const sonine_engine *e, const sonine_params *p, const sonine_state *s,
+SONINE_API int sonine_engine_solve(const sonine_engine *e, const sonine_params *p, const sonine_state *s,
                         sonine_engine_result *r);
 
 /* As sonine_engine_solve with caller-supplied b_p (and a_p when the plan has grain_order ≥ 2).
@@ -145,7 +147,7 @@ int sonine_engine_solve(const sonine_engine *e, const sonine_params *p, const so
  * sonine_engine_matrix); SONINE_ESING if K_1 is singular; SONINE_ELOSS if some order fails
  * the tests (condition number above cond_max, self-check above check_tol, order above
  * SONINE_ENGINE_N_TESTED): r is then filled for orders 1…n_valid and NaN beyond. */
-int sonine_engine_solve_coeffs(const sonine_engine *e, const sonine_params *p,
+SONINE_API int sonine_engine_solve_coeffs(const sonine_engine *e, const sonine_params *p,
                                const sonine_state *s, const sonine_engine_coeffs *coeffs,
                                sonine_engine_result *r);
 
@@ -154,7 +156,7 @@ int sonine_engine_solve_coeffs(const sonine_engine *e, const sonine_params *p,
  * grain_order ≥ 2, truncated to grain_order) come from ref; the closures and μ from s (solved
  * for the same p).  Exceptions: those of sonine_engine_solve_coeffs; SONINE_EINVAL if
  * ref->d differs from the plan's d. */
-int sonine_engine_solve_reference(const sonine_engine *e, const sonine_params *p,
+SONINE_API int sonine_engine_solve_reference(const sonine_engine *e, const sonine_params *p,
                                   const sonine_state *s, const sonine_reference *ref,
                                   sonine_engine_result *r);
 

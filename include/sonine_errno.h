@@ -8,6 +8,8 @@
 #ifndef SONINE_ERRNO_H
 #define SONINE_ERRNO_H
 
+#include "sonine_api.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -31,30 +33,30 @@ enum {
 };
 
 /* Human-readable name of a status code (never NULL). */
-const char *sonine_strerror(int status);
+SONINE_API const char *sonine_strerror(int status);
 
 /* Handler signature, as in GSL: reason, source file, line, status. */
 typedef void sonine_error_handler_t(const char *reason, const char *file, int line, int status);
 
 /* Replace the calling thread's handler; returns the previous one.  NULL restores the default,
  * which prints "sonine: file:line: reason" to stderr and returns (it never aborts). */
-sonine_error_handler_t *sonine_set_error_handler(sonine_error_handler_t *handler);
+SONINE_API sonine_error_handler_t *sonine_set_error_handler(sonine_error_handler_t *handler);
 
 /* Silence the calling thread's handler (statuses and sonine_last_error() still work). */
-sonine_error_handler_t *sonine_set_error_handler_off(void);
+SONINE_API sonine_error_handler_t *sonine_set_error_handler_off(void);
 
 /* Message of the most recent failure on the calling thread ("" if none). */
-const char *sonine_last_error(void);
+SONINE_API const char *sonine_last_error(void);
 
 /* Status of the most recent failure on the calling thread (0 if none). */
-int sonine_last_status(void);
+SONINE_API int sonine_last_status(void);
 
 /* Forget the calling thread's last error. */
-void sonine_clear_error(void);
+SONINE_API void sonine_clear_error(void);
 
 /* Report an error: formats the message, stores it, calls the handler.  Returns status so that
  * `return sonine_error(...)` is idiomatic.  Used by the library; available to extensions. */
-int sonine_error_at(const char *file, int line, int status, const char *fmt, ...)
+SONINE_API int sonine_error_at(const char *file, int line, int status, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 4, 5)))
 #endif

@@ -6,6 +6,8 @@
 #ifndef SONINE_PARAMS_H
 #define SONINE_PARAMS_H
 
+#include "sonine_api.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -62,11 +64,11 @@ typedef struct {
 
 /* Fill p with the paper's default case: d = 3, φ = 0.1, T_b* = 1, σ0 = σ, m0/m = 0.5,
  * α = α0 = 0.5, default closures, no overrides. */
-void sonine_params_default(sonine_params *p);
+SONINE_API void sonine_params_default(sonine_params *p);
 
 /* Validate every field; returns SONINE_SUCCESS or the status of the first bad field, with a
  * message naming it and its valid range. */
-int sonine_params_check(const sonine_params *p);
+SONINE_API int sonine_params_check(const sonine_params *p);
 
 /* Evaluate χ, χ0, R, R0 for p (validates p first).
  * d = 3 defaults: χ (2.18.1) Carnahan–Starling, R (2.19.1), χ0 (3.16), R0 (3.17)–(3.18);
@@ -77,7 +79,7 @@ int sonine_params_check(const sonine_params *p);
  * when they are needed.  R is needed unless both gamma_star and gamma0_star are overridden
  * (γ* = δ/√T* uses R, and γ0* of (3.11) uses R0/R); R0 is needed unless gamma0_star is.  A
  * closure that is not needed and has no default is returned as 0. */
-int sonine_closures_eval(const sonine_params *p, sonine_closure_values *out);
+SONINE_API int sonine_closures_eval(const sonine_params *p, sonine_closure_values *out);
 
 #define SONINE_PHI_MAX_3D 0.5
 #define SONINE_PHI_MAX_2D 0.6

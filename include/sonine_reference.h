@@ -13,6 +13,8 @@
 #ifndef SONINE_REFERENCE_H
 #define SONINE_REFERENCE_H
 
+#include "sonine_api.h"
+
 #include <stddef.h>
 
 #include "sonine_params.h"
@@ -49,7 +51,7 @@ typedef struct {
  * (then a_2, b_2 are held at those values and the p = 2 moment is dropped).
  * Exceptions: statuses of sonine_params_check; SONINE_EMAXITER (Newton failed), SONINE_ENOROOT
  * (τ0 not bracketed), SONINE_ESING (singular moment system), SONINE_ENOSTEADY (α < 1, γ* = 0). */
-int sonine_reference_solve(const sonine_params *p, size_t P, int model, sonine_reference *out);
+SONINE_API int sonine_reference_solve(const sonine_params *p, size_t P, int model, sonine_reference *out);
 
 /* Convergence in P: the solutions at P = 2…P_max and a verdict. */
 typedef struct {
@@ -67,7 +69,7 @@ typedef struct {
 
 /* Solve P = 2…P_max and judge convergence.  Returns SONINE_ENOCONV (with every order filled
  * in) when the last coefficients stop decaying: envelope ratio ≥ 1 with |x_P| above roundoff. */
-int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
+SONINE_API int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
                                   sonine_reference_series *out);
 
 /* The collision moments used above, for users who want the moment equations themselves:
@@ -77,7 +79,7 @@ int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int mode
  * the grains' tensor is beta = 1, mu = 1/2; the intruders' is beta = β, mu = m/(m+m0).
  * scale multiplies the whole tensor (χ0/χ (σ̄/σ)^{d−1} for intruders, 1 for grains).
  * 0 ≤ p ≤ P, 0 ≤ q ≤ Q, 0 ≤ r ≤ R; K must hold (P+1)(Q+1)(R+1) doubles. */
-int sonine_reference_collision_tensor(int d, double beta, double mu, double alpha, double scale,
+SONINE_API int sonine_reference_collision_tensor(int d, double beta, double mu, double alpha, double scale,
                                       size_t P, size_t Q, size_t R, double *K);
 
 #ifdef __cplusplus

@@ -7,6 +7,8 @@
 #ifndef SONINE_STATE_H
 #define SONINE_STATE_H
 
+#include "sonine_api.h"
+
 #include "sonine_params.h"
 
 #ifdef __cplusplus
@@ -39,7 +41,7 @@ typedef struct {
  * SONINE_ENOROOT / SONINE_EMAXITER when a root cannot be bracketed or refined;
  * SONINE_ESING when (3.14) is singular (Σ01 = γ0*), also when (3.15) changes sign only across
  * that pole.  Roots are refined to a relative 1e-15 in T* and in τ0. */
-int sonine_state_solve(const sonine_params *p, sonine_state *s);
+SONINE_API int sonine_state_solve(const sonine_params *p, sonine_state *s);
 
 /* T* from the closed form (2.16.1)–(2.17.1) of the cubic (2.19) at c = 0.  It loses digits as
  * α → 1 (relative error ~1e-16/ε, ε the paper's auxiliary parameter): *err receives an estimate
@@ -47,7 +49,7 @@ int sonine_state_solve(const sonine_params *p, sonine_state *s);
  * the c override (the cubic is c = 0 by definition).  Exceptions: SONINE_EINVAL when
  * gamma_star is overridden (no cubic then); SONINE_ELOSS when fewer than 3 digits would
  * survive (in the default case 1 − α ≲ 2e-12). */
-int sonine_grain_temperature_cubic(const sonine_params *p, double *T_star, double *err);
+SONINE_API int sonine_grain_temperature_cubic(const sonine_params *p, double *T_star, double *err);
 
 /* Coefficients of (A1)–(A6) at the given state variables.  sigma_ratio_pow = (σ̄/σ)^{d−1},
  * chi_ratio = χ0/χ, mu = m/(m+m0) in (0, 1], beta = m0 T/(m T0).
@@ -57,7 +59,7 @@ typedef struct {
   double Sigma00, Sigma01, Sigma02;
 } sonine_intruder_moments;
 
-int sonine_intruder_moments_eval(int d, double mu, double beta, double alpha0,
+SONINE_API int sonine_intruder_moments_eval(int d, double mu, double beta, double alpha0,
                                  double sigma_ratio_pow, double chi_ratio,
                                  sonine_intruder_moments *out);
 

@@ -8,6 +8,8 @@
 #ifndef SONINE_TABLE_H
 #define SONINE_TABLE_H
 
+#include "sonine_api.h"
+
 #include <stddef.h>
 
 #include "sonine_engine.h"
@@ -43,23 +45,23 @@ typedef struct {
 
 /* Allocate a table for 1 ≤ N_max ≤ SONINE_ENGINE_N_TESTED, 2 ≤ P_max ≤ SONINE_REFERENCE_PMAX;
  * NULL (error reported) on bad sizes or no memory. */
-sonine_table *sonine_table_alloc(size_t N_max, size_t P_max);
+SONINE_API sonine_table *sonine_table_alloc(size_t N_max, size_t P_max);
 
 /* Release a table (NULL allowed). */
-void sonine_table_free(sonine_table *t);
+SONINE_API void sonine_table_free(sonine_table *t);
 
 /* Fill t for the parameters p; opt may be NULL (paper reference, Maxwellian grains in the
  * collisions).  Exceptions: statuses of sonine_params_check, of the reference solver and of
  * the engine; SONINE_ENOCONV when the reference series does not converge (t is filled, and
  * t->reference_status says so); SONINE_ELOSS when an engine order fails its checks at P_max
  * (t is filled up to the last valid order, NaN beyond). */
-int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt, sonine_table *t);
+SONINE_API int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt, sonine_table *t);
 
 /* Entry accessors (NaN outside the grid). */
-double sonine_table_eps0(const sonine_table *t, size_t N, size_t P);
+SONINE_API double sonine_table_eps0(const sonine_table *t, size_t N, size_t P);
 double sonine_table_D_star(const sonine_table *t, size_t N, size_t P);
-double sonine_table_lambda_star(const sonine_table *t, size_t N, size_t P);
-double sonine_table_eps(const sonine_table *t, size_t N, size_t P);
+SONINE_API double sonine_table_lambda_star(const sonine_table *t, size_t N, size_t P);
+SONINE_API double sonine_table_eps(const sonine_table *t, size_t N, size_t P);
 
 #ifdef __cplusplus
 }
