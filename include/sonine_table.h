@@ -59,7 +59,7 @@ SONINE_API int sonine_table_compute(const sonine_params *p, const sonine_table_o
 
 /* Entry accessors (NaN outside the grid). */
 SONINE_API double sonine_table_eps0(const sonine_table *t, size_t N, size_t P);
-double sonine_table_D_star(const sonine_table *t, size_t N, size_t P);
+SONINE_API double sonine_table_D_star(const sonine_table *t, size_t N, size_t P);
 SONINE_API double sonine_table_lambda_star(const sonine_table *t, size_t N, size_t P);
 SONINE_API double sonine_table_eps(const sonine_table *t, size_t N, size_t P);
 
