@@ -43,6 +43,23 @@ install(FILES ${PROJECT_BINARY_DIR}/include/sonine_version.h DESTINATION ${CMAKE
 if(OpenMP_C_FOUND)
   set(SONINE_PC_OPENMP "${OpenMP_C_FLAGS}")
 endif()
+# sonine.pc finds its prefix from its own location (${pcfiledir}), so the installed tree can be
+# moved or installed with `cmake --install --prefix DIR`; absolute GNUInstallDirs (a
+# packager's -DCMAKE_INSTALL_LIBDIR=/usr/lib/...) are written as given.
+foreach(dir LIBDIR INCLUDEDIR)
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_${dir}}")
+    set(SONINE_PC_${dir} "${CMAKE_INSTALL_${dir}}")
+  else()
+    set(SONINE_PC_${dir} "\${prefix}/${CMAKE_INSTALL_${dir}}")
+  endif()
+endforeach()
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(SONINE_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH SONINE_PC_UP "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+  string(REGEX REPLACE "/$" "" SONINE_PC_UP "${SONINE_PC_UP}")
+  set(SONINE_PC_PREFIX "\${pcfiledir}/${SONINE_PC_UP}")
+endif()
 configure_file(cmake/sonine.pc.in ${PROJECT_BINARY_DIR}/sonine.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/sonine.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 

@@ -3,7 +3,10 @@
 file(GLOB_RECURSE SONINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 
 add_library(sonine_objects OBJECT ${SONINE_SOURCES})
-set_target_properties(sonine_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Only the functions marked SONINE_API in the public headers are exported from libsonine.so
+# (tests/abi checks the list); everything else is hidden.
+set_target_properties(sonine_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
+  C_VISIBILITY_PRESET hidden)
 target_include_directories(sonine_objects PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
@@ -39,3 +42,9 @@ install(TARGETS sonine sonine_static EXPORT sonineTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The internal target: the static library plus the lib/ tree on the include path, for tests
+# and benchmarks that need internal headers (#include "dsmc/rng.h").  Never installed.
+add_library(sonine_internal INTERFACE)
+target_include_directories(sonine_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sonine_internal INTERFACE sonine_static)

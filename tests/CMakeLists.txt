@@ -6,7 +6,8 @@ pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
 file(GLOB SONINE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.c)
 add_library(sonine_test_support STATIC ${SONINE_TEST_SUPPORT} ${CMAKE_CURRENT_SOURCE_DIR}/support/empty.c)
 target_include_directories(sonine_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(sonine_test_support PUBLIC sonine_static PkgConfig::CHECK)
+# Tests link the internal static target: all of the library, and lib/ on the include path.
+target_link_libraries(sonine_test_support PUBLIC sonine_internal PkgConfig::CHECK)
 
 file(GLOB SONINE_C_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
 foreach(src ${SONINE_C_TESTS})

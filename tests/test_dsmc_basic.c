@@ -9,7 +9,7 @@
 #include <stdlib.h>
 
 #include "sonine.h"
-#include "../lib/dsmc/rng.h"
+#include "dsmc/rng.h"
 
 /* Four standard errors: two-sided probability 6e-5 for a Gaussian estimate. */
 #define Z_TOL 4.0

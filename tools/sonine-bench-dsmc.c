@@ -9,7 +9,7 @@
 #include <time.h>
 
 #include "sonine.h"
-#include "../lib/dsmc/dsmc_internal.h"
+#include "dsmc/dsmc_internal.h"
 
 /* CPU time of the calling thread: on a shared machine it leaves out the time the thread
  * waits for a core, which wall time would count. */

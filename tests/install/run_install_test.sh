@@ -1,8 +1,11 @@
 #!/bin/bash
-# Installed-library test.  Arguments: source dir, work dir (wiped and recreated; it must be a
-# scratch directory), in-tree example binary, in-tree sonine-converge, C compiler, cmake,
-# consumer project dir, build type (that of the calling build, so that the installed library
-# is compiled like the in-tree one; the sanitizers are left out).  Nothing outside the work dir is written.
+# Installed-library test: a relocated install (configured for one prefix, installed into
+# another, then moved), its files, SONAME and DESTDIR staging, and the example built against
+# it through pkg-config (shared, static) and find_package(sonine 0.1).  Arguments: source dir,
+# work dir (wiped and recreated; it must be a scratch directory), in-tree example binary,
+# in-tree sonine-converge, C compiler, cmake, consumer project dir, build type (that of the
+# calling build, so that the installed library is compiled like the in-tree one; the
+# sanitizers are left out).  Nothing outside the work dir is written.
 set -euo pipefail
 src=$1 work=$2 example_tree=$3 converge_tree=$4 cc=$5 cmake=$6 consumer=$7 build_type=${8:-Release}
 
@@ -17,12 +20,66 @@ log=$work/log.txt
 fail() { echo "FAIL: $*" >&2; echo "--- last lines of $log:" >&2; tail -n 30 "$log" >&2 || true; exit 1; }
 step() { echo "== $*"; }
 
-step "configure, build and install into $prefix"
+# Configured for one prefix, installed into another with `cmake --install --prefix`, then the
+# whole tree moved: everything below must work from where the files are, not from where the
+# build was told they would go.
+configured=$work/configured-prefix
+staging=$work/staging
+step "configure for $configured, install with --prefix $staging, move it to $prefix"
 "$cmake" -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE="$build_type" -DBUILD_TESTING=OFF \
-  -DSONINE_SANITIZE=OFF -DCMAKE_C_COMPILER="$cc" -DCMAKE_INSTALL_PREFIX="$prefix" >>"$log" 2>&1 \
+  -DSONINE_SANITIZE=OFF -DCMAKE_C_COMPILER="$cc" -DCMAKE_INSTALL_PREFIX="$configured" >>"$log" 2>&1 \
   || fail "configure"
 "$cmake" --build "$work/build" -j2 >>"$log" 2>&1 || fail "build"
-"$cmake" --install "$work/build" >>"$log" 2>&1 || fail "install"
+"$cmake" --install "$work/build" --prefix "$staging" >>"$log" 2>&1 || fail "install --prefix"
+[ ! -e "$configured" ] || fail "install --prefix wrote into the configured prefix $configured"
+mv "$staging" "$prefix"
+
+step "no installed file names the build, source or a prefix"
+# Text files (pkg-config, CMake package, headers) and the ELF run paths.
+while IFS= read -r f; do
+  if grep -Iq . "$f" 2>/dev/null; then
+    if grep -qF -e "$work" -e "$src" "$f"; then fail "$f names a build-time path: $(grep -F -e "$work" -e "$src" "$f" | head -n 2)"; fi
+  elif readelf -h "$f" >/dev/null 2>&1; then
+    rp=$(readelf -d "$f" | grep -E 'RPATH|RUNPATH' || true)
+    case "$rp" in *"$work"*|*"$src"*) fail "$f has a build-time run path: $rp" ;; esac
+  fi
+done < <(find "$prefix" -type f)
+
+step "bin/ holds the user tools only; the benchmarks stay in the build tree"
+ls "$work/build/tools"/sonine-bench* >/dev/null 2>&1 || fail "no benchmark was built"
+for f in "$prefix"/bin/*; do
+  case "$(basename "$f")" in
+    sonine-bench*) fail "benchmark $(basename "$f") installed into bin/" ;;
+    sonine-*) ;;
+    *) fail "unexpected file $(basename "$f") in bin/" ;;
+  esac
+done
+[ -x "$prefix/bin/sonine-converge" ] && [ -x "$prefix/bin/sonine-dsmc" ] || fail "user tools missing from bin/"
+
+step "shared library: SONAME, symbolic links, version header"
+so=$(find "$prefix" -name 'libsonine.so.*.*.*' | head -n 1)
+[ -n "$so" ] || fail "libsonine.so.MAJOR.MINOR.PATCH not installed"
+soname=$(readelf -d "$so" | sed -n 's/.*Library soname: \[\(.*\)\]/\1/p')
+[ "$soname" = "libsonine.so.0" ] || fail "SONAME is '$soname', expected libsonine.so.0"
+[ -L "$(dirname "$so")/$soname" ] && [ -L "$(dirname "$so")/libsonine.so" ] || fail "SONAME or development link missing"
+vh=$(find "$prefix" -name sonine_version.h | head -n 1)
+for part in MAJOR MINOR PATCH; do
+  grep -Eq "^#define SONINE_VERSION_$part [0-9]+$" "$vh" || fail "sonine_version.h lacks SONINE_VERSION_$part"
+done
+
+step "DESTDIR staging (as a distribution package build does it)"
+rm -f "$work/build/install_manifest.txt"
+DESTDIR="$work/destdir" "$cmake" --install "$work/build" >>"$log" 2>&1 || fail "DESTDIR install"
+[ ! -e "$configured" ] || fail "DESTDIR install wrote outside DESTDIR"
+[ -f "$work/build/install_manifest.txt" ] || fail "no install manifest"
+while IFS= read -r f; do
+  # (the manifest names the final paths, without DESTDIR)
+  case "$f" in "$configured"/*) ;; *) fail "DESTDIR install put $f outside the prefix" ;; esac
+  [ -e "$work/destdir$f" ] || [ -L "$work/destdir$f" ] || fail "manifest lists $f, missing under DESTDIR"
+done <"$work/build/install_manifest.txt"
+n_dest=$(cd "$work/destdir$configured" && find . \( -type f -o -type l \) | sort)
+n_pref=$(cd "$prefix" && find . \( -type f -o -type l \) | sort)
+[ "$n_dest" = "$n_pref" ] || fail "DESTDIR and --prefix installs hold different files"
 
 # The reference output: the in-tree build of the same example.
 "$example_tree" >"$work/expected.txt" || fail "in-tree example"
@@ -46,7 +103,9 @@ step "pkg-config: shared"
 export PKG_CONFIG_PATH="$libdir/pkgconfig"
 flags=$(pkg-config --cflags --libs sonine) || fail "pkg-config --cflags --libs sonine"
 pc_libdir=$(pkg-config --variable=libdir sonine)
-[ "$pc_libdir" = "$libdir" ] || fail "sonine.pc libdir $pc_libdir, installed in $libdir"
+# sonine.pc says ${pcfiledir}/../..: compare the directories, not the spellings.
+[ "$(realpath "$pc_libdir")" = "$(realpath "$libdir")" ] || fail "sonine.pc libdir $pc_libdir, installed in $libdir"
+pc_libdir=$(realpath "$pc_libdir")
 # shellcheck disable=SC2086  # the flags are a word list
 "$cc" -std=c11 -Wall -o "$work/example_pc" "$src/examples/state_and_transport.c" $flags \
   -Wl,-rpath,"$pc_libdir" >>"$log" 2>&1 || fail "compile with pkg-config ($flags)"

@@ -23,6 +23,6 @@ endif()
 # The shared tool code (numbers, sweeps, table writer) as a Check program; labelled "c" too so
 # that the sanitizer run covers it.
 add_executable(test_tool_common ${CMAKE_CURRENT_SOURCE_DIR}/test_tool_common.c)
-target_link_libraries(test_tool_common PRIVATE sonine_tool_common PkgConfig::CHECK)
+target_link_libraries(test_tool_common PRIVATE sonine_tool_common sonine_internal PkgConfig::CHECK)
 add_test(NAME test_tool_common COMMAND test_tool_common)
 set_tests_properties(test_tool_common PROPERTIES LABELS "c;tool" ENVIRONMENT "CK_FORK=no")

@@ -1,0 +1,12 @@
+# Exported symbols of libsonine.so against the public headers (label "abi"): the library must
+# export exactly the functions declared (with SONINE_API) in the installed headers.
+find_program(SONINE_ABI_PYTHON3 NAMES python3)
+if(NOT SONINE_ABI_PYTHON3 OR NOT CMAKE_NM)
+  message(STATUS "tests/abi: python3 or nm missing, exported-symbol test not registered")
+  return()
+endif()
+add_test(NAME abi_exported_symbols
+  COMMAND ${SONINE_ABI_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.py
+          --lib $<TARGET_FILE:sonine> --nm ${CMAKE_NM}
+          ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
+set_tests_properties(abi_exported_symbols PROPERTIES LABELS "abi")
