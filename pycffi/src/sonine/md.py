@@ -48,7 +48,7 @@ PHYSICAL = dict(d=3, alpha=0.5, alpha0=None, mass_ratio=0.5, size_ratio=1.0, phi
                 gamma0_star=None, tau0=None, c0=None, c=None)
 # Run options and their defaults.
 OPTIONS = dict(particles=1000, x0=0.05, time=50.0, field_time=100.0, warmup=10.0,
-               field_warmup=3.0, contact_time=0.04, steps_per_contact=50, field=0.1,
+               field_warmup=3.0, contact_time=0.04, steps_per_contact=50, field=0.2,
                msd_window=8.0, sample_every=0.1, blocks=16, seed=1, np=1, calibrate=True,
                lmp="lmp", mpirun="mpirun", workdir=None, skin=0.25)
 ESTIMATES = ("T_star", "c", "T0_over_T", "c0", "D_star", "lambda_star", "lambda_star_2E",
@@ -548,8 +548,13 @@ def analyse(workdir, m, o, plan, steps):
     lam = _ratio(mu_E, Tf, 1.0, 0.5, m0 * nu_field / math.sqrt(Tf.value))
     lam2 = _ratio(mu_2E, Tf, 1.0, 0.5, m0 * nu_field / math.sqrt(Tf.value))
     lin = _ratio(mu_2E, mu_E)
-    eps = _ratio(D_s, mu_E, 1.0, -1.0, 1.0 / m["Tb"])
-    eps0 = _ratio(D_s, _ratio(T0, mu_E, 1.0, 1.0), 1.0, -1.0)
+    # The field heats the system by O(E*^2); D and lambda are each reduced at the grain
+    # temperature of their own phase, and the Einstein ratios formed from the reduced
+    # coefficients: eps0 = D*/(lambda* T0/T), eps = D*/(lambda* T_b/T) -- equal to
+    # D/(T0 mu_E), D/(T_b mu_E) when both phases have the same T.
+    ratio = _ratio(D_star, lam)
+    eps0 = _ratio(ratio, tau0)
+    eps = _ratio(ratio, T, 1.0, 1.0, 1.0 / m["Tb"])
     out = dict(T_star=T, c=c, T0_over_T=tau0, c0=c0, D_star=D_star, lambda_star=lam,
                lambda_star_2E=lam2, linearity=lin, eps=eps, eps0=eps0, D_s=D_s, mu_E=mu_E,
                T_star_field=Tf)

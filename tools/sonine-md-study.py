@@ -1,0 +1,223 @@
+#!/usr/bin/env python3
+"""The molecular-dynamics study of docs/md.md (opt-in; minutes to hours).
+
+  python3 tools/sonine-md-study.py --part validation|study|perf|figure [--out docs/data/md]
+
+validation  phi = 0.1, alpha = 0.5, mechanically equal intruders: contact times
+            t_c/t_mf = 0.04, 0.02, 0.01 and the linear extrapolation to t_c -> 0; time-step
+            (steps per contact 25 vs 50) and warm-up (10 vs 30 mean free times) checks; DSMC
+            (sonine.dsmc) and the converged theory at the same point.
+study       phi = 0.1, 0.3, 0.45 x alpha = 0.5, 0.9: mechanically equal intruders (all particles
+            tagged), then m0/m = 0.5 and 2 at x0 = 0.05 (and x0 = 0.025 at one point), MD beside
+            DSMC and the converged theory (Sonine order 10 on the full reference state P = 11).
+perf        atom-steps per second, serial and mpirun -np 2, at phi = 0.1 and 0.45.
+figure      docs/figures/md_study.png from the CSV files.
+
+Each part appends one CSV row per finished point to OUT/<part>.csv and skips points already
+there, so an interrupted study resumes where it stopped.  Run it with nice -n 10 on a shared
+machine.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+import time
+
+import numpy as np
+
+import sonine
+import sonine.md as md
+
+EST = ("T_star", "c", "T0_over_T", "c0", "D_star", "lambda_star", "lambda_star_2E",
+       "linearity", "eps", "eps0", "T_star_field")
+DSMC_EST = ("T_star", "c", "T0_over_T", "c0", "D_star", "lambda_star", "eps0")
+KEY = ("tag", "phi", "alpha", "mass_ratio", "x0", "particles", "contact_time",
+       "steps_per_contact", "warmup", "np")
+
+
+def theory(**p):
+    r = sonine.converge(order=10, reference=11, **p)
+    st, o = r["state"], r["orders"]
+    return dict(th_T_star=float(st["T_star"]), th_c=float(st["c"]),
+                th_T0_over_T=float(st["T0_over_T"]), th_c0=float(st["c0"]),
+                th_D_star=float(o["D_star"][-1]), th_lambda_star=float(o["lambda_star"][-1]),
+                th_eps0=float(o["eps0"][-1]), th_eps=float(o["eps"][-1]))
+
+
+def dsmc(seed, **p):
+    r = sonine.dsmc(grains=100000, intruders=30000, time=200, dt=0.025, seed=seed, **p)
+    out = {}
+    for k in DSMC_EST:
+        out["dsmc_" + k], out["dsmc_" + k + "_err"] = r[k].value, r[k].err
+    return out
+
+
+def row_key(row):
+    return tuple(str(row[k]) for k in KEY)
+
+
+def load(path):
+    if not os.path.exists(path):
+        return []
+    with open(path) as fh:
+        return list(csv.DictReader(fh))
+
+
+def append(path, row):
+    new = not os.path.exists(path)
+    with open(path, "a", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(row))
+        if new:
+            w.writeheader()
+        w.writerow(row)
+
+
+def run_point(path, tag, with_dsmc=True, seed=1, **kw):
+    phys = {k: kw[k] for k in ("phi", "alpha", "mass_ratio") if k in kw}
+    opts = {k: v for k, v in kw.items() if k not in phys}
+    key = dict(tag=tag, phi=phys["phi"], alpha=phys["alpha"], mass_ratio=phys["mass_ratio"],
+               x0=opts.get("x0", md.OPTIONS["x0"]) if phys["mass_ratio"] != 1 else 1.0,
+               particles=opts.get("particles", md.OPTIONS["particles"]),
+               contact_time=opts.get("contact_time", md.OPTIONS["contact_time"]),
+               steps_per_contact=opts.get("steps_per_contact", md.OPTIONS["steps_per_contact"]),
+               warmup=opts.get("warmup", md.OPTIONS["warmup"]), np=opts.get("np", 1))
+    done = {row_key(r) for r in load(path)}
+    if row_key({k: key[k] for k in KEY}) in done:
+        print("skip", key, flush=True)
+        return
+    t0 = time.time()
+    r = md.md(seed=seed, **phys, **opts)
+    row = dict(key)
+    row.update(time=opts.get("time", md.OPTIONS["time"]),
+               field_time=opts.get("field_time", md.OPTIONS["field_time"]),
+               field=opts.get("field", md.OPTIONS["field"]), seed=seed, tagged=r["tagged"])
+    for k in EST:
+        row[k], row[k + "_err"] = r[k].value, r[k].err
+    row.update(theory(**phys))
+    if with_dsmc:
+        row.update(dsmc(seed + 100, **phys))
+    row.update(wall_s=round(time.time() - t0, 2), lammps_s=r["lammps_s"], steps=r["steps"],
+               atom_steps_per_s=r["atom_steps_per_s"])
+    append(path, row)
+    print("%s phi=%g alpha=%g m0=%g tc=%g: T*=%.5f(%.0e) D*=%.4f(%.0e) lam*=%.4f(%.0e) "
+          "eps0=%.4f(%.0e) [%.0f s]" % (tag, phys["phi"], phys["alpha"], phys["mass_ratio"],
+                                        key["contact_time"], r["T_star"].value, r["T_star"].err,
+                                        r["D_star"].value, r["D_star"].err,
+                                        r["lambda_star"].value, r["lambda_star"].err,
+                                        r["eps0"].value, r["eps0"].err, row["wall_s"]),
+          flush=True)
+
+
+VALIDATION = dict(phi=0.1, alpha=0.5, mass_ratio=1.0, particles=2000, time=80, field_time=120,
+                  field=0.2, steps_per_contact=25)
+
+
+def part_validation(out, args):
+    path = os.path.join(out, "validation.csv")
+    for tc in (0.04, 0.02, 0.01):
+        run_point(path, "tc", seed=21, contact_time=tc, **VALIDATION)
+    v = dict(VALIDATION, steps_per_contact=50)
+    run_point(path, "dt", seed=21, contact_time=0.04, **v)
+    run_point(path, "warmup", seed=21, contact_time=0.04, **dict(VALIDATION, warmup=30))
+
+
+STUDY = dict(particles=2000, time=60, field_time=120, field=0.2, steps_per_contact=25,
+             contact_time=0.04)
+
+
+def part_study(out, args):
+    path = os.path.join(out, "study.csv")
+    for phi in (0.1, 0.3, 0.45):
+        for alpha in (0.5, 0.9):
+            run_point(path, "equal", seed=31, phi=phi, alpha=alpha, mass_ratio=1.0, **STUDY)
+    for m0 in (2.0, 0.5):
+        for phi in (0.1, 0.3, 0.45):
+            for alpha in (0.5, 0.9):
+                run_point(path, "tracer", seed=41, phi=phi, alpha=alpha, mass_ratio=m0,
+                          x0=0.05, **STUDY)
+    run_point(path, "x0", seed=43, phi=0.3, alpha=0.5, mass_ratio=2.0, x0=0.025, **STUDY)
+
+
+def part_perf(out, args):
+    path = os.path.join(out, "perf.csv")
+    for phi in (0.1, 0.45):
+        for nproc in (1, 2):
+            run_point(path, "perf", with_dsmc=False, seed=51, phi=phi, alpha=0.5,
+                      mass_ratio=1.0, particles=4000, time=10, field_time=10, warmup=2,
+                      msd_window=4, np=nproc, steps_per_contact=25)
+
+
+def extrapolate(tc, y, err):
+    """Weighted straight line y = a + b t_c; returns (a, err a)."""
+    w = 1.0 / np.asarray(err) ** 2
+    A = np.vstack([np.ones(len(tc)), tc]).T
+    cov = np.linalg.inv(A.T @ (A * w[:, None]))
+    a = cov @ (A.T @ (w * np.asarray(y)))
+    return a[0], math.sqrt(cov[0, 0])
+
+
+def part_figure(out, args):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows = load(os.path.join(out, "study.csv"))
+    if not rows:
+        sys.exit("no study.csv in %s" % out)
+    f = lambda r, k: float(r[k])  # noqa: E731
+    fig, ax = plt.subplots(1, 4, figsize=(16, 3.8))
+    panels = (("D_star", "th_D_star", r"$D^*_{MD}/D^*_{Enskog}$"),
+              ("lambda_star", "th_lambda_star", r"$\lambda^*_{MD}/\lambda^*_{Enskog}$"),
+              ("T0_over_T", None, r"$T_0/T$ (MD; lines: theory)"),
+              ("eps0", None, r"$\epsilon_0 - 1$ (MD; lines: theory)"))
+    styles = {(1.0, 0.5): ("C0", "o"), (1.0, 0.9): ("C1", "o"), (2.0, 0.5): ("C2", "s"),
+              (2.0, 0.9): ("C3", "s"), (0.5, 0.5): ("C4", "^"), (0.5, 0.9): ("C5", "^")}
+    for (m0, alpha), (col, mk) in styles.items():
+        sel = [r for r in rows if f(r, "mass_ratio") == m0 and f(r, "alpha") == alpha
+               and r["tag"] in ("equal", "tracer")]
+        if not sel:
+            continue
+        sel.sort(key=lambda r: f(r, "phi"))
+        phi = np.array([f(r, "phi") for r in sel])
+        lab = r"$m_0/m=%g$, $\alpha=%g$" % (m0, alpha)
+        for a, (k, kth, title) in zip(ax, panels):
+            y = np.array([f(r, k) for r in sel])
+            e = np.array([f(r, k + "_err") for r in sel])
+            if kth:
+                th = np.array([f(r, kth) for r in sel])
+                a.errorbar(phi, y / th, e / th, color=col, marker=mk, ls="-", label=lab,
+                           capsize=3)
+                a.axhline(1, color="k", lw=0.5)
+            elif k == "eps0":
+                a.errorbar(phi, y - 1, e, color=col, marker=mk, ls="none", label=lab, capsize=3)
+                a.plot(phi, [f(r, "th_eps0") - 1 for r in sel], color=col, ls="--")
+                a.axhline(0, color="k", lw=0.5)
+            else:
+                a.errorbar(phi, y, e, color=col, marker=mk, ls="none", label=lab, capsize=3)
+                a.plot(phi, [f(r, "th_T0_over_T") for r in sel], color=col, ls="--")
+            a.set_title(title)
+            a.set_xlabel(r"$\phi$")
+    ax[0].legend(fontsize=7)
+    fig.tight_layout()
+    dest = args.figure or os.path.join(os.path.dirname(out.rstrip("/")), "..", "figures",
+                                       "md_study.png")
+    fig.savefig(dest, dpi=110)
+    print("wrote", os.path.abspath(dest))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--part", choices=("validation", "study", "perf", "figure", "all"),
+                    default="all")
+    ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "..", "docs",
+                                                  "data", "md"))
+    ap.add_argument("--figure", default=None, help="figure path (default docs/figures/md_study.png)")
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    parts = ("validation", "study", "perf", "figure") if args.part == "all" else (args.part,)
+    for p in parts:
+        globals()["part_" + p](args.out, args)
+
+
+if __name__ == "__main__":
+    main()
