@@ -6,6 +6,8 @@
 #ifndef SONINE_PARAMS_H
 #define SONINE_PARAMS_H
 
+#include "sonine_api.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -68,16 +70,35 @@ void sonine_params_default(sonine_params *p);
  * message naming it and its valid range. */
 int sonine_params_check(const sonine_params *p);
 
-/* Evaluate χ, χ0, R, R0 for p (validates p first).
+/* Evaluate χ, χ0, R, R0 for p (validates p first; the rules of "closures that follow" below).
  * d = 3 defaults: χ (2.18.1) Carnahan–Starling, R (2.19.1), χ0 (3.16), R0 (3.17)–(3.18);
  * valid for 0 < φ ≤ SONINE_PHI_MAX_3D.
  * d = 2 defaults: χ = (1 − 7φ/16)/(1 − φ)² (Henderson), χ0 its tracer-mixture form
  * 1/(1−φ) + (9/16)(2σ0/(σ+σ0)) φ/(1−φ)² (Jenkins–Mancini), valid for 0 < φ ≤ SONINE_PHI_MAX_2D;
- * there is no default drag law in d = 2: R and R0 must be supplied (SONINE_ECLOSURE otherwise)
+ * there is no default drag law in d = 2: R and R0 (unless σ0 = σ) must be supplied (SONINE_ECLOSURE otherwise)
  * when they are needed.  R is needed unless both gamma_star and gamma0_star are overridden
  * (γ* = δ/√T* uses R, and γ0* of (3.11) uses R0/R); R0 is needed unless gamma0_star is.  A
  * closure that is not needed and has no default is returned as 0. */
 int sonine_closures_eval(const sonine_params *p, sonine_closure_values *out);
+
+/* Closures that follow others.  A closure left at SONINE_CLOSURE_DEFAULT is derived from the
+ * ones the user replaced, so that one replaced closure never leaves its partner at a value
+ * that belongs to another model:
+ *   χ0, when χ is replaced (value or callback): at σ0 = σ, χ0 = χ (an intruder of the grains'
+ *     size sees the grains' own pair correlation; (3.16) and Jenkins–Mancini reduce to χ
+ *     there); at σ0 ≠ σ, χ0 = χ · χ0_def(φ, σ0/σ) / χ_def(φ), the defaults of d: the
+ *     Enskog–Lorentz operator enters every result only through its factor
+ *     (σ̄/σ)^{d−1} χ0/χ relative to the Enskog operator of the grains (ν contains χ), and
+ *     this rule keeps that factor at the paper's value while χ takes the user's.
+ *   R0, when R is replaced: (3.17) with the user's R in d = 3; at σ0 = σ, R0 = R in any d
+ *     (d = 2 has no default drag law otherwise).
+ * At σ0 = σ the default χ0 and R0 are exactly χ and R (not their mixture formulas rounded),
+ * so that mechanically equal intruders (m0 = m, σ0 = σ, α0 = α) give T0 = T to the last bit.
+ * A closure given explicitly never follows. */
+
+/* α0 follows α: sets p->alpha0 = p->alpha, the paper's common case α0 = α.  Front-ends call
+ * it for every point where the user gave no α0 (p may be NULL: nothing is done). */
+SONINE_API void sonine_params_follow_alpha(sonine_params *p);
 
 #define SONINE_PHI_MAX_3D 0.5
 #define SONINE_PHI_MAX_2D 0.6

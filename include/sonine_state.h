@@ -32,14 +32,43 @@ typedef struct {
   sonine_closure_values closures;
   /* diagnostics */
   int iterations;     /* root-finder iterations (grains + intruders) */
+  /* the parameters the state was solved for (a copy; callbacks by fn and ctx pointers):
+   * sonine_state_check() compares them with the parameters of a later call */
+  sonine_params params;
 } sonine_state;
 
+/* Admissible range of the fourth cumulants c and c0 of the first Sonine approximation
+ * f = f_M [1 + c L_2^{(d/2−1)}(x)] in dimension d:
+ *   c > −2/(d+2): the approximation reproduces ⟨v²⟩ and ⟨v⁴⟩ = (1 + c) ⟨v⁴⟩_M exactly, and
+ *     ⟨v⁴⟩ ≥ ⟨v²⟩² (Jensen) means 1 + c ≥ d/(d+2) for every velocity distribution;
+ *   c < 4/(d+2): L_2^{(d/2−1)} has its minimum −(d+2)/4 at x = d/2 + 1, the thermal speeds,
+ *     so above this bound the approximate distribution is negative in its bulk.
+ * d = 3: (−0.4, 0.8); d = 2: (−0.5, 1).  The derived c and c0 of sonine_state_solve() must
+ * lie inside; a user's override c or c0 only needs (−1, 1) (sonine_params_check). */
+#define SONINE_CUMULANT_MIN(d) (-2.0 / ((d) + 2.0))
+#define SONINE_CUMULANT_MAX(d) (4.0 / ((d) + 2.0))
+
 /* Solve the steady state for p.  Exceptions: the statuses of sonine_params_check();
+ * SONINE_EDOM when a derived cumulant (c from (2.15), c0 from (3.14)) lies outside
+ * (SONINE_CUMULANT_MIN(d), SONINE_CUMULANT_MAX(d)) because of an override (γ*, γ0*, τ0, c) or a
+ * user closure: the message names them (e.g. τ0 = 1e-4 gives c0 = 9e5 at the default case);
+ * SONINE_ENOCONV for the same without any override or user closure (the first Sonine
+ * approximation does not hold there; not met in 0 < φ ≤ 0.5, 1e-6 ≤ m0/m ≤ 1e6,
+ * 0.01 ≤ σ0/σ ≤ 100, 0.01 ≤ α, α0 ≤ 1, 1e-3 ≤ T_b* ≤ 1e3);
  * SONINE_ENOSTEADY when α < 1 with γ* = 0 (a freely cooling gas has no steady state);
  * SONINE_ENOROOT / SONINE_EMAXITER when a root cannot be bracketed or refined;
  * SONINE_ESING when (3.14) is singular (Σ01 = γ0*), also when (3.15) changes sign only across
  * that pole.  Roots are refined to a relative 1e-15 in T* and in τ0. */
 int sonine_state_solve(const sonine_params *p, sonine_state *s);
+
+/* Consistency of a solved state with the parameters of a later call: SONINE_SUCCESS when s
+ * was filled by sonine_state_solve() for parameters equal to p field by field (closures by
+ * kind, value, fn and ctx; overrides by set and value); otherwise SONINE_EINVAL with a
+ * message naming the first field that differs (or saying that s was never solved).  The
+ * engine, the closed forms and the reference route call it, so a state solved for another α
+ * (or any other parameter) is refused instead of giving numbers for a mixed model.  A
+ * callback closure whose ctx changed what it returns is not detected. */
+SONINE_API int sonine_state_check(const sonine_state *s, const sonine_params *p);
 
 /* T* from the closed form (2.16.1)–(2.17.1) of the cubic (2.19) at c = 0.  It loses digits as
  * α → 1 (relative error ~1e-16/ε, ε the paper's auxiliary parameter): *err receives an estimate

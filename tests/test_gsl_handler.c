@@ -17,6 +17,8 @@ START_TEST(test_huge_closure_in_engine) {
   p.mass_ratio = 30;
   p.tau0.set = 1;
   p.tau0.value = 4.2;
+  p.c0.set = 1; /* with τ0 forced, (3.14) would give a c0 outside its admissible range */
+  p.c0.value = 0.0;
   sonine_state s;
   ck_assert_int_eq(sonine_state_solve(&p, &s), 0);
   sonine_engine *e = sonine_engine_alloc(3, 4, NULL);

@@ -211,10 +211,15 @@ START_TEST(test_d2_closures_and_missing_drag) {
               "d = 2 has no default drag closure R; supply R (value or callback) or override gamma_star");
   sonine_state s;
   EXPECT_FAIL(sonine_state_solve(&p, &s), SONINE_ECLOSURE, "no default drag closure R");
-  /* with R given, R0 still has no default (needed for γ0* of (3.11)) */
+  /* with R given, R0 follows it at σ0 = σ (the intruder's drag is a grain's) ... */
   p.R.kind = SONINE_CLOSURE_VALUE;
   p.R.value = 2.0;
+  ck_assert_int_eq(sonine_closures_eval(&p, &v), SONINE_SUCCESS);
+  ck_assert(v.R0 == 2.0);
+  /* ... but has no default at σ0 ≠ σ (needed for γ0* of (3.11)) */
+  p.size_ratio = 2.0;
   EXPECT_FAIL(sonine_closures_eval(&p, &v), SONINE_ECLOSURE, "no default drag closure R0");
+  p.size_ratio = 1.0;
   /* overriding γ0* removes the need for R0 */
   p.gamma0_star.set = 1;
   p.gamma0_star.value = 1.0;

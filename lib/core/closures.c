@@ -6,6 +6,7 @@
 #include <math.h>
 
 #include "core/closures_internal.h"
+#include "core/fmt_internal.h"
 
 /* (2.18.1) Carnahan–Starling. */
 static double chi_3d(double phi) { return (1.0 - 0.5 * phi) / ((1.0 - phi) * (1.0 - phi) * (1.0 - phi)); }
@@ -48,7 +49,8 @@ static int user_value(const sonine_params *p, const sonine_closure *cl, const ch
   double x = cl->kind == SONINE_CLOSURE_VALUE ? cl->value : cl->fn(p, cl->ctx);
   if (!isfinite(x) || !(x > 0.0))
     return SONINE_ERROR(SONINE_ECLOSURE,
-                        "closure %s returned %g, outside its valid range (0, inf)", name, x);
+                        "closure %s returned %s, outside its valid range (0, inf)", name,
+                        SONINE_G(x));
   *v = x;
   return SONINE_SUCCESS;
 }
@@ -61,9 +63,22 @@ int sonine_internal_closures_eval(const sonine_params *p, sonine_closure_values 
   if (p->chi.kind == SONINE_CLOSURE_DEFAULT) v.chi = d3 ? chi_3d(p->phi) : chi_2d(p->phi);
   else if ((st = user_value(p, &p->chi, "chi", &v.chi))) return st;
 
-  if (p->chi0.kind == SONINE_CLOSURE_DEFAULT)
-    v.chi0 = d3 ? chi0_3d(p->phi, p->size_ratio) : chi0_2d(p->phi, p->size_ratio);
-  else if ((st = user_value(p, &p->chi0, "chi0", &v.chi0))) return st;
+  if (p->chi0.kind == SONINE_CLOSURE_DEFAULT) {
+    /* χ0 follows χ (header): at σ0 = σ it is χ itself, which (3.16) and Jenkins–Mancini
+     * reduce to (taken exactly, so that no rounding separates the two); otherwise the
+     * default mixture form, rescaled by a user χ so that the Enskog–Lorentz factor χ0/χ
+     * keeps its default value. */
+    if (p->size_ratio == 1.0) {
+      v.chi0 = v.chi;
+    } else {
+      const double chi0_def = d3 ? chi0_3d(p->phi, p->size_ratio) : chi0_2d(p->phi, p->size_ratio);
+      v.chi0 = p->chi.kind == SONINE_CLOSURE_DEFAULT
+                   ? chi0_def
+                   : v.chi * (chi0_def / (d3 ? chi_3d(p->phi) : chi_2d(p->phi)));
+    }
+  } else if ((st = user_value(p, &p->chi0, "chi0", &v.chi0))) {
+    return st;
+  }
 
   const int need_R = sonine_internal_needs_R(p), need_R0 = sonine_internal_needs_R0(p);
   if (p->R.kind == SONINE_CLOSURE_DEFAULT) {
@@ -81,15 +96,19 @@ int sonine_internal_closures_eval(const sonine_params *p, sonine_closure_values 
 
   if (p->R0.kind == SONINE_CLOSURE_DEFAULT) {
     if (d3) {
-      v.R0 = R0_3d(p->phi, p->size_ratio, v.R);
+      /* at σ0 = σ (3.17) is R; taken as such so that no rounding separates the two */
+      v.R0 = p->size_ratio == 1.0 ? v.R : R0_3d(p->phi, p->size_ratio, v.R);
       if (!isfinite(v.R0) || !(v.R0 > 0.0))
         return SONINE_ERROR(SONINE_ECLOSURE,
-                            "default closure R0 (3.17) = %g at phi = %g, size_ratio = %g is "
+                            "default closure R0 (3.17) = %s at phi = %s, size_ratio = %s is "
                             "outside its valid range (0, inf)",
-                            v.R0, p->phi, p->size_ratio);
+                            SONINE_G(v.R0), SONINE_G(p->phi), SONINE_G(p->size_ratio));
+    } else if (need_R0 && p->size_ratio == 1.0 && v.R > 0.0) {
+      v.R0 = v.R; /* σ0 = σ: the drag correction of a grain, (3.17) at σ0 = σ in any d */
     } else if (need_R0) {
-      return SONINE_ERROR(SONINE_ECLOSURE, "d = 2 has no default drag closure R0; supply R0 "
-                                           "(value or callback) or override gamma0_star");
+      return SONINE_ERROR(SONINE_ECLOSURE, "d = 2 has no default drag closure R0 for "
+                                           "size_ratio != 1; supply R0 (value or callback) or "
+                                           "override gamma0_star");
     }
   } else if ((st = user_value(p, &p->R0, "R0", &v.R0))) {
     return st;
@@ -97,9 +116,9 @@ int sonine_internal_closures_eval(const sonine_params *p, sonine_closure_values 
 
   if (!(isfinite(v.chi) && v.chi > 0.0 && isfinite(v.chi0) && v.chi0 > 0.0))
     return SONINE_ERROR(SONINE_ECLOSURE,
-                        "default closures chi = %g, chi0 = %g at phi = %g are outside their "
+                        "closures chi = %s, chi0 = %s at phi = %s are outside their "
                         "valid range (0, inf)",
-                        v.chi, v.chi0, p->phi);
+                        SONINE_G(v.chi), SONINE_G(v.chi0), SONINE_G(p->phi));
   *out = v;
   return SONINE_SUCCESS;
 }

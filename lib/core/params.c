@@ -6,6 +6,8 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/fmt_internal.h"
+
 void sonine_params_default(sonine_params *p) {
   if (!p) return;
   p->d = 3;
@@ -35,8 +37,8 @@ static int check_closure(const sonine_closure *cl, const char *name) {
   case SONINE_CLOSURE_VALUE:
     if (!isfinite(cl->value) || !(cl->value > 0.0))
       return SONINE_ERROR(SONINE_ECLOSURE,
-                          "closure %s: value = %g is outside its valid range (0, inf)", name,
-                          cl->value);
+                          "closure %s: value = %s is outside its valid range (0, inf)", name,
+                          SONINE_G(cl->value));
     return SONINE_SUCCESS;
   case SONINE_CLOSURE_FUNCTION:
     if (!cl->fn)
@@ -67,30 +69,30 @@ int sonine_params_check(const sonine_params *p) {
   };
   for (size_t i = 0; i < sizeof num / sizeof num[0]; i++)
     if (!isfinite(num[i].v))
-      return SONINE_ERROR(SONINE_ENONFINITE, "%s = %g is not finite", num[i].name, num[i].v);
+      return SONINE_ERROR(SONINE_ENONFINITE, "%s = %s is not finite", num[i].name, SONINE_G(num[i].v));
   const struct { const char *name; const sonine_override *o; } ovr[] = {
       {"gamma_star", &p->gamma_star}, {"gamma0_star", &p->gamma0_star}, {"tau0", &p->tau0},
       {"c0", &p->c0},                 {"c", &p->c},
   };
   for (size_t i = 0; i < sizeof ovr / sizeof ovr[0]; i++)
     if (ovr[i].o->set && !isfinite(ovr[i].o->value))
-      return SONINE_ERROR(SONINE_ENONFINITE, "override %s = %g is not finite", ovr[i].name,
-                          ovr[i].o->value);
+      return SONINE_ERROR(SONINE_ENONFINITE, "override %s = %s is not finite", ovr[i].name,
+                          SONINE_G(ovr[i].o->value));
 
   if (!(p->alpha > 0.0 && p->alpha <= 1.0))
-    return SONINE_ERROR(SONINE_EDOM, "alpha = %g is outside its valid range (0, 1]", p->alpha);
+    return SONINE_ERROR(SONINE_EDOM, "alpha = %s is outside its valid range (0, 1]", SONINE_G(p->alpha));
   if (!(p->alpha0 > 0.0 && p->alpha0 <= 1.0))
-    return SONINE_ERROR(SONINE_EDOM, "alpha0 = %g is outside its valid range (0, 1]",
-                        p->alpha0);
+    return SONINE_ERROR(SONINE_EDOM, "alpha0 = %s is outside its valid range (0, 1]",
+                        SONINE_G(p->alpha0));
   if (!(p->mass_ratio > 0.0))
-    return SONINE_ERROR(SONINE_EDOM, "mass_ratio = %g is outside its valid range (0, inf)",
-                        p->mass_ratio);
+    return SONINE_ERROR(SONINE_EDOM, "mass_ratio = %s is outside its valid range (0, inf)",
+                        SONINE_G(p->mass_ratio));
   if (!(p->size_ratio > 0.0))
-    return SONINE_ERROR(SONINE_EDOM, "size_ratio = %g is outside its valid range (0, inf)",
-                        p->size_ratio);
+    return SONINE_ERROR(SONINE_EDOM, "size_ratio = %s is outside its valid range (0, inf)",
+                        SONINE_G(p->size_ratio));
   if (!(p->Tb_star > 0.0))
-    return SONINE_ERROR(SONINE_EDOM, "Tb_star = %g is outside its valid range (0, inf)",
-                        p->Tb_star);
+    return SONINE_ERROR(SONINE_EDOM, "Tb_star = %s is outside its valid range (0, inf)",
+                        SONINE_G(p->Tb_star));
 
   int st;
   if ((st = check_closure(&p->chi, "chi"))) return st;
@@ -104,28 +106,32 @@ int sonine_params_check(const sonine_params *p) {
     const double phimax = p->d == 3 ? SONINE_PHI_MAX_3D : SONINE_PHI_MAX_2D;
     if (!(p->phi > 0.0 && p->phi <= phimax))
       return SONINE_ERROR(SONINE_EDOM,
-                          "phi = %g is outside its valid range (0, %g] for the default "
+                          "phi = %s is outside its valid range (0, %g] for the default "
                           "closures in d = %d",
-                          p->phi, phimax, p->d);
+                          SONINE_G(p->phi), phimax, p->d);
   } else if (!(p->phi > 0.0 && p->phi < 1.0)) {
-    return SONINE_ERROR(SONINE_EDOM, "phi = %g is outside its valid range (0, 1)", p->phi);
+    return SONINE_ERROR(SONINE_EDOM, "phi = %s is outside its valid range (0, 1)", SONINE_G(p->phi));
   }
 
   if (p->gamma_star.set && !(p->gamma_star.value >= 0.0))
-    return SONINE_ERROR(SONINE_EDOM, "override gamma_star = %g is outside its valid range [0, inf)",
-                        p->gamma_star.value);
+    return SONINE_ERROR(SONINE_EDOM, "override gamma_star = %s is outside its valid range [0, inf)",
+                        SONINE_G(p->gamma_star.value));
   if (p->gamma0_star.set && !(p->gamma0_star.value >= 0.0))
     return SONINE_ERROR(SONINE_EDOM,
-                        "override gamma0_star = %g is outside its valid range [0, inf)",
-                        p->gamma0_star.value);
+                        "override gamma0_star = %s is outside its valid range [0, inf)",
+                        SONINE_G(p->gamma0_star.value));
   if (p->tau0.set && !(p->tau0.value > 0.0))
-    return SONINE_ERROR(SONINE_EDOM, "override tau0 = %g is outside its valid range (0, inf)",
-                        p->tau0.value);
+    return SONINE_ERROR(SONINE_EDOM, "override tau0 = %s is outside its valid range (0, inf)",
+                        SONINE_G(p->tau0.value));
   if (p->c.set && !(p->c.value > -1.0 && p->c.value < 1.0))
-    return SONINE_ERROR(SONINE_EDOM, "override c = %g is outside its valid range (-1, 1)",
-                        p->c.value);
+    return SONINE_ERROR(SONINE_EDOM, "override c = %s is outside its valid range (-1, 1)",
+                        SONINE_G(p->c.value));
   if (p->c0.set && !(p->c0.value > -1.0 && p->c0.value < 1.0))
-    return SONINE_ERROR(SONINE_EDOM, "override c0 = %g is outside its valid range (-1, 1)",
-                        p->c0.value);
+    return SONINE_ERROR(SONINE_EDOM, "override c0 = %s is outside its valid range (-1, 1)",
+                        SONINE_G(p->c0.value));
   return SONINE_SUCCESS;
+}
+
+void sonine_params_follow_alpha(sonine_params *p) {
+  if (p) p->alpha0 = p->alpha;
 }

@@ -46,6 +46,9 @@ static int phys_from_state(const sonine_engine *e, const sonine_params *p, const
   *a_own = NULL;
   if (p->d != e->d)
     return SONINE_ERROR(SONINE_EINVAL, "params d = %d differs from the plan's d = %d", p->d, e->d);
+  /* a state solved for other parameters (another α, ...) would mix two models */
+  int cst = sonine_state_check(s, p);
+  if (cst) return cst;
   if (!(isfinite(s->mu) && isfinite(s->beta) && isfinite(s->tau0) && isfinite(s->T_star) &&
         isfinite(s->gamma0_star) && isfinite(s->c0) && isfinite(s->c) &&
         isfinite(s->closures.chi) && isfinite(s->closures.chi0)))

@@ -28,6 +28,7 @@ int sonine_closed_form_eval(const sonine_params *p, const sonine_state *s,
   int st = sonine_params_check(p);
   if (st) return st;
   if ((st = sonine_internal_state_check(s))) return st;
+  if ((st = sonine_state_check(s, p))) return st;
 
   double nu[4];
   const double spow = sonine_internal_sigma_ratio_pow(p->d, p->size_ratio);

@@ -15,6 +15,7 @@ int sonine_imm_transport(const sonine_params *p, const sonine_state *s, double *
   int st = sonine_params_check(p);
   if (st) return st;
   if ((st = sonine_internal_state_check(s))) return st;
+  if ((st = sonine_state_check(s, p))) return st;
   const double spow = sonine_internal_sigma_ratio_pow(p->d, p->size_ratio);
   /* (C7) times χ0/χ, written out rather than taken from (B14) so that the two stay separate
    * statements of the model. */

@@ -30,7 +30,8 @@ static void point_params(const sonine_py_points *pts, size_t i, sonine_params *p
   if (pts->d) p->d = pts->d[i * pts->d_stride];
   if (f[SONINE_PY_ALPHA].values) p->alpha = field_at(&f[SONINE_PY_ALPHA], i);
   /* alpha0 left out means "same as alpha", the paper's common case. */
-  p->alpha0 = f[SONINE_PY_ALPHA0].values ? field_at(&f[SONINE_PY_ALPHA0], i) : p->alpha;
+  if (f[SONINE_PY_ALPHA0].values) p->alpha0 = field_at(&f[SONINE_PY_ALPHA0], i);
+  else sonine_params_follow_alpha(p);
   if (f[SONINE_PY_MASS_RATIO].values) p->mass_ratio = field_at(&f[SONINE_PY_MASS_RATIO], i);
   if (f[SONINE_PY_SIZE_RATIO].values) p->size_ratio = field_at(&f[SONINE_PY_SIZE_RATIO], i);
   if (f[SONINE_PY_PHI].values) p->phi = field_at(&f[SONINE_PY_PHI], i);

@@ -586,26 +586,27 @@ def case_reference_enoconv():
 
 
 def case_refused_orders():
-    """Orders the engine refuses (here τ0 = 0.01: the expansion about a cold intruder
-    Maxwellian is ill-conditioned from order 5 on) are never printed as numbers: exit 1,
+    """Orders the engine refuses (here τ0 = 0.02 with c0 = 0, inside the
+    admissible range of c0: the expansion about a cold intruder Maxwellian is
+    ill-conditioned from order 5 on) are never printed as numbers: exit 1,
     stderr names them, JSON holds the valid orders and a note, text shows only valid rows,
     CSV rows of refused orders have no values but a note."""
-    rc, out, err = run("--tau0", "0.01", "--order", "6")
+    rc, out, err = run("--tau0", "0.02", "--c0", "0", "--order", "6")
     check(rc == 1, f"exit {rc}")
     check("orders 5..6 refused" in err, f"stderr {err.strip()}")
     rows = [l for l in out.splitlines() if not l.startswith("#")]
     check(len(rows) == 1 + 4, f"text rows {len(rows)}")
     check("REFUSED" in out and "nan" not in out.lower(), "text output")
-    data = run_json("--tau0", "0.01", "--order", "6", expect=1)[0]
+    data = run_json("--tau0", "0.02", "--c0", "0", "--order", "6", expect=1)[0]
     check(len(data["orders"]) == 4 and data["engine"]["n_valid"] == 4, "JSON orders")
     check(len(data["notes"]) == 1 and "order 5" in data["notes"][0], f"notes {data.get('notes')}")
-    rc, out, err = run("--format", "csv", "--tau0", "0.01", "--order", "6")
+    rc, out, err = run("--format", "csv", "--tau0", "0.02", "--c0", "0", "--order", "6")
     r = list(csv.DictReader(io.StringIO(out)))
     check(rc == 1 and len(r) == 6, f"csv rows {len(r)}")
     check(all(x["D_star"] != "" and x["note"] == "" for x in r[:4]), "csv valid rows")
     check(all(x["D_star"] == "" and "order 5" in x["note"] for x in r[4:]), "csv refused rows")
     # Control: the same point at a lower order is accepted.
-    rc, out, err = run("--tau0", "0.01", "--order", "4")
+    rc, out, err = run("--tau0", "0.02", "--c0", "0", "--order", "4")
     check(rc == 0 and err == "", f"--order 4 exit {rc}: {err.strip()}")
     finish()
 

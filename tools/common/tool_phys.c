@@ -18,7 +18,7 @@ typedef struct {
 } phys_spec;
 
 static const phys_spec SPEC[TOOL_PHYS_COUNT] = {
-  [TOOL_PHYS_D] = {"d", "D", "dimension, 2 or 3 (default 3; d = 2 has no default drag law: give --R, --R0)",
+  [TOOL_PHYS_D] = {"d", "D", "dimension, 2 or 3 (default 3; d = 2 has no default drag law: give --R, and --R0 unless σ0 = σ)",
                    "2 or 3", KIND_INT, {"d", "dimension"}},
   [TOOL_PHYS_PHI] = {"phi", "X", "solid fraction of the grains, (0, 0.5] in d = 3, (0, 0.6] in d = 2 (default 0.1)",
                      "(0, 0.5] in d = 3, (0, 0.6] in d = 2", KIND_PARAM, {"phi", "φ"}},
@@ -32,11 +32,11 @@ static const phys_spec SPEC[TOOL_PHYS_COUNT] = {
                             "> 0", KIND_PARAM, {"mass_ratio", "m0/m"}},
   [TOOL_PHYS_SIZE_RATIO] = {"size-ratio", "X", "σ0/σ > 0 (default 1)",
                             "> 0", KIND_PARAM, {"size_ratio", "σ0/σ", "sigma0/sigma"}},
-  [TOOL_PHYS_CHI] = {"chi", "X", "χ > 0: a plain value instead of the closure (2.18.1)",
+  [TOOL_PHYS_CHI] = {"chi", "X", "χ > 0: a plain value instead of the closure (2.18.1); χ0 follows it unless --chi0 is given",
                      "> 0", KIND_CLOSURE, {"chi", "χ"}},
   [TOOL_PHYS_CHI0] = {"chi0", "X", "χ0 > 0: a plain value instead of the closure (3.16)",
                       "> 0", KIND_CLOSURE, {"chi0", "χ0"}},
-  [TOOL_PHYS_R] = {"R", "X", "R > 0: a plain value instead of the drag law (2.19.1)",
+  [TOOL_PHYS_R] = {"R", "X", "R > 0: a plain value instead of the drag law (2.19.1); R0 follows it unless --R0 is given",
                    "> 0", KIND_CLOSURE, {"R"}},
   [TOOL_PHYS_R0] = {"R0", "X", "R0 > 0: a plain value instead of the drag law (3.17)-(3.18)",
                     "> 0", KIND_CLOSURE, {"R0"}},
@@ -150,7 +150,7 @@ void tool_phys_point(const tool_phys *ph, size_t k, sonine_params *p) {
     set_field(p, i, ph->sweep[i].v[k % n]);
     k /= n;
   }
-  if (ph->sweep[TOOL_PHYS_ALPHA0].n == 0) p->alpha0 = p->alpha;
+  if (ph->sweep[TOOL_PHYS_ALPHA0].n == 0) sonine_params_follow_alpha(p);
 }
 
 int tool_phys_varies(const tool_phys *ph, int i) {
