@@ -13,5 +13,6 @@
 #include "sonine_reference.h"
 #include "sonine_table.h"
 #include "sonine_dsmc.h"
+#include "sonine_spectrum.h"
 
 #endif
