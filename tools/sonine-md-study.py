@@ -10,8 +10,13 @@ validation  phi = 0.1, alpha = 0.5, mechanically equal intruders: contact times
 study       phi = 0.1, 0.3, 0.45 x alpha = 0.5, 0.9: mechanically equal intruders (all particles
             tagged), then m0/m = 0.5 and 2 at x0 = 0.05 (and x0 = 0.025 at one point), MD beside
             DSMC and the converged theory (Sonine order 10 on the full reference state P = 11).
+checks      phi = 0.3, alpha = 0.5: second seed, half the field, half the contact time, and
+            the elastic control's second seed.
+checks45    phi = 0.45 at half the field: the elastic control and alpha = 0.5.
 perf        atom-steps per second, serial and mpirun -np 2, at phi = 0.1 and 0.45.
 figure      docs/figures/md_study.png from the CSV files.
+tables      the Markdown tables of docs/md.md from the CSV files.
+all         all of these in turn (about 1.5 hours on one free core).
 
 Each part appends one CSV row per finished point to OUT/<part>.csv and skips points already
 there, so an interrupted study resumes where it stopped.  Run it with nice -n 10 on a shared
@@ -128,15 +133,48 @@ STUDY = dict(particles=2000, time=60, field_time=120, field=0.2, steps_per_conta
 
 def part_study(out, args):
     path = os.path.join(out, "study.csv")
+    # mechanically equal intruders (all particles tagged); alpha = 1 is the control: there
+    # the bath is in equilibrium and eps = eps0 = 1 exactly in linear response, so its MD
+    # value measures the estimator's own bias (finite field, finite N) at that density
     for phi in (0.1, 0.3, 0.45):
-        for alpha in (0.5, 0.9):
+        for alpha in (0.5, 0.9, 1.0):
             run_point(path, "equal", seed=31, phi=phi, alpha=alpha, mass_ratio=1.0, **STUDY)
     for m0 in (2.0, 0.5):
         for phi in (0.1, 0.3, 0.45):
-            for alpha in (0.5, 0.9):
-                run_point(path, "tracer", seed=41, phi=phi, alpha=alpha, mass_ratio=m0,
-                          x0=0.05, **STUDY)
+            run_point(path, "tracer", seed=41, phi=phi, alpha=0.5, mass_ratio=m0, x0=0.05,
+                      **STUDY)
     run_point(path, "x0", seed=43, phi=0.3, alpha=0.5, mass_ratio=2.0, x0=0.025, **STUDY)
+    # the contact-time dependence where the gas is densest, and a smaller system
+    run_point(path, "tc45", seed=33, phi=0.45, alpha=0.5, mass_ratio=1.0,
+              **dict(STUDY, contact_time=0.02))
+    run_point(path, "size", seed=36, phi=0.1, alpha=0.5, mass_ratio=1.0,
+              **dict(STUDY, particles=500))
+    for m0 in (2.0, 0.5):
+        for phi in (0.1, 0.3, 0.45):
+            run_point(path, "tracer", seed=41, phi=phi, alpha=0.9, mass_ratio=m0, x0=0.05,
+                      **STUDY)
+
+
+def part_checks(out, args):
+    """Where the MD departs most from Enskog (phi = 0.3, alpha = 0.5): a second seed, half
+    the field (twice the time), half the contact time, and the elastic control's second
+    seed."""
+    path = os.path.join(out, "checks.csv")
+    for alpha in (0.5, 1.0):
+        run_point(path, "seed", seed=61, phi=0.3, alpha=alpha, mass_ratio=1.0, **STUDY)
+    run_point(path, "field", seed=62, phi=0.3, alpha=0.5, mass_ratio=1.0,
+              **dict(STUDY, field=0.1, field_time=240))
+    run_point(path, "tc", seed=63, phi=0.3, alpha=0.5, mass_ratio=1.0,
+              **dict(STUDY, contact_time=0.02))
+
+
+def part_checks45(out, args):
+    """phi = 0.45 at half the field (twice the field time): the elastic control and
+    alpha = 0.5, to see how the field's own effect on the state scales."""
+    path = os.path.join(out, "checks.csv")
+    for alpha in (1.0, 0.5):
+        run_point(path, "field", seed=64, phi=0.45, alpha=alpha, mass_ratio=1.0,
+                  **dict(STUDY, field=0.1, field_time=240))
 
 
 def part_perf(out, args):
@@ -169,8 +207,9 @@ def part_figure(out, args):
     panels = (("D_star", "th_D_star", r"$D^*_{MD}/D^*_{Enskog}$"),
               ("lambda_star", "th_lambda_star", r"$\lambda^*_{MD}/\lambda^*_{Enskog}$"),
               ("T0_over_T", None, r"$T_0/T$ (MD; lines: theory)"),
-              ("eps0", None, r"$\epsilon_0 - 1$ (MD; lines: theory)"))
-    styles = {(1.0, 0.5): ("C0", "o"), (1.0, 0.9): ("C1", "o"), (2.0, 0.5): ("C2", "s"),
+              ("eps0", None, r"$\epsilon_0 - 1$ (MD; grey $\alpha=1$: control, exact 0)"))
+    styles = {(1.0, 0.5): ("C0", "o"), (1.0, 0.9): ("C1", "o"), (1.0, 1.0): ("C7", "D"),
+              (2.0, 0.5): ("C2", "s"),
               (2.0, 0.9): ("C3", "s"), (0.5, 0.5): ("C4", "^"), (0.5, 0.9): ("C5", "^")}
     for (m0, alpha), (col, mk) in styles.items():
         sel = [r for r in rows if f(r, "mass_ratio") == m0 and f(r, "alpha") == alpha
@@ -205,16 +244,87 @@ def part_figure(out, args):
     print("wrote", os.path.abspath(dest))
 
 
+def _fmt(v, e):
+    """value(error) with the error's two leading digits."""
+    v, e = float(v), float(e)
+    if not (e > 0):
+        return "%.5g" % v
+    digits = max(0, 1 - int(math.floor(math.log10(e))))
+    return "%.*f(%d)" % (digits, v, round(e * 10 ** digits))
+
+
+def eps0_2E(r, shift=0.0):
+    """eps0 from the drift at 2E: D*/(lambda*(2E) T0/T), independent errors."""
+    f = lambda k: float(r[k])  # noqa: E731
+    v = f("D_star") / (f("lambda_star_2E") * f("T0_over_T"))
+    rel = math.sqrt(sum((f(k + "_err") / f(k)) ** 2
+                        for k in ("D_star", "lambda_star_2E", "T0_over_T")))
+    return v + shift, v * rel
+
+
+def part_tables(out, args):
+    """Markdown tables of docs/md.md from the CSV files."""
+    val = load(os.path.join(out, "validation.csv"))
+    if val:
+        keys = ("T_star", "c", "D_star", "lambda_star", "lambda_star_2E", "eps0")
+        print("| run | t_c/t_mf | steps/contact | warm-up | " + " | ".join(keys) + " |")
+        print("|---" * (4 + len(keys)) + "|")
+        for r in val:
+            print("| MD %s | %s | %s | %s | " % (r["tag"], r["contact_time"],
+                                                r["steps_per_contact"], r["warmup"]) +
+                  " | ".join(_fmt(r[k], r[k + "_err"]) for k in keys) + " |")
+        tc = [r for r in val if r["tag"] == "tc"]
+        if len(tc) >= 2:
+            x = np.array([float(r["contact_time"]) for r in tc])
+            cells = []
+            for k in keys:
+                a, e = extrapolate(x, [float(r[k]) for r in tc], [float(r[k + "_err"]) for r in tc])
+                cells.append(_fmt(a, e))
+            print("| MD, t_c -> 0 (linear fit) | 0 | | | " + " | ".join(cells) + " |")
+        r = val[0]
+        dk = {"T_star": "dsmc_T_star", "c": "dsmc_c", "D_star": "dsmc_D_star",
+              "lambda_star": "dsmc_lambda_star", "eps0": "dsmc_eps0"}
+        print("| DSMC | | | | " + " | ".join(_fmt(r[dk[k]], r[dk[k] + "_err"]) if k in dk else ""
+                                              for k in keys) + " |")
+        tk = {"T_star": "th_T_star", "c": "th_c", "D_star": "th_D_star",
+              "lambda_star": "th_lambda_star", "lambda_star_2E": "th_lambda_star",
+              "eps0": "th_eps0"}
+        print("| theory (N = 10, P = 11) | | | | " + " | ".join("%.5g" % float(r[tk[k]])
+                                                            for k in keys) + " |")
+        print()
+    st = load(os.path.join(out, "study.csv"))
+    if st:
+        print("| run | φ | α | m0/m | x0 | T\\* MD/theory | T0/T MD | T0/T theory | "
+              "D\\*_MD/D\\*_E | λ\\*_MD/λ\\*_E (E) | λ\\*_MD/λ\\*_E (2E) | "
+              "ε0_MD − 1 (E) | ε0_MD − 1 (2E) | ε0 − 1 theory |")
+        print("|---" * 14 + "|")
+        for r in st:
+            f = lambda k: float(r[k])  # noqa: E731
+            cells = [r["tag"], r["phi"], r["alpha"], r["mass_ratio"], r["x0"],
+                     _fmt(f("T_star") / f("th_T_star"), f("T_star_err") / f("th_T_star")),
+                     _fmt(r["T0_over_T"], r["T0_over_T_err"]), "%.5f" % f("th_T0_over_T"),
+                     _fmt(f("D_star") / f("th_D_star"), f("D_star_err") / f("th_D_star")),
+                     _fmt(f("lambda_star") / f("th_lambda_star"),
+                          f("lambda_star_err") / f("th_lambda_star")),
+                     _fmt(f("lambda_star_2E") / f("th_lambda_star"),
+                          f("lambda_star_2E_err") / f("th_lambda_star")),
+                     _fmt(f("eps0") - 1, f("eps0_err")),
+                     _fmt(*eps0_2E(r, -1.0)), "%.2e" % (f("th_eps0") - 1)]
+            print("| " + " | ".join(cells) + " |")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--part", choices=("validation", "study", "perf", "figure", "all"),
-                    default="all")
+    ap.add_argument("--part", default="all",
+                    choices=("validation", "study", "checks", "checks45", "perf", "figure",
+                             "tables", "all"))
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "..", "docs",
                                                   "data", "md"))
     ap.add_argument("--figure", default=None, help="figure path (default docs/figures/md_study.png)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    parts = ("validation", "study", "perf", "figure") if args.part == "all" else (args.part,)
+    parts = (("validation", "study", "checks", "checks45", "perf", "figure", "tables")
+             if args.part == "all" else (args.part,))
     for p in parts:
         globals()["part_" + p](args.out, args)
 

@@ -146,3 +146,15 @@ def test_tool_exit_codes_and_json():
     for k in ("T_star", "c", "T0_over_T", "c0", "D_star", "lambda_star", "eps", "eps0"):
         assert set(j[k]) == {"value", "stderr"} and math.isfinite(j[k]["value"])
     assert j["perf"]["atom_steps_per_s"] > 0
+
+
+def test_elastic_limit_bath_temperature():
+    # alpha = alpha0 = 1: the bath alone sets T = T_b (any density), c = 0, eps = eps0 = 1;
+    # an independent check of the Langevin mapping (damp = 1/gamma, noise of fix langevin)
+    r = md.md(alpha=1.0, mass_ratio=1.0, Tb_star=1.7, phi=0.2, particles=300, time=15,
+              field_time=15, warmup=3, field=0.2, seed=7)
+    # 5 standard errors plus 0.5 %: the velocity Verlet treatment of the friction biases
+    # T by O(gamma dt) = 2e-3 here
+    assert abs(r["T_star"].value / 1.7 - 1) < 5 * r["T_star"].err / 1.7 + 0.005
+    assert abs(r["c"].value) < 5 * r["c"].err + 1e-3
+    assert abs(r["eps"].value - 1) < 5 * r["eps"].err + 0.03
