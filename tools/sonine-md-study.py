@@ -115,6 +115,7 @@ def run_point(path, tag, with_dsmc=True, seed=1, **kw):
 
 
 VALIDATION = dict(phi=0.1, alpha=0.5, mass_ratio=1.0, particles=2000, time=80, field_time=120,
+                  msd_window=8,
                   field=0.2, steps_per_contact=25)
 
 
@@ -127,32 +128,46 @@ def part_validation(out, args):
     run_point(path, "warmup", seed=21, contact_time=0.04, **dict(VALIDATION, warmup=30))
 
 
-STUDY = dict(particles=2000, time=60, field_time=120, field=0.2, steps_per_contact=25,
-             contact_time=0.04)
+# The first study used a free phase of 60 t_mf and the MSD window W = 8 t_mf (study_w8.csv):
+# too short a window at phi >= 0.3, where the velocity autocorrelation has a slow negative
+# tail (docs/md.md).  The study proper uses W = 32 t_mf over a free phase of 150 t_mf.
+STUDY_W8 = dict(particles=2000, time=60, field_time=120, field=0.2, steps_per_contact=25,
+                contact_time=0.04, msd_window=8)
+STUDY = dict(STUDY_W8, time=150, msd_window=32)
+
+
+def _phis(args):
+    return [float(p) for p in args.phi.split(",")] if args.phi else [0.1, 0.3, 0.45]
 
 
 def part_study(out, args):
     path = os.path.join(out, "study.csv")
     # mechanically equal intruders (all particles tagged); alpha = 1 is the control: there
     # the bath is in equilibrium and eps = eps0 = 1 exactly in linear response, so its MD
-    # value measures the estimator's own bias (finite field, finite N) at that density
+    # value measures the estimator's own bias (finite field, window, N) at that density
+    for alpha in (0.5, 1.0, 0.9):
+        for phi in _phis(args):
+            run_point(path, "equal", seed=31, phi=phi, alpha=alpha, mass_ratio=1.0, **STUDY)
+    for m0 in (2.0, 0.5):
+        for phi in _phis(args):
+            run_point(path, "tracer", seed=41, phi=phi, alpha=0.5, mass_ratio=m0, x0=0.05,
+                      **STUDY)
+    if 0.3 in _phis(args):
+        run_point(path, "x0", seed=43, phi=0.3, alpha=0.5, mass_ratio=2.0, x0=0.025, **STUDY)
+
+
+def part_study_w8(out, args):
+    """The first study, with the short MSD window (kept to show the window's effect)."""
+    path = os.path.join(out, "study_w8.csv")
+    run_point(path, "elastic", seed=35, phi=0.1, alpha=1.0, mass_ratio=1.0, **STUDY_W8)
     for phi in (0.1, 0.3, 0.45):
         for alpha in (0.5, 0.9, 1.0):
-            run_point(path, "equal", seed=31, phi=phi, alpha=alpha, mass_ratio=1.0, **STUDY)
+            run_point(path, "equal", seed=31, phi=phi, alpha=alpha, mass_ratio=1.0,
+                      **STUDY_W8)
     for m0 in (2.0, 0.5):
         for phi in (0.1, 0.3, 0.45):
             run_point(path, "tracer", seed=41, phi=phi, alpha=0.5, mass_ratio=m0, x0=0.05,
-                      **STUDY)
-    run_point(path, "x0", seed=43, phi=0.3, alpha=0.5, mass_ratio=2.0, x0=0.025, **STUDY)
-    # the contact-time dependence where the gas is densest, and a smaller system
-    run_point(path, "tc45", seed=33, phi=0.45, alpha=0.5, mass_ratio=1.0,
-              **dict(STUDY, contact_time=0.02))
-    run_point(path, "size", seed=36, phi=0.1, alpha=0.5, mass_ratio=1.0,
-              **dict(STUDY, particles=500))
-    for m0 in (2.0, 0.5):
-        for phi in (0.1, 0.3, 0.45):
-            run_point(path, "tracer", seed=41, phi=phi, alpha=0.9, mass_ratio=m0, x0=0.05,
-                      **STUDY)
+                      **STUDY_W8)
 
 
 def part_checks(out, args):
@@ -161,11 +176,11 @@ def part_checks(out, args):
     seed."""
     path = os.path.join(out, "checks.csv")
     for alpha in (0.5, 1.0):
-        run_point(path, "seed", seed=61, phi=0.3, alpha=alpha, mass_ratio=1.0, **STUDY)
+        run_point(path, "seed", seed=61, phi=0.3, alpha=alpha, mass_ratio=1.0, **STUDY_W8)
     run_point(path, "field", seed=62, phi=0.3, alpha=0.5, mass_ratio=1.0,
-              **dict(STUDY, field=0.1, field_time=240))
+              **dict(STUDY_W8, field=0.1, field_time=240))
     run_point(path, "tc", seed=63, phi=0.3, alpha=0.5, mass_ratio=1.0,
-              **dict(STUDY, contact_time=0.02))
+              **dict(STUDY_W8, contact_time=0.02))
 
 
 def part_checks45(out, args):
@@ -174,7 +189,7 @@ def part_checks45(out, args):
     path = os.path.join(out, "checks.csv")
     for alpha in (1.0, 0.5):
         run_point(path, "field", seed=64, phi=0.45, alpha=alpha, mass_ratio=1.0,
-                  **dict(STUDY, field=0.1, field_time=240))
+                  **dict(STUDY_W8, field=0.1, field_time=240))
 
 
 def part_perf(out, args):
@@ -316,10 +331,12 @@ def part_tables(out, args):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--part", default="all",
-                    choices=("validation", "study", "checks", "checks45", "perf", "figure",
+                    choices=("validation", "study", "study_w8", "checks", "checks45", "perf",
+                             "figure",
                              "tables", "all"))
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "..", "docs",
                                                   "data", "md"))
+    ap.add_argument("--phi", default=None, help="study: comma list of phi (default all)")
     ap.add_argument("--figure", default=None, help="figure path (default docs/figures/md_study.png)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)

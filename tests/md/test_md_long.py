@@ -17,15 +17,17 @@ def test_phi_0_1_equal_intruders_against_the_theory():
     assert abs(r["eps0"].value - 1) < 4 * r["eps0"].err + 0.03
 
 
-def test_phi_0_3_einstein_ratio_beyond_enskog():
-    # The study's finding (docs/md.md): at phi = 0.3 the elastic control satisfies the
-    # Einstein relation (there it is exact in linear response), while alpha = 0.5 gives
-    # eps0 - 1 = +0.11(2), against -3.8e-4 from the Enskog theory.  The control is held to
-    # 4 standard errors plus 3 % (the estimator's own bias at E* = 0.2, measured 0-3 %), the
-    # departure to 2 standard errors above 1 (observed 3.7-5 standard errors above).
-    opts = dict(phi=0.3, mass_ratio=1.0, particles=2000, time=60, field_time=120, field=0.2,
-                steps_per_contact=25, contact_time=0.04)
-    control = md.md(alpha=1.0, seed=71, **opts)
-    assert abs(control["eps"].value - 1) < 4 * control["eps"].err + 0.03
+def test_phi_0_3_beyond_enskog_and_the_elastic_control():
+    # docs/md.md: at phi = 0.3 the MD self-diffusion lies well below Enskog's (velocity
+    # correlations; D_MD/D_E = 0.93(1) with the 32 t_mf window): held to 2 standard errors
+    # below 1.  The elastic control, where the Einstein relation is exact in linear response,
+    # to 4 standard errors plus 5 % (the window's and the field's systematic effects on D and
+    # lambda, measured at 2-5 % at this density).
+    opts = dict(phi=0.3, mass_ratio=1.0, particles=2000, time=150, field_time=120, field=0.2,
+                steps_per_contact=25, contact_time=0.04, msd_window=32)
     r = md.md(alpha=0.5, seed=72, **opts)
-    assert r["eps0"].value - 1 > 2 * r["eps0"].err
+    D_E = float(sonine.converge(alpha=0.5, mass_ratio=1.0, phi=0.3, order=10,
+                                reference=11)["orders"]["D_star"][-1])
+    assert r["D_star"].value / D_E < 1 - 2 * r["D_star"].err / D_E
+    control = md.md(alpha=1.0, seed=71, **opts)
+    assert abs(control["eps"].value - 1) < 4 * control["eps"].err + 0.05

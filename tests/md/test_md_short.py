@@ -87,7 +87,7 @@ def test_lammps_restitution_two_particles():
 @pytest.fixture(scope="module")
 def equal_run():
     return md.md(alpha=0.5, mass_ratio=1.0, particles=300, time=15, field_time=15, warmup=5,
-                 field=0.2, seed=3)
+                 field=0.2, msd_window=8, seed=3)
 
 
 def test_end_to_end_mechanically_equal(equal_run):
@@ -95,6 +95,10 @@ def test_end_to_end_mechanically_equal(equal_run):
     th = sonine.converge(alpha=0.5, mass_ratio=1.0, order=2)
     for k in md.ESTIMATES:
         assert math.isfinite(r[k].value) and r[k].err > 0 or k in ("T0_over_T",), k
+    # the short-window D (window W/4) is reported beside D*; at phi = 0.1 the slow tail of
+    # the velocity autocorrelation is weak: the two agree within 5 errors + 3 %
+    assert abs(r["D_star_short"].value / r["D_star"].value - 1) < \
+        5 * r["D_star"].err / r["D_star"].value + 0.03
     # identities of the estimators when all particles are tagged
     assert r["T0_over_T"].value == 1.0 and r["c0"].value == r["c"].value
     # T*: 5 standard errors plus 1 % for the soft contact at t_c = 0.04 t_mf and N = 300
@@ -113,7 +117,7 @@ def test_end_to_end_mechanically_equal(equal_run):
 
 def test_end_to_end_tracer_intruders():
     r = md.md(alpha=0.5, mass_ratio=2.0, particles=400, x0=0.05, time=15, field_time=15,
-              warmup=5, field=0.3, seed=5)
+              warmup=5, field=0.3, msd_window=8, seed=5)
     st = sonine.state(alpha=0.5, mass_ratio=2.0)
     assert r["tagged"] == 20
     # 20 intruders: loose, 5 errors + 2 % (the theory's T0/T - 1 is -1.1 %)
@@ -130,6 +134,9 @@ def test_parameter_errors():
         md.md(x0=0.001, particles=100)
     with pytest.raises(ValueError, match="d = 2"):
         md.md(d=2, R=1, R0=1)
+    with pytest.raises(ValueError, match="msd_window"):
+        md.md(alpha=0.5, mass_ratio=1.0, particles=100, time=5, field_time=5, warmup=1,
+              msd_window=32)
 
 
 @pytest.mark.skipif(TOOL is None, reason="run by the ctest driver, which names the tool")
@@ -139,7 +146,8 @@ def test_tool_exit_codes_and_json():
         p = subprocess.run([sys.executable, TOOL] + args, capture_output=True, text=True)
         assert p.returncode == 2 and word in p.stderr, (args, p.stderr)
     p = subprocess.run([sys.executable, TOOL, "--mass-ratio", "1", "--particles", "200",
-                        "--time", "10", "--field-time", "10", "--warmup", "2", "--field",
+                        "--time", "10", "--field-time", "10", "--warmup", "2", "--msd-window",
+                        "4", "--field",
                         "0.2", "--format", "json"], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     j = json.loads(p.stdout)
@@ -152,7 +160,7 @@ def test_elastic_limit_bath_temperature():
     # alpha = alpha0 = 1: the bath alone sets T = T_b (any density), c = 0, eps = eps0 = 1;
     # an independent check of the Langevin mapping (damp = 1/gamma, noise of fix langevin)
     r = md.md(alpha=1.0, mass_ratio=1.0, Tb_star=1.7, phi=0.2, particles=300, time=15,
-              field_time=15, warmup=3, field=0.2, seed=7)
+              field_time=15, warmup=3, field=0.2, msd_window=8, seed=7)
     # 5 standard errors plus 0.5 %: the velocity Verlet treatment of the friction biases
     # T by O(gamma dt) = 2e-3 here
     assert abs(r["T_star"].value / 1.7 - 1) < 5 * r["T_star"].err / 1.7 + 0.005

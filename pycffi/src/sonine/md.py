@@ -47,12 +47,12 @@ PHYSICAL = dict(d=3, alpha=0.5, alpha0=None, mass_ratio=0.5, size_ratio=1.0, phi
                 Tb_star=1.0, chi=None, chi0=None, R=None, R0=None, gamma_star=None,
                 gamma0_star=None, tau0=None, c0=None, c=None)
 # Run options and their defaults.
-OPTIONS = dict(particles=1000, x0=0.05, time=50.0, field_time=100.0, warmup=10.0,
+OPTIONS = dict(particles=1000, x0=0.05, time=100.0, field_time=100.0, warmup=10.0,
                field_warmup=3.0, contact_time=0.04, steps_per_contact=50, field=0.2,
-               msd_window=8.0, sample_every=0.1, blocks=16, seed=1, np=1, calibrate=True,
+               msd_window=32.0, sample_every=0.1, blocks=16, seed=1, np=1, calibrate=True,
                lmp="lmp", mpirun="mpirun", workdir=None, skin=0.25)
 ESTIMATES = ("T_star", "c", "T0_over_T", "c0", "D_star", "lambda_star", "lambda_star_2E",
-             "linearity", "eps", "eps0", "D_s", "mu_E", "T_star_field")
+             "linearity", "eps", "eps0", "D_s", "mu_E", "T_star_field", "D_star_short")
 # Field groups: the tagged particles are dealt by atom id into four groups feeling
 # +E, -E, +2E, -2E along x (no net force on the system).
 FIELD_FACTORS = (1.0, -1.0, 2.0, -2.0)
@@ -513,14 +513,20 @@ def analyse(workdir, m, o, plan, steps):
     if W < 4 or W >= len(x):
         raise _bad("msd_window = %g mean free times does not fit the run (time = %g)"
                    % (o["msd_window"], o["time"]))
-    origins = np.arange(0, len(x) - W, W // 4)
-    d1 = ((x[origins + W // 4] - x[origins]) ** 2).sum(axis=2).mean(axis=0)
-    d2 = ((x[origins + W] - x[origins]) ** 2).sum(axis=2).mean(axis=0)
-    Dpart = (d2 - d1) / (6.0 * 0.75 * W * h)     # one estimate per tagged particle
-    # error bar: the particles dealt into B groups (independent up to the O(1/N)
-    # correlations of a finite system; docs/md.md compares with time blocks)
     nbD = min(B, plan["n_tag"])
-    D_s = _est(np.array([Dpart[g::nbD].mean() for g in range(nbD)]))
+
+    def msd_slope(W):
+        """D per tagged particle from the MSD slope between W/4 and W (origins every W/4),
+        dealt into nbD groups of particles for the error bar (independent up to the
+        O(1/N) correlations of a finite system)."""
+        origins = np.arange(0, len(x) - W, W // 4)
+        d1 = ((x[origins + W // 4] - x[origins]) ** 2).sum(axis=2).mean(axis=0)
+        d2 = ((x[origins + W] - x[origins]) ** 2).sum(axis=2).mean(axis=0)
+        Dpart = (d2 - d1) / (6.0 * 0.75 * W * h)
+        return _est(np.array([Dpart[g::nbD].mean() for g in range(nbD)]))
+    D_s = msd_slope(W)
+    Ws = W // 4 - (W // 4) % 4
+    D_short = msd_slope(Ws) if Ws >= 4 else Estimate(math.nan, math.nan, 0)
     # field phase: drift of each field group from the mean displacement along x
     ty, x = _read_dump(os.path.join(workdir, "pos_field.txt"), plan["n_tag"])
     first = 1 if plan["eq"] else 2
@@ -545,6 +551,8 @@ def analyse(workdir, m, o, plan, steps):
         return lib.sonine_dsmc_nu(3, m["n"], m["chi"], Tv)
     nu_free, nu_field = nu_at(T.value), nu_at(Tf.value)
     D_star = _ratio(D_s, T, 1.0, -0.5, m0 * nu_free / math.sqrt(T.value))
+    D_star_short = (_ratio(D_short, T, 1.0, -0.5, m0 * nu_free / math.sqrt(T.value))
+                    if D_short.n else D_short)
     lam = _ratio(mu_E, Tf, 1.0, 0.5, m0 * nu_field / math.sqrt(Tf.value))
     lam2 = _ratio(mu_2E, Tf, 1.0, 0.5, m0 * nu_field / math.sqrt(Tf.value))
     lin = _ratio(mu_2E, mu_E)
@@ -557,8 +565,10 @@ def analyse(workdir, m, o, plan, steps):
     eps = _ratio(ratio, T, 1.0, 1.0, 1.0 / m["Tb"])
     out = dict(T_star=T, c=c, T0_over_T=tau0, c0=c0, D_star=D_star, lambda_star=lam,
                lambda_star_2E=lam2, linearity=lin, eps=eps, eps0=eps0, D_s=D_s, mu_E=mu_E,
-               T_star_field=Tf)
+               T_star_field=Tf, D_star_short=D_star_short)
     for k, v in out.items():
+        if k == "D_star_short":
+            continue
         if not (math.isfinite(v.value) and math.isfinite(v.err)):
             raise NumericalError("%s is not finite: the run is too short or failed" % k)
     return out
