@@ -59,14 +59,23 @@ typedef struct {
   double dtau0;           /* |τ0(P_max) − τ0(P_max−1)| */
   double a_last, b_last;  /* |a_P_max|, |b_P_max| */
   double a_ratio, b_ratio; /* max(|a_P|,|a_(P−1)|) / max(|a_(P−2)|,|a_(P−3)|) at P = P_max, the
-                              same for b: an envelope over two orders, robust to sign changes
-                              and zero crossings (P_max ≥ 5; 0 otherwise) */
-  int decaying;           /* 1 if the coefficients and T, τ0 still decay at P_max */
+                              same for b: an envelope over two orders, robust to alternating
+                              signs (P_max ≥ 5; 0 otherwise) */
+  int decaying;           /* 1 unless the verdict is SONINE_ENOCONV */
   double T_over_Tb;       /* T/T_b: below 1/2 the series cannot converge in L²(f_M) */
+  size_t lookahead_P;     /* P_max + 2 when the envelope at P_max did not decay and the verdict
+                             looked there (0 otherwise) */
+  double observable_change; /* max of |ΔT*|/T* and |Δ(T0/T)|/(T0/T) over the last two orders */
 } sonine_reference_series;
 
+/* Below this change of T*, T0/T per order the observables of the series count as settled. */
+#define SONINE_REFERENCE_SETTLED 1e-10
+
 /* Solve P = 2…P_max and judge convergence.  Returns SONINE_ENOCONV (with every order filled
- * in) when the last coefficients stop decaying: envelope ratio ≥ 1 with |x_P| above roundoff. */
+ * in) when the last coefficients stop decaying: envelope ratio ≥ 1 with |x_P| above roundoff
+ * at P_max, and the second look fails too — the envelope at P_max + 2 when P_max + 2 ≤
+ * SONINE_REFERENCE_PMAX (a sign change of decaying coefficients passes there), else the change
+ * of T* and T0/T over the last two orders being below SONINE_REFERENCE_SETTLED. */
 int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
                                   sonine_reference_series *out);
 

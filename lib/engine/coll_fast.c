@@ -2,7 +2,7 @@
  *
  * Rotation invariance of the weak form puts σ̂ on the z axis, so a collision changes only the
  * z components; the intruder's transverse velocity enters through s = θ0 v1⊥², the grain's
- * through s2 = θ v2⊥² (only with the grains' Sonine series), and (v1z, v2z) become the
+ * only through its Sonine factor, whose v2⊥ average is closed (see below), and (v1z, v2z) become the
  * centre of mass G and relative velocity g with weight exp(−(θ0+θ)G² − κg²) g Θ(g).  The
  * half-line g integral is split into the part of the integrand even in g (Gauss–Laguerre in
  * t = κg², α = 0) and the odd part, which cancels exactly against the mirror nodes (G, g) →
@@ -119,7 +119,7 @@ int engine_coll_fast(const sonine_engine *e, const engine_fast_rules *r, const e
   const double cb = 1.0 / (1.0 + theta);   /* v2z = G − cb g */
   const double c = ph->mu * (1.0 + ph->alpha0);
   const double sG = 1.0 / sqrt(1.0 + theta);
-  const int grains = ph->na > 2 && r->s2.n > 0;
+  const int grains = ph->na > 2;
   double C0;
   if (ph->kernel == SONINE_ENGINE_MAXWELL)
     C0 = ph->pref * M_SQRT2 * sqrt((1.0 + ph->beta) / ph->beta) * sqrt(theta) / M_PI;
@@ -140,31 +140,34 @@ int engine_coll_fast(const sonine_engine *e, const engine_fast_rules *r, const e
     return SONINE_ERROR(SONINE_ENOMEM, "cannot allocate collision scratch for N = %zu", N);
   }
   memset(K, 0, N * N * sizeof *K);
-  const size_t ns2 = grains ? r->s2.n : 1;
+  /* v2⊥ enters only through the grains' Sonine factor (a collision with σ̂ = ẑ leaves it
+   * unchanged), so its integral is done in closed form: with s2 = θ v2⊥² distributed as
+   * s^{(d−3)/2} e^{−s}/Γ((d−1)/2), the addition formula
+   *   L_p^{(α+β+1)}(s + y) = Σ_i L_i^{(α)}(s) L_{p−i}^{(β)}(y),  α = (d−3)/2, β = −1/2,
+   * and ⟨L_i^{(α)}(s)⟩ = δ_i0 give ⟨L_p^{(d/2−1)}(s2 + y)⟩ = L_p^{(−1/2)}(y), y = θ v2z²:
+   * one factor per (G, g) node, and no s2 variable at all (docs/engine.md §4). */
   size_t nb = 0;
-  for (size_t is = 0; is < r->s.n; is++) {
-    const double s = r->s.x[is], ws = r->s.w[is];
-    for (size_t i2 = 0; i2 < ns2; i2++) {
-      const double s2 = grains ? r->s2.x[i2] : 0.0, w2 = grains ? r->s2.w[i2] : 1.0;
-      for (size_t iG = 0; iG < r->G.n; iG++) {
-        const double G = r->G.x[iG] * sG, wG = ws * w2 * r->G.w[iG] * sG;
-        for (size_t ig = 0; ig < gp.n; ig++) {
-          const double g = gp.g[ig];
-          double W = wG * gp.w[ig];
-          if (grains) {
-            const double v2z = G - cb * g;
-            W *= engine_grain_factor(e->d, ph->na, ph->a, s2 + theta * v2z * v2z);
-          }
-          const double v1z = G + ca * g, v1zp = v1z - c * g;
-          bx1[nb] = s + v1z * v1z;
-          bx1p[nb] = s + v1zp * v1zp;
-          bdot[nb] = s + v1z * v1zp;
-          bW[nb] = W;
-          if (++nb == BATCH) {
-            batch_points(e, N, nb, bx1, bx1p, bdot, bW, A, B, Lp);
-            batch_update(K, N, A, B, nb);
-            nb = 0;
-          }
+  for (size_t iG = 0; iG < r->G.n; iG++) {
+    const double G = r->G.x[iG] * sG, wG = r->G.w[iG] * sG;
+    for (size_t ig = 0; ig < gp.n; ig++) {
+      const double g = gp.g[ig];
+      double Wg = wG * gp.w[ig];
+      if (grains) {
+        const double v2z = G - cb * g;
+        Wg *= engine_grain_factor_alpha(-0.5, ph->na, ph->a, theta * v2z * v2z);
+      }
+      const double v1z = G + ca * g, v1zp = v1z - c * g;
+      const double z1 = v1z * v1z, z1p = v1zp * v1zp, zd = v1z * v1zp;
+      for (size_t is = 0; is < r->s.n; is++) {
+        const double s = r->s.x[is];
+        bx1[nb] = s + z1;
+        bx1p[nb] = s + z1p;
+        bdot[nb] = s + zd;
+        bW[nb] = Wg * r->s.w[is];
+        if (++nb == BATCH) {
+          batch_points(e, N, nb, bx1, bx1p, bdot, bW, A, B, Lp);
+          batch_update(K, N, A, B, nb);
+          nb = 0;
         }
       }
     }

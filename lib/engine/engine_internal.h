@@ -14,8 +14,8 @@ typedef struct {
 } engine_rule;
 
 /* The rules of the fast reduction (σ̂ = ẑ).  s: (d−1)-dimensional Gaussian radial variable
- * (Laguerre α = (d−3)/2, weights normalised to 1); s2: the same for the grains' v2⊥ (only with
- * the grains' Sonine series); G: Gauss–Hermite for the z-centre of mass; t: Laguerre α = 0 for
+ * (Laguerre α = (d−3)/2, weights normalised to 1); s2: unused (the grains' v2⊥ is integrated
+ * in closed form, coll_fast.c); G: Gauss–Hermite for the z-centre of mass; t: Laguerre α = 0 for
  * the part of the integrand even in g_z; w: Gauss–Hermite for the part odd in g_z. */
 typedef struct {
   engine_rule s, s2, G, t, w;
@@ -60,6 +60,9 @@ enum { ENGINE_RULE_HERMITE, ENGINE_RULE_LAGUERRE, ENGINE_RULE_LEGENDRE01, ENGINE
 void engine_laguerre(const sonine_engine *e, size_t n, double x, double *out);
 /* 1 + Σ_{p=2}^{na−1} a_p L_p^{(d/2−1)}(y): the grains' Sonine factor. */
 double engine_grain_factor(int d, size_t na, const double *a, double y);
+/* The same with L_p^{(al)}: al = −1/2 gives the factor averaged over the grain's velocity
+ * transverse to σ̂ (coll_fast.c). */
+double engine_grain_factor_alpha(double al, size_t na, const double *a, double y);
 
 /* Collision block K_coll (N×N, row-major) by the fast reduction with rule set r. */
 int engine_coll_fast(const sonine_engine *e, const engine_fast_rules *r, const engine_phys *ph,

@@ -109,7 +109,6 @@ static int fast_make(engine_fast_rules *f, int d, size_t N, size_t P, size_t ext
   memset(f, 0, sizeof *f);
   int st;
   if ((st = rule_normalised_laguerre(&f->s, N + extra, 0.5 * (d - 3)))) goto fail;
-  if (P >= 2 && (st = rule_normalised_laguerre(&f->s2, P / 2 + 1 + extra, 0.5 * (d - 3)))) goto fail;
   if ((st = engine_rule_make(&f->G, ENGINE_RULE_HERMITE, 2 * N + P + extra, 0.0))) goto fail;
   if ((st = engine_rule_make(&f->t, ENGINE_RULE_LAGUERRE, N + P + extra, 0.0))) goto fail;
   if ((st = engine_rule_make(&f->w, ENGINE_RULE_HERMITE, 2 * N + P + extra, 0.0))) goto fail;
@@ -256,10 +255,9 @@ void engine_laguerre(const sonine_engine *e, size_t n, double x, double *out) {
   }
 }
 
-double engine_grain_factor(int d, size_t na, const double *a, double y) {
+double engine_grain_factor_alpha(double al, size_t na, const double *a, double y) {
   if (na <= 2) return 1.0;
-  /* Standard (unnormalised) L_p^{(d/2−1)} by its three-term recurrence. */
-  const double al = 0.5 * d - 1.0;
+  /* Standard (unnormalised) L_p^{(al)} by its three-term recurrence. */
   double lm = 1.0, l = 1.0 + al - y, sum = 1.0;
   for (size_t p = 1; p + 1 < na; p++) {
     const double ln = ((2.0 * p + 1.0 + al - y) * l - (p + al) * lm) / (p + 1.0);
@@ -268,4 +266,8 @@ double engine_grain_factor(int d, size_t na, const double *a, double y) {
     sum += a[p + 1] * l;
   }
   return sum;
+}
+
+double engine_grain_factor(int d, size_t na, const double *a, double y) {
+  return engine_grain_factor_alpha(0.5 * d - 1.0, na, a, y);
 }

@@ -10,4 +10,13 @@
 int ref_collision_contracted(int d, double beta, double mu, double alpha, double scale, size_t P,
                              size_t R, const double *a, double *out);
 
+/* sonine_reference_series_solve / sonine_reference_solve with the grains' collision tensor
+ * sonine_reference_collision_tensor(d, 1, 1/2, α, 1, P, P, P) precomputed by the caller (it
+ * depends on d, α and P only; NULL: computed here).  Used by the table to reuse it. */
+#include "sonine_reference.h"
+int ref_series_solve_tensor(const sonine_params *p, size_t P_max, int model, const double *gK,
+                            sonine_reference_series *out);
+int ref_solve_tensor(const sonine_params *p, size_t P, int model, const double *gK,
+                     sonine_reference *out);
+
 #endif

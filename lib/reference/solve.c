@@ -281,7 +281,8 @@ static void setup_free(reference_setup *su) {
   su->g.K = su->ip.K0 = NULL;
 }
 
-static int setup_make(const sonine_params *p, size_t Pmax, int model, reference_setup *su) {
+static int setup_make(const sonine_params *p, size_t Pmax, int model, const double *gK,
+                      reference_setup *su) {
   memset(su, 0, sizeof *su);
   int st = sonine_params_check(p);
   if (st) return st;
@@ -321,6 +322,10 @@ static int setup_make(const sonine_params *p, size_t Pmax, int model, reference_
   if (p->gamma_star.set && p->gamma_star.value == 0.0 && p->alpha < 1.0) {
     setup_free(su);
     return SONINE_ERROR(SONINE_ENOSTEADY, "gamma_star = 0 with alpha = %g < 1: a freely cooling gas has no steady state", p->alpha);
+  }
+  if (gK) {
+    memcpy(su->g.K, gK, n1 * n1 * n1 * sizeof *gK);
+    return SONINE_SUCCESS;
   }
   if ((st = sonine_reference_collision_tensor(d, 1.0, 0.5, p->alpha, 1.0, Pmax, Pmax, Pmax, su->g.K))) setup_free(su);
   return st;
@@ -408,9 +413,9 @@ static int solve_order(reference_setup *su, const sonine_params *prm, size_t P, 
 /* all_orders: solve the intruders at every P (for the convergence verdict); otherwise only at
  * P = 2 (a cheap starting guess for τ0) and at P_max, the grains being continued order by order. */
 static int series_fill(const sonine_params *p, size_t Pmax, int model, int all_orders,
-                       sonine_reference_series *out) {
+                       const double *gK, sonine_reference_series *out) {
   reference_setup su;
-  int st = setup_make(p, Pmax, model, &su);
+  int st = setup_make(p, Pmax, model, gK, &su);
   if (st) return st;
   double a[SONINE_REFERENCE_PMAX + 1] = {1.0}, T = p->Tb_star;
   if ((st = grain_start(&su.g, &T))) { setup_free(&su); return st; }
@@ -434,43 +439,93 @@ static double envelope_ratio(const double *x, size_t P) {
   return before > 0.0 ? now / before : 0.0;
 }
 
-int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
-                                  sonine_reference_series *out) {
-  if (!p || !out) return SONINE_ERROR(SONINE_EINVAL, "reference series: NULL argument");
-  int st = series_fill(p, P_max, model, 1, out);
-  if (st) return st;
+/* Coefficients that stop decaying by the envelope test. */
+static int envelope_trips(const sonine_reference *L, size_t P, double *ra, double *rb) {
+  const double floor = 1e-13; /* below this the coefficients are at roundoff of O(1) moments */
+  *ra = envelope_ratio(L->a, P);
+  *rb = envelope_ratio(L->b, P);
+  return (fabs(L->a[P]) > floor && *ra >= 1.0) || (fabs(L->b[P]) > floor && *rb >= 1.0);
+}
+
+/* Largest change of T* (relative) and of T0/T over the last two orders. */
+static double observable_change(const sonine_reference_series *s, size_t P_max) {
+  double m = 0.0;
+  for (size_t P = P_max; P >= 3 && P + 2 > P_max; P--) {
+    const sonine_reference *L = &s->order[P], *M = &s->order[P - 1];
+    m = fmax(m, fabs(L->T_star - M->T_star) / L->T_star);
+    m = fmax(m, fabs(L->tau0 - M->tau0) / L->tau0);
+  }
+  return m;
+}
+
+/* The verdict of a filled series (header).  The envelope of the last coefficients at P_max
+ * decides; where it does not decay, a second look tells a sign change of decaying coefficients
+ * from a true divergence: the envelope at P_max + 2 (solved here, when P_max + 2 ≤ PMAX), else
+ * the change of T* and T0/T over the last two orders.  At the default mixture, α = 0.35, b_p
+ * cross zero near p = 8: the envelope at P = 11 is 1.1, at P = 13 it is 0.56, and T0/T changes
+ * by 2.5e-11 per order; at T/T_b = 0.006 (γ* = 0.001, α = 0.1) the envelope stays ≈ 1 to
+ * P = 16 and T0/T still changes by 1e-7 per order. */
+static int series_verdict(const sonine_params *p, size_t P_max, int model,
+                          sonine_reference_series *out) {
   const sonine_reference *L = &out->order[P_max];
   out->a_last = fabs(L->a[P_max]);
   out->b_last = fabs(L->b[P_max]);
   out->T_over_Tb = L->T_star / p->Tb_star;
   out->decaying = 1;
+  out->lookahead_P = 0;
+  out->observable_change = P_max >= 3 ? observable_change(out, P_max) : 0.0;
   if (P_max >= 3) {
     const sonine_reference *M = &out->order[P_max - 1];
     out->dT_rel = fabs(L->T_star - M->T_star) / L->T_star;
     out->dtau0 = fabs(L->tau0 - M->tau0);
   }
-  if (P_max >= 5) {
-    out->a_ratio = envelope_ratio(L->a, P_max);
-    out->b_ratio = envelope_ratio(L->b, P_max);
-    const double floor = 1e-13; /* below this the coefficients are at roundoff of O(1) moments */
-    if ((out->a_last > floor && out->a_ratio >= 1.0) || (out->b_last > floor && out->b_ratio >= 1.0)) {
-      out->decaying = 0;
-      return SONINE_ERROR(SONINE_ENOCONV,
-                          "reference Sonine series does not converge at P = %zu: the last coefficients grow "
-                          "(envelope ratio over two orders: a %.3g, b %.3g), T/T_b = %.3g "
-                          "(L2 convergence needs T/T_b > 1/2)",
-                          P_max, out->a_ratio, out->b_ratio, out->T_over_Tb);
-    }
+  if (P_max < 5 || !envelope_trips(L, P_max, &out->a_ratio, &out->b_ratio)) return SONINE_SUCCESS;
+  int diverging;
+  if (P_max + 2 <= SONINE_REFERENCE_PMAX) {
+    sonine_reference_series *ahead = malloc(sizeof *ahead);
+    if (!ahead) return SONINE_ERROR(SONINE_ENOMEM, "reference series: out of memory");
+    int st = series_fill(p, P_max + 2, model, 0, NULL, ahead);
+    double ra, rb;
+    diverging = st ? 1 : envelope_trips(&ahead->order[P_max + 2], P_max + 2, &ra, &rb);
+    free(ahead);
+    out->lookahead_P = P_max + 2;
+  } else {
+    diverging = !(out->observable_change < SONINE_REFERENCE_SETTLED);
   }
-  return SONINE_SUCCESS;
+  if (!diverging) return SONINE_SUCCESS;
+  out->decaying = 0;
+  return SONINE_ERROR(SONINE_ENOCONV,
+                      "reference Sonine series does not converge at P = %zu: the last coefficients "
+                      "grow (envelope ratio over two orders: a %.3g, b %.3g%s), T/T_b = %.3g "
+                      "(L2 convergence needs T/T_b > 1/2)",
+                      P_max, out->a_ratio, out->b_ratio,
+                      out->lookahead_P ? ", and still at P + 2" : "", out->T_over_Tb);
 }
 
-int sonine_reference_solve(const sonine_params *p, size_t P, int model, sonine_reference *out) {
+int ref_series_solve_tensor(const sonine_params *p, size_t P_max, int model, const double *gK,
+                            sonine_reference_series *out) {
+  if (!p || !out) return SONINE_ERROR(SONINE_EINVAL, "reference series: NULL argument");
+  int st = series_fill(p, P_max, model, 1, gK, out);
+  if (st) return st;
+  return series_verdict(p, P_max, model, out);
+}
+
+int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
+                                  sonine_reference_series *out) {
+  return ref_series_solve_tensor(p, P_max, model, NULL, out);
+}
+
+int ref_solve_tensor(const sonine_params *p, size_t P, int model, const double *gK,
+                     sonine_reference *out) {
   if (!p || !out) return SONINE_ERROR(SONINE_EINVAL, "reference state: NULL argument");
   sonine_reference_series *s = malloc(sizeof *s);
   if (!s) return SONINE_ERROR(SONINE_ENOMEM, "reference state: out of memory");
-  int st = series_fill(p, P, model, 0, s);
+  int st = series_fill(p, P, model, 0, gK, s);
   if (!st) *out = s->order[P];
   free(s);
   return st;
+}
+
+int sonine_reference_solve(const sonine_params *p, size_t P, int model, sonine_reference *out) {
+  return ref_solve_tensor(p, P, model, NULL, out);
 }
