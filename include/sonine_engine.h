@@ -64,6 +64,12 @@ enum {
   SONINE_ENGINE_MC_SOBOL = 1  /* gsl_qrng_sobol with mc_replicas random shifts */
 };
 
+/* Ranges of the Monte Carlo options (replica r of seed S draws from the stream seeded
+ * S·65536 + r + 1, distinct for distinct (S, r) in these ranges). */
+#define SONINE_ENGINE_MC_SEED_MAX 65535UL
+#define SONINE_ENGINE_MC_REPLICAS_MAX 65535
+#define SONINE_ENGINE_MC_SAMPLES_MAX 100000000
+
 /* Orders above this are outside the tested range and are reported as SONINE_ELOSS. */
 #define SONINE_ENGINE_N_TESTED 40
 /* Largest order a plan accepts at all. */
@@ -78,10 +84,12 @@ typedef struct {
   size_t extra_nodes;  /* nodes added per rule by the self-check (default 4) */
   double check_tol;    /* largest accepted self-check change, relative to max|K_jj| (1e-11) */
   double cond_max;     /* largest accepted 2-norm condition number of K_n (default 1e12) */
-  size_t mc_samples;   /* σ̂ samples per replica (default 1024) */
-  size_t mc_replicas;  /* independent replicas for the error estimate (default 8) */
+  size_t mc_samples;   /* (σ̂, G) samples per replica, 2…SONINE_ENGINE_MC_SAMPLES_MAX (default
+                          1024); the cost is proportional to mc_samples × mc_replicas */
+  size_t mc_replicas;  /* independent replicas for the error estimate, 2…65535 (default 8) */
   int mc_sampler;      /* SONINE_ENGINE_MC_PRNG (default) or SONINE_ENGINE_MC_SOBOL */
-  unsigned long mc_seed; /* seed of the pseudo-random numbers and of the Sobol shifts (default 1) */
+  unsigned long mc_seed; /* seed of the pseudo-random numbers and of the Sobol shifts,
+                            0…SONINE_ENGINE_MC_SEED_MAX (default 1) */
 } sonine_engine_options;
 
 /* Per-call Sonine coefficients (all optional). */
@@ -109,6 +117,9 @@ typedef struct {
   double *coef_D;        /* order-N solution â (N values, orthonormal basis) */
   double *coef_lambda;   /* order-N solution b̂' of K b̂' = r_λ (N values) */
   double D1_closed;      /* τ0/K[0][0] = D*[1] (a cross-check of the table's first entry) */
+  /* Standard errors of D*[n], λ*[n], ε[n], ε0[n]: the Monte Carlo method's (the spread of
+   * the replica solutions over √replicas); 0 for the exact methods. */
+  double *D_star_err, *lambda_star_err, *eps_err, *eps0_err;
 } sonine_engine_result;
 
 /* Default options (see the field comments). */
@@ -143,13 +154,30 @@ SONINE_API int sonine_engine_solve(const sonine_engine *e, const sonine_params *
                         sonine_engine_result *r);
 
 /* As sonine_engine_solve with caller-supplied b_p (and a_p when the plan has grain_order ≥ 2).
- * Exceptions: those of sonine_engine_matrix; SONINE_EINVAL for the MC method (use
- * sonine_engine_matrix); SONINE_ESING if K_1 is singular; SONINE_ELOSS if some order fails
+ * With the MC method the values solve the mean of the mc_replicas replica matrices and the
+ * *_err fields are the spread of the replica solutions over √mc_replicas (all matrix elements'
+ * sampling errors propagated together, with their correlations); orders are valid while the
+ * mean matrix is well conditioned and every replica's block is regular (no self-check).
+ * Exceptions: those of sonine_engine_matrix; SONINE_ESING if K_1 is singular; SONINE_ELOSS if some order fails
  * the tests (condition number above cond_max, self-check above check_tol, order above
  * SONINE_ENGINE_N_TESTED): r is then filled for orders 1…n_valid and NaN beyond. */
 SONINE_API int sonine_engine_solve_coeffs(const sonine_engine *e, const sonine_params *p,
                                const sonine_state *s, const sonine_engine_coeffs *coeffs,
                                sonine_engine_result *r);
+
+/* The nested solves of orders n = 1…r->N on a caller's matrix K = K_FP + K_coll (r->N × r->N,
+ * row-major, e.g. the sum of the blocks of sonine_engine_matrix) with its right-hand sides:
+ * D*[n] = τ0 (K_n⁻¹ r_D)_0/√(d/2), λ*[n] = (K_n⁻¹ r_λ)_0/√(d/2), ε[n] = T_over_Tb D*[n]/λ*[n],
+ * ε0[n] = D*[n]/(τ0 λ*[n]), cond[n] the 2-norm condition number, by GSL's LU with every pivot
+ * checked.  r->n_valid: the leading orders that are regular with cond ≤ cond_max; NaN beyond.
+ * check[] is NaN and the *_err fields are 0 (no estimate of the matrix's own error here).
+ * Exceptions: SONINE_EINVAL (NULL), SONINE_EDIM, SONINE_EDOM (τ0, T_over_Tb ≤ 0 or not finite,
+ * cond_max ≤ 1), SONINE_ESING (order 1 singular), SONINE_ELOSS (orders above n_valid refused),
+ * SONINE_ENOMEM. */
+SONINE_API int sonine_engine_nested_solve(const double *K, const double *rhs_D,
+                                          const double *rhs_lambda, int d, double tau0,
+                                          double T_over_Tb, double cond_max,
+                                          sonine_engine_result *r);
 
 /* As sonine_engine_solve_coeffs with the reference state ref of sonine_reference_solve():
  * T*, γ*, τ0, T0*, γ0*, β and the coefficients b_0…b_P (and a_0…a_P for a plan with

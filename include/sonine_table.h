@@ -4,7 +4,21 @@
  * transport order N it needs the reference state to order P ≥ N + 1 (its b_p enter the rows
  * j ≥ p − 1 of the right-hand sides).  This module solves the reference state for P = 2…P_max
  * (sonine_reference.h), feeds each to the Sonine engine (sonine_engine.h), and returns the whole
- * two-dimensional table with a best estimate of ε0 − 1 taken from its converged corner. */
+ * two-dimensional table with a best estimate of ε0 − 1 taken from its converged corner.
+ *
+ * The model.  The default options are the full model, the library's one meaning of
+ * "converged": the full nonlinear reference state (SONINE_REFERENCE_FULL), the grains' own
+ * non-Gaussian distribution inside the collision integrals (SONINE_GRAINS_SONINE), and
+ * P_max = N_max + 1 (SONINE_TABLE_P_DEFAULT).  The paper's approximations are options with one
+ * name each, in C, in the tool (--reference paper, --grains maxwellian) and in Python
+ * (reference="paper", grains="maxwellian").  The error of the best estimate covers truncation
+ * in N and P only; beside it the table gives the shift that each approximation would cause
+ * (shift_reference, shift_grains), so that a modelling choice is not read as noise.
+ *
+ * Workspace.  A table owns the engine plans and the grains' collision tensor it needs and keeps
+ * them across calls (a plan depends on d only, the tensor on d and α), so a sweep over the
+ * parameters plans once.  A table is therefore used by one thread at a time; use one per
+ * thread. */
 #ifndef SONINE_TABLE_H
 #define SONINE_TABLE_H
 
@@ -20,11 +34,23 @@
 extern "C" {
 #endif
 
+/* Grains inside the collision integrals of the intruders. */
+enum {
+  SONINE_GRAINS_MAXWELLIAN = 0, /* Maxwellian grains there (the paper's approximation) */
+  SONINE_GRAINS_SONINE = 1      /* the grains' Sonine series a_2…a_P there too (default) */
+};
+
+/* The default reference order for transport order N: P = N + 1 (at most PMAX). */
+#define SONINE_TABLE_P_DEFAULT(N) ((N) + 1 < SONINE_REFERENCE_PMAX ? (N) + 1 : SONINE_REFERENCE_PMAX)
+
 typedef struct {
-  int reference_model;      /* SONINE_REFERENCE_PAPER (linearised) or SONINE_REFERENCE_FULL */
-  int grains_in_collisions; /* 0: Maxwellian grains inside the collision integrals (the paper);
-                               1: the grains' Sonine series a_2…a_P there too */
+  int reference_model;      /* SONINE_REFERENCE_FULL (default) or SONINE_REFERENCE_PAPER */
+  int grains;               /* SONINE_GRAINS_SONINE (default) or SONINE_GRAINS_MAXWELLIAN */
+  int shifts;               /* 1 (default): also the corner under the other reference model and
+                               the other grains choice (shift_reference, shift_grains); 0: not */
 } sonine_table_options;
+
+typedef struct sonine_table_work sonine_table_work;
 
 typedef struct {
   size_t N_max, P_max;
@@ -41,7 +67,16 @@ typedef struct {
   double eps0_minus_1, eps0_error;
   double eps0_change_N, eps0_change_P; /* the two tail changes entering eps0_error */
   int consistent;           /* 1 if P_max ≥ N_max + 1 (the reference is complete at N_max) */
+  /* ε0 at the corner with one option switched, minus the best estimate: shift_reference with
+   * the other reference model (for the default: what the paper's linearisation would cause),
+   * shift_grains with the other grains choice (for the default: Maxwellian grains).  NaN when
+   * not asked for (opt.shifts = 0) or when that alternative fails at the corner. */
+  double shift_reference, shift_grains;
+  sonine_table_work *work;  /* plans and tensors kept across calls (private) */
 } sonine_table;
+
+/* The default options (full model, shifts on). */
+SONINE_API void sonine_table_options_default(sonine_table_options *opt);
 
 /* Allocate a table for 1 ≤ N_max ≤ SONINE_ENGINE_N_TESTED, 2 ≤ P_max ≤ SONINE_REFERENCE_PMAX;
  * NULL (error reported) on bad sizes or no memory. */
@@ -50,8 +85,9 @@ SONINE_API sonine_table *sonine_table_alloc(size_t N_max, size_t P_max);
 /* Release a table (NULL allowed). */
 SONINE_API void sonine_table_free(sonine_table *t);
 
-/* Fill t for the parameters p; opt may be NULL (paper reference, Maxwellian grains in the
- * collisions).  Exceptions: statuses of sonine_params_check, of the reference solver and of
+/* Fill t for the parameters p; opt may be NULL (the defaults).  The entry (N, P_max) is computed
+ * with the engine's quadrature self-check; the columns P < P_max use the same rules (exact for
+ * the larger degree of P_max) without it.  Exceptions: statuses of sonine_params_check, of the reference solver and of
  * the engine; SONINE_ENOCONV when the reference series does not converge (t is filled, and
  * t->reference_status says so); SONINE_ELOSS when an engine order fails its checks at P_max
  * (t is filled up to the last valid order, NaN beyond). */

@@ -129,13 +129,14 @@ START_TEST(test_rule_sizes) {
 }
 END_TEST
 
-/* Monte Carlo: every element within 4 standard errors of the exact block (for ~50 elements,
- * a Gaussian deviation beyond 4σ has probability 3e-3 in all; the seeds are fixed, so the
- * test is deterministic), and the standard error falls as samples^{−1/2} for pseudo-random
- * σ̂.  Slope tolerance: the error estimate is itself a sample standard deviation from
- * 4 × 128…4 × 2048 samples, relative precision ≤ 4 %, so the fitted slope over a factor 16
- * is −0.5 ± 0.03; ±0.06 leaves a margin. */
-static void mc_run(int d, size_t N, int sampler, size_t n, const sonine_params *p,
+/* Monte Carlo ((σ̂, G) sampled jointly, the cost proportional to the samples): every element
+ * within 4 standard errors of the exact block (for ~50 elements, a Gaussian deviation beyond
+ * 4σ has probability 3e-3 in all; the seeds are fixed, so the test is deterministic), and the
+ * standard error falls as samples^{−1/2} for pseudo-random points.  Slope tolerance: the error
+ * estimate is itself a sample standard deviation from 4 × 4096…4 × 262144 samples, relative
+ * precision ≤ 2 %, so the fitted slope over a factor 64 is −0.5 ± 0.01; ±0.06 leaves room for
+ * the heavier tails of the sampled integrand. */
+static void mc_run(int d, size_t N, int sampler, size_t n, unsigned long seed, const sonine_params *p,
                    const sonine_state *s, double *K, double *Ke) {
   sonine_engine_options o;
   sonine_engine_options_default(&o);
@@ -143,13 +144,13 @@ static void mc_run(int d, size_t N, int sampler, size_t n, const sonine_params *
   o.mc_sampler = sampler;
   o.mc_samples = n;
   o.mc_replicas = sampler == SONINE_ENGINE_MC_SOBOL ? 8 : 4;
-  o.mc_seed = 12345 + n;
+  o.mc_seed = seed;
   coll(d, N, &o, p, s, NULL, K, Ke);
 }
 
 START_TEST(test_monte_carlo) {
   const size_t N = 3, NN = 9;
-  const size_t sizes[3] = {128, 512, 2048};
+  const size_t sizes[3] = {4096, 32768, 262144};
   for (int d = 2; d <= 3; d++) {
     sonine_params p;
     sonine_state s;
@@ -160,7 +161,7 @@ START_TEST(test_monte_carlo) {
       double se[3], err[3];
       for (int i = 0; i < 3; i++) {
         double K[9], Ke[9];
-        mc_run(d, N, sampler, sizes[i], &p, &s, K, Ke);
+        mc_run(d, N, sampler, sizes[i], 12345 + i, &p, &s, K, Ke);
         se[i] = err[i] = 0;
         for (size_t k = 0; k < NN; k++) {
           ck_assert_msg(Ke[k] > 0.0, "standard error of element %zu is %g", k, Ke[k]);
@@ -180,10 +181,11 @@ START_TEST(test_monte_carlo) {
       if (sampler == SONINE_ENGINE_MC_PRNG)
         ck_assert(fabs(slope + 0.5) < 0.06);
       else
-        /* randomly shifted Sobol points on a smooth 2D (1D for d = 2) integrand: error
-         * ~ n^{−1} up to logarithms (measured −1.0 in d = 3, −1.9 in d = 2, where the 1D
-         * integrand is periodic-like); the 8-replica estimate is good to ~25 %, i.e. ±0.1
-         * in the slope, so the slope must be below −0.8, clearly beyond the random −0.5 */
+        /* randomly shifted Sobol points on a smooth, bounded 5D (3D for d = 2) integrand
+         * (G importance-sampled so that the weighted integrand stays bounded): error ~ n^{−1}
+         * up to logarithms (measured −0.99 in d = 3, −1.08 in d = 2); the 8-replica
+         * estimate is good to ~25 %, i.e. ±0.07 in the slope over a factor 64, so the slope
+         * must be below −0.8, clearly beyond the random −0.5 */
         ck_assert(slope < -0.8);
     }
   }

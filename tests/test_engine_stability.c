@@ -181,10 +181,33 @@ START_TEST(test_errors) {
   sonine_engine_free(e);
   sonine_engine_options_default(&o);
   o.method = SONINE_ENGINE_MC;
+  o.mc_seed = SONINE_ENGINE_MC_SEED_MAX + 1;
+  ck_assert(sonine_engine_alloc(3, 4, &o) == NULL);
+  ck_assert(strstr(sonine_last_error(), "mc_seed") != NULL);
+  o.mc_seed = 7;
+  o.mc_replicas = SONINE_ENGINE_MC_REPLICAS_MAX + 1;
+  ck_assert(sonine_engine_alloc(3, 4, &o) == NULL);
+  ck_assert(strstr(sonine_last_error(), "mc_replicas") != NULL);
+  /* the Monte Carlo method solves too: every order within 5 of its standard errors of the
+   * exact plan (a different route: Gauss rules for σ̂ and G), the errors finite and > 0
+   * (5σ: ~20 values, a fixed seed; a Gaussian deviation beyond 5σ has probability 1e-5) */
+  o.mc_replicas = 8;
+  o.mc_samples = 4096;
   e = sonine_engine_alloc(3, 4, &o);
   ck_assert(e != NULL);
-  ck_assert_int_eq(sonine_engine_solve(e, &p, &s, r), SONINE_EINVAL);
-  ck_assert(strstr(sonine_last_error(), "sonine_engine_matrix") != NULL);
+  sonine_engine *ex = sonine_engine_alloc(3, 4, NULL);
+  sonine_engine_result *rx = sonine_engine_result_alloc(4);
+  ck_assert_int_eq(sonine_engine_solve(ex, &p, &s, rx), 0);
+  ck_assert_int_eq(sonine_engine_solve(e, &p, &s, r), 0);
+  ck_assert_int_eq(r->n_valid, 4);
+  for (size_t n = 0; n < 4; n++) {
+    ck_assert(r->D_star_err[n] > 0 && isfinite(r->D_star_err[n]) && rx->D_star_err[n] == 0.0);
+    ck_assert_msg(fabs(r->D_star[n] - rx->D_star[n]) < 5 * r->D_star_err[n], "D*[%zu]", n + 1);
+    ck_assert_msg(fabs(r->lambda_star[n] - rx->lambda_star[n]) < 5 * r->lambda_star_err[n], "l*[%zu]", n + 1);
+    ck_assert_msg(fabs(r->eps[n] - rx->eps[n]) < 5 * r->eps_err[n] + 1e-15, "eps[%zu]", n + 1);
+  }
+  sonine_engine_free(ex);
+  sonine_engine_result_free(rx);
   sonine_engine_free(e);
   sonine_engine_free(NULL);
   sonine_engine_result_free(NULL);

@@ -2,12 +2,13 @@
  * g = |g| ẑ (rotation invariance), the centre of mass G over R^d by a product Gauss–Hermite
  * rule, |g| by Gauss–Laguerre (α = (d−1)/2) in t = κg², and σ̂ over the hemisphere σ̂·ẑ > 0
  * either by Gauss rules (exact: Legendre in σ̂_z and trapezoid in the azimuth for d = 3,
- * Legendre in σ̂_x for d = 2) or sampled (Monte Carlo: pseudo-random or Sobol points with
- * random shifts).  It shares no variable change with coll_fast.c beyond the weak form. */
+ * Legendre in σ̂_x for d = 2) or, jointly with G, sampled (Monte Carlo: pseudo-random or Sobol
+ * points with random shifts; the cost is proportional to the samples).  It shares no variable change with coll_fast.c beyond the weak form. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_qrng.h>
 #include <gsl/gsl_rng.h>
 
@@ -161,7 +162,104 @@ int engine_coll_angular(const sonine_engine *e, const engine_angular_rules *r,
   return SONINE_SUCCESS;
 }
 
-int engine_coll_mc(const sonine_engine *e, const engine_phys *ph, double *K, double *Kerr) {
+/* F += the integrand at (σ̂, G) summed over the g rule, times w (one Monte Carlo sample). */
+static void accumulate_point(ang_ctx *cx, const double sig[3], const double G[3], double w,
+                             double *F) {
+  const sonine_engine *e = cx->e;
+  const size_t N = e->N;
+  const int d = e->d;
+  const int grains = cx->ph->na > 2;
+  for (size_t it = 0; it < cx->r->g.n; it++) {
+    const double g = sqrt(cx->r->g.x[it] / cx->kappa);
+    const double sg = g * sig[d - 1];
+    double x1 = 0, x1p = 0, dot = 0, v2sq = 0;
+    for (int c = 0; c < d; c++) {
+      const double v1 = G[c] + (c == d - 1 ? cx->ca * g : 0.0);
+      const double v1p = v1 - cx->c * sg * sig[c];
+      x1 += v1 * v1;
+      x1p += v1p * v1p;
+      dot += v1 * v1p;
+      const double v2 = G[c] - (c == d - 1 ? cx->cb * g : 0.0);
+      v2sq += v2 * v2;
+    }
+    double W = w * cx->r->g.w[it] * cx->gnorm;
+    if (grains) W *= engine_grain_factor(d, cx->ph->na, cx->ph->a, cx->theta * v2sq);
+    engine_laguerre(e, N, x1, cx->A);
+    engine_laguerre(e, N, x1p, cx->Lp);
+    for (size_t j = 0; j < N; j++) cx->B[j] = dot * cx->Lp[j] - x1 * cx->A[j];
+    for (size_t k = 0; k < N; k++) cx->A[k] *= W;
+    for (size_t j = 0; j < N; j++) {
+      const double bj = cx->B[j];
+      double *Fj = F + j * N;
+      for (size_t k = 0; k < N; k++) Fj[k] += bj * cx->A[k];
+    }
+  }
+}
+
+/* One replica of the Monte Carlo estimate: n joint samples of the collision direction σ̂ and
+ * the centre of mass G (importance-sampled, below), the relative speed
+ * by its exact Gauss rule; Kmean receives the sample mean (before the prefactor) and, if S2
+ * is set, S2 += Σ samples² per element.  Cost: n × (g nodes) × N², proportional to n.
+ * Seeds: replica r draws from mt19937 seeded with mc_seed·65536 + r + 1 (distinct for
+ * distinct (seed, r) within the documented ranges, never 0, below 2³²); Sobol replicas use
+ * that generator only for their random shift. */
+static int mc_replica(ang_ctx *cx, size_t rep, double *Kmean, double *S2, double *F) {
+  const sonine_engine *e = cx->e;
+  const size_t N = e->N, NN = N * N, n = e->opt.mc_samples;
+  const int d = e->d, sobol = e->opt.mc_sampler == SONINE_ENGINE_MC_SOBOL;
+  const unsigned dims = (d == 3 ? 2 : 1) + d;
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_qrng *q = sobol ? gsl_qrng_alloc(gsl_qrng_sobol, dims) : NULL;
+  if (!rng || (sobol && !q)) {
+    gsl_rng_free(rng);
+    if (q) gsl_qrng_free(q);
+    return SONINE_ERROR(SONINE_ENOMEM, "cannot allocate Monte Carlo generators");
+  }
+  gsl_rng_set(rng, e->opt.mc_seed * 65536UL + rep + 1);
+  double shift[5];
+  for (unsigned c = 0; c < dims; c++) shift[c] = gsl_rng_uniform(rng);
+  /* G_c = sG x_c with the Hermite weight e^{−x²} (mass √π per component) sampled by importance
+   * from the wider x_c ~ N(0, 1): weight √π √2 e^{−x²/2} per component, which keeps the
+   * polynomial integrand times the weight bounded (x_c ~ N(0, 1/2) exactly would leave heavy
+   * polynomial tails, and the Sobol points would lose their advantage). */
+  const double wG = pow(sqrt(2.0 * M_PI) * cx->sG, d);
+  memset(Kmean, 0, NN * sizeof *Kmean);
+  for (size_t i = 0; i < n; i++) {
+    double xi[5], G[3] = {0, 0, 0};
+    if (sobol) {
+      gsl_qrng_get(q, xi);
+      for (unsigned c = 0; c < dims; c++) { /* Cranley–Patterson rotation */
+        xi[c] += shift[c];
+        if (xi[c] >= 1.0) xi[c] -= 1.0;
+      }
+    } else {
+      for (unsigned c = 0; c < dims; c++) xi[c] = gsl_rng_uniform_pos(rng);
+    }
+    const unsigned ns = d == 3 ? 2 : 1;
+    double x2 = 0.0;
+    for (int c = 0; c < d; c++) {
+      const double u = xi[ns + c] > 0.0 ? xi[ns + c] : 0.5 / 4294967296.0;
+      const double x = gsl_cdf_ugaussian_Pinv(u);
+      G[c] = cx->sG * x;
+      x2 += x * x;
+    }
+    double sig[3], w;
+    sigma_from_unit(d, xi, sig, &w);
+    memset(F, 0, NN * sizeof *F);
+    accumulate_point(cx, sig, G, w * wG * exp(-0.5 * x2), F);
+    for (size_t k = 0; k < NN; k++) {
+      Kmean[k] += F[k];
+      if (S2) S2[k] += F[k] * F[k];
+    }
+  }
+  for (size_t k = 0; k < NN; k++) Kmean[k] /= n;
+  gsl_rng_free(rng);
+  if (q) gsl_qrng_free(q);
+  return SONINE_SUCCESS;
+}
+
+int engine_coll_mc(const sonine_engine *e, const engine_phys *ph, double *K, double *Kerr,
+                   double *Kreps) {
   const size_t N = e->N, NN = N * N;
   const size_t R = e->opt.mc_replicas, n = e->opt.mc_samples;
   const int sobol = e->opt.mc_sampler == SONINE_ENGINE_MC_SOBOL;
@@ -169,61 +267,43 @@ int engine_coll_mc(const sonine_engine *e, const engine_phys *ph, double *K, dou
   int st = ctx_init(&cx, e, &e->ang, ph);
   if (st) return st;
   double *F = malloc(NN * sizeof *F), *S1 = calloc(NN, sizeof *S1), *S2 = calloc(NN, sizeof *S2);
-  double *Rm = calloc(NN, sizeof *Rm);
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_qrng *q = sobol ? gsl_qrng_alloc(gsl_qrng_sobol, e->d == 3 ? 2 : 1) : NULL;
-  if (!F || !S1 || !S2 || !Rm || !rng || (sobol && !q)) {
+  double *Rm = calloc(NN, sizeof *Rm), *Q2 = calloc(NN, sizeof *Q2);
+  if (!F || !S1 || !S2 || !Rm || !Q2) {
     st = SONINE_ERROR(SONINE_ENOMEM, "cannot allocate Monte Carlo scratch");
     goto done;
   }
-  gsl_rng_set(rng, e->opt.mc_seed);
-  for (size_t rep = 0; rep < R; rep++) {
-    double shift[2] = {gsl_rng_uniform(rng), gsl_rng_uniform(rng)};
-    if (sobol) gsl_qrng_init(q);
-    memset(Rm, 0, NN * sizeof *Rm);
-    for (size_t i = 0; i < n; i++) {
-      double xi[2];
-      if (sobol) {
-        gsl_qrng_get(q, xi);
-        /* Cranley–Patterson rotation: an independent uniform shift per replica */
-        for (int c = 0; c < 2; c++) {
-          xi[c] += shift[c];
-          if (xi[c] >= 1.0) xi[c] -= 1.0;
-        }
-      } else {
-        xi[0] = gsl_rng_uniform(rng);
-        xi[1] = gsl_rng_uniform(rng);
-      }
-      double sig[3], w;
-      sigma_from_unit(e->d, xi, sig, &w);
-      memset(F, 0, NN * sizeof *F);
-      accumulate_sigma(&cx, sig, w, F);
-      for (size_t k = 0; k < NN; k++) {
-        Rm[k] += F[k];
-        if (!sobol) S2[k] += F[k] * F[k];
-      }
-    }
+  const double C = prefactor(e, &cx);
+  for (size_t rep = 0; rep < R && !st; rep++) {
+    if ((st = mc_replica(&cx, rep, Rm, sobol ? NULL : S2, F))) break;
     for (size_t k = 0; k < NN; k++) {
-      const double mean = Rm[k] / n;
-      S1[k] += sobol ? mean : Rm[k];
-      if (sobol) S2[k] += mean * mean;
+      S1[k] += Rm[k];
+      Q2[k] += Rm[k] * Rm[k];
+      if (Kreps) Kreps[rep * NN + k] = C * Rm[k];
     }
   }
+  if (st) goto done;
   /* PRNG: all R n samples are independent, error from the per-sample variance.  Sobol: the
    * replicas are independent, error from the spread of their means. */
-  const double C = prefactor(e, &cx);
-  const double M = sobol ? (double)R : (double)(R * n);
   for (size_t k = 0; k < NN; k++) {
-    const double mean = S1[k] / M;
-    double var = (S2[k] / M - mean * mean) * M / (M - 1.0);
-    if (var < 0.0) var = 0.0;
+    const double mean = S1[k] / R;
+    double var;
+    if (sobol) var = (Q2[k] / R - mean * mean) * R / (R - 1.0) / R;
+    else {
+      const double M = (double)(R * n);
+      var = (S2[k] / M - mean * mean) * M / (M - 1.0) / M;
+    }
+    if (!(var > 0.0)) var = 0.0;
     K[k] = C * mean;
-    if (Kerr) Kerr[k] = fabs(C) * sqrt(var / M);
+    if (Kerr) Kerr[k] = fabs(C) * sqrt(var);
   }
+  for (size_t k = 0; k < NN; k++)
+    if (!isfinite(K[k]) || (Kerr && !isfinite(Kerr[k]))) {
+      st = SONINE_ERROR(SONINE_ENONFINITE, "Monte Carlo collision element (%zu, %zu) is not finite "
+                        "(the sampled integrand overflows at order N = %zu)", k / N, k % N, N);
+      break;
+    }
 done:
-  free(F); free(S1); free(S2); free(Rm);
-  gsl_rng_free(rng);
-  if (q) gsl_qrng_free(q);
+  free(F); free(S1); free(S2); free(Rm); free(Q2);
   ctx_free(&cx);
   return st;
 }

@@ -70,7 +70,9 @@ int engine_coll_fast(const sonine_engine *e, const engine_fast_rules *r, const e
 /* The same by the second exact rule (σ̂ by Gauss rules). */
 int engine_coll_angular(const sonine_engine *e, const engine_angular_rules *r,
                         const engine_phys *ph, double *K);
-/* Monte Carlo estimate (σ̂ sampled) with standard errors. */
-int engine_coll_mc(const sonine_engine *e, const engine_phys *ph, double *K, double *Kerr);
+/* Monte Carlo estimate ((σ̂, G) sampled, mc_replicas replicas of mc_samples) with standard
+ * errors; Kreps (may be NULL) receives the mc_replicas replica means, N×N each. */
+int engine_coll_mc(const sonine_engine *e, const engine_phys *ph, double *K, double *Kerr,
+                   double *Kreps);
 
 #endif

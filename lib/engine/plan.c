@@ -192,11 +192,14 @@ sonine_engine *sonine_engine_alloc(int d, size_t N, const sonine_engine_options 
     return NULL;
   }
   if (o.method == SONINE_ENGINE_MC &&
-      (o.mc_samples < 2 || o.mc_replicas < 2 ||
+      (o.mc_samples < 2 || o.mc_replicas < 2 || o.mc_samples > SONINE_ENGINE_MC_SAMPLES_MAX ||
+       o.mc_replicas > SONINE_ENGINE_MC_REPLICAS_MAX || o.mc_seed > SONINE_ENGINE_MC_SEED_MAX ||
        (o.mc_sampler != SONINE_ENGINE_MC_PRNG && o.mc_sampler != SONINE_ENGINE_MC_SOBOL))) {
     SONINE_ERROR(SONINE_EINVAL,
-                 "MC needs mc_samples ≥ 2 (got %zu), mc_replicas ≥ 2 (got %zu) and a known "
-                 "sampler (got %d)", o.mc_samples, o.mc_replicas, o.mc_sampler);
+                 "MC needs 2 <= mc_samples <= %d (got %zu), 2 <= mc_replicas <= %d (got %zu), "
+                 "mc_seed <= %lu (got %lu) and a known sampler (got %d)",
+                 SONINE_ENGINE_MC_SAMPLES_MAX, o.mc_samples, SONINE_ENGINE_MC_REPLICAS_MAX,
+                 o.mc_replicas, SONINE_ENGINE_MC_SEED_MAX, o.mc_seed, o.mc_sampler);
     return NULL;
   }
 

@@ -16,7 +16,7 @@ sonine_engine_result *sonine_engine_result_alloc(size_t N) {
     return NULL;
   }
   sonine_engine_result *r = calloc(1, sizeof *r);
-  double *buf = r ? calloc(10 * N, sizeof *buf) : NULL;
+  double *buf = r ? calloc(12 * N, sizeof *buf) : NULL;
   if (!buf) {
     free(r);
     SONINE_ERROR(SONINE_ENOMEM, "cannot allocate an engine result for N = %zu", N);
@@ -31,6 +31,10 @@ sonine_engine_result *sonine_engine_result_alloc(size_t N) {
   r->check = buf + 5 * N;
   r->coef_D = buf + 6 * N;
   r->coef_lambda = buf + 7 * N;
+  r->D_star_err = buf + 8 * N;
+  r->lambda_star_err = buf + 9 * N;
+  r->eps_err = buf + 10 * N;
+  r->eps0_err = buf + 11 * N;
   return r;
 }
 
@@ -155,7 +159,7 @@ static int coll_block(const sonine_engine *e, const engine_phys *ph, int check, 
   case SONINE_ENGINE_ANGULAR:
     return engine_coll_angular(e, check ? &e->ang_check : &e->ang, ph, K);
   default:
-    return engine_coll_mc(e, ph, K, Kerr);
+    return engine_coll_mc(e, ph, K, Kerr, NULL);
   }
 }
 
@@ -202,6 +206,192 @@ static double cond_leading(const double *K, size_t N, size_t n, gsl_matrix *U, g
   return smin > 0.0 ? smax / smin : INFINITY;
 }
 
+/* Scratch of the nested solves. */
+typedef struct {
+  gsl_matrix *U, *V;
+  gsl_vector *S, *work, *x, *y;
+  gsl_permutation *perm;
+} nested_ws;
+
+static void nested_free(nested_ws *w) {
+  gsl_matrix_free(w->U); gsl_matrix_free(w->V);
+  gsl_vector_free(w->S); gsl_vector_free(w->work); gsl_vector_free(w->x); gsl_vector_free(w->y);
+  gsl_permutation_free(w->perm);
+}
+
+static int nested_alloc(nested_ws *w, size_t N) {
+  w->U = gsl_matrix_alloc(N, N);
+  w->V = gsl_matrix_alloc(N, N);
+  w->S = gsl_vector_alloc(N);
+  w->work = gsl_vector_alloc(N);
+  w->x = gsl_vector_alloc(N);
+  w->y = gsl_vector_alloc(N);
+  w->perm = gsl_permutation_alloc(N);
+  if (!w->U || !w->V || !w->S || !w->work || !w->x || !w->y || !w->perm) {
+    nested_free(w);
+    return SONINE_ERROR(SONINE_ENOMEM, "cannot allocate solver scratch for N = %zu", N);
+  }
+  return SONINE_SUCCESS;
+}
+
+/* Orders 1…N of K (N×N): values, condition numbers and the order-N coefficients into r.
+ * Returns the number of leading orders whose block is regular with finite D*, λ* ≠ 0; the
+ * entries beyond it are left as computed (the caller masks them). */
+static size_t nested_orders(const double *K, size_t N, const double *rD, const double *rL,
+                            double sa, double tau0, double TT, nested_ws *w,
+                            sonine_engine_result *r) {
+  size_t solved = 0;
+  int ok = 1;
+  for (size_t n = 1; n <= N; n++) {
+    const size_t i = n - 1;
+    r->cond[i] = cond_leading(K, N, n, w->U, w->V, w->S, w->work);
+    gsl_matrix_view m = gsl_matrix_submatrix(w->U, 0, 0, n, n);
+    gsl_vector_view xv = gsl_vector_subvector(w->x, 0, n), yv = gsl_vector_subvector(w->y, 0, n);
+    gsl_permutation pv = {n, w->perm->data};
+    for (size_t j = 0; j < n; j++)
+      for (size_t k = 0; k < n; k++) gsl_matrix_set(&m.matrix, j, k, K[j * N + k]);
+    int sg;
+    /* GSL's error handler is process-global: never touch it here.  LU_decomp itself does
+     * not fail on a square matrix; a zero pivot (what LU_solve would report through the
+     * handler) is checked first. */
+    int lu = 0;
+    for (size_t j = 0; !lu && j < n; j++)
+      for (size_t k = 0; !lu && k < n; k++)
+        if (!isfinite(gsl_matrix_get(&m.matrix, j, k))) lu = GSL_EDOM;
+    if (!lu) lu = gsl_linalg_LU_decomp(&m.matrix, &pv, &sg);
+    for (size_t j = 0; !lu && j < n; j++)
+      if (!(gsl_matrix_get(&m.matrix, j, j) != 0.0)) lu = GSL_ESING;
+    gsl_vector_const_view bD = gsl_vector_const_view_array(rD, n), bL = gsl_vector_const_view_array(rL, n);
+    if (!lu) lu = gsl_linalg_LU_solve(&m.matrix, &pv, &bD.vector, &xv.vector);
+    if (!lu) lu = gsl_linalg_LU_solve(&m.matrix, &pv, &bL.vector, &yv.vector);
+    const double D = lu ? NAN : tau0 * gsl_vector_get(w->x, 0) / sa;
+    const double L = lu ? NAN : gsl_vector_get(w->y, 0) / sa;
+    if (lu || !isfinite(D) || !isfinite(L) || L == 0.0) ok = 0;
+    r->D_star[i] = D;
+    r->lambda_star[i] = L;
+    r->eps[i] = TT * D / L;
+    r->eps0[i] = D / (tau0 * L);
+    if (n == N)
+      for (size_t k = 0; k < N; k++) {
+        r->coef_D[k] = lu ? NAN : gsl_vector_get(w->x, k);
+        r->coef_lambda[k] = lu ? NAN : gsl_vector_get(w->y, k);
+      }
+    if (ok) solved = n;
+  }
+  return solved;
+}
+
+/* NaN beyond the valid orders, and the message of the first refused one. */
+static int mask_orders(const sonine_engine_result *rc, sonine_engine_result *r, double cond_max,
+                       double check_tol) {
+  const size_t N = r->N;
+  (void)rc;
+  if (r->n_valid >= N) return SONINE_SUCCESS;
+  const size_t i = r->n_valid; /* first failing order is i + 1 */
+  for (size_t j = i; j < N; j++) {
+    r->D_star[j] = r->lambda_star[j] = r->eps[j] = r->eps0[j] = NAN;
+    r->D_star_err[j] = r->lambda_star_err[j] = r->eps_err[j] = r->eps0_err[j] = NAN;
+  }
+  for (size_t k = 0; k < N; k++) r->coef_D[k] = r->coef_lambda[k] = NAN;
+  if (i + 1 > SONINE_ENGINE_N_TESTED)
+    return SONINE_ERROR(SONINE_ELOSS, "order %zu is beyond the tested range N <= %d", i + 1,
+                        SONINE_ENGINE_N_TESTED);
+  return SONINE_ERROR(SONINE_ELOSS,
+                      "order %zu loses precision: condition number %.3g (limit %.3g), "
+                      "quadrature self-check %.3g (limit %.3g); orders 1..%zu are valid",
+                      i + 1, r->cond[i], cond_max, r->check[i], check_tol, i);
+}
+
+int sonine_engine_nested_solve(const double *K, const double *rhs_D, const double *rhs_lambda,
+                               int d, double tau0, double T_over_Tb, double cond_max,
+                               sonine_engine_result *r) {
+  if (!K || !rhs_D || !rhs_lambda || !r)
+    return SONINE_ERROR(SONINE_EINVAL, "nested solve: matrix, right-hand side or result is NULL");
+  if (d != 2 && d != 3) return SONINE_ERROR(SONINE_EDIM, "d = %d is outside its valid range {2, 3}", d);
+  if (!(isfinite(tau0) && tau0 > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "tau0 = %g is outside its valid range (0, inf)", tau0);
+  if (!(isfinite(T_over_Tb) && T_over_Tb > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "T_over_Tb = %g is outside its valid range (0, inf)", T_over_Tb);
+  if (!(cond_max > 1.0))
+    return SONINE_ERROR(SONINE_EDOM, "cond_max = %g is outside its valid range (1, inf]", cond_max);
+  const size_t N = r->N;
+  nested_ws w;
+  int st = nested_alloc(&w, N);
+  if (st) return st;
+  const size_t solved = nested_orders(K, N, rhs_D, rhs_lambda, sqrt(0.5 * d), tau0, T_over_Tb, &w, r);
+  nested_free(&w);
+  r->D1_closed = tau0 / K[0];
+  r->n_valid = 0;
+  for (size_t n = 1; n <= solved && n <= SONINE_ENGINE_N_TESTED; n++) {
+    if (!(r->cond[n - 1] <= cond_max)) break;
+    r->n_valid = n;
+  }
+  for (size_t k = 0; k < N; k++) {
+    r->check[k] = NAN;
+    r->D_star_err[k] = r->lambda_star_err[k] = r->eps_err[k] = r->eps0_err[k] = 0.0;
+  }
+  if (solved == 0) {
+    for (size_t j = 0; j < N; j++) r->D_star[j] = r->lambda_star[j] = r->eps[j] = r->eps0[j] = NAN;
+    return SONINE_ERROR(SONINE_ESING, "the order-1 matrix K[0][0] = %g is singular", K[0]);
+  }
+  return mask_orders(NULL, r, cond_max, NAN);
+}
+
+/* Monte Carlo plans: the values solve the replica-mean matrix; their standard errors are the
+ * spread of the R replica solutions over √R, which propagates the sampling errors of all
+ * elements together with their correlations (one replica's elements share its samples) and
+ * needs no linearisation; accurate while the relative errors are small (the bias of solving a
+ * noisy matrix is second order in them). */
+static int solve_mc(const sonine_engine *e, const engine_phys *ph, const double *FP,
+                    const double *rD, const double *rL, double sa, double tau0, double TT,
+                    nested_ws *w, sonine_engine_result *r) {
+  const size_t N = e->N, NN = N * N, R = e->opt.mc_replicas;
+  double *K = malloc(NN * sizeof *K), *Kreps = malloc(R * NN * sizeof *Kreps);
+  double *vals = malloc(4 * R * N * sizeof *vals);
+  sonine_engine_result *rr = sonine_engine_result_alloc(N);
+  int st = SONINE_SUCCESS;
+  if (!K || !Kreps || !vals || !rr) {
+    st = SONINE_ERROR(SONINE_ENOMEM, "cannot allocate Monte Carlo scratch for N = %zu", N);
+    goto done;
+  }
+  if ((st = engine_coll_mc(e, ph, K, NULL, Kreps))) goto done;
+  size_t ok = N;
+  for (size_t rep = 0; rep < R; rep++) {
+    double *Kr = Kreps + rep * NN;
+    for (size_t i = 0; i < NN; i++) Kr[i] += FP[i];
+    const size_t got = nested_orders(Kr, N, rD, rL, sa, tau0, TT, w, rr);
+    if (got < ok) ok = got;
+    const double *src[4] = {rr->D_star, rr->lambda_star, rr->eps, rr->eps0};
+    for (int q = 0; q < 4; q++) memcpy(vals + (rep * 4 + q) * N, src[q], N * sizeof *vals);
+  }
+  for (size_t i = 0; i < NN; i++) K[i] += FP[i];
+  const size_t got = nested_orders(K, N, rD, rL, sa, tau0, TT, w, r);
+  if (got < ok) ok = got;
+  double *err[4] = {r->D_star_err, r->lambda_star_err, r->eps_err, r->eps0_err};
+  for (int q = 0; q < 4; q++)
+    for (size_t n = 0; n < N; n++) {
+      double m = 0.0, ss = 0.0;
+      for (size_t rep = 0; rep < R; rep++) m += vals[(rep * 4 + q) * N + n];
+      m /= R;
+      for (size_t rep = 0; rep < R; rep++) {
+        const double dv = vals[(rep * 4 + q) * N + n] - m;
+        ss += dv * dv;
+      }
+      err[q][n] = sqrt(ss / (R - 1.0) / R);
+    }
+  r->n_valid = 0;
+  for (size_t n = 1; n <= ok && n <= SONINE_ENGINE_N_TESTED; n++) {
+    if (!(r->cond[n - 1] <= e->opt.cond_max) || !isfinite(err[0][n - 1]) ||
+        !isfinite(err[1][n - 1]) || !isfinite(err[2][n - 1]) || !isfinite(err[3][n - 1]))
+      break;
+    r->n_valid = n;
+  }
+done:
+  free(K); free(Kreps); free(vals);
+  sonine_engine_result_free(rr);
+  return st;
+}
+
 int sonine_engine_solve_coeffs(const sonine_engine *e, const sonine_params *p,
                                const sonine_state *s, const sonine_engine_coeffs *coeffs,
                                sonine_engine_result *r) {
@@ -209,107 +399,64 @@ int sonine_engine_solve_coeffs(const sonine_engine *e, const sonine_params *p,
   const size_t N = e->N;
   if (r->N != N)
     return SONINE_ERROR(SONINE_EINVAL, "result is for N = %zu but the plan has N = %zu", r->N, N);
-  if (e->opt.method == SONINE_ENGINE_MC)
-    return SONINE_ERROR(SONINE_EINVAL, "method MC gives matrix estimates only: use "
-                        "sonine_engine_matrix (solve needs an exact method)");
   engine_phys ph;
   double *a_own;
   int st = phys_from_state(e, p, s, coeffs, &ph, &a_own);
   if (st) return st;
 
   const size_t NN = N * N;
-  double *K = malloc(NN * sizeof *K), *Kc = malloc(NN * sizeof *Kc);
-  double *K2 = e->opt.self_check ? malloc(NN * sizeof *K2) : NULL;
+  double *K = malloc(NN * sizeof *K), *Kc = malloc(NN * sizeof *Kc), *FP = malloc(NN * sizeof *FP);
+  double *K2 = e->opt.self_check && e->opt.method != SONINE_ENGINE_MC ? malloc(NN * sizeof *K2) : NULL;
   double *rD = malloc(N * sizeof *rD), *rL = malloc(N * sizeof *rL);
-  gsl_matrix *U = gsl_matrix_alloc(N, N), *V = gsl_matrix_alloc(N, N);
-  gsl_vector *S = gsl_vector_alloc(N), *work = gsl_vector_alloc(N);
-  gsl_vector *x = gsl_vector_alloc(N), *y = gsl_vector_alloc(N);
-  gsl_permutation *perm = gsl_permutation_alloc(N);
-  if (!K || !Kc || (e->opt.self_check && !K2) || !rD || !rL || !U || !V || !S || !work || !x ||
-      !y || !perm) {
+  nested_ws w = {0};
+  if (!K || !Kc || !FP || (e->opt.self_check && e->opt.method != SONINE_ENGINE_MC && !K2) || !rD || !rL) {
     st = SONINE_ERROR(SONINE_ENOMEM, "cannot allocate solver scratch for N = %zu", N);
     goto done;
   }
-  if ((st = fp_and_rhs(e, p, s, coeffs, K, rD, rL))) goto done;
-  if ((st = coll_block(e, &ph, 0, Kc, NULL))) goto done;
-  if (K2 && (st = coll_block(e, &ph, 1, K2, NULL))) goto done;
-  for (size_t i = 0; i < NN; i++) K[i] += Kc[i];
-
+  if ((st = nested_alloc(&w, N))) goto done;
+  if ((st = fp_and_rhs(e, p, s, coeffs, FP, rD, rL))) goto done;
   const double sa = sqrt(e->a), tau0 = s->tau0, TT = s->T_star / p->Tb_star;
-  r->n_valid = 0;
-  r->D1_closed = tau0 / K[0];
-  int ok = 1;
-  double diag = 0.0, change = 0.0;
-  for (size_t n = 1; n <= N; n++) {
-    const size_t i = n - 1;
-    /* self-check of the new row and column of the leading block */
-    if (fabs(K[i * N + i]) > diag) diag = fabs(K[i * N + i]);
-    if (K2) {
-      for (size_t j = 0; j < n; j++) {
-        double dj = fabs(K2[i * N + j] - Kc[i * N + j]), dk = fabs(K2[j * N + i] - Kc[j * N + i]);
+  for (size_t k = 0; k < N; k++) {
+    r->check[k] = NAN;
+    r->D_star_err[k] = r->lambda_star_err[k] = r->eps_err[k] = r->eps0_err[k] = 0.0;
+  }
+  if (e->opt.method == SONINE_ENGINE_MC) {
+    if ((st = solve_mc(e, &ph, FP, rD, rL, sa, tau0, TT, &w, r))) goto done;
+    r->D1_closed = NAN;
+  } else {
+    if ((st = coll_block(e, &ph, 0, Kc, NULL))) goto done;
+    if (K2 && (st = coll_block(e, &ph, 1, K2, NULL))) goto done;
+    for (size_t i = 0; i < NN; i++) K[i] = FP[i] + Kc[i];
+    r->D1_closed = tau0 / K[0];
+    const size_t solved = nested_orders(K, N, rD, rL, sa, tau0, TT, &w, r);
+    /* self-check of each new row and column of the leading block */
+    double diag = 0.0, change = 0.0;
+    for (size_t i = 0; i < N; i++) {
+      if (fabs(K[i * N + i]) > diag) diag = fabs(K[i * N + i]);
+      if (!K2) continue;
+      for (size_t j = 0; j <= i; j++) {
+        const double dj = fabs(K2[i * N + j] - Kc[i * N + j]), dk = fabs(K2[j * N + i] - Kc[j * N + i]);
         if (dj > change) change = dj;
         if (dk > change) change = dk;
       }
       r->check[i] = change / diag;
-    } else {
-      r->check[i] = NAN;
     }
-    r->cond[i] = cond_leading(K, N, n, U, V, S, work);
-    gsl_matrix_view m = gsl_matrix_submatrix(U, 0, 0, n, n);
-    gsl_vector_view xv = gsl_vector_subvector(x, 0, n), yv = gsl_vector_subvector(y, 0, n);
-    gsl_permutation pv = {n, perm->data};
-    for (size_t j = 0; j < n; j++)
-      for (size_t k = 0; k < n; k++) gsl_matrix_set(&m.matrix, j, k, K[j * N + k]);
-    int sg;
-    /* GSL's error handler is process-global: never touch it here.  LU_decomp itself does
-     * not fail on a square matrix; a zero pivot (what LU_solve would report through the
-     * handler) is checked first. */
-    int lu = gsl_linalg_LU_decomp(&m.matrix, &pv, &sg);
-    for (size_t j = 0; !lu && j < n; j++)
-      if (!(gsl_matrix_get(&m.matrix, j, j) != 0.0)) lu = GSL_ESING;
-    gsl_vector_const_view bD = gsl_vector_const_view_array(rD, n), bL = gsl_vector_const_view_array(rL, n);
-    if (!lu) lu = gsl_linalg_LU_solve(&m.matrix, &pv, &bD.vector, &xv.vector);
-    if (!lu) lu = gsl_linalg_LU_solve(&m.matrix, &pv, &bL.vector, &yv.vector);
-    double D = tau0 * gsl_vector_get(x, 0) / sa, L = gsl_vector_get(y, 0) / sa;
-    if (lu || !isfinite(D) || !isfinite(L) || L == 0.0) {
-      if (n == 1) {
-        st = SONINE_ERROR(SONINE_ESING, "the order-1 matrix K[0][0] = %g is singular", K[0]);
-        goto done;
-      }
-      ok = 0;
-    }
-    r->D_star[i] = D;
-    r->lambda_star[i] = L;
-    r->eps[i] = TT * D / L;
-    r->eps0[i] = D / (tau0 * L);
-    if (n == N)
-      for (size_t k = 0; k < N; k++) {
-        r->coef_D[k] = gsl_vector_get(x, k);
-        r->coef_lambda[k] = gsl_vector_get(y, k);
-      }
-    if (ok && n <= SONINE_ENGINE_N_TESTED && r->cond[i] <= e->opt.cond_max &&
-        (!K2 || r->check[i] <= e->opt.check_tol))
+    r->n_valid = 0;
+    for (size_t n = 1; n <= solved && n <= SONINE_ENGINE_N_TESTED; n++) {
+      if (!(r->cond[n - 1] <= e->opt.cond_max) || (K2 && !(r->check[n - 1] <= e->opt.check_tol))) break;
       r->n_valid = n;
-    else
-      ok = 0;
+    }
   }
-  if (r->n_valid < N) {
-    const size_t i = r->n_valid; /* first failing order is i + 1 */
-    for (size_t j = i; j < N; j++) r->D_star[j] = r->lambda_star[j] = r->eps[j] = r->eps0[j] = NAN;
-    for (size_t k = 0; k < N; k++) r->coef_D[k] = r->coef_lambda[k] = NAN;
-    if (i + 1 > SONINE_ENGINE_N_TESTED)
-      st = SONINE_ERROR(SONINE_ELOSS, "order %zu is beyond the tested range N <= %d", i + 1,
-                        SONINE_ENGINE_N_TESTED);
-    else
-      st = SONINE_ERROR(SONINE_ELOSS,
-                        "order %zu loses precision: condition number %.3g (limit %.3g), "
-                        "quadrature self-check %.3g (limit %.3g); orders 1..%zu are valid",
-                        i + 1, r->cond[i], e->opt.cond_max, r->check[i], e->opt.check_tol, i);
+  if (!isfinite(r->D_star[0]) || !isfinite(r->lambda_star[0]) || r->lambda_star[0] == 0.0) {
+    for (size_t j = 0; j < N; j++) r->D_star[j] = r->lambda_star[j] = r->eps[j] = r->eps0[j] = NAN;
+    r->n_valid = 0;
+    st = SONINE_ERROR(SONINE_ESING, "the order-1 matrix K[0][0] = %g is singular",
+                      e->opt.method == SONINE_ENGINE_MC ? NAN : K[0]);
+    goto done;
   }
+  st = mask_orders(NULL, r, e->opt.cond_max, e->opt.check_tol);
 done:
-  free(K); free(Kc); free(K2); free(rD); free(rL); free(a_own);
-  gsl_matrix_free(U); gsl_matrix_free(V);
-  gsl_vector_free(S); gsl_vector_free(work); gsl_vector_free(x); gsl_vector_free(y);
-  gsl_permutation_free(perm);
+  free(K); free(Kc); free(FP); free(K2); free(rD); free(rL); free(a_own);
+  if (w.U || w.perm) nested_free(&w);
   return st;
 }

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "laguerre.h"
+#include "reference_internal.h"
 #include "sonine_errno.h"
 #include "sonine_reference.h"
 
@@ -45,44 +46,116 @@ static void rule_free(rule *r) {
   r->ws = NULL;
 }
 
+/* The four rules of orders (P, Q, R) (see ref_tensor_rules in reference_internal.h). */
+struct ref_tensor_rules {
+  int d;
+  size_t P, Q, R;
+  rule s1, s2, hG, lg;
+};
+
+void ref_tensor_rules_free(ref_tensor_rules *r) {
+  if (!r) return;
+  rule_free(&r->s1);
+  rule_free(&r->s2);
+  rule_free(&r->hG);
+  rule_free(&r->lg);
+  free(r);
+}
+
+ref_tensor_rules *ref_tensor_rules_alloc(int d, size_t P, size_t Q, size_t R) {
+  ref_tensor_rules *r = calloc(1, sizeof *r);
+  if (!r) {
+    SONINE_ERROR(SONINE_ENOMEM, "collision tensor: out of memory");
+    return NULL;
+  }
+  r->d = d;
+  r->P = P;
+  r->Q = Q;
+  r->R = R;
+  const size_t deg = P + Q + R; /* half the total polynomial degree in (G, g) */
+  const double alpha_s = 0.5 * (d - 3);
+  /* Node counts from the degrees: s1 carries degree p+q, s2 degree r, (G, g) degree 2·deg. */
+  if (rule_make(&r->s1, gsl_integration_fixed_laguerre, (P + Q) / 2 + 1, alpha_s) ||
+      rule_make(&r->s2, gsl_integration_fixed_laguerre, R / 2 + 1, alpha_s) ||
+      rule_make(&r->hG, gsl_integration_fixed_hermite, deg + 1, 0.0) ||
+      rule_make(&r->lg, gsl_integration_fixed_laguerre, deg / 2 + 1, 0.0)) {
+    ref_tensor_rules_free(r);
+    return NULL;
+  }
+  const double g_alpha = tgamma(alpha_s + 1.0);
+  for (size_t i = 0; i < r->s1.n; i++) r->s1.w[i] /= g_alpha;
+  for (size_t i = 0; i < r->s2.n; i++) r->s2.w[i] /= g_alpha;
+  return r;
+}
+
+enum { MAXS = 4 * SONINE_REFERENCE_PMAX / 2 + 2 }; /* s1 nodes at most: (P + Q)/2 + 1 */
+
 typedef struct {
   int d;
   double beta, a, b, kick; /* kick = μ(1+α): v1z' = v1z − kick·g */
-  size_t P, Q, R;
-  rule s1, s2;             /* transverse radial rules, weights normalised to 1 */
-  double *Lq, *Lp0, *Lp1, *Lr, *T, *M;
+  size_t P, Q, R, nL;      /* nL = max(P, Q) */
+  const rule *s1, *s2;     /* transverse radial rules, weights normalised to 1 */
+  double c1[4 * SONINE_REFERENCE_PMAX + 2], c2[4 * SONINE_REFERENCE_PMAX + 2],
+      c3[4 * SONINE_REFERENCE_PMAX + 2]; /* L_{n+1} = ((c1_n − x) L_n − c2_n L_{n−1}) c3_n */
+  double *L0, *L1, *Lr, *T, *M; /* L0, L1: (nL+1) × MAXS, node index fastest */
+  double *Lt;              /* L0 transposed: MAXS × (Q+1) */
   const double *avec;      /* if set, contract r with avec: out = (Σ_r a_r K_pqr, K_pq0) */
 } tensor_ctx;
 
+/* L[n][i] = L_n^{(α)}(x_i) for the s1 nodes in lock-step (independent chains vectorise). */
+static void laguerre_nodes(const tensor_ctx *c, size_t ns, const double *x, double *L) {
+  for (size_t i = 0; i < ns; i++) L[i] = 1.0;
+  if (c->nL == 0) return;
+  for (size_t i = 0; i < ns; i++) L[MAXS + i] = c->c1[0] - x[i];
+  for (size_t n = 1; n < c->nL; n++) {
+    const double c1 = c->c1[n], c2 = c->c2[n], c3 = c->c3[n];
+    const double *Ln = L + n * MAXS, *Lm = L + (n - 1) * MAXS;
+    double *Lp = L + (n + 1) * MAXS;
+    for (size_t i = 0; i < ns; i++) Lp[i] = ((c1 - x[i]) * Ln[i] - c2 * Lm[i]) * c3;
+  }
+}
+
 /* Adds weight × T_pq(G, g) M_r(G, g) to K. */
 static void accumulate(tensor_ctx *c, double G, double g, double weight, double *K) {
-  const double alpha = 0.5 * c->d - 1.0;
   const double v1z = G + c->a * g, v2z = G - c->b * g, v1zp = v1z - c->kick * g;
-  const size_t P = c->P, Q = c->Q, R = c->R;
-  memset(c->T, 0, (P + 1) * (Q + 1) * sizeof *c->T);
-  for (size_t i = 0; i < c->s1.n; i++) {
-    const double s = c->s1.x[i], w = c->s1.w[i];
-    ref_laguerre_all(Q, alpha, s + c->beta * v1z * v1z, c->Lq);
-    ref_laguerre_all(P, alpha, s + c->beta * v1z * v1z, c->Lp0);
-    ref_laguerre_all(P, alpha, s + c->beta * v1zp * v1zp, c->Lp1);
-    for (size_t p = 0; p <= P; p++) {
-      const double dpsi = w * (c->Lp1[p] - c->Lp0[p]);
-      for (size_t q = 0; q <= Q; q++) c->T[p * (Q + 1) + q] += dpsi * c->Lq[q];
+  const size_t P = c->P, Q = c->Q, R = c->R, ns = c->s1->n;
+  double x0[MAXS], x1[MAXS];
+  for (size_t i = 0; i < ns; i++) {
+    x0[i] = c->s1->x[i] + c->beta * v1z * v1z;
+    x1[i] = c->s1->x[i] + c->beta * v1zp * v1zp;
+  }
+  laguerre_nodes(c, ns, x0, c->L0);
+  laguerre_nodes(c, ns, x1, c->L1);
+  /* D[p][i] = w_i (L_p(x1_i) − L_p(x0_i)) for p ≤ P; L0 transposed to node-major rows; then
+   * T[p][·] = Σ_i D[p][i] L0ᵀ[i][·]: axpys over q, which vectorise without reassociating sums. */
+  const size_t Q1 = Q + 1;
+  double *Lt = c->Lt;
+  for (size_t i = 0; i < ns; i++)
+    for (size_t q = 0; q <= Q; q++) Lt[i * Q1 + q] = c->L0[q * MAXS + i];
+  for (size_t p = 0; p <= P; p++) {
+    const double *L1p = c->L1 + p * MAXS, *L0p = c->L0 + p * MAXS;
+    double *Tp = c->T + p * Q1;
+    for (size_t q = 0; q <= Q; q++) Tp[q] = 0.0;
+    for (size_t i = 0; i < ns; i++) {
+      const double dp = c->s1->w[i] * (L1p[i] - L0p[i]);
+      const double *Li = Lt + i * Q1;
+      for (size_t q = 0; q <= Q; q++) Tp[q] += dp * Li[q];
     }
   }
+  const double alpha = 0.5 * c->d - 1.0;
   memset(c->M, 0, (R + 1) * sizeof *c->M);
-  for (size_t i = 0; i < c->s2.n; i++) {
-    ref_laguerre_all(R, alpha, c->s2.x[i] + v2z * v2z, c->Lr);
-    for (size_t r = 0; r <= R; r++) c->M[r] += c->s2.w[i] * c->Lr[r];
+  for (size_t i = 0; i < c->s2->n; i++) {
+    ref_laguerre_all(R, alpha, c->s2->x[i] + v2z * v2z, c->Lr);
+    for (size_t r = 0; r <= R; r++) c->M[r] += c->s2->w[i] * c->Lr[r];
   }
   if (c->avec) {
     double Ma = 0.0;
     for (size_t r = 0; r <= R; r++) Ma += c->avec[r] * c->M[r];
     const size_t npq = (P + 1) * (Q + 1);
+    const double wa = weight * Ma, w0 = weight * c->M[0];
     for (size_t pq = 0; pq < npq; pq++) {
-      const double t = weight * c->T[pq];
-      K[pq] += t * Ma;
-      K[npq + pq] += t * c->M[0];
+      K[pq] += wa * c->T[pq];
+      K[npq + pq] += w0 * c->T[pq];
     }
     return;
   }
@@ -93,8 +166,8 @@ static void accumulate(tensor_ctx *c, double G, double g, double weight, double 
   }
 }
 
-static int tensor_eval(int d, double beta, double mu, double alpha, double scale, size_t P, size_t Q,
-                       size_t R, const double *avec, double *K) {
+static int tensor_eval(const ref_tensor_rules *rules, int d, double beta, double mu, double alpha,
+                       double scale, size_t P, size_t Q, size_t R, const double *avec, double *K) {
   if (d != 2 && d != 3) return SONINE_ERROR(SONINE_EDIM, "d = %d is not 2 or 3", d);
   if (!K) return SONINE_ERROR(SONINE_EINVAL, "collision tensor: output array is NULL");
   if (!(beta > 0.0) || !isfinite(beta))
@@ -103,65 +176,66 @@ static int tensor_eval(int d, double beta, double mu, double alpha, double scale
     return SONINE_ERROR(SONINE_EDOM, "mu = %g is outside its valid range (0, 1)", mu);
   if (!(alpha > 0.0 && alpha <= 1.0))
     return SONINE_ERROR(SONINE_EDOM, "alpha = %g is outside its valid range (0, 1]", alpha);
-  if (P > 4 * SONINE_REFERENCE_PMAX || Q > 4 * SONINE_REFERENCE_PMAX || R > 4 * SONINE_REFERENCE_PMAX)
+  if (P > 4 * SONINE_REFERENCE_PMAX || Q > 4 * SONINE_REFERENCE_PMAX || R > 4 * SONINE_REFERENCE_PMAX ||
+      P + Q > 4 * SONINE_REFERENCE_PMAX)
     return SONINE_ERROR(SONINE_EDOM, "collision tensor: orders (%zu, %zu, %zu) exceed %d", P, Q, R,
                         4 * SONINE_REFERENCE_PMAX);
+  if (rules && (rules->d != d || rules->P != P || rules->Q != Q || rules->R != R))
+    return SONINE_ERROR(SONINE_EINVAL, "collision tensor: rules for other orders");
 
-  const size_t deg = P + Q + R; /* half the total polynomial degree in (G, g) */
-  const double alpha_s = 0.5 * (d - 3);
+  ref_tensor_rules *own = NULL;
+  if (!rules && !(rules = own = ref_tensor_rules_alloc(d, P, Q, R)))
+    return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
   tensor_ctx c = {.d = d, .beta = beta, .a = 1.0 / (1.0 + beta), .b = beta / (1.0 + beta),
-                  .kick = mu * (1.0 + alpha), .P = P, .Q = Q, .R = R, .avec = avec};
-  rule hG = {0}, lg = {0};
+                  .kick = mu * (1.0 + alpha), .P = P, .Q = Q, .R = R, .nL = P > Q ? P : Q,
+                  .s1 = &rules->s1, .s2 = &rules->s2, .avec = avec};
+  const double al = 0.5 * d - 1.0;
+  for (size_t n = 0; n < c.nL + 1 && n < 4 * SONINE_REFERENCE_PMAX + 2; n++) {
+    c.c1[n] = 2.0 * n + 1.0 + al;
+    c.c2[n] = n + al;
+    c.c3[n] = 1.0 / (n + 1.0);
+  }
   int status = SONINE_SUCCESS;
-  size_t nmax = (P > Q ? P : Q) > R ? (P > Q ? P : Q) : R;
-  double *buf = calloc(4 * (nmax + 1) + (P + 1) * (Q + 1) + (R + 1), sizeof *buf);
-  if (!buf) return SONINE_ERROR(SONINE_ENOMEM, "collision tensor: out of memory");
-  c.Lq = buf;
-  c.Lp0 = c.Lq + nmax + 1;
-  c.Lp1 = c.Lp0 + nmax + 1;
-  c.Lr = c.Lp1 + nmax + 1;
-  c.T = c.Lr + nmax + 1;
+  double *buf = calloc(2 * (c.nL + 1) * MAXS + (R + 1) + (P + 1) * (Q + 1) + (R + 1) + MAXS * (Q + 1),
+                       sizeof *buf);
+  if (!buf) {
+    ref_tensor_rules_free(own);
+    return SONINE_ERROR(SONINE_ENOMEM, "collision tensor: out of memory");
+  }
+  c.L0 = buf;
+  c.L1 = c.L0 + (c.nL + 1) * MAXS;
+  c.Lr = c.L1 + (c.nL + 1) * MAXS;
+  c.T = c.Lr + R + 1;
   c.M = c.T + (P + 1) * (Q + 1);
+  c.Lt = c.M + R + 1;
 
-  /* Node counts from the degrees: s1 carries degree p+q, s2 degree r, (G, g) degree 2·deg. */
-  if ((status = rule_make(&c.s1, gsl_integration_fixed_laguerre, (P + Q) / 2 + 1, alpha_s)) ||
-      (status = rule_make(&c.s2, gsl_integration_fixed_laguerre, R / 2 + 1, alpha_s)) ||
-      (status = rule_make(&hG, gsl_integration_fixed_hermite, deg + 1, 0.0)) ||
-      (status = rule_make(&lg, gsl_integration_fixed_laguerre, deg / 2 + 1, 0.0)))
-    goto done;
-  const double g_alpha = tgamma(alpha_s + 1.0);
-  for (size_t i = 0; i < c.s1.n; i++) c.s1.w[i] /= g_alpha;
-  for (size_t i = 0; i < c.s2.n; i++) c.s2.w[i] /= g_alpha;
-
+  const rule *hG = &rules->hG, *lg = &rules->lg;
   const size_t ntot = avec ? 2 * (P + 1) * (Q + 1) : (P + 1) * (Q + 1) * (R + 1);
   memset(K, 0, ntot * sizeof *K);
   const double kappa = beta / (1.0 + beta), sG = 1.0 / sqrt(1.0 + beta), sk = 1.0 / sqrt(kappa);
-  for (size_t i = 0; i < hG.n; i++) {
-    const double G = hG.x[i] * sG, wG = hG.w[i];
-    for (size_t j = 0; j < lg.n; j++) accumulate(&c, G, sqrt(lg.x[j]) * sk, wG * lg.w[j], K);
+  for (size_t i = 0; i < hG->n; i++) {
+    const double G = hG->x[i] * sG, wG = hG->w[i];
+    for (size_t j = 0; j < lg->n; j++) accumulate(&c, G, sqrt(lg->x[j]) * sk, wG * lg->w[j], K);
   }
   const double pref = scale * sqrt(2.0 * M_PI) * sqrt(beta) / M_PI * sG / (2.0 * kappa);
   for (size_t i = 0; i < ntot; i++) K[i] *= pref;
   for (size_t i = 0; i < ntot; i++)
     if (!isfinite(K[i])) {
-      status = SONINE_ERROR(SONINE_ELOSS, "collision tensor has non-finite elements at order %zu", nmax);
+      status = SONINE_ERROR(SONINE_ELOSS, "collision tensor has non-finite elements at order %zu", c.nL);
       break;
     }
-done:
-  rule_free(&c.s1);
-  rule_free(&c.s2);
-  rule_free(&hG);
-  rule_free(&lg);
+  ref_tensor_rules_free(own);
   free(buf);
   return status;
 }
 
 int sonine_reference_collision_tensor(int d, double beta, double mu, double alpha, double scale,
                                       size_t P, size_t Q, size_t R, double *K) {
-  return tensor_eval(d, beta, mu, alpha, scale, P, Q, R, NULL, K);
+  return tensor_eval(NULL, d, beta, mu, alpha, scale, P, Q, R, NULL, K);
 }
 
-int ref_collision_contracted(int d, double beta, double mu, double alpha, double scale, size_t P,
-                             size_t R, const double *a, double *out) {
-  return tensor_eval(d, beta, mu, alpha, scale, P, P, R, a, out);
+int ref_collision_contracted(const ref_tensor_rules *rules, int d, double beta, double mu,
+                             double alpha, double scale, size_t P, size_t R, const double *a,
+                             double *out) {
+  return tensor_eval(rules, d, beta, mu, alpha, scale, P, P, R, a, out);
 }

@@ -165,6 +165,8 @@ typedef struct {
   double *K0, *Ka, *A;      /* tensor, its contraction with a, linear system */
   double b[SONINE_REFERENCE_PMAX + 1];
   int status, evals;
+  ref_tensor_rules *rules;  /* of order (P, P, P), rebuilt when P changes */
+  double slope;             /* d(balance)/d(ln τ0) of the last solve (NaN: none yet) */
 } intruder_problem;
 
 /* For a trial τ0: b_2…b_P from the moments p ≥ 2 (linear), then the residual of p = 1. */
@@ -173,7 +175,7 @@ static double intruder_balance(double log_tau0, void *vp) {
   const size_t P = ip->P, n1 = P + 1;
   const double tau0 = exp(log_tau0), beta = ip->mass_ratio / tau0, tauB = ip->Tb / (tau0 * ip->T);
   ip->evals++;
-  int st = ref_collision_contracted(ip->d, beta, ip->mu, ip->alpha0, ip->scale, P, P, ip->a, ip->K0);
+  int st = ref_collision_contracted(ip->rules, ip->d, beta, ip->mu, ip->alpha0, ip->scale, P, P, ip->a, ip->K0);
   if (st) { ip->status = st; return NAN; }
   const double *Kall = ip->K0, *K0r = ip->K0 + n1 * n1; /* Σ_r a_r K_pqr and K_pq0 */
   for (size_t p = 0; p <= P; p++)
@@ -224,22 +226,29 @@ static int intruder_solve(intruder_problem *ip, int tau0_fixed, double tau0_in, 
     return ip->status ? SONINE_ERROR(ip->status, "reference state (intruders, P = %zu): moment system failed", ip->P)
                       : SONINE_SUCCESS;
   }
-  /* Secant from the guess (the previous order's τ0 is within ~1e-5 of the root); if it does not
-   * settle quickly, fall back to a bracket: the balance is positive as τ0 → 0 (the bath heats a
-   * cold intruder) and negative as τ0 → ∞ (collisions cool it). */
+  /* Secant from the guess (the previous order's τ0 is within ~1e-5 of the root), its first
+   * step a Newton step with the slope of the previous order's solve when there is one; the
+   * last evaluated point is accepted once the next secant step would move it by less than
+   * 4e-16 (its error is that step), so no evaluation is spent only to confirm convergence.
+   * If it does not settle quickly, fall back to a bracket: the balance is positive as τ0 → 0
+   * (the bath heats a cold intruder) and negative as τ0 → ∞ (collisions cool it). */
   {
-    double x0 = log(tau0_guess), x1 = x0 + 1e-6, f0 = intruder_balance(x0, ip), f1 = intruder_balance(x1, ip);
+    double x0 = log(tau0_guess), f0 = intruder_balance(x0, ip);
+    double x1 = (isfinite(ip->slope) && ip->slope != 0.0 && isfinite(f0)) ? x0 - f0 / ip->slope : x0 + 1e-6;
+    if (x1 == x0) x1 = x0 + 1e-9;
+    double f1 = intruder_balance(x1, ip);
     for (int k = 0; k < 12 && isfinite(f0) && isfinite(f1) && f1 != f0 && !ip->status; k++) {
       const double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
-      x0 = x1; f0 = f1;
-      x1 = x2; f1 = intruder_balance(x1, ip);
-      if (fabs(x1 - x0) < 4e-16 * fmax(1.0, fabs(x1))) {
+      if (fabs(x2 - x1) < 4e-16 * fmax(1.0, fabs(x1))) {
+        ip->slope = (f1 - f0) / (x1 - x0);
         *iters = k + 1;
         *res_out = fabs(f1);
         *tau0_out = exp(x1);
         return ip->status ? SONINE_ERROR(ip->status, "reference state (intruders, P = %zu): moment system failed", ip->P)
                           : SONINE_SUCCESS;
       }
+      x0 = x1; f0 = f1;
+      x1 = x2; f1 = intruder_balance(x1, ip);
     }
     ip->status = SONINE_SUCCESS;
   }
@@ -278,6 +287,8 @@ typedef struct {
 static void setup_free(reference_setup *su) {
   free(su->g.K);
   free(su->ip.K0);
+  ref_tensor_rules_free(su->ip.rules);
+  su->ip.rules = NULL;
   su->g.K = su->ip.K0 = NULL;
 }
 
@@ -303,7 +314,8 @@ static int setup_make(const sonine_params *p, size_t Pmax, int model, const doub
   su->ip = (intruder_problem){.d = d, .P = Pmax, .model = model, .alpha_coef = 0.5 * d - 1.0,
                               .mass_ratio = p->mass_ratio, .mu = 1.0 / (1.0 + p->mass_ratio),
                               .alpha0 = p->alpha0, .scale = cv.chi0 / cv.chi * pow(sbar, d - 1),
-                              .Tb = p->Tb_star, .c0_fixed = p->c0.set, .c0 = p->c0.value};
+                              .Tb = p->Tb_star, .c0_fixed = p->c0.set, .c0 = p->c0.value,
+                              .slope = NAN};
   su->R = cv.R;
   su->R0 = cv.R0;
   su->size_over_mass = p->size_ratio / p->mass_ratio;
@@ -389,6 +401,11 @@ static int solve_order(reference_setup *su, const sonine_params *prm, size_t P, 
 
   if (!with_intruders) return SONINE_SUCCESS;
   intruder_problem *ip = &su->ip;
+  if (ip->P != P || !ip->rules) {
+    ref_tensor_rules_free(ip->rules);
+    if (!(ip->rules = ref_tensor_rules_alloc(g.d, P, P, P)))
+      return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  }
   ip->P = P;
   ip->a = a;
   ip->T = *T;

@@ -1,12 +1,59 @@
-/* The (N, P) table: the reference state at every P fed to one engine plan. */
+/* The (N, P) table: the reference state at every P fed to engine plans that the table keeps
+ * across calls, with the grains' collision tensor (it depends on d and α only). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "reference/reference_internal.h"
 #include "sonine_errno.h"
 #include "sonine_state.h"
 #include "sonine_table.h"
+
+/* Plans per dimension: [grains][self-check], grains 0 Maxwellian, 1 the Sonine series to
+ * P_max; the grains' collision tensor of the reference solver for the last (d, α). */
+struct sonine_table_work {
+  sonine_engine *plan[2][2][2];
+  double *gK;
+  int gK_d;
+  double gK_alpha;
+  sonine_engine_result *res;
+};
+
+void sonine_table_options_default(sonine_table_options *opt) {
+  if (!opt) return;
+  opt->reference_model = SONINE_REFERENCE_FULL;
+  opt->grains = SONINE_GRAINS_SONINE;
+  opt->shifts = 1;
+}
+
+static sonine_engine *table_plan(sonine_table *t, int d, int grains, int check) {
+  sonine_engine **e = &t->work->plan[d - 2][grains][check];
+  if (!*e) {
+    sonine_engine_options eo;
+    sonine_engine_options_default(&eo);
+    eo.grain_order = grains ? t->P_max : 0;
+    eo.self_check = check;
+    *e = sonine_engine_alloc(d, t->N_max, &eo);
+  }
+  return *e;
+}
+
+/* The grains' tensor for (d, α) at P_max, from the cache or computed once. */
+static const double *table_grain_tensor(sonine_table *t, int d, double alpha, int *status) {
+  sonine_table_work *w = t->work;
+  *status = SONINE_SUCCESS;
+  if (w->gK_d == d && w->gK_alpha == alpha) return w->gK;
+  const size_t n1 = t->P_max + 1;
+  w->gK_d = 0;
+  *status = sonine_reference_collision_tensor(d, 1.0, 0.5, alpha, 1.0, t->P_max, t->P_max, t->P_max,
+                                              w->gK);
+  if (*status) return NULL;
+  (void)n1;
+  w->gK_d = d;
+  w->gK_alpha = alpha;
+  return w->gK;
+}
 
 sonine_table *sonine_table_alloc(size_t N_max, size_t P_max) {
   if (N_max < 1 || N_max > SONINE_ENGINE_N_TESTED) {
@@ -27,8 +74,13 @@ sonine_table *sonine_table_alloc(size_t N_max, size_t P_max) {
     t->D_star = malloc(4 * n * sizeof *t->D_star);
     t->n_valid = calloc(P_max - 1, sizeof *t->n_valid);
     t->reference = malloc(sizeof *t->reference);
+    t->work = calloc(1, sizeof *t->work);
+    if (t->work) {
+      t->work->gK = malloc((P_max + 1) * (P_max + 1) * (P_max + 1) * sizeof *t->work->gK);
+      t->work->res = sonine_engine_result_alloc(N_max);
+    }
   }
-  if (!t || !t->D_star || !t->n_valid || !t->reference) {
+  if (!t || !t->D_star || !t->n_valid || !t->reference || !t->work || !t->work->gK || !t->work->res) {
     sonine_table_free(t);
     SONINE_ERROR(SONINE_ENOMEM, "cannot allocate a %zu x %zu order table", N_max, P_max);
     return NULL;
@@ -44,6 +96,14 @@ void sonine_table_free(sonine_table *t) {
   free(t->D_star);
   free(t->n_valid);
   free(t->reference);
+  if (t->work) {
+    for (int d = 0; d < 2; d++)
+      for (int g = 0; g < 2; g++)
+        for (int c = 0; c < 2; c++) sonine_engine_free(t->work->plan[d][g][c]);
+    free(t->work->gK);
+    sonine_engine_result_free(t->work->res);
+    free(t->work);
+  }
   free(t);
 }
 
@@ -64,41 +124,56 @@ static double tail_change(const double *x, size_t n, size_t stride) {
   return m;
 }
 
+/* ε0 at order N on the reference ref with the given grains choice; NaN if the engine does not
+ * reach N there. */
+static double corner_eps0(sonine_table *t, const sonine_params *p, const sonine_state *base,
+                          const sonine_reference *ref, int grains, size_t N) {
+  sonine_engine *e = table_plan(t, p->d, grains, 0);
+  if (!e) return NAN;
+  sonine_engine_result *res = t->work->res;
+  int st = sonine_engine_solve_reference(e, p, base, ref, res);
+  if ((st && st != SONINE_ELOSS) || res->n_valid < N) return NAN;
+  return res->eps0[N - 1];
+}
+
 int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt, sonine_table *t) {
   if (!p || !t) return SONINE_ERROR(SONINE_EINVAL, "order table: NULL argument");
-  sonine_table_options o = {SONINE_REFERENCE_PAPER, 0};
+  sonine_table_options o;
+  sonine_table_options_default(&o);
   if (opt) o = *opt;
   if (o.reference_model != SONINE_REFERENCE_PAPER && o.reference_model != SONINE_REFERENCE_FULL)
     return SONINE_ERROR(SONINE_EINVAL, "reference_model = %d is neither SONINE_REFERENCE_PAPER nor SONINE_REFERENCE_FULL",
                         o.reference_model);
+  if (o.grains != SONINE_GRAINS_MAXWELLIAN && o.grains != SONINE_GRAINS_SONINE)
+    return SONINE_ERROR(SONINE_EINVAL, "grains = %d is neither SONINE_GRAINS_MAXWELLIAN nor SONINE_GRAINS_SONINE",
+                        o.grains);
   t->opt = o;
   const size_t N = t->N_max, Pm = t->P_max, n = N * (Pm - 1);
   for (size_t i = 0; i < 4 * n; i++) t->D_star[i] = NAN;
   memset(t->n_valid, 0, (Pm - 1) * sizeof *t->n_valid);
   t->eps0_minus_1 = t->eps0_error = t->eps0_change_N = t->eps0_change_P = NAN;
+  t->shift_reference = t->shift_grains = NAN;
   t->consistent = Pm >= N + 1;
+  t->reference_status = SONINE_SUCCESS;
 
-  int st = sonine_reference_series_solve(p, Pm, o.reference_model, t->reference);
+  int st = sonine_params_check(p);
+  if (st) return st;
+  const double *gK = table_grain_tensor(t, p->d, p->alpha, &st);
+  if (st) return st;
+  st = ref_series_solve_tensor(p, Pm, o.reference_model, gK, t->reference);
   if (st && st != SONINE_ENOCONV) return st;
   t->reference_status = st;
   /* keep the series' own reason (which coefficients stopped decaying) for the final report */
   char reason[512] = "";
   if (st) snprintf(reason, sizeof reason, "%s", sonine_last_error());
 
-  sonine_engine_options eo;
-  sonine_engine_options_default(&eo);
-  eo.grain_order = o.grains_in_collisions ? Pm : 0;
-  sonine_engine *e = sonine_engine_alloc(p->d, N, &eo);
-  sonine_engine_result *res = sonine_engine_result_alloc(N);
-  if (!e || !res) {
-    sonine_engine_free(e);
-    sonine_engine_result_free(res);
-    return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
-  }
   /* closures and μ for the engine; everything else comes from the reference at each P */
   sonine_state base;
   int engine_status = sonine_state_solve(p, &base);
+  sonine_engine_result *res = t->work->res;
   for (size_t P = 2; P <= Pm && !engine_status; P++) {
+    sonine_engine *e = table_plan(t, p->d, o.grains, P == Pm);
+    if (!e) { engine_status = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM; break; }
     st = sonine_engine_solve_reference(e, p, &base, &t->reference->order[P], res);
     if (st && st != SONINE_ELOSS) { engine_status = st; break; }
     if (st == SONINE_ELOSS && P == Pm) engine_status = st;
@@ -111,9 +186,9 @@ int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt
       t->eps0[i] = res->eps0[k];
     }
   }
-  sonine_engine_free(e);
-  sonine_engine_result_free(res);
   if (engine_status && engine_status != SONINE_ELOSS) return engine_status;
+  char loss[512] = "";
+  if (engine_status) snprintf(loss, sizeof loss, "%s", sonine_last_error());
 
   /* best estimate from the last valid corner */
   const size_t nv = t->n_valid[Pm - 2];
@@ -128,9 +203,20 @@ int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt
       if (t->n_valid[P - 2] >= nv) colv[m++] = t->eps0[(P - 2) * N + nv - 1];
     t->eps0_change_P = tail_change(colv, m, 1);
     t->eps0_error = t->eps0_change_N + t->eps0_change_P;
+    if (o.shifts) {
+      const double best = row[nv - 1];
+      sonine_reference alt;
+      const int other = o.reference_model == SONINE_REFERENCE_FULL ? SONINE_REFERENCE_PAPER
+                                                                   : SONINE_REFERENCE_FULL;
+      if (!ref_solve_tensor(p, Pm, other, gK, &alt))
+        t->shift_reference = corner_eps0(t, p, &base, &alt, o.grains, nv) - best;
+      t->shift_grains = corner_eps0(t, p, &base, &t->reference->order[Pm], !o.grains, nv) - best;
+      sonine_clear_error();
+    }
   }
   if (engine_status == SONINE_ELOSS)
-    return SONINE_ERROR(SONINE_ELOSS, "order table: the engine is reliable only to N = %zu at P = %zu", nv, Pm);
+    return SONINE_ERROR(SONINE_ELOSS, "order table: the engine is reliable only to N = %zu at P = %zu (%s)",
+                        nv, Pm, loss);
   if (t->reference_status)
     return SONINE_ERROR(SONINE_ENOCONV, "order table: %s", reason);
   return SONINE_SUCCESS;
