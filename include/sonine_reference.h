@@ -18,6 +18,7 @@
 #include <stddef.h>
 
 #include "sonine_params.h"
+#include "sonine_state.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -80,6 +81,13 @@ typedef struct {
  * of T* and T0/T over the last two orders being below SONINE_REFERENCE_SETTLED. */
 SONINE_API int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
                                   sonine_reference_series *out);
+
+/* The state s of the same parameters (sonine_state_solve: closures, μ) with the variables of
+ * the reference state ref: T*, γ*, T0/T, T0*, γ0*, β, and c = a_2, c0 = b_2 — the state the
+ * engine uses on ref (sonine_engine_solve_reference) and that the front-ends report.
+ * Exceptions: SONINE_EINVAL (NULL, or ref->P outside [2, PMAX]). */
+SONINE_API int sonine_reference_state(const sonine_reference *ref, const sonine_state *s,
+                                      sonine_state *out);
 
 /* The collision moments used above, for users who want the moment equations themselves:
  * K[(p*(Q+1) + q)*(R+1) + r] = (1/(n_1 ν)) ∫ L_p^{(d/2−1)}(x1) J_{12}[f_{1,q}, f_{2,r}] with

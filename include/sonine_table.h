@@ -59,6 +59,8 @@ typedef struct {
    * the engine refused the order (see n_valid). */
   double *D_star, *lambda_star, *eps, *eps0;
   size_t *n_valid;          /* per P: orders 1…n_valid[P−2] passed the engine's checks */
+  double *cond, *check;     /* at P = P_max, order N in [N − 1]: the engine's condition number
+                               of K_N and its quadrature self-check (sonine_engine_result) */
   sonine_reference_series *reference; /* the reference state at every P (with its verdict) */
   int reference_status;     /* SONINE_SUCCESS or SONINE_ENOCONV from the reference series */
   /* Best estimate of ε0 − 1: the corner (N_max, P_max); error: the larger of the last change

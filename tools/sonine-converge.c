@@ -29,7 +29,7 @@
 enum { EXIT_NUMERIC = 1, EXIT_USAGE = 2 };
 enum {
   OPT_ORDER = 256, OPT_FORMAT, OPT_ESTIMATOR, OPT_SAMPLES, OPT_REPLICAS, OPT_SEED, OPT_REFERENCE,
-  OPT_REF_ORDER, OPT_GRAINS, OPT_PHYS0 = 1000
+  OPT_REF_ORDER, OPT_GRAINS, OPT_GRAINS_OLD, OPT_TABLE, OPT_PHYS0 = 1000
 };
 
 typedef struct {
@@ -38,16 +38,17 @@ typedef struct {
   tool_estimator est;
   int mc_option_given;     /* --samples, --replicas or --seed seen (name in mc_option) */
   const char *mc_option;
-  int reference;           /* 1: the (N, P) table */
-  int ref_model;           /* SONINE_REFERENCE_PAPER / _FULL */
+  int show_table;          /* --table: print the (N, P) grid of ε0 - 1 */
+  int ref_model;           /* --reference: SONINE_REFERENCE_FULL (default) / _PAPER */
   size_t P;                /* --ref-order (0: N + 1, capped) */
-  int grains;              /* --grains-in-collisions */
+  int grains;              /* --grains: SONINE_GRAINS_SONINE (default) / _MAXWELLIAN */
 } converge_opts;
 
 /* One parameter point and everything computed for it. */
 typedef struct {
   sonine_params p;
-  sonine_state s;
+  sonine_state s;           /* the paper's state (the closed forms rest on it) */
+  sonine_state rs;          /* the state of the reference at P (what the orders rest on) */
   sonine_closed_form cf;
   int status;               /* SONINE_SUCCESS or the failure of the point */
   char why[1024];           /* message of the failure */
@@ -74,66 +75,75 @@ static void usage(FILE *out) {
           "  The overrides (--gamma-star, --gamma0-star, --tau0, --c0, --c) enter the state,\n"
           "  hence the closed forms, the engine and the reference table alike.\n\n"
           "Sonine engine:\n"
-          "  --order N          largest Sonine order, 1 <= N <= %d (default %d).  Orders the\n"
+          "  --order N          largest Sonine order of D and λ, 1 <= N <= %d (default %d).  Orders the\n"
           "                     engine refuses (ill-conditioned or failing its quadrature\n"
           "                     self-check) are reported on stderr and in JSON notes, never\n"
           "                     printed as numbers, and give exit status 1\n"
           "  --estimator E      exact (default: exact Gauss rules), mc (collision integrals with\n"
-          "                     the collision direction sampled by pseudo-random numbers) or\n"
-          "                     sobol (randomly shifted Sobol points); mc and sobol give every\n"
-          "                     value a standard error from independent replicas\n"
-          "  --samples K        mc/sobol: direction samples per replica half, 2 <= K <= %d\n"
-          "                     (default %d; a replica holds 2K samples)\n"
+          "                     the collision direction and the pair's centre of mass sampled by\n"
+          "                     pseudo-random numbers) or sobol (randomly shifted Sobol points);\n"
+          "                     mc and sobol give every value a standard error from independent\n"
+          "                     replicas, and cost in proportion to samples x replicas.  The best\n"
+          "                     estimate of ε0 - 1 below always uses the exact rules\n"
+          "  --samples K        mc/sobol: samples per replica, 2 <= K <= %d (default %d)\n"
           "  --replicas R       mc/sobol: independent replicas, 2 <= R <= %d (default %d); the\n"
           "                     error is the spread of the R replica solutions over √R\n"
           "  --seed S           mc/sobol: base seed, 0 <= S <= %lu (default 1)\n\n"
-          "Reference-state table:\n"
-          "  --reference M      paper (linearised moment equations, as the paper) or full (every\n"
-          "                     term): solve the reference state to Sonine order P = 2..P_max and\n"
-          "                     give the (N, P) table of D*, λ*, ε, ε0 with a best estimate of\n"
-          "                     ε0 - 1 and its error from the tail of the table.  Exact\n"
-          "                     estimator only.  Default: no table (engine on the paper's state)\n"
-          "  --ref-order P      largest reference order, 2 <= P <= %d (default N + 1, at most\n"
-          "                     %d; P >= N + 1 makes the table complete at N); implies\n"
-          "                     --reference paper if --reference is not given\n"
-          "  --grains-in-collisions\n"
-          "                     put the grains' Sonine coefficients a_2..a_P inside the collision\n"
-          "                     integrals too (default: Maxwellian grains there, as the paper)\n\n",
+          "Model (the full model is the default; each option names one of the paper's\n"
+          "approximations):\n"
+          "  --reference M      full (default: the reference distributions of grains and\n"
+          "                     intruders solved to Sonine order P with every nonlinear term) or\n"
+          "                     paper (the moment equations linearised in the coefficients, as\n"
+          "                     the paper; at P = 2 it is the paper's state)\n"
+          "  --ref-order P      Sonine order of the reference state, 2 <= P <= %d (default\n"
+          "                     N + 1, at most %d: order N needs b_p up to p = N + 1)\n"
+          "  --grains G         sonine (default: the grains' Sonine series a_2..a_P inside the\n"
+          "                     collision integrals too) or maxwellian (Maxwellian grains there,\n"
+          "                     as the paper)\n"
+          "  --table            print the (N, P) table of ε0 - 1 (P = 2..P) instead of the\n"
+          "                     order table (text), add it as \"table\" (JSON) or as rows with\n"
+          "                     P < P_max (CSV)\n"
+          "  Every point solves the (N, P) table of the model: the best estimate of ε0 - 1 is\n"
+          "  its corner (N, P), the error its tail (truncation in N and P only), and beside it\n"
+          "  the shift that switching --reference or --grains would cause.\n\n",
           SONINE_ENGINE_N_TESTED, CONVERGE_ORDER_DEFAULT, TOOL_ORDERS_SAMPLES_MAX,
           CONVERGE_SAMPLES_DEFAULT, TOOL_ORDERS_REPLICAS_MAX, CONVERGE_REPLICAS_DEFAULT,
           TOOL_ORDERS_SEED_MAX, SONINE_REFERENCE_PMAX, SONINE_REFERENCE_PMAX);
   fputs("Output:\n"
         "  --format F         text (default), csv or json:\n"
-        "                     text, one point: a header block with the state and the closed\n"
-        "                       forms, then one row per order N with D*, λ*, ε, ε0 - 1 and the\n"
-        "                       change Δ of each from order N - 1 (with --reference: the table\n"
-        "                       of ε0 - 1, rows N, columns P, then the best estimate, the\n"
-        "                       reference verdict and its last changes);\n"
+        "                     text, one point: a header block with the model, its state, the\n"
+        "                       paper's state and closed forms, then one row per order N with\n"
+        "                       D*, λ*, ε, ε0 - 1 and the change Δ of each from order N - 1\n"
+        "                       (with --table: the table of ε0 - 1, rows N, columns P), then the\n"
+        "                       best estimate with its error, the shifts, the reference verdict;\n"
         "                     text, a sweep: one row per point with the state, the order-N\n"
-        "                       values and their change from order N - 1 (and the best ε0 - 1);\n"
-        "                     csv: one row per (point, N), and with --reference also one per\n"
-        "                       (point, N, P); params, state and closed_form repeated on each;\n"
+        "                       values and their change from order N - 1, the best ε0 - 1, its\n"
+        "                       error and the two shifts;\n"
+        "                     csv: one row per (point, N), and with --table also one per\n"
+        "                       (point, N, P < P_max); params, state and closed_form repeated;\n"
         "                     json: a list, one object per point with keys params{d, phi,\n"
         "                       Tb_star, alpha, alpha0, mass_ratio, size_ratio}, state{T_star,\n"
         "                       c, T0_over_T, c0, gamma_star, gamma0_star, chi, chi0, R, R0},\n"
-        "                       closed_form{nu1, nu2, nu3, nu4, D1, D2, lambda1, lambda2,\n"
+        "                       paper_state{T_star, c, T0_over_T, c0, gamma_star,\n"
+        "                       gamma0_star}, closed_form{nu1, nu2, nu3, nu4, D1, D2, lambda1, lambda2,\n"
         "                       eps_2, eps0_2}, orders[{N, D_star, lambda_star, eps, eps0}]\n"
         "                       (mc/sobol: also D_star_stderr, lambda_star_stderr, eps_stderr,\n"
         "                       eps0_stderr), engine{estimator, N, n_valid, cond[], check[]},\n"
-        "                       notes[] when orders were refused; with --reference also\n"
-        "                       reference{model, order, grains_in_collisions, a[], b[], T_star,\n"
-        "                       T0_over_T, verdict, ...}, table[{N, P, D_star, lambda_star, eps,\n"
-        "                       eps0}], eps0_best{value, error} (value: ε0); a failed point has\n"
-        "                       params and error{status, message} instead\n"
+        "                       notes[] when orders were refused, reference{model, order,\n"
+        "                       grains, a[], b[], T_star, T0_over_T, converging, verdict, ...},\n"
+        "                       eps0_best{value, error, shift_reference, shift_grains} (value:\n"
+        "                       ε0), with --table also table[{N, P, D_star, lambda_star, eps,\n"
+        "                       eps0}]; \"state\" is the model's (c = a_2, c0 = b_2), \"closed_form\"\n"
+        "                       the paper's on paper_state; a failed point has params and\n"
+        "                       error{status, message} instead\n"
         "  --help             this help\n"
         "  --version          version of the tool and of the library\n\n"
         "Units: T* = T/(m σ² γ_St²); D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 as in (4.26).\n"
         "A progress line is shown on stderr during long sweeps when stderr is a terminal.\n\n"
-        "Exit status: 0 success; 1 a point failed numerically or the engine refused some of\n"
-        "the requested orders (reported on stderr and, in JSON, as an error object or notes;\n"
-        "the other points are still computed); 2 bad option or value (nothing is computed).\n"
-        "A reference series that does not converge is a verdict, not a failure: it is\n"
-        "reported on stderr and in the output, with exit status 0.\n",
+        "Exit status: 0 success; 1 a point failed numerically, the engine refused some of\n"
+        "the requested orders, or the reference series does not converge (reported on\n"
+        "stderr and, in JSON, as an error object or notes; the other points are still\n"
+        "computed); 2 bad option or value (nothing is computed).\n",
         out);
 }
 
@@ -163,6 +173,12 @@ static const struct {
   {"state.R0", "R0", "R0", TOOL_PHYS_R0},
 };
 
+/* The paper's state (2.15)-(3.15), on which the closed forms rest. */
+static const char *const PAPER_STATE_KEYS[] = {
+  "paper_state.T_star", "paper_state.c", "paper_state.T0_over_T", "paper_state.c0",
+  "paper_state.gamma_star", "paper_state.gamma0_star",
+};
+
 static const char *const CLOSED_FORM_KEYS[] = {
   "closed_form.nu1", "closed_form.nu2", "closed_form.nu3", "closed_form.nu4",
   "closed_form.D1", "closed_form.D2", "closed_form.lambda1", "closed_form.lambda2",
@@ -187,6 +203,8 @@ static int declare_point_columns(const tool_phys *ph, int state_labels, tool_tab
         state_labels && (opt < 0 || tool_phys_varies(ph, opt)) ? STATE_COLUMNS[i].label : NULL;
     if (tool_table_column(t, STATE_COLUMNS[i].key, label) != 0) return -1;
   }
+  for (size_t i = 0; i < COUNT(PAPER_STATE_KEYS); i++)
+    if (tool_table_column(t, PAPER_STATE_KEYS[i], NULL) != 0) return -1;
   for (size_t i = 0; i < COUNT(CLOSED_FORM_KEYS); i++)
     if (tool_table_column(t, CLOSED_FORM_KEYS[i], NULL) != 0) return -1;
   return 0;
@@ -200,12 +218,16 @@ static int record_point_fields(tool_table *t, const converge_point *pt) {
     return bad ? -1 : 0;
   }
   double state[COUNT(STATE_COLUMNS)];
-  state_values(&pt->s, state);
+  state_values(&pt->rs, state);
   const sonine_closed_form *cf = &pt->cf;
   const double closed[] = {cf->nu1, cf->nu2, cf->nu3, cf->nu4, cf->D1,
                            cf->D2, cf->lambda1, cf->lambda2, cf->eps_2, cf->eps0_2};
   for (size_t i = 0; i < COUNT(STATE_COLUMNS); i++)
     bad |= tool_table_set_num(t, STATE_COLUMNS[i].key, state[i]) != 0;
+  const sonine_state *ps = &pt->s;
+  const double paper[] = {ps->T_star, ps->c, ps->tau0, ps->c0, ps->gamma_star, ps->gamma0_star};
+  for (size_t i = 0; i < COUNT(PAPER_STATE_KEYS); i++)
+    bad |= tool_table_set_num(t, PAPER_STATE_KEYS[i], paper[i]) != 0;
   for (size_t i = 0; i < COUNT(CLOSED_FORM_KEYS); i++)
     bad |= tool_table_set_num(t, CLOSED_FORM_KEYS[i], closed[i]) != 0;
   return bad ? -1 : 0;
@@ -217,6 +239,10 @@ static const char *estimator_name(int est) {
 
 static const char *model_name(int model) {
   return model == SONINE_REFERENCE_FULL ? "full" : "paper";
+}
+
+static const char *grains_name(int grains) {
+  return grains == SONINE_GRAINS_SONINE ? "sonine" : "maxwellian";
 }
 
 /* Text of a value with its standard error ("0.2967 ± 3.1e-06"), or the plain value. */
@@ -246,22 +272,18 @@ static void keep_message(char *dst, size_t len, int status) {
   snprintf(dst, len, "%s", why);
 }
 
-/* Solve one point: state, closed forms, engine orders, and (reference mode) the table. */
+/* Solve one point: the paper's state and closed forms, the (N, P) table of the model, and the
+ * orders at P from the table (exact) or the Monte Carlo estimator on its reference. */
 static void compute_point(const converge_opts *co, tool_engines *te, converge_point *pt) {
   sonine_clear_error();
   pt->status = sonine_state_solve(&pt->p, &pt->s);
   if (pt->status == SONINE_SUCCESS) pt->status = sonine_closed_form_eval(&pt->p, &pt->s, &pt->cf);
   if (pt->status == SONINE_SUCCESS) pt->status = check_finite_point(pt);
   if (pt->status == SONINE_SUCCESS) {
-    sonine_clear_error();
-    int st = tool_engines_solve(te, &pt->p, &pt->s, pt->o);
-    pt->orders_status = st;
-    pt->orders_msg[0] = '\0';
-    if (st == SONINE_ELOSS) keep_message(pt->orders_msg, sizeof pt->orders_msg, st);
-    else if (st != SONINE_SUCCESS) pt->status = st;
-  }
-  if (pt->status == SONINE_SUCCESS && co->reference) {
-    sonine_table_options to = {co->ref_model, co->grains};
+    sonine_table_options to;
+    sonine_table_options_default(&to);
+    to.reference_model = co->ref_model;
+    to.grains = co->grains;
     sonine_clear_error();
     int st = sonine_table_compute(&pt->p, &to, pt->tab);
     pt->table_status = st;
@@ -270,6 +292,16 @@ static void compute_point(const converge_opts *co, tool_engines *te, converge_po
       keep_message(pt->table_msg, sizeof pt->table_msg, st);
     else if (st != SONINE_SUCCESS)
       pt->status = st;
+  }
+  if (pt->status == SONINE_SUCCESS)
+    pt->status = sonine_reference_state(&pt->tab->reference->order[pt->tab->P_max], &pt->s, &pt->rs);
+  if (pt->status == SONINE_SUCCESS) {
+    sonine_clear_error();
+    int st = tool_engines_solve(te, &pt->p, &pt->s, pt->tab, pt->o);
+    pt->orders_status = st;
+    pt->orders_msg[0] = '\0';
+    if (st == SONINE_ELOSS) keep_message(pt->orders_msg, sizeof pt->orders_msg, st);
+    else if (st != SONINE_SUCCESS) pt->status = st;
   }
   if (pt->status != SONINE_SUCCESS) keep_message(pt->why, sizeof pt->why, pt->status);
 }
@@ -329,8 +361,8 @@ static void json_reference(tool_buf *b, const converge_opts *co, const sonine_ta
   const sonine_reference *r = &rs->order[tab->P_max];
   char verdict[512];
   reference_verdict(tab, verdict, sizeof verdict);
-  tool_buf_printf(b, "{\"model\": \"%s\", \"order\": %zu, \"grains_in_collisions\": %s, \"a\": ",
-                  model_name(co->ref_model), tab->P_max, co->grains ? "true" : "false");
+  tool_buf_printf(b, "{\"model\": \"%s\", \"order\": %zu, \"grains\": \"%s\", \"a\": ",
+                  model_name(co->ref_model), tab->P_max, grains_name(co->grains));
   tool_buf_json_list(b, r->a, r->P + 1);
   tool_buf_printf(b, ", \"b\": ");
   tool_buf_json_list(b, r->b, r->P + 1);
@@ -370,6 +402,20 @@ static void json_table(tool_buf *b, const sonine_table *tab) {
   tool_buf_printf(b, "]");
 }
 
+/* The best estimate and the shifts of the named approximations (null where not available). */
+static int record_best(tool_table *t, const sonine_table *tab) {
+  int bad = 0;
+  if (isfinite(tab->eps0_minus_1)) {
+    bad |= tool_table_set_num(t, "eps0_best.value", 1.0 + tab->eps0_minus_1) != 0;
+    bad |= tool_table_set_num(t, "eps0_best.error", tab->eps0_error) != 0;
+  }
+  if (isfinite(tab->shift_reference))
+    bad |= tool_table_set_num(t, "eps0_best.shift_reference", tab->shift_reference) != 0;
+  if (isfinite(tab->shift_grains))
+    bad |= tool_table_set_num(t, "eps0_best.shift_grains", tab->shift_grains) != 0;
+  return bad ? -1 : 0;
+}
+
 static int record_json(tool_table *t, const converge_opts *co, const converge_point *pt,
                        tool_buf *b) {
   if (record_point_fields(t, pt) != 0) return -1;
@@ -381,18 +427,15 @@ static int record_json(tool_table *t, const converge_opts *co, const converge_po
   tool_buf_clear(b);
   json_engine(b, co, pt->o);
   bad |= !tool_buf_text(b) || tool_table_set_raw(t, "engine", tool_buf_text(b)) != 0;
-  if (co->reference) {
-    tool_buf_clear(b);
-    json_reference(b, co, pt->tab);
-    bad |= !tool_buf_text(b) || tool_table_set_raw(t, "reference", tool_buf_text(b)) != 0;
+  tool_buf_clear(b);
+  json_reference(b, co, pt->tab);
+  bad |= !tool_buf_text(b) || tool_table_set_raw(t, "reference", tool_buf_text(b)) != 0;
+  if (co->show_table) {
     tool_buf_clear(b);
     json_table(b, pt->tab);
     bad |= !tool_buf_text(b) || tool_table_set_raw(t, "table", tool_buf_text(b)) != 0;
-    if (isfinite(pt->tab->eps0_minus_1)) {
-      bad |= tool_table_set_num(t, "eps0_best.value", 1.0 + pt->tab->eps0_minus_1) != 0;
-      bad |= tool_table_set_num(t, "eps0_best.error", pt->tab->eps0_error) != 0;
-    }
   }
+  bad |= record_best(t, pt->tab) != 0;
   if (pt->orders_msg[0] || pt->table_msg[0]) {
     tool_buf_clear(b);
     tool_buf_printf(b, "[");
@@ -408,8 +451,9 @@ static int record_json(tool_table *t, const converge_opts *co, const converge_po
 static int declare_json(const tool_phys *ph, tool_table *t) {
   if (declare_point_columns(ph, 0, t) != 0) return -1;
   static const char *const keys[] = {"orders", "engine", "reference", "table",
-                                     "eps0_best.value", "eps0_best.error", "notes",
-                                     "error.status", "error.message"};
+                                     "eps0_best.value", "eps0_best.error",
+                                     "eps0_best.shift_reference", "eps0_best.shift_grains",
+                                     "notes", "error.status", "error.message"};
   for (size_t i = 0; i < COUNT(keys); i++)
     if (tool_table_column(t, keys[i], NULL) != 0) return -1;
   return 0;
@@ -421,7 +465,7 @@ static int declare_json(const tool_phys *ph, tool_table *t) {
 static int declare_csv(const converge_opts *co, const tool_phys *ph, tool_table *t) {
   if (declare_point_columns(ph, 0, t) != 0) return -1;
   int bad = tool_table_column(t, "N", NULL) != 0;
-  if (co->reference) bad |= tool_table_column(t, "P", NULL) != 0;
+  bad |= tool_table_column(t, "P", NULL) != 0;
   for (int q = 0; q < TOOL_Q_COUNT; q++) bad |= tool_table_column(t, QNAME[q], NULL) != 0;
   if (co->est.estimator != TOOL_EST_EXACT)
     for (int q = 0; q < TOOL_Q_COUNT; q++) {
@@ -430,9 +474,10 @@ static int declare_csv(const converge_opts *co, const tool_phys *ph, tool_table 
       bad |= tool_table_column(t, key, NULL) != 0;
     }
   bad |= tool_table_column(t, "cond", NULL) != 0 || tool_table_column(t, "check", NULL) != 0;
-  if (co->reference)
-    bad |= tool_table_column(t, "eps0_best.value", NULL) != 0 ||
-           tool_table_column(t, "eps0_best.error", NULL) != 0;
+  bad |= tool_table_column(t, "eps0_best.value", NULL) != 0 ||
+         tool_table_column(t, "eps0_best.error", NULL) != 0 ||
+         tool_table_column(t, "eps0_best.shift_reference", NULL) != 0 ||
+         tool_table_column(t, "eps0_best.shift_grains", NULL) != 0;
   bad |= tool_table_column(t, "note", NULL) != 0 || tool_table_column(t, "error.status", NULL) != 0 ||
          tool_table_column(t, "error.message", NULL) != 0;
   return bad ? -1 : 0;
@@ -446,6 +491,7 @@ static int record_csv(tool_table *t, const converge_opts *co, const converge_poi
   for (size_t n = 1; n <= co->N; n++) {
     bad |= tool_table_row(t) != 0 || record_point_fields(t, pt) != 0;
     bad |= tool_table_set_int(t, "N", (long)n) != 0;
+    bad |= tool_table_set_int(t, "P", (long)pt->tab->P_max) != 0 || record_best(t, pt->tab) != 0;
     if (n > o->n_valid) {
       bad |= tool_table_set_str(t, "note", pt->orders_msg) != 0;
       continue;
@@ -461,16 +507,13 @@ static int record_csv(tool_table *t, const converge_opts *co, const converge_poi
     bad |= tool_table_set_num(t, "cond", o->cond[n - 1]) != 0;
     bad |= tool_table_set_num(t, "check", o->check[n - 1]) != 0;
   }
-  if (!co->reference) return bad ? -1 : 0;
+  if (!co->show_table) return bad ? -1 : 0;
   const sonine_table *tab = pt->tab;
   for (size_t P = 2; P <= tab->P_max; P++)
     for (size_t n = 1; n <= tab->N_max; n++) {
       bad |= tool_table_row(t) != 0 || record_point_fields(t, pt) != 0;
       bad |= tool_table_set_int(t, "N", (long)n) != 0 || tool_table_set_int(t, "P", (long)P) != 0;
-      if (isfinite(tab->eps0_minus_1)) {
-        bad |= tool_table_set_num(t, "eps0_best.value", 1.0 + tab->eps0_minus_1) != 0;
-        bad |= tool_table_set_num(t, "eps0_best.error", tab->eps0_error) != 0;
-      }
+      bad |= record_best(t, tab) != 0;
       if (n > tab->n_valid[P - 2]) {
         bad |= tool_table_set_str(t, "note", pt->table_msg[0] ? pt->table_msg : "order refused") != 0;
         continue;
@@ -500,11 +543,15 @@ static int declare_sweep_text(const converge_opts *co, const tool_phys *ph, tool
     bad |= tool_table_text_column(t, key, co->N > 1 ? label : NULL) != 0 ||
            tool_table_digits(t, key, 3) != 0;
   }
-  if (co->reference) {
-    bad |= tool_table_text_column(t, "text.best", "ε0-1 (best)") != 0 ||
+  {
+    bad |= tool_table_text_column(t, "text.best", "ε0-1(best)") != 0 ||
            tool_table_digits(t, "text.best", 8) != 0;
     bad |= tool_table_text_column(t, "text.best_err", "±") != 0 ||
            tool_table_digits(t, "text.best_err", 2) != 0;
+    bad |= tool_table_text_column(t, "text.shift_ref", "shift-ref") != 0 ||
+           tool_table_digits(t, "text.shift_ref", 2) != 0;
+    bad |= tool_table_text_column(t, "text.shift_grains", "shift-grains") != 0 ||
+           tool_table_digits(t, "text.shift_grains", 2) != 0;
     bad |= tool_table_text_column(t, "text.ref", "reference") != 0;
   }
   bad |= tool_table_text_column(t, "text.note", "note") != 0;
@@ -514,9 +561,14 @@ static int declare_sweep_text(const converge_opts *co, const tool_phys *ph, tool
                             "ε = D/(T_b λ), ε0 = D/(T0 λ); [%zu]: Sonine order %zu%s%s",
                          co->N, co->N, co->N > 1 ? "; Δ: change from order N - 1" : "",
                          co->est.estimator != TOOL_EST_EXACT ? "; ±: standard error" : "") != 0;
-  if (co->reference)
-    bad |= tool_table_note(t, "best ε0-1: corner of the (N, P) table, %s reference to P = %zu",
-                           model_name(co->ref_model), co->P) != 0;
+  bad |= tool_table_note(t, "model: %s reference state to P = %zu, %s grains in the collisions; "
+                            "[%zu]: at P = %zu", model_name(co->ref_model), co->P,
+                         co->grains ? "Sonine-corrected" : "Maxwellian", co->N, co->P) != 0;
+  bad |= tool_table_note(t, "best ε0-1 ± error: corner of the (N, P) table, error from its tail "
+                            "(truncation in N and P); shift-ref: change of ε0 with the %s "
+                            "reference; shift-grains: with %s grains",
+                         co->ref_model == SONINE_REFERENCE_FULL ? "paper's" : "full",
+                         co->grains ? "Maxwellian" : "Sonine-corrected") != 0;
   return bad ? -1 : 0;
 }
 
@@ -546,12 +598,16 @@ static int record_sweep_text(tool_table *t, const converge_opts *co, const conve
     snprintf(buf, sizeof buf, "orders > %zu refused", o->n_valid);
     bad |= tool_table_set_str(t, "text.note", buf) != 0;
   }
-  if (co->reference) {
+  {
     const sonine_table *tab = pt->tab;
     if (isfinite(tab->eps0_minus_1)) {
       bad |= tool_table_set_num(t, "text.best", tab->eps0_minus_1) != 0;
       bad |= tool_table_set_num(t, "text.best_err", tab->eps0_error) != 0;
     }
+    if (isfinite(tab->shift_reference))
+      bad |= tool_table_set_num(t, "text.shift_ref", tab->shift_reference) != 0;
+    if (isfinite(tab->shift_grains))
+      bad |= tool_table_set_num(t, "text.shift_grains", tab->shift_grains) != 0;
     bad |= tool_table_set_str(t, "text.ref", tab->reference_status == SONINE_SUCCESS
                                                  ? "converging" : "ENOCONV") != 0;
     if (pt->table_status == SONINE_ELOSS)
@@ -564,22 +620,30 @@ static int record_sweep_text(tool_table *t, const converge_opts *co, const conve
 /* Text, one point: header block, then the order table or the (N, P) table */
 
 static int header_notes(tool_table *t, const converge_opts *co, const converge_point *pt) {
-  const sonine_state *s = &pt->s;
+  const sonine_state *s = &pt->rs, *ps = &pt->s;
   const sonine_closed_form *cf = &pt->cf;
   int bad = 0;
-  bad |= tool_table_note(t, "state: T* = %.10g, c = %.6g, T0/T = %.10g, c0 = %.6g", s->T_star,
-                         s->c, s->tau0, s->c0) != 0;
+  bad |= tool_table_note(t, "model: %s reference state to P = %zu, %s grains in the collision "
+                            "integrals (options --reference, --ref-order, --grains)",
+                         model_name(co->ref_model), co->P,
+                         co->grains ? "Sonine-corrected" : "Maxwellian") != 0;
+  bad |= tool_table_note(t, "state: T* = %.10g, c = %.6g, T0/T = %.10g, c0 = %.6g (c = a_2, "
+                            "c0 = b_2 at P = %zu)", s->T_star, s->c, s->tau0, s->c0, co->P) != 0;
   bad |= tool_table_note(t, "       γ* = %.6g, γ0* = %.6g, χ = %.6g, χ0 = %.6g, R = %.6g, R0 = %.6g",
                          s->gamma_star, s->gamma0_star, s->closures.chi, s->closures.chi0,
                          s->closures.R, s->closures.R0) != 0;
-  bad |= tool_table_note(t, "closed forms: D*[2] = %.10g, λ*[2] = %.10g, ε[2] = %.10g, "
-                            "ε0[2]-1 = %.6g", cf->D2, cf->lambda2, cf->eps_2, cf->eps0_2 - 1.0) != 0;
+  bad |= tool_table_note(t, "paper's state (2.15)-(3.15): T* = %.10g, c = %.6g, T0/T = %.10g, "
+                            "c0 = %.6g", ps->T_star, ps->c, ps->tau0, ps->c0) != 0;
+  bad |= tool_table_note(t, "paper's closed forms on it: D*[2] = %.10g, λ*[2] = %.10g, "
+                            "ε[2] = %.10g, ε0[2]-1 = %.6g (4.27)-(4.31)", cf->D2, cf->lambda2,
+                         cf->eps_2, cf->eps0_2 - 1.0) != 0;
   const tool_orders *o = pt->o;
   if (co->est.estimator == TOOL_EST_EXACT)
     bad |= tool_table_note(t, "engine: exact quadrature, orders 1..%zu", co->N) != 0;
   else
-    bad |= tool_table_note(t, "engine: %s estimator, %zu replicas of 2 x %zu collision "
-                              "directions, seed %lu; ±: standard error",
+    bad |= tool_table_note(t, "engine: %s estimator, %zu replicas of %zu samples of the "
+                              "collision direction and centre of mass, seed %lu; ±: standard "
+                              "error",
                            estimator_name(co->est.estimator), co->est.replicas, co->est.samples,
                            co->est.seed) != 0;
   if (o->n_valid >= 1)
@@ -591,6 +655,45 @@ static int header_notes(tool_table *t, const converge_opts *co, const converge_p
   bad |= tool_table_note(t, "D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 (4.26); ε = D/(T_b λ), "
                             "ε0 = D/(T0 λ); Δ: change from order N - 1") != 0;
   return bad ? -1 : 0;
+}
+
+/* The best estimate, the shifts of the named approximations and the reference verdict. */
+static int write_best(const converge_opts *co, const converge_point *pt, FILE *out) {
+  const sonine_table *tab = pt->tab;
+  const sonine_reference_series *rs = tab->reference;
+  const sonine_reference *r = &rs->order[tab->P_max];
+  char verdict[512];
+  reference_verdict(tab, verdict, sizeof verdict);
+  const size_t nv = tab->n_valid[tab->P_max - 2];
+  if (isfinite(tab->eps0_minus_1)) {
+    fprintf(out, "best estimate: ε0 - 1 = %.10g ± %.2g (corner N = %zu, P = %zu; the error is the "
+                 "truncation in N and P: tail changes along N %.2g, along P %.2g)%s\n",
+            tab->eps0_minus_1, tab->eps0_error, nv, tab->P_max, tab->eps0_change_N,
+            tab->eps0_change_P,
+            tab->reference_status == SONINE_SUCCESS
+                ? "" : "; unreliable: the reference series does not converge");
+    fprintf(out, "shift of ε0 by a modelling choice (not covered by the error): --reference %s: ",
+            co->ref_model == SONINE_REFERENCE_FULL ? "paper" : "full");
+    if (isfinite(tab->shift_reference)) fprintf(out, "%+.3g", tab->shift_reference);
+    else fputs("not available", out);
+    fprintf(out, "; --grains %s: ", co->grains ? "maxwellian" : "sonine");
+    if (isfinite(tab->shift_grains)) fprintf(out, "%+.3g\n", tab->shift_grains);
+    else fputs("not available\n", out);
+  } else {
+    fputs("best estimate: none (no valid engine order at P_max)\n", out);
+  }
+  if (!tab->consistent)
+    fprintf(out, "warning: P = %zu < N + 1 = %zu: the reference is incomplete at the largest N "
+                 "(order N needs b_p up to p = N + 1); the error bar does not cover that\n",
+            tab->P_max, tab->N_max + 1);
+  fprintf(out, "reference (%s, P = 2..%zu): %s\n", model_name(co->ref_model), tab->P_max, verdict);
+  fprintf(out, "  at P = %zu: T* = %.12g, T0/T = %.12g; change from P = %zu: |ΔT*|/T* = %.2g, "
+               "|Δ(T0/T)| = %.2g\n",
+          tab->P_max, r->T_star, r->tau0, tab->P_max - 1, rs->dT_rel, rs->dtau0);
+  fprintf(out, "  last coefficients: |a_%zu| = %.2g, |b_%zu| = %.2g\n", tab->P_max, rs->a_last,
+          tab->P_max, rs->b_last);
+  if (pt->table_status == SONINE_ELOSS) fprintf(out, "REFUSED: %s\n", pt->table_msg);
+  return ferror(out) ? -1 : 0;
 }
 
 static int write_single_orders(const tool_phys *ph, const converge_opts *co,
@@ -608,6 +711,7 @@ static int write_single_orders(const tool_phys *ph, const converge_opts *co,
     bad |= tool_table_column(t, key, dsym[q]) != 0 || tool_table_digits(t, key, 3) != 0;
   }
   const tool_orders *o = pt->o;
+  bad = bad || tool_table_note(t, "orders N = 1..%zu at P = %zu:", co->N, co->P) != 0;
   for (size_t n = 1; n <= o->n_valid && !bad; n++) {
     bad |= tool_table_row(t) != 0 || tool_table_set_int(t, "N", (long)n) != 0;
     for (int q = 0; q < TOOL_Q_COUNT; q++) {
@@ -626,7 +730,8 @@ static int write_single_orders(const tool_phys *ph, const converge_opts *co,
   }
   int st = bad ? -1 : tool_table_write(t, out);
   tool_table_free(t);
-  return st;
+  if (st) return st;
+  return write_best(co, pt, out);
 }
 
 static int write_single_reference(const tool_phys *ph, const converge_opts *co,
@@ -637,7 +742,8 @@ static int write_single_reference(const tool_phys *ph, const converge_opts *co,
   bad = bad || tool_table_note(t, "ε0 - 1 on the (N, P) grid: rows N (engine order), columns P "
                                   "(%s reference state to order P%s)",
                                model_name(co->ref_model),
-                               co->grains ? ", grains' a_p inside the collisions" : "") != 0;
+                               co->grains ? ", grains' a_p inside the collisions"
+                                          : ", Maxwellian grains in the collisions") != 0;
   bad = bad || tool_table_column(t, "N", "N") != 0;
   char key[32], label[32];
   for (size_t P = 2; P <= tab->P_max && !bad; P++) {
@@ -656,32 +762,7 @@ static int write_single_reference(const tool_phys *ph, const converge_opts *co,
   int st = bad ? -1 : tool_table_write(t, out);
   tool_table_free(t);
   if (st) return st;
-  const sonine_reference_series *rs = tab->reference;
-  const sonine_reference *r = &rs->order[tab->P_max];
-  char verdict[512];
-  reference_verdict(tab, verdict, sizeof verdict);
-  const size_t nv = tab->n_valid[tab->P_max - 2];
-  if (isfinite(tab->eps0_minus_1))
-    fprintf(out, "best estimate: ε0 - 1 = %.10g ± %.2g (corner N = %zu, P = %zu; tail changes "
-                 "along N %.2g, along P %.2g)%s\n",
-            tab->eps0_minus_1, tab->eps0_error, nv, tab->P_max, tab->eps0_change_N,
-            tab->eps0_change_P,
-            tab->reference_status == SONINE_SUCCESS
-                ? "" : "; unreliable: the reference series does not converge");
-  else
-    fputs("best estimate: none (no valid engine order at P_max)\n", out);
-  if (!tab->consistent)
-    fprintf(out, "warning: P = %zu < N + 1 = %zu: the reference is incomplete at the largest N "
-                 "(order N needs b_p up to p = N + 1); the error bar does not cover that\n",
-            tab->P_max, tab->N_max + 1);
-  fprintf(out, "reference (%s, P = 2..%zu): %s\n", model_name(co->ref_model), tab->P_max, verdict);
-  fprintf(out, "  at P = %zu: T* = %.12g, T0/T = %.12g; change from P = %zu: |ΔT*|/T* = %.2g, "
-               "|Δ(T0/T)| = %.2g\n",
-          tab->P_max, r->T_star, r->tau0, tab->P_max - 1, rs->dT_rel, rs->dtau0);
-  fprintf(out, "  last coefficients: |a_%zu| = %.2g, |b_%zu| = %.2g\n", tab->P_max, rs->a_last,
-          tab->P_max, rs->b_last);
-  if (pt->table_status == SONINE_ELOSS) fprintf(out, "REFUSED: %s\n", pt->table_msg);
-  return ferror(out) ? -1 : 0;
+  return write_best(co, pt, out);
 }
 
 static int write_single_failure(const tool_phys *ph, const converge_point *pt, FILE *out) {
@@ -710,7 +791,7 @@ static int parse_size(const char *arg, const char *name, long lo, long hi, size_
 }
 
 static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co) {
-  struct option opts[TOOL_PHYS_COUNT + 12];
+  struct option opts[TOOL_PHYS_COUNT + 14];
   int nopt = tool_phys_long_options(opts, OPT_PHYS0);
   opts[nopt++] = (struct option){"order", required_argument, NULL, OPT_ORDER};
   opts[nopt++] = (struct option){"format", required_argument, NULL, OPT_FORMAT};
@@ -720,7 +801,9 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
   opts[nopt++] = (struct option){"seed", required_argument, NULL, OPT_SEED};
   opts[nopt++] = (struct option){"reference", required_argument, NULL, OPT_REFERENCE};
   opts[nopt++] = (struct option){"ref-order", required_argument, NULL, OPT_REF_ORDER};
-  opts[nopt++] = (struct option){"grains-in-collisions", no_argument, NULL, OPT_GRAINS};
+  opts[nopt++] = (struct option){"grains", required_argument, NULL, OPT_GRAINS};
+  opts[nopt++] = (struct option){"grains-in-collisions", no_argument, NULL, OPT_GRAINS_OLD};
+  opts[nopt++] = (struct option){"table", no_argument, NULL, OPT_TABLE};
   opts[nopt++] = (struct option){"help", no_argument, NULL, 'h'};
   opts[nopt++] = (struct option){"version", no_argument, NULL, 'V'};
   opts[nopt] = (struct option){NULL, 0, NULL, 0};
@@ -783,15 +866,26 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
                  optarg);
         return usage_error(msg);
       }
-      co->reference = 1;
       break;
     case OPT_REF_ORDER:
       if (parse_size(optarg, "ref-order", 2, SONINE_REFERENCE_PMAX, &co->P, msg, sizeof msg))
         return usage_error(msg);
-      co->reference = 1;
       break;
     case OPT_GRAINS:
-      co->grains = 1;
+      if (strcmp(optarg, "sonine") == 0) co->grains = SONINE_GRAINS_SONINE;
+      else if (strcmp(optarg, "maxwellian") == 0) co->grains = SONINE_GRAINS_MAXWELLIAN;
+      else {
+        snprintf(msg, sizeof msg, "--grains: '%s' is not a choice of grains in the collision "
+                 "integrals (valid: sonine, maxwellian)", optarg);
+        return usage_error(msg);
+      }
+      break;
+    case OPT_GRAINS_OLD:
+      return usage_error("--grains-in-collisions: the grains' Sonine series in the collision "
+                         "integrals is now the default (--grains sonine; the paper's choice is "
+                         "--grains maxwellian)");
+    case OPT_TABLE:
+      co->show_table = 1;
       break;
     case 'h':
       usage(stdout);
@@ -817,14 +911,7 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
              co->mc_option);
     return usage_error(msg);
   }
-  if (co->reference && co->est.estimator != TOOL_EST_EXACT)
-    return usage_error("--estimator: the reference table (--reference, --ref-order) is computed "
-                       "with the exact estimator only (valid: --estimator exact)");
-  if (co->grains && !co->reference)
-    return usage_error("--grains-in-collisions: needs the reference table (give --reference "
-                       "paper|full)");
-  if (co->reference && co->P == 0)
-    co->P = co->N + 1 < SONINE_REFERENCE_PMAX ? co->N + 1 : SONINE_REFERENCE_PMAX;
+  if (co->P == 0) co->P = SONINE_TABLE_P_DEFAULT(co->N);
   if (tool_phys_finish(ph, msg, sizeof msg) != 0) return usage_error(msg);
   return 0;
 }
@@ -856,7 +943,7 @@ int main(int argc, char **argv) {
   tool_phys_init(&ph);
   converge_opts co = {.N = CONVERGE_ORDER_DEFAULT, .fmt = TOOL_FORMAT_TEXT,
                       .est = {TOOL_EST_EXACT, CONVERGE_SAMPLES_DEFAULT, CONVERGE_REPLICAS_DEFAULT, 1},
-                      .ref_model = SONINE_REFERENCE_PAPER};
+                      .ref_model = SONINE_REFERENCE_FULL, .grains = SONINE_GRAINS_SONINE};
   int status = parse_options(argc, argv, &ph, &co);
   if (status != 0) {
     tool_phys_free(&ph);
@@ -865,14 +952,14 @@ int main(int argc, char **argv) {
 
   const int single_text = ph.npoints == 1 && co.fmt == TOOL_FORMAT_TEXT;
   tool_table *t = single_text ? NULL : tool_table_alloc(co.fmt);
-  tool_engines *te = tool_engines_alloc(co.N, &co.est);
+  tool_engines *te = tool_engines_alloc(co.N, co.grains ? co.P : 0, &co.est);
   converge_point pt;
   memset(&pt, 0, sizeof pt);
   pt.o = tool_orders_alloc(co.N);
-  if (co.reference) pt.tab = sonine_table_alloc(co.N, co.P);
+  pt.tab = sonine_table_alloc(co.N, co.P);
   tool_buf b;
   tool_buf_init(&b);
-  int oom = (!single_text && t == NULL) || te == NULL || pt.o == NULL || (co.reference && !pt.tab);
+  int oom = (!single_text && t == NULL) || te == NULL || pt.o == NULL || !pt.tab;
   if (!oom && t) {
     if (co.fmt == TOOL_FORMAT_JSON) oom = declare_json(&ph, t) != 0;
     else if (co.fmt == TOOL_FORMAT_CSV) oom = declare_csv(&co, &ph, t) != 0;
@@ -888,7 +975,7 @@ int main(int argc, char **argv) {
     compute_point(&co, te, &pt);
     tool_progress_update(&pg, k + 1);
     if (pt.status != SONINE_SUCCESS || pt.orders_status == SONINE_ELOSS ||
-        pt.table_status == SONINE_ELOSS)
+        pt.table_status != SONINE_SUCCESS)
       failed = 1;
     if (pt.status != SONINE_SUCCESS || pt.orders_status != SONINE_SUCCESS ||
         pt.table_status != SONINE_SUCCESS) {
@@ -897,7 +984,7 @@ int main(int argc, char **argv) {
     }
     if (single_text) {
       if (pt.status != SONINE_SUCCESS) werr = write_single_failure(&ph, &pt, stdout);
-      else if (co.reference) werr = write_single_reference(&ph, &co, &pt, stdout);
+      else if (co.show_table) werr = write_single_reference(&ph, &co, &pt, stdout);
       else werr = write_single_orders(&ph, &co, &pt, stdout);
       if (werr == 0 && (fflush(stdout) != 0 || ferror(stdout))) werr = -1;
     } else if (co.fmt == TOOL_FORMAT_JSON) {

@@ -16,15 +16,9 @@ int sonine_engine_solve_reference(const sonine_engine *e, const sonine_params *p
   if (ref->P < 2 || ref->P > SONINE_REFERENCE_PMAX)
     return SONINE_ERROR(SONINE_EINVAL, "reference P = %zu is outside its valid range [2, %d]",
                         ref->P, SONINE_REFERENCE_PMAX);
-  sonine_state t = *s;
-  t.T_star = ref->T_star;
-  t.gamma_star = ref->gamma_star;
-  t.tau0 = ref->tau0;
-  t.T0_star = ref->T0_star;
-  t.gamma0_star = ref->gamma0_star;
-  t.beta = ref->beta;
-  t.c = ref->a[2];
-  t.c0 = ref->b[2];
+  sonine_state t;
+  int st = sonine_reference_state(ref, s, &t);
+  if (st) return st;
   size_t na = ref->P + 1;
   if (na > e->opt.grain_order + 1) na = e->opt.grain_order + 1; /* the plan's rules cap it */
   sonine_engine_coeffs co = {ref->P + 1, ref->b, e->opt.grain_order >= 2 ? na : 0, ref->a};

@@ -71,7 +71,7 @@ sonine_table *sonine_table_alloc(size_t N_max, size_t P_max) {
   if (t) {
     t->N_max = N_max;
     t->P_max = P_max;
-    t->D_star = malloc(4 * n * sizeof *t->D_star);
+    t->D_star = malloc((4 * n + 2 * N_max) * sizeof *t->D_star);
     t->n_valid = calloc(P_max - 1, sizeof *t->n_valid);
     t->reference = malloc(sizeof *t->reference);
     t->work = calloc(1, sizeof *t->work);
@@ -88,6 +88,8 @@ sonine_table *sonine_table_alloc(size_t N_max, size_t P_max) {
   t->lambda_star = t->D_star + n;
   t->eps = t->lambda_star + n;
   t->eps0 = t->eps + n;
+  t->cond = t->eps0 + n;
+  t->check = t->cond + N_max;
   return t;
 }
 
@@ -149,7 +151,7 @@ int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt
                         o.grains);
   t->opt = o;
   const size_t N = t->N_max, Pm = t->P_max, n = N * (Pm - 1);
-  for (size_t i = 0; i < 4 * n; i++) t->D_star[i] = NAN;
+  for (size_t i = 0; i < 4 * n + 2 * N; i++) t->D_star[i] = NAN;
   memset(t->n_valid, 0, (Pm - 1) * sizeof *t->n_valid);
   t->eps0_minus_1 = t->eps0_error = t->eps0_change_N = t->eps0_change_P = NAN;
   t->shift_reference = t->shift_grains = NAN;
@@ -178,6 +180,11 @@ int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt
     if (st && st != SONINE_ELOSS) { engine_status = st; break; }
     if (st == SONINE_ELOSS && P == Pm) engine_status = st;
     t->n_valid[P - 2] = res->n_valid;
+    if (P == Pm)
+      for (size_t k = 0; k < N; k++) {
+        t->cond[k] = res->cond[k];
+        t->check[k] = res->check[k];
+      }
     for (size_t k = 0; k < res->n_valid; k++) {
       const size_t i = (P - 2) * N + k;
       t->D_star[i] = res->D_star[k];

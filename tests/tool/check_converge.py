@@ -16,7 +16,13 @@ STATE_KEYS = {"T_star", "c", "T0_over_T", "c0", "gamma_star", "gamma0_star",
               "chi", "chi0", "R", "R0"}
 CLOSED_KEYS = {"nu1", "nu2", "nu3", "nu4", "D1", "D2", "lambda1", "lambda2",
                "eps_2", "eps0_2"}
-POINT_KEYS = {"params", "state", "closed_form", "orders", "engine"}
+PAPER_STATE_KEYS = {"T_star", "c", "T0_over_T", "c0", "gamma_star", "gamma0_star"}
+POINT_KEYS = {"params", "state", "paper_state", "closed_form", "orders", "engine", "reference",
+              "eps0_best"}
+BEST_KEYS = {"value", "error", "shift_reference", "shift_grains"}
+# The paper's model: its linearised reference at P = 2 (the paper's state) and Maxwellian
+# grains in the collision integrals; the closed forms (4.27)-(4.31) are its orders 1 and 2.
+PAPER = ["--reference", "paper", "--ref-order", "2", "--grains", "maxwellian"]
 ORDER_KEYS = {"N", "D_star", "lambda_star", "eps", "eps0"}
 STDERR_KEYS = {k + "_stderr" for k in ("D_star", "lambda_star", "eps", "eps0")}
 ENGINE_KEYS = {"estimator", "N", "n_valid", "cond", "check"}
@@ -105,8 +111,9 @@ def case_usage_errors():
         (["--ref-order", "1"], "--ref-order"),
         (["--ref-order", "17"], "--ref-order"),         # above SONINE_REFERENCE_PMAX
         (["--ref-order", "3.5"], "--ref-order"),
-        (["--grains-in-collisions"], "--grains-in-collisions"),  # needs a reference table
-        (["--reference", "full", "--estimator", "mc"], "--estimator"),
+        (["--grains-in-collisions"], "--grains-in-collisions"),  # renamed: --grains sonine
+        (["--grains", "gaussian"], "--grains"),
+        (["--grains"], "--grains"),
     ]
     for args, name in cases:
         rc, out, err = run(*args)
@@ -168,7 +175,7 @@ def case_json_keys():
         for point in data:
             check(set(point) == POINT_KEYS, f"{args}: keys {set(point)}")
             for group, keys in (("params", PARAMS_KEYS), ("state", STATE_KEYS),
-                                ("closed_form", CLOSED_KEYS)):
+                                ("paper_state", PAPER_STATE_KEYS), ("closed_form", CLOSED_KEYS)):
                 got = set(point.get(group, {}))
                 check(got == keys, f"{args}: {group} keys differ: extra {got - keys}, "
                                    f"missing {keys - got}")
@@ -176,6 +183,11 @@ def case_json_keys():
                     check(isinstance(v, (int, float)) and not isinstance(v, bool)
                           and math.isfinite(v), f"{args}: {group}.{k} = {v!r}")
             check(isinstance(point["params"]["d"], int), f"{args}: d is not an integer")
+            check(set(point["eps0_best"]) == BEST_KEYS, f"{args}: eps0_best {point['eps0_best']}")
+            check(all(math.isfinite(v) for v in point["eps0_best"].values()), f"{args}: eps0_best")
+            r = point["reference"]
+            check(r["model"] == "full" and r["grains"] == "sonine"
+                  and r["order"] == len(point["orders"]) + 1, f"{args}: default model {r}")
     default = run_json()[0]["params"]
     # sonine_params_default: d = 3, φ = 0.1, T_b* = 1, σ0 = σ, m0/m = 0.5, α = α0 = 0.5.
     check(default == {"d": 3, "phi": 0.1, "Tb_star": 1, "alpha": 0.5, "alpha0": 0.5,
@@ -241,17 +253,19 @@ def case_csv_json_agree():
     rows = list(csv.DictReader(io.StringIO(out)))
     check(len(data) == 4 and len(rows) == 4 * 10, f"{len(rows)} CSV rows, {len(data)} JSON points")
     flat_keys = {f"{g}.{k}" for g, keys in (("params", PARAMS_KEYS), ("state", STATE_KEYS),
+                                          ("paper_state", PAPER_STATE_KEYS),
                                           ("closed_form", CLOSED_KEYS)) for k in keys}
     header = set(rows[0]) if rows else set()
     check(flat_keys <= header, f"CSV lacks {flat_keys - header}")
-    extra = {"N", "D_star", "lambda_star", "eps", "eps0", "cond", "check", "note",
-             "error.status", "error.message"}
+    extra = {"N", "P", "D_star", "lambda_star", "eps", "eps0", "cond", "check", "note",
+             "error.status", "error.message"} | {f"eps0_best.{k}" for k in BEST_KEYS}
     check(header - flat_keys == extra, f"CSV extra {header - flat_keys}")
     for i, row in enumerate(rows):
         point = data[i // 10]
-        for g in ("params", "state", "closed_form"):
+        for g in ("params", "state", "paper_state", "closed_form", "eps0_best"):
             for k, v in point[g].items():
                 check(float(row[f"{g}.{k}"]) == v, f"{g}.{k}: CSV {row[f'{g}.{k}']} JSON {v}")
+        check(int(row["P"]) == point["reference"]["order"], f"row {i}: P {row['P']}")
         order = point["orders"][i % 10]
         check(int(row["N"]) == order["N"] == i % 10 + 1, f"row {i}: N {row['N']}")
         for k in ("D_star", "lambda_star", "eps", "eps0"):
@@ -322,7 +336,7 @@ def case_c0_zero():
     data = run_json("--c0", "0", "--alpha", "0.2,0.6,0.9", "--mass-ratio", "0.3,3")
     check(len(data) == 6, f"{len(data)} points")
     for p in data:
-        s, cf, par = p["state"], p["closed_form"], p["params"]
+        s, cf, par = p["paper_state"], p["closed_form"], p["params"]
         check(abs(cf["eps0_2"] - 1) < 1e-13, f"eps0_2 - 1 = {cf['eps0_2'] - 1} at {par}")
         t0_over_tb = s["T0_over_T"] * s["T_star"] / par["Tb_star"]
         check(abs(cf["eps_2"] / t0_over_tb - 1) < 1e-13, f"eps_2 = {cf['eps_2']}, T0/Tb = {t0_over_tb} at {par}")
@@ -336,8 +350,11 @@ def case_text_table():
     rc, out, err = run()
     check(rc == 0 and err == "", f"default run exit {rc}: {err.strip()}")
     notes = [l for l in out.splitlines() if l.startswith("#")]
-    lines = [l for l in out.splitlines() if not l.startswith("#")]
-    check(len(lines) == 11, f"default run: {len(lines)} non-note lines, expected 1 + 10")
+    body = [l for l in out.splitlines() if not l.startswith("#")]
+    tail = [k for k, l in enumerate(body) if l.startswith("best estimate:")]
+    check(len(tail) == 1, "no best estimate line")
+    lines, after = body[:tail[0]], body[tail[0]:] if tail else []
+    check(len(lines) == 11, f"default run: {len(lines)} table lines, expected 1 + 10")
     header = lines[0].split()
     check(header == ["N", "D*", "ΔD*", "λ*", "Δλ*", "ε", "Δε", "ε0-1", "Δε0"], f"header {header}")
     check(all(line.rstrip() == line for line in out.splitlines()), "trailing blanks")
@@ -345,6 +362,12 @@ def case_text_table():
     j = run_json()[0]
     check(any(f"T* = {j['state']['T_star']:.10g}" in n for n in notes), "state missing from the notes")
     check(any(f"D*[2] = {j['closed_form']['D2']:.10g}" in n for n in notes), "closed forms missing")
+    # the best estimate with its error and, beside it, the shift of each named approximation
+    b = j["eps0_best"]
+    check(f"ε0 - 1 = {b['value'] - 1:.10g} ± {b['error']:.2g}" in after[0], f"best line {after[0]}")
+    check(any(f"--reference paper: {b['shift_reference']:+.3g}" in l
+              and f"--grains maxwellian: {b['shift_grains']:+.3g}" in l for l in after),
+          f"shift line missing: {after}")
     cols = ("D_star", "lambda_star", "eps", "eps0")
     for k, line in enumerate(lines[1:]):
         row = line.split()
@@ -360,14 +383,16 @@ def case_text_table():
                 check(float(row[2 + 2 * c]) == float(f"{d:.3g}"), f"N={k + 1} Δ{key}: {row[2 + 2 * c]} vs {d}")
     rc, out, err = run("--order", "1")
     lines = [l for l in out.splitlines() if not l.startswith("#")]
-    check(rc == 0 and len(lines) == 2 and lines[1].split()[0] == "1", "--order 1 rows")
+    check(rc == 0 and len(lines) >= 3 and lines[1].split()[0] == "1"
+          and lines[2].startswith("best estimate"), "--order 1 rows")
     # A sweep shows the varying parameters, the state and the order-N values as columns.
     rc, out, err = run("--alpha", "0.3,0.6", "--mass-ratio", "1,2", "--order", "7")
     lines = [l for l in out.splitlines() if not l.startswith("#")]
     check(len(lines) == 5, f"2x2 sweep: {len(lines)} lines")
     header = lines[0].split()
     check(header[:3] == ["α", "α0", "m0/m"], f"sweep header {header[:3]}")
-    for col in ("T*", "c", "T0/T", "c0", "D*[7]", "ΔD*", "λ*[7]", "Δλ*", "ε[7]", "Δε", "ε0[7]-1", "Δε0"):
+    for col in ("T*", "c", "T0/T", "c0", "D*[7]", "ΔD*", "λ*[7]", "Δλ*", "ε[7]", "Δε", "ε0[7]-1", "Δε0",
+                "ε0-1(best)", "±", "shift-ref", "shift-grains", "reference"):
         check(col in header, f"sweep header lacks {col}: {header}")
     data = run_json("--alpha", "0.3,0.6", "--mass-ratio", "1,2", "--order", "7")
     for line, p in zip(lines[1:], data):
@@ -375,6 +400,9 @@ def case_text_table():
         check(float(row["D*[7]"]) == float(f"{p['orders'][6]['D_star']:.8g}"), f"sweep D*[7] {row}")
         d = p["orders"][6]["eps0"] - p["orders"][5]["eps0"]
         check(float(row["Δε0"]) == float(f"{d:.3g}"), f"sweep Δε0 {row['Δε0']} vs {d}")
+        check(float(row["±"]) == float(f"{p['eps0_best']['error']:.2g}"), f"sweep error {row}")
+        check(float(row["shift-grains"]) == float(f"{p['eps0_best']['shift_grains']:.2g}"),
+              f"sweep shift {row}")
     finish()
 
 
@@ -395,7 +423,7 @@ def case_engine_closed_form():
     tol = 1e-12
     n = 0
     for args in sets:
-        for p in run_json("--order", "2", *args):
+        for p in run_json("--order", "2", *PAPER, *args):
             cf, o, where = p["closed_form"], p["orders"], p["params"]
             pairs = [(o[0]["D_star"], cf["D1"]), (o[0]["lambda_star"], cf["lambda1"]),
                      (o[1]["D_star"], cf["D2"]), (o[1]["lambda_star"], cf["lambda2"]),
@@ -407,10 +435,10 @@ def case_engine_closed_form():
             n += 1
     check(n == 18 + 8 + 2 + 4, f"{n} points")
     # Control: the overrides change the engine's numbers (so the comparison above sees them).
-    base = run_json("--order", "2")[0]["orders"][1]
+    base = run_json("--order", "2", *PAPER)[0]["orders"][1]
     for opt, val in (("--gamma0-star", "0"), ("--tau0", "1.5"), ("--c0", "0.1"),
                      ("--gamma-star", "0.3")):
-        o = run_json("--order", "2", opt, val)[0]["orders"][1]
+        o = run_json("--order", "2", *PAPER, opt, val)[0]["orders"][1]
         check(abs(o["eps0"] - base["eps0"]) > 1e-7 or abs(o["D_star"] / base["D_star"] - 1) > 1e-6,
               f"{opt} {val} does not reach the engine")
     finish()
@@ -437,16 +465,20 @@ def case_engine_elastic():
 
 
 def case_engine_c0_zero():
-    """--c0 0 makes the intruders' reference Maxwellian (b_p = 0 for p ≥ 1): r_D = r_λ, so
-    D* = τ0 λ* and ε0 = 1 at every order however inelastic.  1e-12 for the same reason as in
-    engine_elastic.  Control: c0 = 0.05 breaks it at N ≥ 2."""
-    data = run_json("--c0", "0", "--alpha", "0.2,0.9", "--mass-ratio", "0.3,3", "--order", "15")
+    """--c0 0 on the paper's state (P = 2) makes the intruders' reference Maxwellian (b_p = 0
+    for p ≥ 1): r_D = r_λ, so D* = τ0 λ* and ε0 = 1 at every order however inelastic.  1e-12
+    for the same reason as in engine_elastic.  Control: c0 = 0.05 breaks it at N ≥ 2; and in
+    the full model (b_3, b_4, ... still free) c0 = 0 alone does not give ε0 = 1."""
+    data = run_json("--c0", "0", "--alpha", "0.2,0.9", "--mass-ratio", "0.3,3", "--order", "15",
+                    *PAPER)
     check(len(data) == 4, f"{len(data)} points")
     for p in data:
         for o in p["orders"]:
             check(abs(o["eps0"] - 1) < 1e-12, f"N={o['N']}: eps0 - 1 = {o['eps0'] - 1} at {p['params']}")
-    o = run_json("--c0", "0.05", "--order", "15")[0]["orders"]
+    o = run_json("--c0", "0.05", "--order", "15", *PAPER)[0]["orders"]
     check(all(abs(x["eps0"] - 1) > 1e-4 for x in o[1:]), "c0 = 0.05 gave eps0 = 1")
+    o = run_json("--c0", "0", "--alpha", "0.2", "--order", "15")[0]["orders"]
+    check(abs(o[-1]["eps0"] - 1) > 1e-7, "full model with c0 = 0 gave eps0 = 1")
     finish()
 
 
@@ -521,20 +553,20 @@ def case_reference_corner():
     for ε0): both root solves converge to ~1e-15 relative and the transport is well
     conditioned (measured ≤ 4e-16).  Control: the full reference differs at P = 2 already
     (the paper drops the c0² terms), by ~1e-9 in ε0."""
-    args = ["--reference", "paper", "--ref-order", "2", "--order", "2", "--alpha", "0.3,0.8",
-            "--mass-ratio", "0.5,3"]
+    args = PAPER + ["--order", "2", "--alpha", "0.3,0.8", "--mass-ratio", "0.5,3", "--table"]
     data = run_json(*args)
     check(len(data) == 4, f"{len(data)} points")
     for p in data:
         cf, where = p["closed_form"], p["params"]
-        check(set(p) == POINT_KEYS | {"reference", "table", "eps0_best"}, f"keys {set(p)}")
+        check(set(p) == POINT_KEYS | {"table"}, f"keys {set(p)}")
         corner = [x for x in p["table"] if x["N"] == 2 and x["P"] == 2]
         check(len(corner) == 1, f"no corner at {where}")
         c = corner[0]
         check(abs(c["eps0"] - cf["eps0_2"]) < 1e-11, f"eps0 {c['eps0']!r} vs {cf['eps0_2']!r} at {where}")
         check(abs(c["D_star"] / cf["D2"] - 1) < 1e-11, f"D* at {where}")
         check(abs(c["lambda_star"] / cf["lambda2"] - 1) < 1e-11, f"lambda* at {where}")
-    full = run_json("--reference", "full", "--ref-order", "2", "--order", "2")[0]
+    full = run_json("--reference", "full", "--ref-order", "2", "--order", "2", "--grains",
+                    "maxwellian", "--table")[0]
     c = [x for x in full["table"] if x["N"] == 2][0]
     check(abs(c["eps0"] - full["closed_form"]["eps0_2"]) > 1e-10, "full reference equals the paper's")
     finish()
@@ -547,19 +579,22 @@ def case_reference_error_bar():
     per (N, P) and the keys N, P, D_star, lambda_star, eps, eps0, eps0_best{value, error}.
     Control: the error bar is not vacuous, i.e. smaller than the change from N = 2 to 6."""
     for extra in ([], ["--alpha", "0.3", "--mass-ratio", "2"], ["--alpha", "0.8", "--mass-ratio", "0.2"]):
-        small = run_json("--reference", "full", "--order", "6", "--ref-order", "7", *extra)[0]
-        large = run_json("--reference", "full", "--order", "12", "--ref-order", "13", *extra)[0]
+        small = run_json("--order", "6", "--table", *extra)[0]
+        large = run_json("--order", "12", *extra)[0]
         r = small["reference"]
         check(r["order"] == 7 and len(r["a"]) == 8 and len(r["b"]) == 8 and r["a"][0] == 1
               and r["b"][0] == 1 and r["a"][1] == 0, f"reference {r}")
         check(r["converging"] is True, f"{extra}: reference not converging")
-        check(abs(r["T_star"] / small["state"]["T_star"] - 1) < 1e-3
-              and abs(r["T0_over_T"] / small["state"]["T0_over_T"] - 1) < 1e-3, "reference T*, T0/T")
+        check(r["T_star"] == small["state"]["T_star"]
+              and r["T0_over_T"] == small["state"]["T0_over_T"], "state is the reference's")
+        check(abs(r["T_star"] / small["paper_state"]["T_star"] - 1) < 1e-3
+              and abs(r["T0_over_T"] / small["paper_state"]["T0_over_T"] - 1) < 1e-3,
+              "reference T*, T0/T near the paper's")
         check(len(small["table"]) == 6 * 6, f"{len(small['table'])} table entries")
         check(all(set(x) == {"N", "P", "D_star", "lambda_star", "eps", "eps0"} for x in small["table"]),
               "table keys")
         b, B = small["eps0_best"], large["eps0_best"]
-        check(set(b) == {"value", "error"}, f"eps0_best keys {set(b)}")
+        check(set(b) == BEST_KEYS, f"eps0_best keys {set(b)}")
         diff = abs(b["value"] - B["value"])
         check(diff <= b["error"], f"{extra}: |best(6,7) - best(12,13)| = {diff:.3g} > error {b['error']:.3g}")
         t = {(x["N"], x["P"]): x["eps0"] for x in small["table"]}
@@ -570,42 +605,44 @@ def case_reference_error_bar():
 
 def case_reference_enoconv():
     """A reference series that stops converging (α = 0.1 with a weak bath, γ* = 0.001, so
-    T/T_b ≈ 0.006 < 1/2) is a verdict, not a failure: exit 0, a warning on stderr, JSON
+    T/T_b ≈ 0.006 < 1/2) cannot be trusted: exit 1, a warning on stderr, JSON
     reference.converging false with the SONINE_ENOCONV verdict, and the text marks the best
     estimate unreliable.  Control: the default case converges (reference_error_bar)."""
     args = ["--alpha", "0.1", "--gamma-star", "0.001", "--reference", "full", "--order", "3",
             "--ref-order", "12"]
     rc, out, err = run(*args)
-    check(rc == 0, f"exit {rc}")
+    check(rc == 1, f"exit {rc}")
     check("warning" in err and "does not converge" in err, f"stderr {err.strip()!r}")
     check("SONINE_ENOCONV" in out and "unreliable" in out, "text verdict")
-    r = run_json(*args)[0]["reference"]
+    r = run_json(*args, expect=1)[0]["reference"]
     check(r["converging"] is False and r["verdict"].startswith("SONINE_ENOCONV"), f"verdict {r['verdict']}")
     check(r["T_over_Tb"] < 0.5, f"T/T_b = {r['T_over_Tb']}")
     finish()
 
 
 def case_refused_orders():
-    """Orders the engine refuses (here τ0 = 0.01: the expansion about a cold intruder
-    Maxwellian is ill-conditioned from order 5 on) are never printed as numbers: exit 1,
+    """Orders the engine refuses (here τ0 = 0.01 on the paper's state: the expansion about a
+    cold intruder Maxwellian is ill-conditioned from order 5 on) are never printed as numbers: exit 1,
     stderr names them, JSON holds the valid orders and a note, text shows only valid rows,
     CSV rows of refused orders have no values but a note."""
-    rc, out, err = run("--tau0", "0.01", "--order", "6")
+    rc, out, err = run("--tau0", "0.01", "--order", "6", *PAPER)
     check(rc == 1, f"exit {rc}")
     check("orders 5..6 refused" in err, f"stderr {err.strip()}")
     rows = [l for l in out.splitlines() if not l.startswith("#")]
+    rows = rows[:[k for k, l in enumerate(rows) if l.startswith("best estimate")][0]]
     check(len(rows) == 1 + 4, f"text rows {len(rows)}")
     check("REFUSED" in out and "nan" not in out.lower(), "text output")
-    data = run_json("--tau0", "0.01", "--order", "6", expect=1)[0]
+    data = run_json("--tau0", "0.01", "--order", "6", *PAPER, expect=1)[0]
     check(len(data["orders"]) == 4 and data["engine"]["n_valid"] == 4, "JSON orders")
-    check(len(data["notes"]) == 1 and "order 5" in data["notes"][0], f"notes {data.get('notes')}")
-    rc, out, err = run("--format", "csv", "--tau0", "0.01", "--order", "6")
+    check(len(data["notes"]) >= 1 and all("order" in n and "5" in n for n in data["notes"]),
+          f"notes {data.get('notes')}")
+    rc, out, err = run("--format", "csv", "--tau0", "0.01", "--order", "6", *PAPER)
     r = list(csv.DictReader(io.StringIO(out)))
     check(rc == 1 and len(r) == 6, f"csv rows {len(r)}")
     check(all(x["D_star"] != "" and x["note"] == "" for x in r[:4]), "csv valid rows")
-    check(all(x["D_star"] == "" and "order 5" in x["note"] for x in r[4:]), "csv refused rows")
+    check(all(x["D_star"] == "" and "5" in x["note"] for x in r[4:]), "csv refused rows")
     # Control: the same point at a lower order is accepted.
-    rc, out, err = run("--tau0", "0.01", "--order", "4")
+    rc, out, err = run("--tau0", "0.01", "--order", "4", *PAPER)
     check(rc == 0 and err == "", f"--order 4 exit {rc}: {err.strip()}")
     finish()
 
@@ -657,9 +694,8 @@ def case_help_version():
                 "--Tb-star", "--chi", "--chi0", "--R", "--R0", "--gamma-star",
                 "--gamma0-star", "--tau0", "--c0", "--c", "--order", "--format", "--help",
                 "--version", "--estimator", "--samples", "--replicas", "--seed", "--reference",
-                "--ref-order"):
+                "--ref-order", "--grains", "--table"):
         check(f"  {opt} " in out, f"--help does not document {opt}")
-    check("  --grains-in-collisions\n" in out, "--help does not document --grains-in-collisions")
     rc, out, err = run("--version")
     check(rc == 0 and out.startswith("sonine-converge") and any(ch.isdigit() for ch in out),
           f"--version: {out!r}")

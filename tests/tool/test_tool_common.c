@@ -191,28 +191,6 @@ START_TEST(test_buf_json) {
 }
 END_TEST
 
-START_TEST(test_nested_solve) {
-  /* K = [[2, 1], [1, 3]], r_D = (1, 1/2), r_λ = (1, 0) by hand (Cramer, det = 5):
-   * order 1: x0 = y0 = 1/2; order 2: x0 = (3 - 1/2)/5 = 1/2, y0 = 3/5.  d = 3: √(d/2) = √1.5. */
-  const double K[4] = {2, 1, 1, 3}, rD[2] = {1, 0.5}, rL[2] = {1, 0};
-  double buf[4][2], *v[TOOL_Q_COUNT] = {buf[0], buf[1], buf[2], buf[3]};
-  const double tau0 = 1.25, TT = 0.8, sa = sqrt(1.5);
-  ck_assert_uint_eq(tool_nested_solve(K, 2, 2, rD, rL, 3, tau0, TT, v), 2);
-  const double want[2][2] = {{0.5, 0.5}, {0.5, 0.6}}; /* (x0, y0) per order */
-  for (int n = 0; n < 2; n++) {
-    const double D = tau0 * want[n][0] / sa, L = want[n][1] / sa;
-    /* 1e-15: a 2x2 elimination with pivoting, a few roundings */
-    ck_assert_double_eq_tol(buf[TOOL_Q_D][n], D, 1e-15);
-    ck_assert_double_eq_tol(buf[TOOL_Q_LAMBDA][n], L, 1e-15);
-    ck_assert_double_eq_tol(buf[TOOL_Q_EPS][n], TT * D / L, 1e-15);
-    ck_assert_double_eq_tol(buf[TOOL_Q_EPS0][n], D / (tau0 * L), 1e-15);
-  }
-  /* A singular second block stops the sequence after order 1. */
-  const double S[4] = {1, 2, 2, 4};
-  ck_assert_uint_eq(tool_nested_solve(S, 2, 2, rD, rL, 3, tau0, TT, v), 1);
-}
-END_TEST
-
 START_TEST(test_format_parse) {
   tool_format f;
   ck_assert_int_eq(tool_format_parse("csv", &f), 0);
@@ -234,7 +212,6 @@ int main(void) {
   tcase_add_test(tc, test_format_parse);
   tcase_add_test(tc, test_table_raw_and_digits);
   tcase_add_test(tc, test_buf_json);
-  tcase_add_test(tc, test_nested_solve);
   suite_add_tcase(s, tc);
   SRunner *sr = srunner_create(s);
   srunner_run_all(sr, CK_NORMAL);
