@@ -95,6 +95,16 @@ SONINE_API void sonine_table_free(sonine_table *t);
  * (t is filled up to the last valid order, NaN beyond). */
 SONINE_API int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt, sonine_table *t);
 
+/* D(α)/D(1) and λ(α)/λ(1) as in the paper's Figs. 5–6 at transport order N = t->N_max on the
+ * model of opt (NULL: the defaults) with its reference to P = t->P_max: the corner of the table
+ * at p and at the elastic twin (α = α0 = 1, every other parameter kept: m, m0, σ, σ0, n, n0,
+ * η_g and T_b), D ∝ D* √T*, λ ∝ λ* ÷ √T* with the model's T*.  t is the workspace (its contents
+ * are those of the elastic point afterwards).  On the paper's model at N ≤ 2 this equals
+ * sonine_transport_elastic_ratio.  Exceptions: those of sonine_table_compute (SONINE_ENOCONV,
+ * SONINE_ELOSS included: a ratio needs both corners). */
+SONINE_API int sonine_table_elastic_ratio(const sonine_params *p, const sonine_table_options *opt,
+                                          sonine_table *t, double *D_ratio, double *lambda_ratio);
+
 /* Entry accessors (NaN outside the grid). */
 SONINE_API double sonine_table_eps0(const sonine_table *t, size_t N, size_t P);
 SONINE_API double sonine_table_D_star(const sonine_table *t, size_t N, size_t P);

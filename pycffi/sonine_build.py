@@ -32,7 +32,7 @@ PKG = os.path.join(HERE, "src", "sonine")
 def _cdef():
     """The declarations cffi needs: our batch header without its preprocessor lines."""
     body = ""
-    for name in ("cdef_dsmc.h", "sonine_py.h"):
+    for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_model.h"):
         with open(os.path.join(SRC, name), encoding="utf-8") as fh:
             body += "".join(line for line in fh
                             if not line.lstrip().startswith(("#include", "#ifndef", "#endif",
@@ -115,7 +115,8 @@ def make_ffibuilder(relative_sources):
         include_dirs=[SRC, os.path.join(SOURCE_DIR, "include"), os.path.join(BUILD_DIR, "include")],
         extra_compile_args=["-std=c11", "-O2"],
         # A rebuilt library must relink the module even when the generated C file is unchanged.
-        depends=[STATIC_LIB, os.path.join(SRC, "sonine_py.h"), os.path.join(SRC, "cdef_dsmc.h")]
+        depends=[STATIC_LIB, os.path.join(SRC, "sonine_py.h"), os.path.join(SRC, "cdef_dsmc.h"),
+                 os.path.join(SRC, "cdef_model.h")]
         + [os.path.join(SOURCE_DIR, "include", h)
            for h in sorted(os.listdir(os.path.join(SOURCE_DIR, "include"))) if h.endswith(".h")],
         extra_objects=[STATIC_LIB],
@@ -135,7 +136,7 @@ def build_into(dest):
     pkg = os.path.join(dest, "sonine")
     os.makedirs(pkg, exist_ok=True)
     for name in os.listdir(PKG):
-        if name.endswith(".py"):
+        if name.endswith(".py") or name == "py.typed":
             shutil.copy2(os.path.join(PKG, name), os.path.join(pkg, name))
     tmp = os.path.join(dest, "cffi-tmp")
     os.makedirs(tmp, exist_ok=True)

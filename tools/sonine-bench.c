@@ -4,7 +4,11 @@
  *   - plan creation for N = 10 and N = 20 (d = 3),
  *   - the full table N = 1…10 and N = 1…20 for the default case, with and without plan
  *     creation (one solve gives every order),
- *   - a 100-point α = α0 sweep at N = 10: state solve + engine solve per point, plan reused.
+ *   - a 100-point α = α0 sweep at N = 10: state solve + engine solve per point, plan reused,
+ *   - the full model (sonine_table_compute with its defaults: full reference state, the
+ *     grains' series in the collisions, N = 10, P = 11, shifts included): one point, and a
+ *     100-point α sweep with one table (plans kept across the sweep; targets 10 ms a point
+ *     and 1 s for the sweep, one core).
  * Usage: sonine-bench [repeats (default 21)] [--no-check] */
 #include <math.h>
 #include <stdio.h>
@@ -93,6 +97,46 @@ int main(int argc, char **argv) {
   printf("  (eps0[10] over the sweep: %.8f .. %.8f)\n", eps0_min, eps0_max);
   sonine_engine_free(e);
   sonine_engine_result_free(r);
+
+  /* the full model: the (N, P) table with its defaults */
+  sonine_table *tab = sonine_table_alloc(10, SONINE_TABLE_P_DEFAULT(10));
+  if (!tab) return 1;
+  double *c = malloc(reps * sizeof *c);
+  if (!c) return 1;
+  for (int i = 0; i < reps; i++) {
+    const double t0 = tool_bench_now(), c0 = tool_bench_cpu_now();
+    if (sonine_table_compute(&p, NULL, tab)) return 1;
+    t[i] = tool_bench_now() - t0;
+    c[i] = tool_bench_cpu_now() - c0;
+  }
+  tool_bench_report("full model, one point, N = 10, P = 11 (target 10 ms)", t, reps);
+  tool_bench_report("  the same, CPU time", c, reps);
+  printf("  (eps0 - 1 = %.9e +- %.1e, shifts: paper's reference %.2e, Maxwellian grains %.2e)\n",
+         tab->eps0_minus_1, tab->eps0_error, tab->shift_reference, tab->shift_grains);
+  sonine_table_options no_shift;
+  sonine_table_options_default(&no_shift);
+  no_shift.shifts = 0;
+  for (int i = 0; i < reps; i++) {
+    const double t0 = tool_bench_now();
+    if (sonine_table_compute(&p, &no_shift, tab)) return 1;
+    t[i] = tool_bench_now() - t0;
+  }
+  tool_bench_report("full model, one point, without the shifts", t, reps);
+  for (int i = 0; i < sweep_reps; i++) {
+    const double t0 = tool_bench_now(), c0 = tool_bench_cpu_now();
+    for (int k = 0; k < 100; k++) {
+      sonine_params q = p;
+      q.alpha = q.alpha0 = k == 99 ? 1.0 : 0.1 + 0.9 * k / 99.0;
+      const int st = sonine_table_compute(&q, NULL, tab);
+      if (st && st != SONINE_ENOCONV) return 1;
+    }
+    t[i] = tool_bench_now() - t0;
+    c[i] = tool_bench_cpu_now() - c0;
+  }
+  tool_bench_report("full model, alpha sweep, 100 points (target 1 s)", t, sweep_reps);
+  tool_bench_report("  the same, CPU time", c, sweep_reps);
+  free(c);
+  sonine_table_free(tab);
   free(t);
   return 0;
 }

@@ -6,9 +6,12 @@ granular suspensions. Einstein relation" (Figs. 1-7) from the sonine library.
 
 Writes DIR/fig1.png ... DIR/fig7.png: T* (1) and c (2) of the grains, T0/T (3) and c0 (4) of
 the intruders, D(alpha)/D(1) (5) and lambda(alpha)/lambda(1) (6) at the first and second
-Sonine orders and converged (the engine at --order, default 10; dotted: on the full
-reference state to Sonine order --reference), and the Einstein ratios epsilon, epsilon0 (7)
-at --order (and fig7_eps0_zoom.png: epsilon0 - 1 alone, which Fig. 7 cannot resolve); d = 3, T_b* = 1, phi = 0.1, sigma0 = sigma, alpha0 = alpha,
+Sonine orders (the paper's closed forms) and converged (the library's default, the full model:
+order --order, default 10, on the full reference state to --ref-order, default N + 1, with the
+grains' Sonine series in the collisions; dotted: the same order on the paper's state and
+Maxwellian grains), and the Einstein ratios epsilon, epsilon0 (7) converged (and
+fig7_eps0_zoom.png: epsilon0 - 1 alone, which Fig. 7 cannot resolve); d = 3, T_b* = 1,
+phi = 0.1, sigma0 = sigma, alpha0 = alpha,
 as in the paper.  --dsmc adds DSMC points with one-standard-error bars (about a minute with
 the default run size; progress on stderr).
 
@@ -47,6 +50,8 @@ def import_sonine():
 sonine = import_sonine()
 
 CASE = dict(d=3, Tb_star=1.0, phi=0.1, size_ratio=1.0)  # alpha0 follows alpha
+# The paper's model: its linearised reference at P = 2 (its state), Maxwellian grains.
+PAPER = dict(reference="paper", ref_order=2, grains="maxwellian")
 MIXTURES = [(0.5, "tab:red", "^"), (2.0, "tab:blue", "o")]
 FIG7_MIXTURES = [(0.5, "tab:red"), (1.0, "tab:green"), (2.0, "tab:blue")]
 
@@ -120,9 +125,11 @@ def main():
     ap.add_argument("--points", type=int, default=91, help="points on each curve (default 91)")
     ap.add_argument("--order", type=int, default=10,
                     help="Sonine order of the converged curves in Figs. 5-7 (default 10)")
-    ap.add_argument("--reference", type=int, default=None,
-                    help="Sonine order P of the full reference state of the dotted curves in "
-                         "Figs. 5-7 (default --order + 1, which order N needs; 0: leave them out)")
+    ap.add_argument("--ref-order", type=int, default=None,
+                    help="Sonine order P of the full reference state of the converged curves "
+                         "(default --order + 1, which order N needs)")
+    ap.add_argument("--no-paper-model", action="store_true",
+                    help="leave out the dotted curves (order --order on the paper's state)")
     ap.add_argument("--dsmc-alpha", type=float, nargs="+", default=[0.2, 0.4, 0.6, 0.8],
                     help="alphas of the DSMC points (alpha = 1 is always added)")
     ap.add_argument("--dsmc-grains", type=int, default=20000, help="grains per replica")
@@ -130,8 +137,9 @@ def main():
     ap.add_argument("--dsmc-time", type=float, default=100.0,
                     help="measured mean free times per run (default 100)")
     args = ap.parse_args()
-    if args.reference is None:
-        args.reference = min(args.order + 1, 16)
+    if args.ref_order is None:
+        args.ref_order = min(args.order + 1, 16)
+    MODEL = dict(order=args.order, ref_order=args.ref_order)
     if args.dsmc and getattr(sonine, "dsmc", None) is None:
         print("sonine-figures: this library has no DSMC; drawing the theory only",
               file=sys.stderr)
@@ -177,14 +185,16 @@ def main():
 
     # Figs. 5-6: D and lambda relative to the elastic limit: Sonine orders 1, 2 (closed forms)
     # and converged (the engine at --order).
-    orders = (1, 2, args.order)
-    ratios = {N: sonine.transport_ratio(alpha=alpha, mass_ratio=mass, order=N, errors="nan",
-                                        **CASE) for N in orders}
-    curves = [(ratios[N], style, "$N=%d$" % N) for N, style in zip(orders, ("--", "-.", "-"))]
-    if args.reference:
-        full = sonine.transport_ratio(alpha=alpha, mass_ratio=mass, order=args.order,
-                                      reference=args.reference, errors="nan", **CASE)
-        curves.append((full, ":", "$N=%d$, full ref. $P=%d$" % (args.order, args.reference)))
+    curves = [(sonine.transport_ratio(alpha=alpha, mass_ratio=mass, order=N, errors="nan",
+                                      **PAPER, **CASE), style, "$N=%d$ (paper)" % N)
+              for N, style in ((1, "--"), (2, "-."))]
+    curves.append((sonine.transport_ratio(alpha=alpha, mass_ratio=mass, errors="nan", **MODEL,
+                                          **CASE), "-",
+                   "$N=%d$, $P=%d$ (full model)" % (args.order, args.ref_order)))
+    if not args.no_paper_model:
+        curves.append((sonine.transport_ratio(alpha=alpha, mass_ratio=mass, order=args.order,
+                                              errors="nan", **PAPER, **CASE), ":",
+                       "$N=%d$, paper's state" % args.order))
     dsmc_key = {"D_ratio": "D_s", "lambda_ratio": "mu_E"}
     for name, key, ylabel in (("fig5.png", "D_ratio", r"$D(\alpha)/D(1)$"),
                               ("fig6.png", "lambda_ratio", r"$\lambda(\alpha)/\lambda(1)$")):
@@ -203,43 +213,44 @@ def main():
 
     # Fig. 7: Einstein ratios at the second Sonine order, three mixtures.
     mass7 = np.array([m for m, _ in FIG7_MIXTURES])[:, None]
-    r = sonine.converge(alpha=alpha, mass_ratio=mass7, order=args.order, errors="nan", **CASE)
-    if args.reference:
-        full7 = sonine.converge(alpha=alpha, mass_ratio=mass7, order=args.order,
-                                reference=args.reference, errors="nan", **CASE)
+    r = sonine.converge(alpha=alpha, mass_ratio=mass7, errors="nan", **MODEL, **CASE)
+    paper7 = None
+    if not args.no_paper_model:
+        paper7 = sonine.converge(alpha=alpha, mass_ratio=mass7, order=args.order, errors="nan",
+                                 **PAPER, **CASE)
     fig, ax = new_axes(r"$\epsilon$, $\epsilon_0$")
     for k, (m, color) in enumerate(FIG7_MIXTURES):
         ax.plot(alpha, masked(r["orders"]["eps"][k, :, -1], r["status"][k]), "--", color=color,
                 label=r"$\epsilon$, $m_0/m=%g$" % m)
         ax.plot(alpha, masked(r["orders"]["eps0"][k, :, -1], r["status"][k]), "-", color=color,
                 label=r"$\epsilon_0$, $m_0/m=%g$" % m)
-        if args.reference:
-            ax.plot(alpha, masked(full7["orders"]["eps0"][k, :, -1], full7["status"][k]), ":",
+        if paper7 is not None:
+            ax.plot(alpha, masked(paper7["orders"]["eps0"][k, :, -1], paper7["status"][k]), ":",
                     color=color, lw=1.5,
-                    label=r"$\epsilon_0$, full ref. $P=%d$" % args.reference if k == 0 else None)
+                    label=r"$\epsilon_0$, paper's state" if k == 0 else None)
         if sim:
             a, v, e = dsmc_series(sim, "eps", m)
             points(ax, a, v, e, color, "o")
             a, v, e = dsmc_series(sim, "eps0", m)
             points(ax, a, v, e, color, "s")
     ax.legend(fontsize=7, ncol=2)
-    note_case(ax, r", $\sigma_0=\sigma$, $N=%d$" % args.order
+    note_case(ax, r", $\sigma_0=\sigma$, full model $N=%d$, $P=%d$" % (args.order, args.ref_order)
               + (r"; DSMC: circles $\epsilon$, squares $\epsilon_0$" if sim else ""))
     save(fig, args.out, "fig7.png")
 
     # Fig. 7 at the scale of epsilon0 - 1, where the three mixtures and the reference states
     # differ (not in the paper: its Fig. 7 cannot resolve them).
-    r2 = sonine.converge(alpha=alpha, mass_ratio=mass7, order=2, errors="nan", **CASE)
+    r2 = sonine.converge(alpha=alpha, mass_ratio=mass7, order=2, errors="nan", **PAPER, **CASE)
     fig, ax = new_axes(r"$\epsilon_0 - 1$")
     for k, (m, color) in enumerate(FIG7_MIXTURES):
         ax.plot(alpha, masked(r2["orders"]["eps0"][k, :, -1] - 1, r2["status"][k]), "--",
-                color=color, label=r"$m_0/m=%g$, $N=2$" % m)
+                color=color, label=r"$m_0/m=%g$, $N=2$ (4.31)" % m)
         ax.plot(alpha, masked(r["orders"]["eps0"][k, :, -1] - 1, r["status"][k]), "-",
-                color=color, label=r"$m_0/m=%g$, $N=%d$" % (m, args.order))
-        if args.reference:
-            ax.plot(alpha, masked(full7["orders"]["eps0"][k, :, -1] - 1, full7["status"][k]),
+                color=color, label=r"$m_0/m=%g$, full model" % m)
+        if paper7 is not None:
+            ax.plot(alpha, masked(paper7["orders"]["eps0"][k, :, -1] - 1, paper7["status"][k]),
                     ":", color=color, lw=1.5,
-                    label=r"$m_0/m=%g$, full ref. $P=%d$" % (m, args.reference))
+                    label=r"$m_0/m=%g$, $N=%d$, paper's state" % (m, args.order))
     ax.axhline(0.0, color="0.7", lw=0.6)
     ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
     ax.legend(fontsize=6, ncol=1)

@@ -5,7 +5,8 @@
  *     σ̂ integral is S_d times its value at σ̂ = ẑ.
  *  2. With σ̂ = ẑ a collision changes only z components: v1' ⊥ = v1 ⊥.  The integrand depends
  *     on the transverse velocities only through s1 = β|v1⊥|² and s2 = |v2⊥|², each a radial
- *     Gauss–Laguerre variable with α = (d−3)/2 (exact: polynomial in s).
+ *     Gauss–Laguerre variable with α = (d−3)/2 (exact: polynomial in s); the s1 average of
+ *     the products is done in closed form by the Laguerre addition formula (accumulate).
  *  3. (v1z, v2z) → centre of mass G and relative g in one dimension (Jacobian 1): the Gaussian
  *     factorises into exp(−(1+β)G²) exp(−κ g²), κ = β/(1+β).  G: Gauss–Hermite.  The integrand
  *     depends on v1z², v1z'², v2z², all invariant under (G, g) → (−G, −g), so after the
@@ -50,12 +51,11 @@ static void rule_free(rule *r) {
 struct ref_tensor_rules {
   int d;
   size_t P, Q, R;
-  rule s1, s2, hG, lg;
+  rule s2, hG, lg;
 };
 
 void ref_tensor_rules_free(ref_tensor_rules *r) {
   if (!r) return;
-  rule_free(&r->s1);
   rule_free(&r->s2);
   rule_free(&r->hG);
   rule_free(&r->lg);
@@ -74,72 +74,48 @@ ref_tensor_rules *ref_tensor_rules_alloc(int d, size_t P, size_t Q, size_t R) {
   r->R = R;
   const size_t deg = P + Q + R; /* half the total polynomial degree in (G, g) */
   const double alpha_s = 0.5 * (d - 3);
-  /* Node counts from the degrees: s1 carries degree p+q, s2 degree r, (G, g) degree 2·deg. */
-  if (rule_make(&r->s1, gsl_integration_fixed_laguerre, (P + Q) / 2 + 1, alpha_s) ||
-      rule_make(&r->s2, gsl_integration_fixed_laguerre, R / 2 + 1, alpha_s) ||
+  /* Node counts from the degrees: s2 carries degree r, (G, g) degree 2·deg (s1 is closed). */
+  if (rule_make(&r->s2, gsl_integration_fixed_laguerre, R / 2 + 1, alpha_s) ||
       rule_make(&r->hG, gsl_integration_fixed_hermite, deg + 1, 0.0) ||
       rule_make(&r->lg, gsl_integration_fixed_laguerre, deg / 2 + 1, 0.0)) {
     ref_tensor_rules_free(r);
     return NULL;
   }
   const double g_alpha = tgamma(alpha_s + 1.0);
-  for (size_t i = 0; i < r->s1.n; i++) r->s1.w[i] /= g_alpha;
   for (size_t i = 0; i < r->s2.n; i++) r->s2.w[i] /= g_alpha;
   return r;
 }
-
-enum { MAXS = 4 * SONINE_REFERENCE_PMAX / 2 + 2 }; /* s1 nodes at most: (P + Q)/2 + 1 */
 
 typedef struct {
   int d;
   double beta, a, b, kick; /* kick = μ(1+α): v1z' = v1z − kick·g */
   size_t P, Q, R, nL;      /* nL = max(P, Q) */
-  const rule *s1, *s2;     /* transverse radial rules, weights normalised to 1 */
-  double c1[4 * SONINE_REFERENCE_PMAX + 2], c2[4 * SONINE_REFERENCE_PMAX + 2],
-      c3[4 * SONINE_REFERENCE_PMAX + 2]; /* L_{n+1} = ((c1_n − x) L_n − c2_n L_{n−1}) c3_n */
-  double *L0, *L1, *Lr, *T, *M; /* L0, L1: (nL+1) × MAXS, node index fastest */
-  double *Lt;              /* L0 transposed: MAXS × (Q+1) */
+  const rule *s2;          /* the grain's transverse radial rule, weights normalised to 1 */
+  double *Lr, *T, *M;
+  double hs[4 * SONINE_REFERENCE_PMAX + 2]; /* h_k of L_k^{(α_s)}, α_s = (d−3)/2 */
   const double *avec;      /* if set, contract r with avec: out = (Σ_r a_r K_pqr, K_pq0) */
 } tensor_ctx;
 
-/* L[n][i] = L_n^{(α)}(x_i) for the s1 nodes in lock-step (independent chains vectorise). */
-static void laguerre_nodes(const tensor_ctx *c, size_t ns, const double *x, double *L) {
-  for (size_t i = 0; i < ns; i++) L[i] = 1.0;
-  if (c->nL == 0) return;
-  for (size_t i = 0; i < ns; i++) L[MAXS + i] = c->c1[0] - x[i];
-  for (size_t n = 1; n < c->nL; n++) {
-    const double c1 = c->c1[n], c2 = c->c2[n], c3 = c->c3[n];
-    const double *Ln = L + n * MAXS, *Lm = L + (n - 1) * MAXS;
-    double *Lp = L + (n + 1) * MAXS;
-    for (size_t i = 0; i < ns; i++) Lp[i] = ((c1 - x[i]) * Ln[i] - c2 * Lm[i]) * c3;
-  }
-}
-
-/* Adds weight × T_pq(G, g) M_r(G, g) to K. */
+/* Adds weight × T_pq(G, g) M_r(G, g) to K.  The transverse (s1) average is closed: with
+ * s1 distributed as s^{α_s} e^{−s}/Γ(α_s+1), α_s = (d−3)/2, the addition formula
+ *   L_p^{(d/2−1)}(s + y) = Σ_k L_k^{(α_s)}(s) L_{p−k}^{(−1/2)}(y)
+ * and the orthogonality ⟨L_k^{(α_s)} L_l^{(α_s)}⟩ = h_k δ_kl give
+ *   T_pq = ⟨[L_p(s + y1) − L_p(s + y0)] L_q(s + y0)⟩ = Σ_k h_k [A1_{p−k} − A0_{p−k}] A0_{q−k},
+ * A_j = L_j^{(−1/2)}(y), y0 = β v1z², y1 = β v1z'²: no s1 rule, ~P³/3 operations. */
 static void accumulate(tensor_ctx *c, double G, double g, double weight, double *K) {
   const double v1z = G + c->a * g, v2z = G - c->b * g, v1zp = v1z - c->kick * g;
-  const size_t P = c->P, Q = c->Q, R = c->R, ns = c->s1->n;
-  double x0[MAXS], x1[MAXS];
-  for (size_t i = 0; i < ns; i++) {
-    x0[i] = c->s1->x[i] + c->beta * v1z * v1z;
-    x1[i] = c->s1->x[i] + c->beta * v1zp * v1zp;
-  }
-  laguerre_nodes(c, ns, x0, c->L0);
-  laguerre_nodes(c, ns, x1, c->L1);
-  /* D[p][i] = w_i (L_p(x1_i) − L_p(x0_i)) for p ≤ P; L0 transposed to node-major rows; then
-   * T[p][·] = Σ_i D[p][i] L0ᵀ[i][·]: axpys over q, which vectorise without reassociating sums. */
-  const size_t Q1 = Q + 1;
-  double *Lt = c->Lt;
-  for (size_t i = 0; i < ns; i++)
-    for (size_t q = 0; q <= Q; q++) Lt[i * Q1 + q] = c->L0[q * MAXS + i];
-  for (size_t p = 0; p <= P; p++) {
-    const double *L1p = c->L1 + p * MAXS, *L0p = c->L0 + p * MAXS;
-    double *Tp = c->T + p * Q1;
-    for (size_t q = 0; q <= Q; q++) Tp[q] = 0.0;
-    for (size_t i = 0; i < ns; i++) {
-      const double dp = c->s1->w[i] * (L1p[i] - L0p[i]);
-      const double *Li = Lt + i * Q1;
-      for (size_t q = 0; q <= Q; q++) Tp[q] += dp * Li[q];
+  const size_t P = c->P, Q = c->Q, R = c->R, Q1 = Q + 1;
+  double A0[4 * SONINE_REFERENCE_PMAX + 2], D[4 * SONINE_REFERENCE_PMAX + 2];
+  ref_laguerre_all(c->nL, -0.5, c->beta * v1z * v1z, A0);
+  ref_laguerre_all(P, -0.5, c->beta * v1zp * v1zp, D);
+  for (size_t p = 0; p <= P; p++) D[p] -= A0[p]; /* D_0 = 0 */
+  memset(c->T, 0, (P + 1) * Q1 * sizeof *c->T);
+  for (size_t k = 0; k < P && k <= Q; k++) {
+    const double hk = c->hs[k];
+    for (size_t p = k + 1; p <= P; p++) {
+      const double hd = hk * D[p - k];
+      double *Tp = c->T + p * Q1;
+      for (size_t q = k; q <= Q; q++) Tp[q] += hd * A0[q - k];
     }
   }
   const double alpha = 0.5 * c->d - 1.0;
@@ -188,26 +164,18 @@ static int tensor_eval(const ref_tensor_rules *rules, int d, double beta, double
     return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
   tensor_ctx c = {.d = d, .beta = beta, .a = 1.0 / (1.0 + beta), .b = beta / (1.0 + beta),
                   .kick = mu * (1.0 + alpha), .P = P, .Q = Q, .R = R, .nL = P > Q ? P : Q,
-                  .s1 = &rules->s1, .s2 = &rules->s2, .avec = avec};
-  const double al = 0.5 * d - 1.0;
-  for (size_t n = 0; n < c.nL + 1 && n < 4 * SONINE_REFERENCE_PMAX + 2; n++) {
-    c.c1[n] = 2.0 * n + 1.0 + al;
-    c.c2[n] = n + al;
-    c.c3[n] = 1.0 / (n + 1.0);
-  }
+                  .s2 = &rules->s2, .avec = avec};
+  for (size_t n = 0; n < c.nL + 1 && n < 4 * SONINE_REFERENCE_PMAX + 2; n++)
+    c.hs[n] = ref_laguerre_norm(n, 0.5 * (d - 3));
   int status = SONINE_SUCCESS;
-  double *buf = calloc(2 * (c.nL + 1) * MAXS + (R + 1) + (P + 1) * (Q + 1) + (R + 1) + MAXS * (Q + 1),
-                       sizeof *buf);
+  double *buf = calloc((R + 1) + (P + 1) * (Q + 1) + (R + 1), sizeof *buf);
   if (!buf) {
     ref_tensor_rules_free(own);
     return SONINE_ERROR(SONINE_ENOMEM, "collision tensor: out of memory");
   }
-  c.L0 = buf;
-  c.L1 = c.L0 + (c.nL + 1) * MAXS;
-  c.Lr = c.L1 + (c.nL + 1) * MAXS;
+  c.Lr = buf;
   c.T = c.Lr + R + 1;
   c.M = c.T + (P + 1) * (Q + 1);
-  c.Lt = c.M + R + 1;
 
   const rule *hG = &rules->hG, *lg = &rules->lg;
   const size_t ntot = avec ? 2 * (P + 1) * (Q + 1) : (P + 1) * (Q + 1) * (R + 1);

@@ -234,13 +234,23 @@ static int intruder_solve(intruder_problem *ip, int tau0_fixed, double tau0_in, 
    * (the bath heats a cold intruder) and negative as τ0 → ∞ (collisions cool it). */
   {
     double x0 = log(tau0_guess), f0 = intruder_balance(x0, ip);
+    if (f0 == 0.0 && !ip->status) { /* the guess is the root (elastic: τ0 = 1 exactly) */
+      *iters = 0;
+      *res_out = 0.0;
+      *tau0_out = exp(x0);
+      return SONINE_SUCCESS;
+    }
     double x1 = (isfinite(ip->slope) && ip->slope != 0.0 && isfinite(f0)) ? x0 - f0 / ip->slope : x0 + 1e-6;
     if (x1 == x0) x1 = x0 + 1e-9;
     double f1 = intruder_balance(x1, ip);
-    for (int k = 0; k < 12 && isfinite(f0) && isfinite(f1) && f1 != f0 && !ip->status; k++) {
-      const double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
-      if (fabs(x2 - x1) < 4e-16 * fmax(1.0, fabs(x1))) {
-        ip->slope = (f1 - f0) / (x1 - x0);
+    for (int k = 0; k < 12 && isfinite(f0) && isfinite(f1) && !ip->status; k++) {
+      if (f1 == f0 && !(fabs(x1 - x0) < 1e-12 * fmax(1.0, fabs(x1)))) break;
+      const double x2 = f1 == f0 ? x1 : x1 - f1 * (x1 - x0) / (f1 - f0);
+      /* converged; or at the noise floor of the balance (steps below 1e-12 that no longer
+       * reduce |f|, as at α = 1 where every b_p is roundoff): x1 is as good as any root */
+      if (fabs(x2 - x1) < 4e-16 * fmax(1.0, fabs(x1)) ||
+          (k >= 2 && fabs(x2 - x1) < 1e-12 * fmax(1.0, fabs(x1)) && fabs(f1) >= fabs(f0))) {
+        if (f1 != f0) ip->slope = (f1 - f0) / (x1 - x0);
         *iters = k + 1;
         *res_out = fabs(f1);
         *tau0_out = exp(x1);

@@ -269,8 +269,9 @@ static int table_point(const sonine_params *p, const sonine_table_options *opt, 
     memcpy(&out->grid[(k * n + i) * NP], cols[k], NP * sizeof(double));
   }
   const double v[SONINE_PY_NTABLE_SCALAR] = {t->eps0_minus_1, t->eps0_error, t->eps0_change_N,
-                                             t->eps0_change_P, (double)t->consistent};
-  if ((st = check_finite(v, SONINE_PY_NTABLE_SCALAR, "table"))) return st;
+                                             t->eps0_change_P, (double)t->consistent,
+                                             t->shift_reference, t->shift_grains};
+  if ((st = check_finite(v, 5, "table"))) return st; /* the shifts may be NaN: not available */
   for (size_t k = 0; k < SONINE_PY_NTABLE_SCALAR; k++) out->scalar[k * n + i] = v[k];
   for (size_t j = 0; j < (size_t)(out->P_max - 1); j++)
     out->n_valid[i * (size_t)(out->P_max - 1) + j] = (double)t->n_valid[j];
@@ -291,7 +292,10 @@ size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, in
     sonine_set_error_handler(previous);
     return pts->n;
   }
-  sonine_table_options opt = {out->reference_model, out->grains_in_collisions};
+  sonine_table_options opt;
+  sonine_table_options_default(&opt);
+  opt.reference_model = out->reference_model;
+  opt.grains = out->grains;
   for (size_t i = 0; i < pts->n; i++) {
     sonine_params p;
     point_params(pts, i, &p);
@@ -307,6 +311,215 @@ size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, in
     }
     if (stop_on_error) break;
     table_nan(out, i, pts->n);
+  }
+  sonine_table_free(t);
+  sonine_set_error_handler(previous);
+  return err->nfailed;
+}
+
+/* ---- sonine_py_converge ---- */
+
+static void converge_nan(const sonine_py_converge_out *out, size_t i, size_t n) {
+  const size_t N = (size_t)out->order, nref = SONINE_PY_NREFERENCE_FIXED + 2 * ((size_t)out->ref_order + 1);
+  for (int k = 0; k < SONINE_PY_NSTATE; k++) out->state[k * n + i] = NAN;
+  for (int k = 0; k < SONINE_PY_NPAPER; k++) out->paper_state[k * n + i] = NAN;
+  for (int k = 0; k < SONINE_PY_NCLOSED; k++) out->closed[k * n + i] = NAN;
+  for (size_t k = 0; k < SONINE_PY_NORDER; k++)
+    for (size_t m = 0; m < N; m++) out->orders[(k * n + i) * N + m] = out->orders_err[(k * n + i) * N + m] = NAN;
+  for (int k = 0; k < SONINE_PY_NBEST; k++) out->best[k * n + i] = NAN;
+  for (size_t k = 0; k < nref; k++) out->reference[k * n + i] = NAN;
+}
+
+typedef struct {
+  sonine_table *tab;
+  sonine_engine *mc[2];
+  sonine_engine_result *res;
+} converge_ctx;
+
+static int converge_point(const sonine_params *p, size_t i, size_t n,
+                          const sonine_py_converge_out *out, converge_ctx *cx) {
+  const size_t N = (size_t)out->order, P = (size_t)out->ref_order;
+  sonine_state s, rs;
+  sonine_closed_form cf;
+  int st = sonine_state_solve(p, &s);
+  if (!st) st = sonine_closed_form_eval(p, &s, &cf);
+  if (st) return st;
+  sonine_table_options to;
+  sonine_table_options_default(&to);
+  to.reference_model = out->reference_model;
+  to.grains = out->grains;
+  sonine_table *t = cx->tab;
+  const int table_status = sonine_table_compute(p, &to, t);
+  if (table_status && table_status != SONINE_ENOCONV && table_status != SONINE_ELOSS) return table_status;
+  char table_msg[512] = "";
+  if (table_status) snprintf(table_msg, sizeof table_msg, "%s", sonine_last_error());
+  const sonine_reference *ref = &t->reference->order[P];
+  if ((st = sonine_reference_state(ref, &s, &rs))) return st;
+  /* orders at P: the table's column, or the Monte Carlo estimate on the same reference */
+  double *vals[SONINE_PY_NORDER], *errs[SONINE_PY_NORDER];
+  for (int k = 0; k < SONINE_PY_NORDER; k++) {
+    vals[k] = &out->orders[(k * n + i) * N];
+    errs[k] = &out->orders_err[(k * n + i) * N];
+  }
+  size_t nv = t->n_valid[P - 2];
+  for (size_t m = 0; m < N; m++) {
+    vals[0][m] = sonine_table_D_star(t, m + 1, P);
+    vals[1][m] = sonine_table_lambda_star(t, m + 1, P);
+    vals[2][m] = sonine_table_eps(t, m + 1, P);
+    vals[3][m] = sonine_table_eps0(t, m + 1, P);
+    for (int k = 0; k < SONINE_PY_NORDER; k++) errs[k][m] = 0.0;
+  }
+  if (out->estimator != 0 && nv > 0) {
+    const int k = p->d - 2;
+    if (!cx->mc[k]) {
+      sonine_engine_options o;
+      sonine_engine_options_default(&o);
+      o.method = SONINE_ENGINE_MC;
+      o.self_check = 0;
+      o.grain_order = out->grains == SONINE_GRAINS_SONINE ? P : 0;
+      o.mc_samples = out->samples;
+      o.mc_replicas = out->replicas;
+      o.mc_seed = out->seed;
+      o.mc_sampler = out->estimator == 2 ? SONINE_ENGINE_MC_SOBOL : SONINE_ENGINE_MC_PRNG;
+      if (!(cx->mc[k] = sonine_engine_alloc(p->d, N, &o)))
+        return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+    }
+    st = sonine_engine_solve_reference(cx->mc[k], p, &s, ref, cx->res);
+    if (st && st != SONINE_ELOSS) return st;
+    if (cx->res->n_valid < nv) nv = cx->res->n_valid;
+    const double *src[SONINE_PY_NORDER] = {cx->res->D_star, cx->res->lambda_star, cx->res->eps, cx->res->eps0};
+    const double *esrc[SONINE_PY_NORDER] = {cx->res->D_star_err, cx->res->lambda_star_err,
+                                            cx->res->eps_err, cx->res->eps0_err};
+    for (int q = 0; q < SONINE_PY_NORDER; q++)
+      for (size_t m = 0; m < N; m++) {
+        vals[q][m] = m < nv ? src[q][m] : NAN;
+        errs[q][m] = m < nv ? esrc[q][m] : NAN;
+      }
+  }
+  const double sv[SONINE_PY_NSTATE] = {rs.T_star, rs.c, rs.tau0, rs.c0, rs.gamma_star,
+                                       rs.gamma0_star, rs.closures.chi, rs.closures.chi0,
+                                       rs.closures.R, rs.closures.R0};
+  const double pv[SONINE_PY_NPAPER] = {s.T_star, s.c, s.tau0, s.c0, s.gamma_star, s.gamma0_star};
+  const double cv[SONINE_PY_NCLOSED] = {cf.nu1, cf.nu2, cf.nu3, cf.nu4, cf.D1, cf.D2,
+                                        cf.lambda1, cf.lambda2, cf.eps_2, cf.eps0_2,
+                                        cf.eps_1, cf.eps0_1};
+  const double bv[SONINE_PY_NBEST] = {1.0 + t->eps0_minus_1, t->eps0_error, t->shift_reference,
+                                      t->shift_grains};
+  const sonine_reference_series *rsr = t->reference;
+  const double rv[SONINE_PY_NREFERENCE_FIXED] = {ref->T_star, ref->tau0,
+                                                 t->reference_status == SONINE_SUCCESS ? 1.0 : 0.0,
+                                                 rsr->a_ratio, rsr->b_ratio, rsr->T_over_Tb};
+  for (int k = 0; k < SONINE_PY_NSTATE; k++) out->state[k * n + i] = sv[k];
+  for (int k = 0; k < SONINE_PY_NPAPER; k++) out->paper_state[k * n + i] = pv[k];
+  for (int k = 0; k < SONINE_PY_NCLOSED; k++) out->closed[k * n + i] = cv[k];
+  for (int k = 0; k < SONINE_PY_NBEST; k++) out->best[k * n + i] = bv[k];
+  for (int k = 0; k < SONINE_PY_NREFERENCE_FIXED; k++) out->reference[k * n + i] = rv[k];
+  for (size_t q = 0; q <= P; q++) {
+    out->reference[(SONINE_PY_NREFERENCE_FIXED + q) * n + i] = ref->a[q];
+    out->reference[(SONINE_PY_NREFERENCE_FIXED + P + 1 + q) * n + i] = ref->b[q];
+  }
+  /* success carries only finite numbers: the valid orders, the state, the best estimate */
+  if ((st = check_finite(sv, SONINE_PY_NSTATE, "state")) || (st = check_finite(pv, SONINE_PY_NPAPER, "paper_state")) ||
+      (st = check_finite(cv, SONINE_PY_NCLOSED, "closed_form")))
+    return st;
+  if (table_status) return SONINE_ERROR(table_status, "%s", table_msg);
+  if (nv < N)
+    return SONINE_ERROR(SONINE_ELOSS, "orders %zu..%zu fail the engine's checks; orders 1..%zu are valid",
+                        nv + 1, N, nv);
+  for (int q = 0; q < SONINE_PY_NORDER; q++)
+    if ((st = check_finite(vals[q], (int)N, "orders")) || (st = check_finite(errs[q], (int)N, "orders_err"))) return st;
+  if ((st = check_finite(bv, 2, "eps0_best"))) return st;
+  return SONINE_SUCCESS;
+}
+
+size_t sonine_py_converge(const sonine_py_points *pts, sonine_py_converge_out *out,
+                          int stop_on_error, sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  sonine_clear_error();
+  converge_ctx cx = {NULL, {NULL, NULL}, NULL};
+  if (out->order >= 1 && out->order <= SONINE_ENGINE_N_TESTED && out->ref_order >= 2 &&
+      out->ref_order <= SONINE_REFERENCE_PMAX) {
+    cx.tab = sonine_table_alloc((size_t)out->order, (size_t)out->ref_order);
+    cx.res = sonine_engine_result_alloc((size_t)out->order);
+  } else {
+    SONINE_ERROR(SONINE_EINVAL, "order = %d, ref_order = %d are outside their valid ranges [1, %d], [2, %d]",
+                 out->order, out->ref_order, SONINE_ENGINE_N_TESTED, SONINE_REFERENCE_PMAX);
+  }
+  if (!cx.tab || !cx.res) {
+    err->status = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+    snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
+    err->nfailed = pts->n;
+    sonine_table_free(cx.tab);
+    sonine_engine_result_free(cx.res);
+    sonine_set_error_handler(previous);
+    return pts->n;
+  }
+  for (size_t i = 0; i < pts->n; i++) {
+    sonine_params p;
+    point_params(pts, i, &p);
+    sonine_clear_error();
+    int st = (p.d == 2 || p.d == 3) ? converge_point(&p, i, pts->n, out, &cx)
+                                     : SONINE_ERROR(SONINE_EDIM, "d = %d is outside its valid range {2, 3}", p.d);
+    if (out->status) out->status[i] = st;
+    if (st == SONINE_SUCCESS) continue;
+    if (err->nfailed++ == 0) {
+      err->status = st;
+      err->index = i;
+      const char *msg = sonine_last_error();
+      snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
+    }
+    if (stop_on_error) break;
+    converge_nan(out, i, pts->n);
+  }
+  sonine_table_free(cx.tab);
+  for (int k = 0; k < 2; k++) sonine_engine_free(cx.mc[k]);
+  sonine_engine_result_free(cx.res);
+  sonine_set_error_handler(previous);
+  return err->nfailed;
+}
+
+size_t sonine_py_ratio(const sonine_py_points *pts, sonine_py_ratio_out *out, int stop_on_error,
+                       sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  sonine_clear_error();
+  sonine_table *t = NULL;
+  if (out->order >= 1 && out->order <= SONINE_ENGINE_N_TESTED && out->ref_order >= 2 &&
+      out->ref_order <= SONINE_REFERENCE_PMAX)
+    t = sonine_table_alloc((size_t)out->order, (size_t)out->ref_order);
+  else
+    SONINE_ERROR(SONINE_EINVAL, "order = %d, ref_order = %d are outside their valid ranges [1, %d], [2, %d]",
+                 out->order, out->ref_order, SONINE_ENGINE_N_TESTED, SONINE_REFERENCE_PMAX);
+  if (!t) {
+    err->status = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+    snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
+    err->nfailed = pts->n;
+    sonine_set_error_handler(previous);
+    return pts->n;
+  }
+  sonine_table_options opt;
+  sonine_table_options_default(&opt);
+  opt.reference_model = out->reference_model;
+  opt.grains = out->grains;
+  const size_t n = pts->n;
+  for (size_t i = 0; i < n; i++) {
+    sonine_params p;
+    point_params(pts, i, &p);
+    sonine_clear_error();
+    double v[SONINE_PY_NRATIO];
+    int st = sonine_table_elastic_ratio(&p, &opt, t, &v[0], &v[1]);
+    if (!st) st = check_finite(v, SONINE_PY_NRATIO, "ratio");
+    if (out->status) out->status[i] = st;
+    for (int k = 0; k < SONINE_PY_NRATIO; k++) out->ratio[k * n + i] = st ? NAN : v[k];
+    if (st == SONINE_SUCCESS) continue;
+    if (err->nfailed++ == 0) {
+      err->status = st;
+      err->index = i;
+      const char *msg = sonine_last_error();
+      snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
+    }
+    if (stop_on_error) break;
   }
   sonine_table_free(t);
   sonine_set_error_handler(previous);

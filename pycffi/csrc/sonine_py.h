@@ -76,14 +76,15 @@ void sonine_py_plan_free(void *plan);
 
 /* Outputs of sonine_py_table (column layout as above; grid entries of point i at
  * [((k * n + i) * (P_max - 1) + (P - 2)) * N_max + (N - 1)]). */
-enum { SONINE_PY_NTABLE = 4, SONINE_PY_NTABLE_SCALAR = 5 };
+enum { SONINE_PY_NTABLE = 4, SONINE_PY_NTABLE_SCALAR = 7 };
 
 typedef struct {
   int N_max, P_max;
   int reference_model;       /* SONINE_REFERENCE_PAPER or SONINE_REFERENCE_FULL */
-  int grains_in_collisions;  /* 0 or 1 */
+  int grains;                /* SONINE_GRAINS_MAXWELLIAN or SONINE_GRAINS_SONINE */
   double *grid;              /* D_star lambda_star eps eps0 on the (P, N) grid */
-  double *scalar;            /* eps0_minus_1 eps0_error eps0_change_N eps0_change_P consistent */
+  double *scalar;            /* eps0_minus_1 eps0_error eps0_change_N eps0_change_P consistent
+                                shift_reference shift_grains (NaN: not available) */
   double *n_valid;           /* per point and P: orders that passed the engine's checks */
   int *status;
 } sonine_py_table_out;
@@ -91,6 +92,49 @@ typedef struct {
 /* sonine_table_compute at every point (one table workspace per call); failures as in
  * sonine_py_eval. */
 size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, int stop_on_error,
+                       sonine_py_error *err);
+
+/* Outputs of sonine_py_converge, the tool sonine-converge's computation per point: the
+ * paper's state and closed forms, the (N, P) table of the model (sonine_table_compute), and the
+ * orders 1..order at P = ref_order from the table (exact) or from the Monte Carlo estimator on
+ * its reference state.  Layout as in sonine_py_out; orders and orders_err at
+ * [(k * n + i) * order + (N - 1)]; reference at [k * n + i] with k over
+ * SONINE_PY_NREFERENCE_FIXED scalars (T_star, T0_over_T, converging, ratio_a, ratio_b,
+ * T_over_Tb) followed by a_0..a_P and b_0..b_P. */
+enum { SONINE_PY_NPAPER = 6, SONINE_PY_NBEST = 4, SONINE_PY_NREFERENCE_FIXED = 6 };
+
+typedef struct {
+  int order, ref_order;
+  int reference_model, grains;
+  int estimator;             /* 0 exact, 1 Monte Carlo (PRNG), 2 Sobol */
+  size_t samples, replicas;
+  unsigned long seed;
+  double *state;             /* the model's: T_star c T0_over_T c0 gamma_star gamma0_star chi chi0 R R0 */
+  double *paper_state;       /* T_star c T0_over_T c0 gamma_star gamma0_star */
+  double *closed;            /* as in sonine_py_out */
+  double *orders;            /* D_star lambda_star eps eps0 */
+  double *orders_err;        /* their standard errors (0 for the exact rules) */
+  double *best;              /* eps0 (value), error, shift_reference, shift_grains */
+  double *reference;
+  int *status;
+} sonine_py_converge_out;
+
+/* The computation of sonine-converge at every point; failures as in sonine_py_eval (a
+ * reference series that does not converge and refused orders are failures: SONINE_ENOCONV,
+ * SONINE_ELOSS). */
+size_t sonine_py_converge(const sonine_py_points *pts, sonine_py_converge_out *out,
+                          int stop_on_error, sonine_py_error *err);
+
+/* D(α)/D(1), λ(α)/λ(1) at every point by sonine_table_elastic_ratio (order, ref_order and the
+ * model options as in sonine_py_converge_out); ratio as in sonine_py_out. */
+typedef struct {
+  int order, ref_order;
+  int reference_model, grains;
+  double *ratio;
+  int *status;
+} sonine_py_ratio_out;
+
+size_t sonine_py_ratio(const sonine_py_points *pts, sonine_py_ratio_out *out, int stop_on_error,
                        sonine_py_error *err);
 
 /* One DSMC run at point i of pts with options o (caller's progress callback included);

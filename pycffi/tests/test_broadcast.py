@@ -9,11 +9,17 @@ from sonine import _core
 
 ALPHA = np.linspace(0.2, 1, 81)
 MASS = [[0.5], [1], [2]]
+# The paper's model: linearised reference at P = 2 (the paper's state), Maxwellian grains.
+PAPER = dict(reference="paper", ref_order=2, grains="maxwellian")
 
 
 def test_shapes_of_a_two_axis_sweep():
     r = sonine.converge(alpha=ALPHA, mass_ratio=MASS, order=2)
     assert r["params"]["alpha"].shape == (3, 81)
+    for group in ("paper_state", "eps0_best"):
+        for key, value in r[group].items():
+            assert value.shape == (3, 81), (group, key)
+    assert r["reference"]["a"].shape == (3, 81, 4) and r["reference"]["b"].shape == (3, 81, 4)
     assert r["params"]["mass_ratio"].shape == (3, 81)
     for key, value in r["state"].items():
         assert value.shape == (3, 81), key
@@ -42,7 +48,7 @@ def test_orders_one_and_two_are_the_closed_forms():
     conditioning of the 2x2 solve across the grid."""
     for d, extra in ((3, {}), (2, dict(R=2.0, R0=2.5, phi=0.3))):
         r = sonine.converge(d=d, alpha=ALPHA, mass_ratio=MASS, size_ratio=[[[0.5]], [[2.0]]],
-                            order=2, **extra)
+                            order=2, **PAPER, **extra)
         cf, o = r["closed_form"], r["orders"]
         for got, want in ((o["D_star"][..., 0], cf["D1"]), (o["D_star"][..., 1], cf["D2"]),
                           (o["lambda_star"][..., 0], cf["lambda1"]),
@@ -53,9 +59,10 @@ def test_orders_one_and_two_are_the_closed_forms():
 
 def test_high_order_shapes_and_prefix():
     """Order n uses the leading n basis functions: asking for more orders never changes the
-    lower ones (same plan type, same nested solves)."""
-    r10 = sonine.converge(alpha=[0.3, 0.8], mass_ratio=[[0.5], [2.0]], order=10)
-    r4 = sonine.converge(alpha=[0.3, 0.8], mass_ratio=[[0.5], [2.0]], order=4)
+    lower ones on the same reference state (ref_order held at 11; the rules of both plans are
+    exact, so only rounding separates them)."""
+    r10 = sonine.converge(alpha=[0.3, 0.8], mass_ratio=[[0.5], [2.0]], order=10, ref_order=11)
+    r4 = sonine.converge(alpha=[0.3, 0.8], mass_ratio=[[0.5], [2.0]], order=4, ref_order=11)
     assert r10["orders"]["D_star"].shape == (2, 2, 10)
     assert list(r10["orders"]["N"]) == list(range(1, 11))
     for key in ("D_star", "lambda_star", "eps", "eps0"):
@@ -71,7 +78,8 @@ def test_scalars_give_numpy_scalars():
     s = sonine.state()
     assert np.ndim(s["T_star"]) == 0 and isinstance(s["T_star"], np.floating)
     r = sonine.converge()
-    assert r["orders"]["eps"].shape == (2,)
+    assert r["orders"]["eps"].shape == (10,)  # the default order, as the tool's
+    assert np.ndim(r["eps0_best"]["value"]) == 0
 
 
 def test_non_contiguous_and_fortran_inputs():
@@ -119,7 +127,7 @@ def test_many_points_cross_chunks():
 def test_empty_inputs():
     r = sonine.converge(alpha=np.empty((0, 3)))
     assert r["state"]["T_star"].shape == (0, 3)
-    assert r["orders"]["D_star"].shape == (0, 3, 2)
+    assert r["orders"]["D_star"].shape == (0, 3, 10)
 
 
 def test_shapes_that_do_not_broadcast():
@@ -136,7 +144,7 @@ def test_errors_nan_marks_failed_points():
 
 
 def test_transport_ratio_broadcasts_and_is_one_when_elastic():
-    r = sonine.transport_ratio(alpha=[[0.5], [1.0]], mass_ratio=[0.5, 2.0], order=2)
+    r = sonine.transport_ratio(alpha=[[0.5], [1.0]], mass_ratio=[0.5, 2.0], order=2, **PAPER)
     assert r["D_ratio"].shape == (2, 2)
     # alpha = alpha0 = 1 is the elastic reference itself: the ratios are 1 up to rounding
     np.testing.assert_allclose(r["D_ratio"][1], 1.0, rtol=1e-13)
@@ -144,7 +152,7 @@ def test_transport_ratio_broadcasts_and_is_one_when_elastic():
 
 
 def test_unknown_keyword_and_wrong_types():
-    with pytest.raises(TypeError, match="unknown parameter"):
+    with pytest.raises(TypeError, match="unexpected keyword"):
         sonine.state(alhpa=0.5)
     with pytest.raises(TypeError, match="alpha"):
         sonine.state(alpha="half")

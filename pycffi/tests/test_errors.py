@@ -66,6 +66,7 @@ def test_bad_input_raises_value_error_naming_the_parameter(kwargs, code, word):
     lambda: sonine.converge(order=0),
     lambda: sonine.converge(order=2.5),
     lambda: sonine.converge(order=sonine.max_order() + 1),
+    lambda: sonine.table(order=sonine.max_order() + 1),
 ])
 def test_bad_order_is_einval(call):
     with pytest.raises(sonine.ParameterError) as info:
@@ -138,24 +139,78 @@ def test_messages_are_per_thread():
 
 
 @pytest.mark.parametrize("kwargs, word", [
-    (dict(reference=1), "P"),
+    (dict(reference=1), "reference"),
+    (dict(reference=-1), "reference"),          # issue: read as "no reference" before
     (dict(reference=2.5), "reference"),
-    (dict(reference=6, reference_model="exact"), "reference_model"),
-    (dict(grain_order=1), "grain_order"),
-    (dict(grain_order=-2), "grain_order"),
+    (dict(reference="linear"), "reference"),
+    (dict(reference=None), "reference"),
+    (dict(ref_order=1), "ref_order"),
+    (dict(ref_order=17), "ref_order"),
+    (dict(ref_order=3.5), "ref_order"),
+    (dict(ref_order=True), "ref_order"),
+    (dict(grains="gaussian"), "grains"),
+    (dict(grains=True), "grains"),
+    (dict(estimator="exactly"), "estimator"),
+    (dict(estimator="mc", samples=1), "samples"),
+    (dict(estimator="mc", samples=10**30), "samples"),
+    (dict(estimator="mc", replicas=1), "replicas"),
+    (dict(estimator="sobol", seed=-1), "seed"),
+    (dict(estimator="sobol", seed=65536), "seed"),
+    (dict(estimator="sobol", seed=2**64), "seed"),
+    (dict(samples=100), "samples"),             # the exact estimator samples nothing (as the tool)
+    (dict(errors="ignore"), "errors"),
+    (dict(order=10**8), "order"),
+    (dict(order=10**30), "order"),
+    (dict(order="ten"), "order"),
 ])
 def test_bad_engine_options(kwargs, word):
+    kwargs = dict(dict(order=4), **kwargs)
     with pytest.raises(sonine.ParameterError) as info:
-        sonine.converge(order=4, **kwargs)
+        sonine.converge(**kwargs)
     assert word in str(info.value)
+
+
+@pytest.mark.parametrize("kwargs, word", [
+    (dict(order=10**8), "order"),                # issue: refused after 8.9 s and 3 GB before
+    (dict(order=10**30), "order"),               # issue: numpy's MemoryError before
+    (dict(order=0), "order"),
+    (dict(ref_order=10**8), "ref_order"),
+    (dict(ref_order=1), "ref_order"),
+    (dict(reference=-1), "reference"),
+    (dict(grains="none"), "grains"),
+])
+def test_table_refuses_sizes_before_allocating(kwargs, word):
+    import time
+    t0 = time.monotonic()
+    with pytest.raises(sonine.ParameterError) as info:
+        sonine.table(**kwargs)
+    assert word in str(info.value)
+    # refused at once: nothing is allocated or computed (0.5 s: generous for a shared machine)
+    assert time.monotonic() - t0 < 0.5
 
 
 def test_gsl_failure_is_an_exception_not_an_abort():
     """Found by the hypothesis test: with an absurd chi0 the engine's SVD (condition number)
-    fails inside GSL, whose default handler would abort the interpreter.  The bindings turn
-    GSL's handler off, so the call must return or raise a SonineError."""
+    once failed inside GSL, whose default handler would abort the interpreter.  The library
+    never reaches that handler (and importing the package leaves it alone), so the call must
+    return or raise a SonineError."""
     try:
         r = sonine.converge(order=4, chi0=1e152, mass_ratio=30.0, tau0=4.2)
     except sonine.SonineError:
         return
     assert all(np.isfinite(v).all() for v in r["orders"].values())
+
+
+def test_import_leaves_gsl_error_handler_alone():
+    """Importing the package must not switch off GSL's error handler for the whole process:
+    a fresh interpreter that imports sonine still has GSL's default handler (setting a new one
+    returns the previous, which is NULL for the default)."""
+    import subprocess
+    import sys
+    code = ("import sonine, ctypes, ctypes.util\n"
+            "gsl = ctypes.CDLL(ctypes.util.find_library('gsl'))\n"
+            "gsl.gsl_set_error_handler.restype = ctypes.c_void_p\n"
+            "print(gsl.gsl_set_error_handler(None))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "None", out.stdout

@@ -56,16 +56,29 @@ def _all_finite(mapping):
     return True
 
 
+def _finite_except_shifts(r):
+    """Every number finite; the shifts of the named approximations may be NaN ("not
+    available": the alternative model failed at the corner), the best estimate may not."""
+    best = dict(r["eps0_best"])
+    best.pop("shift_reference")
+    best.pop("shift_grains")
+    rest = {k: v for k, v in r.items() if k not in ("eps0_best", "reference")}
+    ref = {k: v for k, v in r["reference"].items() if k not in ("model", "grains")}
+    return _all_finite(rest) and _all_finite(best) and _all_finite(ref)
+
+
 @SETTINGS
-@given(params(), st.integers(1, 8), st.sampled_from([None, None, 2, 4]))
-def test_scalar_calls_are_finite_or_raise(kw, order, reference):
+@given(params(), st.integers(1, 8), st.sampled_from([None, None, 2, 4]),
+       st.sampled_from(["full", "paper"]), st.sampled_from(["sonine", "maxwellian"]))
+def test_scalar_calls_are_finite_or_raise(kw, order, ref_order, reference, grains):
     try:
-        r = sonine.converge(order=order, reference=reference, **kw)
+        r = sonine.converge(order=order, ref_order=ref_order, reference=reference,
+                            grains=grains, **kw)
     except sonine.SonineError as e:
         assert str(e), "an error without a message"
         assert isinstance(e, (sonine.ParameterError, sonine.NumericalError)), type(e)
         return
-    assert _all_finite(r), r
+    assert _finite_except_shifts(r), r
 
 
 @SETTINGS
@@ -74,7 +87,7 @@ def test_vectorised_calls_mark_every_failure(kw, alphas):
     kw = dict(kw, alpha=alphas)
     r = sonine.converge(order=2, errors="nan", **kw)
     ok = r["status"] == 0
-    for section in ("state", "closed_form", "orders"):
+    for section in ("state", "paper_state", "closed_form", "orders"):
         for key, value in r[section].items():
             if key == "N":
                 continue

@@ -19,27 +19,40 @@ PHI = np.array([0.05, 0.2])
 TB = np.array([1.0, 3.0])
 
 
+SECTIONS = ("params", "state", "paper_state", "closed_form", "eps0_best")
+
+
 def _compare(tool_points, result, shape):
     flat = {sec: {k: np.broadcast_to(np.asarray(v), shape).reshape(-1)
                   for k, v in result[sec].items()}
-            for sec in ("params", "state", "closed_form")}
+            for sec in SECTIONS}
     n = int(np.prod(shape))
     assert len(tool_points) == n
     for i, point in enumerate(tool_points):
         assert "error" not in point, point
-        for sec in ("params", "state", "closed_form"):
+        idx = np.unravel_index(i, shape)
+        for sec in SECTIONS:
             assert set(point[sec]) == set(result[sec]), sec
             for key, value in point[sec].items():
                 np.testing.assert_allclose(flat[sec][key][i], value, rtol=RTOL, atol=0,
                                            err_msg="%s.%s at point %d" % (sec, key, i))
-        if "orders" in point:
-            orders = result["orders"]
-            idx = np.unravel_index(i, shape)
-            for entry in point["orders"]:
-                N = entry["N"]
-                for key in ("D_star", "lambda_star", "eps", "eps0"):
-                    np.testing.assert_allclose(orders[key][idx + (N - 1,)], entry[key],
-                                               rtol=RTOL, atol=0)
+        ref, res_ref = point["reference"], result["reference"]
+        for key in ("model", "order", "grains"):
+            assert ref[key] == res_ref[key], key
+        for key in ("a", "b"):
+            np.testing.assert_allclose(np.asarray(res_ref[key])[idx], ref[key], rtol=RTOL, atol=0)
+        for key in ("T_star", "T0_over_T"):
+            np.testing.assert_allclose(np.asarray(res_ref[key])[idx], ref[key], rtol=RTOL, atol=0)
+        assert bool(np.asarray(res_ref["converging"])[idx]) == ref["converging"]
+        orders = result["orders"]
+        assert len(point["orders"]) == len(orders["N"])
+        for entry in point["orders"]:
+            N = entry["N"]
+            for key in entry:
+                if key == "N":
+                    continue
+                np.testing.assert_allclose(orders[key][idx + (N - 1,)], entry[key],
+                                           rtol=RTOL, atol=0, err_msg="%s N=%d" % (key, N))
 
 
 def _order(tool_points):
@@ -110,3 +123,47 @@ def test_engine_orders_match_tool(converge_tool):
     assert all("orders" in p for p in pts), "the tool accepted --order 6 but printed no orders"
     res = sonine.converge(alpha=[[0.3], [0.8]], mass_ratio=[0.5, 2.0], order=6)
     _compare(pts, res, (2, 2))
+
+
+# Every documented model and estimator option of the tool, and the same keywords in Python.
+OPTION_CASES = [
+    ([], {}),
+    (["--order", "4"], dict(order=4)),
+    (["--reference", "paper"], dict(reference="paper")),
+    (["--reference", "full"], dict(reference="full")),
+    (["--ref-order", "6"], dict(ref_order=6)),
+    (["--grains", "maxwellian"], dict(grains="maxwellian")),
+    (["--grains", "sonine"], dict(grains="sonine")),
+    (["--reference", "paper", "--ref-order", "2", "--grains", "maxwellian", "--order", "3"],
+     dict(reference="paper", ref_order=2, grains="maxwellian", order=3)),
+    (["--estimator", "exact"], dict(estimator="exact")),
+    (["--estimator", "mc", "--order", "4"], dict(estimator="mc", order=4)),
+    (["--estimator", "mc", "--samples", "64", "--replicas", "4", "--seed", "3", "--order", "4"],
+     dict(estimator="mc", samples=64, replicas=4, seed=3, order=4)),
+    (["--estimator", "sobol", "--samples", "128", "--order", "3", "--grains", "maxwellian"],
+     dict(estimator="sobol", samples=128, order=3, grains="maxwellian")),
+]
+
+
+@pytest.mark.parametrize("args, kwargs", OPTION_CASES, ids=[" ".join(a) or "defaults" for a, _ in OPTION_CASES])
+def test_every_option_matches_tool(converge_tool, args, kwargs):
+    """The issue's "one answer": the tool and the bindings with the same options (and with
+    none: the same defaults) give the same numbers, bit for bit, for two points."""
+    pts = run_tool(converge_tool, "--format", "json", "--alpha", "0.3,0.8", *args)
+    res = sonine.converge(alpha=[0.3, 0.8], **kwargs)
+    _compare(pts, res, (2,))
+
+
+def test_defaults_agree_with_tool(converge_tool):
+    """The documented defaults: order 10, the full reference to P = 11, the grains' series in
+    the collisions, the exact estimator -- read off both front-ends."""
+    import inspect
+    sig = inspect.signature(sonine.converge).parameters
+    assert sig["order"].default == 10 and sig["reference"].default == "full"
+    assert sig["grains"].default == "sonine" and sig["estimator"].default == "exact"
+    pt = run_tool(converge_tool, "--format", "json")[0]
+    assert len(pt["orders"]) == 10 and pt["reference"]["order"] == 11
+    assert pt["reference"]["model"] == "full" and pt["reference"]["grains"] == "sonine"
+    assert pt["engine"]["estimator"] == "exact"
+    t = inspect.signature(sonine.table).parameters
+    assert t["order"].default == 10 and t["ref_order"].default is None  # None: order + 1

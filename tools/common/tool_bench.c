@@ -21,3 +21,9 @@ void tool_bench_report(const char *what, double *t, size_t n) {
   printf("%-52s median %9.3f ms   min %9.3f   max %9.3f\n", what, 1e3 * t[n / 2], 1e3 * t[0],
          1e3 * t[n - 1]);
 }
+
+double tool_bench_cpu_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}

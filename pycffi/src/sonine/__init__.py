@@ -6,8 +6,9 @@ intruders in granular suspensions. Einstein relation".  Every function takes the
 as keyword arguments (numpy arrays broadcast together) and returns a dict of arrays::
 
     import numpy as np, sonine
-    r = sonine.converge(alpha=np.linspace(0.2, 1, 81), mass_ratio=[[0.5], [1], [2]], order=2)
-    r["orders"]["D_star"].shape      # (3, 81, 2): broadcast shape + Sonine order
+    r = sonine.converge(alpha=np.linspace(0.2, 1, 81), mass_ratio=[[0.5], [1], [2]])
+    r["orders"]["D_star"].shape      # (3, 81, 10): broadcast shape + Sonine order (default 10)
+    r["eps0_best"]["value"]          # eps0 of the full model, with r["eps0_best"]["error"]
 
 Errors of the C library raise ParameterError (a ValueError) for bad input and NumericalError
 (a RuntimeError) for numerical failure, with the library's message.
@@ -21,10 +22,8 @@ from ._sonine import lib as _lib
 
 __version__ = _ffi.string(_lib.sonine_version()).decode()
 
-# GSL's default error handler aborts the process.  The library checks the status of every
-# GSL call it makes and reports failures through its own codes, so in this process GSL is
-# told to return its errors instead (a process-wide setting, made once at import).
-_lib.gsl_set_error_handler_off()
+# GSL's error handler is process-global; the library never reaches it (tests/test_gsl_handler.c
+# runs with GSL's aborting default), so importing the package leaves it as the process set it.
 
 __all__ = ["state", "closed_form", "transport_ratio", "converge", "table", "max_order", "dsmc",
            "Estimate",

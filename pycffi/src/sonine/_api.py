@@ -1,11 +1,21 @@
-"""The public functions: state, closed_form, transport_ratio, converge."""
+"""The public functions: state, closed_form, transport_ratio, converge, table.
+
+Every function has an explicit keyword-only signature (``inspect.signature`` shows it) with the
+same names and defaults as the tool sonine-converge: order 10, the full model (reference
+"full" to ref_order = order + 1, grains "sonine"), the exact estimator.
+"""
+from typing import Any, Dict, Optional
+
 import numpy as np
 
-from ._core import (CLOSED_KEYS, ORDER_KEYS, PARAM_KEYS, RATIO_KEYS, STATE_KEYS, evaluate,
-                    evaluate_table, to_mapping)
+from ._core import (CLOSED_KEYS, ORDER_KEYS, PARAM_KEYS, RATIO_KEYS, STATE_KEYS,
+                    check_choice, check_int, converge_options, evaluate, evaluate_converge,
+                    evaluate_ratio, evaluate_table, to_mapping)
 from ._sonine import lib
 
 _TOOL_CLOSED_KEYS = CLOSED_KEYS[:10]  # the tool's JSON leaves out eps_1, eps0_1 (eps0_1 = 1)
+PAPER_STATE_KEYS = ("T_star", "c", "T0_over_T", "c0", "gamma_star", "gamma0_star")
+BEST_KEYS = ("value", "error", "shift_reference", "shift_grains")
 
 _PARAMS_DOC = """
     Parameters (keyword only; each a scalar or an array, all broadcast together)
@@ -24,6 +34,26 @@ _PARAMS_DOC = """
         with NaN and adds an integer array "status" (0 = success) to the result
 """
 
+_MODEL_DOC = """
+    The model (the same names and defaults as sonine-converge's options)
+    ---------
+    order : largest transport order N, 1..40 (default 10; --order)
+    reference : "full" (default: the reference distributions solved to order ref_order with
+        every nonlinear term) or "paper" (linearised, as the paper; --reference)
+    ref_order : Sonine order P of the reference state, 2..16 (default None: order + 1, at most
+        16; --ref-order)
+    grains : "sonine" (default: the grains' Sonine series inside the collision integrals) or
+        "maxwellian" (as the paper; --grains)
+"""
+
+
+def _params(local: Dict[str, Any]) -> Dict[str, Any]:
+    return {k: local[k] for k in ("d",) + PARAM_NAMES}
+
+
+PARAM_NAMES = ("alpha", "alpha0", "mass_ratio", "size_ratio", "phi", "Tb_star", "chi", "chi0",
+               "R", "R0", "gamma_star", "gamma0_star", "tau0", "c0", "c")
+
 
 def _add_status(result, out, errors):
     if errors == "nan":
@@ -31,137 +61,156 @@ def _add_status(result, out, errors):
     return result
 
 
-def state(*, errors="raise", **params):
-    """Steady homogeneous state of grains and intruders.
+def state(*, errors: str = "raise", d: Any = 3, alpha: Any = 0.5, alpha0: Any = None,
+          mass_ratio: Any = 0.5, size_ratio: Any = 1.0, phi: Any = 0.1, Tb_star: Any = 1.0,
+          chi: Any = None, chi0: Any = None, R: Any = None, R0: Any = None,
+          gamma_star: Any = None, gamma0_star: Any = None, tau0: Any = None, c0: Any = None,
+          c: Any = None) -> Dict[str, Any]:
+    """The paper's steady homogeneous state of grains and intruders, (2.15)-(3.15).
 
     Returns a dict with T_star, c, T0_over_T, c0, gamma_star, gamma0_star, chi, chi0, R, R0,
-    each an array of the broadcast shape of the parameters.
+    each an array of the broadcast shape of the parameters.  (The full model's state, to any
+    Sonine order, is converge()["state"].)
     """
-    _, out = evaluate(params, state=True, errors=errors)
+    _, out = evaluate(_params(locals()), state=True, errors=errors)
     return _add_status(to_mapping(STATE_KEYS, out["state"]), out, errors)
 
 
-def closed_form(*, errors="raise", **params):
-    """The paper's closed-form transport quantities at the solved steady state.
+def closed_form(*, errors: str = "raise", d: Any = 3, alpha: Any = 0.5, alpha0: Any = None,
+                mass_ratio: Any = 0.5, size_ratio: Any = 1.0, phi: Any = 0.1,
+                Tb_star: Any = 1.0, chi: Any = None, chi0: Any = None, R: Any = None,
+                R0: Any = None, gamma_star: Any = None, gamma0_star: Any = None,
+                tau0: Any = None, c0: Any = None, c: Any = None) -> Dict[str, Any]:
+    """The paper's closed-form transport quantities at the paper's steady state.
 
     Returns a dict with nu1..nu4, D1, D2, lambda1, lambda2, eps_2, eps0_2 (as in the tool's
     JSON) and eps_1, eps0_1, each an array of the broadcast shape.
     """
-    _, out = evaluate(params, closed=True, errors=errors)
+    _, out = evaluate(_params(locals()), closed=True, errors=errors)
     return _add_status(to_mapping(CLOSED_KEYS, out["closed"]), out, errors)
 
 
-def transport_ratio(*, order=2, errors="raise", reference=None, reference_model="full",
-                    grain_order=0, **params):
+def transport_ratio(*, order: int = 10, reference: str = "full",
+                    ref_order: Optional[int] = None, grains: str = "sonine",
+                    errors: str = "raise", d: Any = 3, alpha: Any = 0.5, alpha0: Any = None,
+                    mass_ratio: Any = 0.5, size_ratio: Any = 1.0, phi: Any = 0.1,
+                    Tb_star: Any = 1.0, chi: Any = None, chi0: Any = None, R: Any = None,
+                    R0: Any = None, gamma_star: Any = None, gamma0_star: Any = None,
+                    tau0: Any = None, c0: Any = None, c: Any = None) -> Dict[str, Any]:
     """D(alpha)/D(1) and lambda(alpha)/lambda(1) of the paper's Figs. 5-6 at Sonine order N.
 
     The elastic reference sets alpha = alpha0 = 1 and keeps every other parameter (m, m0,
     sigma, sigma0, n, n0, the gas viscosity and T_b); each order is normalised by its own
-    elastic value.  Orders 1 and 2 on the paper's reference state come from the library's
-    closed forms (sonine_transport_elastic_ratio); otherwise the engine (see converge for
-    reference, reference_model, grain_order), with D proportional to D* sqrt(T*) and lambda
-    to lambda*/sqrt(T*) at fixed densities (nu ~ chi sqrt(T)).
+    elastic value.  The library's sonine_table_elastic_ratio (the corner of the (N, P) table
+    of the model, D ~ D* sqrt(T*), lambda ~ lambda*/sqrt(T*)); on the paper's model
+    (reference="paper", ref_order=2, grains="maxwellian") at order 1 or 2 the closed forms
+    (sonine_transport_elastic_ratio), which are the same numbers.
     Returns a dict with D_ratio, lambda_ratio.
     """
-    order = _check_order(order)
-    if order <= 2 and reference is None and not grain_order:
-        _, out = evaluate(params, ratio_order=order, errors=errors)
-        return _add_status(to_mapping(RATIO_KEYS, out["ratio"]), out, errors)
-    order = _check_order(order, max_order())
-    elastic = dict(params, alpha=1.0, alpha0=1.0)
-    opts = dict(order=order, errors=errors, reference=reference, reference_model=reference_model,
-                grain_order=grain_order)
-    r = converge(**opts, **params)
-    e = converge(**opts, **elastic)
-
-    def scaled(res, key, power):
-        return res["orders"][key][..., -1] * np.sqrt(res["state"]["T_star"]) ** power
-
-    with np.errstate(invalid="ignore"):
-        result = {"D_ratio": scaled(r, "D_star", 1) / scaled(e, "D_star", 1),
-                  "lambda_ratio": scaled(r, "lambda_star", -1) / scaled(e, "lambda_star", -1)}
-    if errors == "nan":
-        s1, s2 = np.broadcast_arrays(r["status"], e["status"])
-        result["status"] = np.where(s1 != 0, s1, s2)
-    return {k: (v[()] if np.ndim(v) == 0 else v) for k, v in result.items()}
+    opts = converge_options(order, reference, ref_order, grains)
+    params = _params(locals())
+    if opts["order"] <= 2 and opts["paper_model"]:
+        _, out = evaluate(params, ratio_order=opts["order"], errors=errors)
+    else:
+        _, out = evaluate_ratio(params, opts, errors)
+    return _add_status(to_mapping(RATIO_KEYS, out["ratio"]), out, errors)
 
 
-def max_order():
+def max_order() -> int:
     """Highest Sonine order that :func:`converge` can compute with this build."""
     return int(lib.sonine_py_max_order())
 
 
-def _check_order(order, highest=None):
-    """order as a C int; a non-integer, or one above `highest`, is a bad option (EINVAL)."""
-    try:
-        ok = int(order) == order and not isinstance(order, bool)
-    except (TypeError, ValueError, OverflowError):
-        ok = False
-    if ok and highest is not None:
-        ok = 1 <= int(order) <= highest
-    if not ok:
-        from ._errors import error_from_status
-        raise error_from_status(lib.SONINE_EINVAL, "order = %r is outside its valid range [1, %s]"
-                                % (order, highest if highest is not None else "max"))
-    # Far out-of-range values stay out of range as a C int; the library rejects them.
-    return int(max(-2**31, min(2**31 - 1, int(order))))
+def converge(*, order: int = 10, reference: str = "full", ref_order: Optional[int] = None,
+             grains: str = "sonine", estimator: str = "exact", samples: Optional[int] = None,
+             replicas: Optional[int] = None, seed: Optional[int] = None,
+             errors: str = "raise", d: Any = 3, alpha: Any = 0.5, alpha0: Any = None,
+             mass_ratio: Any = 0.5, size_ratio: Any = 1.0, phi: Any = 0.1,
+             Tb_star: Any = 1.0, chi: Any = None, chi0: Any = None, R: Any = None,
+             R0: Any = None, gamma_star: Any = None, gamma0_star: Any = None,
+             tau0: Any = None, c0: Any = None, c: Any = None) -> Dict[str, Any]:
+    """Transport coefficients at Sonine orders 1..order with their best estimate: the
+    computation of the tool sonine-converge, with its defaults and the keys of its JSON.
 
-
-def converge(*, order=2, errors="raise", reference=None, reference_model="full", grain_order=0,
-             **params):
-    """Transport coefficients at Sonine orders 1..order, with the state they rest on.
-
-    Returns a dict with the keys of the JSON of the tool sonine-converge:
+    Returns a dict:
       params      d, phi, Tb_star, alpha, alpha0, mass_ratio, size_ratio (broadcast shape)
-      state       T_star, c, T0_over_T, c0, gamma_star, gamma0_star, chi, chi0, R, R0
-      closed_form nu1..nu4, D1, D2, lambda1, lambda2, eps_2, eps0_2
+      state       the model's state: T_star, c (= a_2), T0_over_T, c0 (= b_2), gamma_star,
+                  gamma0_star, chi, chi0, R, R0
+      paper_state T_star, c, T0_over_T, c0, gamma_star, gamma0_star of (2.15)-(3.15)
+      closed_form nu1..nu4, D1, D2, lambda1, lambda2, eps_2, eps0_2 (on paper_state)
       orders      N (1..order) and D_star, lambda_star, eps, eps0 of shape
-                  broadcast shape + (order,): the Sonine order is the last axis.
-    The orders come from the arbitrary-order engine (orders 1 and 2 agree with the closed
-    forms to rounding).  By default the engine rests on the paper's reference state (b2 = c0
-    of (3.14), Maxwellian grains in the collision integrals).  reference=P (2..16) uses the
-    steady reference distributions to Sonine order P instead (sonine_reference_solve with
-    reference_model "full", every nonlinear term, or "paper", linearised); the "state"
-    section then reports that state (c = a_2, c0 = b_2).  grain_order=P (>= 2, with
-    reference) also puts the grains' series a_2..a_P inside the collision block.
+                  broadcast shape + (order,) at P = ref_order (and D_star_stderr, ... with a
+                  sampled estimator)
+      reference   model, order, grains, a, b (broadcast shape + (P + 1,)), T_star, T0_over_T,
+                  converging (bool)
+      eps0_best   value (eps0 at the table's corner), error (its truncation in N and P),
+                  shift_reference, shift_grains (the change of eps0 if --reference or
+                  --grains were switched; NaN where not available)
+    A reference series that does not converge (SONINE_ENOCONV) or an order the engine
+    refuses (SONINE_ELOSS) raises NumericalError (NaN and a status with errors="nan").
+
+    estimator : "exact" (default), "mc" or "sobol": the orders from the library's Monte
+        Carlo estimator of the collision integrals on the same reference, with standard
+        errors; samples (default 1024), replicas (default 8) and seed (default 1) are for the
+        sampled estimators only (as --samples, --replicas, --seed).
     """
-    order = _check_order(order, max_order())
-    points, out = evaluate(params, state=True, closed=True, order=order, errors=errors,
-                           reference=reference, reference_model=reference_model,
-                           grain_order=grain_order)
+    opts = converge_options(order, reference, ref_order, grains, estimator, samples,
+                            replicas, seed)
+    points, out = evaluate_converge(_params(locals()), opts, errors)
+    N, P = opts["order"], opts["ref_order"]
+    orders = dict(N=np.arange(1, N + 1), **to_mapping(ORDER_KEYS, out["orders"]))
+    if opts["estimator"] != "exact":
+        orders.update(to_mapping(tuple(k + "_stderr" for k in ORDER_KEYS), out["orders_err"]))
+    ref = out["reference"]
+    nf = lib.SONINE_PY_NREFERENCE_FIXED
     result = {
         "params": to_mapping(PARAM_KEYS, [points.full(k) for k in PARAM_KEYS]),
         "state": to_mapping(STATE_KEYS, out["state"]),
+        "paper_state": to_mapping(PAPER_STATE_KEYS, out["paper_state"]),
         "closed_form": to_mapping(_TOOL_CLOSED_KEYS, out["closed"][:10]),
-        "orders": dict(N=np.arange(1, order + 1), **to_mapping(ORDER_KEYS, out["orders"])),
+        "orders": orders,
+        "reference": {"model": reference, "order": P, "grains": grains,
+                      "a": np.moveaxis(ref[nf:nf + P + 1], 0, -1),
+                      "b": np.moveaxis(ref[nf + P + 1:nf + 2 * P + 2], 0, -1),
+                      **to_mapping(("T_star", "T0_over_T"), ref[:2]),
+                      "converging": np.asarray(ref[2] == 1)[()]},
+        "eps0_best": to_mapping(BEST_KEYS, out["best"]),
     }
     return _add_status(result, out, errors)
 
 
-TABLE_SCALARS = ("eps0_minus_1", "eps0_error", "eps0_change_N", "eps0_change_P", "consistent")
+TABLE_SCALARS = ("eps0_minus_1", "eps0_error", "eps0_change_N", "eps0_change_P", "consistent",
+                 "shift_reference", "shift_grains")
 
 
-def table(*, N_max=10, P_max=12, reference_model="full", grains_in_collisions=False,
-          errors="raise", **params):
-    """D*, lambda*, eps, eps0 on the grid of transport order N and reference order P, with the
-    best estimate of eps0 - 1 (sonine_table_compute).
+def table(*, order: int = 10, ref_order: Optional[int] = None, reference: str = "full",
+          grains: str = "sonine", errors: str = "raise", d: Any = 3, alpha: Any = 0.5,
+          alpha0: Any = None, mass_ratio: Any = 0.5, size_ratio: Any = 1.0, phi: Any = 0.1,
+          Tb_star: Any = 1.0, chi: Any = None, chi0: Any = None, R: Any = None,
+          R0: Any = None, gamma_star: Any = None, gamma0_star: Any = None, tau0: Any = None,
+          c0: Any = None, c: Any = None) -> Dict[str, Any]:
+    """D*, lambda*, eps, eps0 on the grid of transport order N = 1..order and reference order
+    P = 2..ref_order, with the best estimate of eps0 - 1 (sonine_table_compute).
 
     eps0 - 1 is driven by the non-Gaussian part of the intruders' reference distribution: at
     transport order N it needs the reference state to order P >= N + 1.  Returns a dict with
-      N (1..N_max), P (2..P_max),
-      D_star, lambda_star, eps, eps0  of shape broadcast shape + (P_max - 1, N_max): entry
+      N (1..order), P (2..ref_order),
+      D_star, lambda_star, eps, eps0  of shape broadcast shape + (ref_order - 1, order): entry
                  [..., P - 2, N - 1] is transport order N on the reference state of order P,
-      n_valid    broadcast shape + (P_max - 1,): orders that passed the engine's checks per P,
+      n_valid    broadcast shape + (ref_order - 1,): orders that passed the engine's checks,
       eps0_minus_1, eps0_error, eps0_change_N, eps0_change_P: the converged corner and its
                  error (the larger tail change along N and along P, summed),
-      consistent True where P_max >= N_max + 1.
+      shift_reference, shift_grains: the change of eps0 at the corner with the other
+                 reference model and the other grains choice (NaN where not available),
+      consistent True where ref_order >= order + 1.
     A reference series that does not converge (SONINE_ENOCONV) or an order that fails the
-    engine's checks at P_max (SONINE_ELOSS) raises NumericalError (or gives NaN with
+    engine's checks at ref_order (SONINE_ELOSS) raises NumericalError (or gives NaN with
     errors="nan").
     """
-    _, out = evaluate_table(params, N_max, P_max, reference_model, grains_in_collisions,
-                            errors)
-    result = {"N": np.arange(1, N_max + 1), "P": np.arange(2, P_max + 1)}
+    opts = converge_options(order, reference, ref_order, grains)
+    N, P = opts["order"], opts["ref_order"]
+    _, out = evaluate_table(_params(locals()), N, P, opts, errors)
+    result = {"N": np.arange(1, N + 1), "P": np.arange(2, P + 1)}
     result.update(to_mapping(ORDER_KEYS, out["grid"]))
     result.update(to_mapping(TABLE_SCALARS, out["scalar"]))
     result["consistent"] = np.asarray(result["consistent"] == 1)[()]
@@ -169,5 +218,7 @@ def table(*, N_max=10, P_max=12, reference_model="full", grains_in_collisions=Fa
     return _add_status(result, out, errors)
 
 
-for _f in (state, closed_form, transport_ratio, converge, table):
+for _f in (state, closed_form):
     _f.__doc__ += _PARAMS_DOC
+for _f in (transport_ratio, converge, table):
+    _f.__doc__ += _MODEL_DOC + _PARAMS_DOC

@@ -29,16 +29,9 @@ RATIO_KEYS = ("D_ratio", "lambda_ratio")
 PARAM_KEYS = ("d", "phi", "Tb_star", "alpha", "alpha0", "mass_ratio", "size_ratio")
 assert len(STATE_KEYS) == lib.SONINE_PY_NSTATE and len(CLOSED_KEYS) == lib.SONINE_PY_NCLOSED
 
-# Points per foreign call: large enough that the call overhead is negligible, small enough
-# that Ctrl-C is honoured within about half a second.  A point costs ~1 ms at Sonine order 10
-# and grows about as N^3 beyond (the collision block), so high orders use smaller chunks.
+# Points per foreign call of the paper's state and closed forms: large enough that the call
+# overhead is negligible, small enough that Ctrl-C is honoured within about half a second.
 CHUNK = 512
-
-
-def chunk_size(order):
-    if not order or order <= 10:
-        return CHUNK
-    return max(4, int(CHUNK * (10.0 / order) ** 3))
 
 
 def _as_real_array(name, value):
@@ -150,27 +143,6 @@ class Points:
         return pts
 
 
-_PLANS = {}       # (d, N) -> engine plan; plans are read-only, so threads may share them
-_PLANS_KEPT = 8
-
-
-def engine_plan(d, order, grain_order=0):
-    """The cached engine plan for dimension d, orders 1..order and the grains' Sonine order
-    in the collision block (built on first use)."""
-    key = (int(d), int(order), int(grain_order))
-    plan = _PLANS.get(key)
-    if plan is None:
-        err = ffi.new("sonine_py_error *")
-        raw = lib.sonine_py_plan_alloc(key[0], key[1], key[2], err)
-        if raw == ffi.NULL:
-            raise error_from_status(err.status, ffi.string(err.message).decode("utf-8", "replace"))
-        plan = ffi.gc(raw, lib.sonine_py_plan_free)
-        while len(_PLANS) >= _PLANS_KEPT:
-            _PLANS.pop(next(iter(_PLANS)))
-        _PLANS[key] = plan
-    return plan
-
-
 def _describe(points, i):
     p = points.point(i)
     where = np.unravel_index(i, points.shape) if points.shape else ()
@@ -179,18 +151,77 @@ def _describe(points, i):
 
 
 REFERENCE_MODELS = {"paper": "SONINE_REFERENCE_PAPER", "full": "SONINE_REFERENCE_FULL"}
+GRAINS = {"maxwellian": "SONINE_GRAINS_MAXWELLIAN", "sonine": "SONINE_GRAINS_SONINE"}
+ESTIMATORS = {"exact": 0, "mc": 1, "sobol": 2}
+Number = float
 
 
-def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, errors="raise",
-             reference=None, reference_model="full", grain_order=0):
-    """Run sonine_py_eval over the broadcast points.  Returns (points, dict of arrays)."""
+def check_choice(name, value, choices):
+    """value must be one of the strings in choices; ParameterError naming name otherwise."""
+    if not isinstance(value, str) or value not in choices:
+        raise error_from_status(lib.SONINE_EINVAL, "%s = %r is not valid (valid: %s)"
+                                % (name, value, ", ".join(repr(c) for c in choices)))
+    return value
+
+
+def check_int(name, value, lo, hi):
+    """An integer option in [lo, hi], checked before anything is allocated; ParameterError
+    naming it for a non-integer, a bool or a value out of range (however large)."""
+    try:
+        ok = not isinstance(value, (bool, np.bool_)) and int(value) == value
+    except (TypeError, ValueError, OverflowError):
+        ok = False
+    if not ok or not lo <= int(value) <= hi:
+        raise error_from_status(lib.SONINE_EINVAL, "%s = %r is outside its valid range [%d, %d]"
+                                % (name, value, lo, hi))
+    return int(value)
+
+
+def converge_options(order, reference, ref_order, grains, estimator="exact", samples=None,
+                     replicas=None, seed=None):
+    """The model and estimator options of converge, table and transport_ratio, validated as the
+    tool validates its options (same names, ranges and defaults)."""
+    order = check_int("order", order, 1, int(lib.SONINE_ENGINE_N_TESTED))
+    check_choice("reference", reference, tuple(REFERENCE_MODELS))
+    pmax = int(lib.SONINE_REFERENCE_PMAX)
+    if ref_order is None:
+        ref_order = min(order + 1, pmax)
+    ref_order = check_int("ref_order", ref_order, 2, pmax)
+    check_choice("grains", grains, tuple(GRAINS))
+    check_choice("estimator", estimator, tuple(ESTIMATORS))
+    mc = {"samples": (samples, 1024, 2, int(lib.SONINE_ENGINE_MC_SAMPLES_MAX)),
+          "replicas": (replicas, 8, 2, int(lib.SONINE_ENGINE_MC_REPLICAS_MAX)),
+          "seed": (seed, 1, 0, int(lib.SONINE_ENGINE_MC_SEED_MAX))}
+    out = {"order": order, "reference": reference, "ref_order": ref_order, "grains": grains,
+           "estimator": estimator,
+           "paper_model": reference == "paper" and ref_order == 2 and grains == "maxwellian"}
+    for name, (value, default, lo, hi) in mc.items():
+        if value is not None and estimator == "exact":
+            raise error_from_status(lib.SONINE_EINVAL, "%s: only the sampled estimators use it "
+                                    "(give estimator='mc' or 'sobol')" % name)
+        out[name] = default if value is None else check_int(name, value, lo, hi)
+    return out
+
+
+def _check_errors(errors):
     if errors not in ("raise", "nan"):
-        raise ValueError("errors must be 'raise' or 'nan', not %r" % (errors,))
-    if reference_model not in REFERENCE_MODELS:
-        raise error_from_status(lib.SONINE_EINVAL, "reference_model = %r: use 'full' or 'paper'"
-                                % (reference_model,))
-    ref_P = _small_int("reference", reference, allow_none=True)
-    grain_order = _small_int("grain_order", grain_order)
+        raise error_from_status(lib.SONINE_EINVAL, "errors = %r is not valid (valid: 'raise', "
+                                "'nan')" % (errors,))
+
+
+def _raise_first(points, n, lo, m, err):
+    i = lo + err.index if err.index < m else lo
+    message = ffi.string(err.message).decode("utf-8", "replace")
+    p, where, text = _describe(points, i)
+    if n > 1:
+        message += " [at index %s: %s]" % (where, text)
+    raise error_from_status(err.status, message, index=where, params=p)
+
+
+def evaluate(kwargs, state=False, closed=False, ratio_order=None, errors="raise"):
+    """Run sonine_py_eval (the paper's state, closed forms, closed-form ratios) over the
+    broadcast points.  Returns (points, dict of arrays)."""
+    _check_errors(errors)
     points = Points(kwargs)
     n, shape = points.size, points.shape
     res = {}
@@ -198,22 +229,13 @@ def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, er
         res["state"] = np.empty((lib.SONINE_PY_NSTATE, n))
     if closed:
         res["closed"] = np.empty((lib.SONINE_PY_NCLOSED, n))
-    if order is not None:
-        res["orders"] = np.empty((lib.SONINE_PY_NORDER, n, order))
     if ratio_order is not None:
         res["ratio"] = np.empty((lib.SONINE_PY_NRATIO, n))
     status = np.zeros(n, dtype=np.intc)
     err = ffi.new("sonine_py_error *")
-    plans = [ffi.NULL, ffi.NULL]
-    if order is not None and n:
-        # Only valid dimensions get a plan; the library reports any other d point by point.
-        for d in np.unique(points.flat["d"]):
-            if d in (2, 3):
-                plans[d - 2] = engine_plan(d, order, grain_order)
     stop = 1 if errors == "raise" else 0
-    step = chunk_size(order)
-    for lo in range(0, n, step):
-        hi = min(n, lo + step)
+    for lo in range(0, n, CHUNK):
+        hi = min(n, lo + CHUNK)
         m = hi - lo
         keep = []
         pts = points.c_points(lo, hi, keep)
@@ -225,12 +247,12 @@ def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, er
         st = np.zeros(m, dtype=np.intc)
         out.state = ffi.from_buffer("double[]", bufs["state"]) if state else ffi.NULL
         out.closed = ffi.from_buffer("double[]", bufs["closed"]) if closed else ffi.NULL
-        out.orders = ffi.from_buffer("double[]", bufs["orders"]) if order is not None else ffi.NULL
-        out.order = order or 0
-        out.plans[0], out.plans[1] = plans
-        out.grain_order = grain_order
-        out.ref_P = ref_P
-        out.ref_model = getattr(lib, REFERENCE_MODELS[reference_model])
+        out.orders = ffi.NULL
+        out.order = 0
+        out.plans[0] = out.plans[1] = ffi.NULL
+        out.grain_order = 0
+        out.ref_P = 0
+        out.ref_model = lib.SONINE_REFERENCE_FULL
         out.ratio = ffi.from_buffer("double[]", bufs["ratio"]) if ratio_order is not None else ffi.NULL
         out.ratio_order = ratio_order or 0
         out.status = ffi.from_buffer("int[]", st)
@@ -239,16 +261,93 @@ def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, er
             res[key][:, lo:hi] = bufs[key]
         status[lo:hi] = st
         if err.nfailed and stop:
-            i = lo + err.index
-            message = ffi.string(err.message).decode("utf-8", "replace")
-            p, where, text = _describe(points, i)
-            if n > 1:
-                message += " [at index %s: %s]" % (where, text)
-            raise error_from_status(err.status, message, index=where, params=p)
+            _raise_first(points, n, lo, m, err)
     out = {"status": status.reshape(shape)}
     for key, arr in res.items():
         out[key] = arr.reshape((arr.shape[0],) + shape + arr.shape[2:])
     return points, out
+
+
+def _model_chunk(order):
+    """Points per foreign call of the model (~10 ms a point at order 10, ~N^3 beyond): a
+    chunk stays well under a second, so Ctrl-C is honoured."""
+    return max(1, int(32 * min(1.0, (10.0 / order) ** 3)))
+
+
+def evaluate_converge(kwargs, opts, errors="raise"):
+    """Run sonine_py_converge over the broadcast points.  Returns (points, dict of arrays)."""
+    _check_errors(errors)
+    points = Points(kwargs)
+    n, shape = points.size, points.shape
+    N, P = opts["order"], opts["ref_order"]
+    nref = lib.SONINE_PY_NREFERENCE_FIXED + 2 * (P + 1)
+    res = {"state": (lib.SONINE_PY_NSTATE,), "paper_state": (lib.SONINE_PY_NPAPER,),
+           "closed": (lib.SONINE_PY_NCLOSED,), "orders": (lib.SONINE_PY_NORDER, N),
+           "orders_err": (lib.SONINE_PY_NORDER, N), "best": (lib.SONINE_PY_NBEST,),
+           "reference": (nref,)}
+    full = {k: np.empty((v[0], n) + v[1:]) for k, v in res.items()}
+    status = np.zeros(n, dtype=np.intc)
+    err = ffi.new("sonine_py_error *")
+    stop = 1 if errors == "raise" else 0
+    step = _model_chunk(N)
+    for lo in range(0, n, step):
+        hi = min(n, lo + step)
+        m = hi - lo
+        keep = []
+        pts = points.c_points(lo, hi, keep)
+        out = ffi.new("sonine_py_converge_out *")
+        out.order, out.ref_order = N, P
+        out.reference_model = getattr(lib, REFERENCE_MODELS[opts["reference"]])
+        out.grains = getattr(lib, GRAINS[opts["grains"]])
+        out.estimator = ESTIMATORS[opts["estimator"]]
+        out.samples, out.replicas, out.seed = opts["samples"], opts["replicas"], opts["seed"]
+        bufs = {k: np.empty((v[0], m) + v[1:]) for k, v in res.items()}
+        for k, v in bufs.items():
+            keep.append(v)
+            setattr(out, k, ffi.from_buffer("double[]", v))
+        st = np.zeros(m, dtype=np.intc)
+        out.status = ffi.from_buffer("int[]", st)
+        lib.sonine_py_converge(pts, out, stop, err)
+        for k in res:
+            full[k][:, lo:hi] = bufs[k]
+        status[lo:hi] = st
+        if err.nfailed and stop:
+            _raise_first(points, n, lo, m, err)
+    out = {"status": status.reshape(shape)}
+    for k, arr in full.items():
+        out[k] = arr.reshape((arr.shape[0],) + shape + arr.shape[2:])
+    return points, out
+
+
+def evaluate_ratio(kwargs, opts, errors="raise"):
+    """Run sonine_py_ratio (sonine_table_elastic_ratio) over the broadcast points."""
+    _check_errors(errors)
+    points = Points(kwargs)
+    n, shape = points.size, points.shape
+    ratio = np.empty((lib.SONINE_PY_NRATIO, n))
+    status = np.zeros(n, dtype=np.intc)
+    err = ffi.new("sonine_py_error *")
+    stop = 1 if errors == "raise" else 0
+    step = _model_chunk(opts["order"])
+    for lo in range(0, n, step):
+        hi = min(n, lo + step)
+        m = hi - lo
+        keep = []
+        pts = points.c_points(lo, hi, keep)
+        buf = np.empty((lib.SONINE_PY_NRATIO, m))
+        st = np.zeros(m, dtype=np.intc)
+        out = ffi.new("sonine_py_ratio_out *")
+        out.order, out.ref_order = opts["order"], opts["ref_order"]
+        out.reference_model = getattr(lib, REFERENCE_MODELS[opts["reference"]])
+        out.grains = getattr(lib, GRAINS[opts["grains"]])
+        out.ratio = ffi.from_buffer("double[]", buf)
+        out.status = ffi.from_buffer("int[]", st)
+        lib.sonine_py_ratio(pts, out, stop, err)
+        ratio[:, lo:hi], status[lo:hi] = buf, st
+        if err.nfailed and stop:
+            _raise_first(points, n, lo, m, err)
+    return points, {"ratio": ratio.reshape((ratio.shape[0],) + shape),
+                    "status": status.reshape(shape)}
 
 
 def to_mapping(keys, block):
@@ -256,38 +355,33 @@ def to_mapping(keys, block):
     return {k: (block[j][()] if block[j].ndim == 0 else block[j]) for j, k in enumerate(keys)}
 
 
-def evaluate_table(kwargs, N_max, P_max, reference_model="full", grains_in_collisions=False,
-                   errors="raise", chunk=4):
+def evaluate_table(kwargs, N_max, P_max, opts, errors="raise"):
     """Run sonine_py_table over the broadcast points (a few points per foreign call: one
-    table costs tens of milliseconds).  Returns (points, dict of arrays)."""
-    if errors not in ("raise", "nan"):
-        raise ValueError("errors must be 'raise' or 'nan', not %r" % (errors,))
-    if reference_model not in REFERENCE_MODELS:
-        raise error_from_status(lib.SONINE_EINVAL, "reference_model = %r: use 'full' or 'paper'"
-                                % (reference_model,))
-    N_max, P_max = _small_int("N_max", N_max), _small_int("P_max", P_max)
+    table costs ~10 ms).  Returns (points, dict of arrays)."""
+    _check_errors(errors)
     points = Points(kwargs)
     n, shape = points.size, points.shape
-    nP = max(P_max - 1, 0)
-    grid = np.empty((lib.SONINE_PY_NTABLE, n, nP, max(N_max, 0)))
+    nP = P_max - 1
+    grid = np.empty((lib.SONINE_PY_NTABLE, n, nP, N_max))
     scalar = np.empty((lib.SONINE_PY_NTABLE_SCALAR, n))
     n_valid = np.empty((n, nP))
     status = np.zeros(n, dtype=np.intc)
     err = ffi.new("sonine_py_error *")
     stop = 1 if errors == "raise" else 0
+    chunk = _model_chunk(N_max)
     for lo in range(0, n, chunk):
         hi = min(n, lo + chunk)
         m = hi - lo
         keep = []
         pts = points.c_points(lo, hi, keep)
-        g = np.empty((lib.SONINE_PY_NTABLE, m, nP, max(N_max, 0)))
+        g = np.empty((lib.SONINE_PY_NTABLE, m, nP, N_max))
         sc = np.empty((lib.SONINE_PY_NTABLE_SCALAR, m))
         nv = np.empty((m, nP))
         st = np.zeros(m, dtype=np.intc)
         out = ffi.new("sonine_py_table_out *")
         out.N_max, out.P_max = N_max, P_max
-        out.reference_model = getattr(lib, REFERENCE_MODELS[reference_model])
-        out.grains_in_collisions = 1 if grains_in_collisions else 0
+        out.reference_model = getattr(lib, REFERENCE_MODELS[opts["reference"]])
+        out.grains = getattr(lib, GRAINS[opts["grains"]])
         out.grid = ffi.from_buffer("double[]", g)
         out.scalar = ffi.from_buffer("double[]", sc)
         out.n_valid = ffi.from_buffer("double[]", nv)
@@ -295,12 +389,7 @@ def evaluate_table(kwargs, N_max, P_max, reference_model="full", grains_in_colli
         lib.sonine_py_table(pts, out, stop, err)
         grid[:, lo:hi], scalar[:, lo:hi], n_valid[lo:hi], status[lo:hi] = g, sc, nv, st
         if err.nfailed and stop:
-            i = lo + err.index if err.index < m else lo
-            message = ffi.string(err.message).decode("utf-8", "replace")
-            p, where, text = _describe(points, i)
-            if n > 1:
-                message += " [at index %s: %s]" % (where, text)
-            raise error_from_status(err.status, message, index=where, params=p)
+            _raise_first(points, n, lo, m, err)
     return points, {"grid": grid.reshape((grid.shape[0],) + shape + grid.shape[2:]),
                     "scalar": scalar.reshape((scalar.shape[0],) + shape),
                     "n_valid": n_valid.reshape(shape + (nP,)),
