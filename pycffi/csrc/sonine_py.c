@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "sonine.h"
+#include "sonine_py_closures.h"
 
 static double field_at(const sonine_py_field *f, size_t i) { return f->values[i * f->stride]; }
 
@@ -40,6 +41,10 @@ static void point_params(const sonine_py_points *pts, size_t i, sonine_params *p
   set_closure(&p->chi0, &f[SONINE_PY_CHI0], i);
   set_closure(&p->R, &f[SONINE_PY_R], i);
   set_closure(&p->R0, &f[SONINE_PY_R0], i);
+  sonine_closure *cl[4] = {&p->chi, &p->chi0, &p->R, &p->R0};
+  for (int k = 0; k < 4; k++)
+    if (pts->closure_ctx[k]) *cl[k] = (sonine_closure){SONINE_CLOSURE_FUNCTION, 0.0,
+                                                        sonine_py_closure_call, pts->closure_ctx[k]};
   set_override(&p->gamma_star, &f[SONINE_PY_GAMMA_STAR], i);
   set_override(&p->gamma0_star, &f[SONINE_PY_GAMMA0_STAR], i);
   set_override(&p->tau0, &f[SONINE_PY_TAU0], i);

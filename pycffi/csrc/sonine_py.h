@@ -30,6 +30,7 @@ typedef struct {
   const int *d;           /* dimension per point, d[i * d_stride] */
   size_t d_stride;
   sonine_py_field f[15];  /* SONINE_PY_NFIELDS fields, in the order of the enum */
+  void *closure_ctx[4];   /* chi, chi0, R, R0 as Python callables (cffi handles), or NULL */
 } sonine_py_points;
 
 /* Outputs of sonine_py_eval: each pointer may be NULL to skip that part.  Column layout:

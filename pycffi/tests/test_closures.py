@@ -40,3 +40,92 @@ def test_user_c0_keeps_its_range():
 def test_message_digits():
     with pytest.raises(sonine.ParameterError, match=r"phi = 0\.5000001 is outside"):
         sonine.state(phi=0.5000001)
+
+
+# ----------------------------------------------------------------------------------------
+# Closures as Python callables
+
+def _cs(phi):
+    """Carnahan-Starling (2.18.1), written here independently of the C library."""
+    return (1 - phi / 2) / (1 - phi) ** 3
+
+
+def _r(phi):
+    """The paper's drag correction (2.19.1)."""
+    return 10 * phi / (1 - phi) + (1 - phi) ** 3 * (1 + 1.5 * np.sqrt(phi))
+
+
+def test_callable_closures_reproduce_the_defaults():
+    # Python re-implementations of the default closures, passed as callables, must give the
+    # library's default state: the same formulas evaluated in two languages (a few ulp apart,
+    # amplified by the root finders' 1e-15 tolerance to ~1e-14).
+    alpha = np.linspace(0.2, 1.0, 5)
+    ref = sonine.state(alpha=alpha, size_ratio=1.0, phi=0.2)
+    got = sonine.state(alpha=alpha, size_ratio=1.0, phi=0.2, chi=_cs, R=_r)
+    for k in ("T_star", "c", "T0_over_T", "c0", "chi", "chi0", "R", "R0"):
+        np.testing.assert_allclose(got[k], ref[k], rtol=1e-13, atol=1e-15, err_msg=k)
+
+
+def test_callable_receives_the_point_parameters():
+    seen = []
+
+    def chi0(phi, size_ratio, d, mass_ratio, alpha, alpha0, Tb_star):
+        seen.append((d, phi, size_ratio, mass_ratio, alpha, alpha0, Tb_star))
+        return 1.3
+
+    s = sonine.state(chi0=chi0, phi=[0.1, 0.3], size_ratio=2.0, mass_ratio=3.0, alpha=0.6,
+                     Tb_star=2.0)
+    assert np.all(s["chi0"] == 1.3)
+    assert set(seen) == {(3, 0.1, 2.0, 3.0, 0.6, 0.6, 2.0), (3, 0.3, 2.0, 3.0, 0.6, 0.6, 2.0)}
+
+
+def test_callable_chi_carries_chi0_and_equal_intruders_stay_grains():
+    # chi by callback, R by callback: m0 = m, sigma0 = sigma gives T0 = T, c0 = c (exact
+    # identity; tolerance of two 1e-15 root finders) and chi0 = chi, R0 = R exactly.
+    s = sonine.state(chi=lambda phi: 1 / (1 - phi) ** 2, R=lambda **kw: 3.0, mass_ratio=1.0,
+                     alpha=np.linspace(0.3, 0.9, 4), phi=0.25)
+    assert np.all(s["chi0"] == s["chi"]) and np.all(s["R0"] == 3.0)
+    np.testing.assert_allclose(s["T0_over_T"], 1.0, rtol=0, atol=1e-13)
+    np.testing.assert_allclose(s["c0"], s["c"], rtol=0, atol=1e-13)
+    # the same through the engine: eps0 of mechanically equal intruders, by value and by
+    # callback, are the same numbers (same closures, same arithmetic)
+    a = sonine.converge(chi=1.5, R=3.0, mass_ratio=1.0, order=4)
+    b = sonine.converge(chi=lambda phi: 1.5, R=lambda phi: 3.0, mass_ratio=1.0, order=4)
+    np.testing.assert_array_equal(a["orders"]["eps0"], b["orders"]["eps0"])
+
+
+def test_callable_errors():
+    def boom(phi):
+        raise KeyError("boom")
+
+    with pytest.raises(KeyError, match="boom"):
+        sonine.state(chi=boom)
+    with pytest.raises(KeyError):  # errors="nan" does not hide a bug in the callable
+        sonine.state(chi=boom, errors="nan")
+    with pytest.raises(sonine.ParameterError, match="closure R returned -1"):
+        sonine.state(R=lambda phi: -1.0)
+    with pytest.raises(TypeError, match="closure chi returned 'x'"):
+        sonine.state(chi=lambda phi: "x")
+    with pytest.raises(TypeError, match="parameter 'x' of the closure is not one of"):
+        sonine.state(chi=lambda x: 1.0)
+
+
+def test_callable_closures_from_threads():
+    # Each call has its own handles; callables run under the GIL.  Four threads with
+    # different callables must reproduce their serial results exactly.
+    import threading
+
+    def run(k, out):
+        out[k] = sonine.converge(chi=lambda phi, k=k: 1.2 + 0.1 * k, mass_ratio=2.0,
+                                 alpha=np.linspace(0.3, 0.9, 8), order=3)["orders"]["D_star"]
+
+    serial, threaded = {}, {}
+    for k in range(4):
+        run(k, serial)
+    ts = [threading.Thread(target=run, args=(k, threaded)) for k in range(4)]
+    for t in ts:
+        t.start()
+    for t in ts:
+        t.join()
+    for k in range(4):
+        np.testing.assert_array_equal(threaded[k], serial[k])

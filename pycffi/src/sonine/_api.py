@@ -17,8 +17,11 @@ _PARAMS_DOC = """
     size_ratio : sigma0/sigma > 0 (default 1)
     phi : solid fraction of the grains (default 0.1)
     Tb_star : reduced bath temperature T_b* > 0 (default 1)
-    chi, chi0, R, R0 : closures as plain values, or None for the library's default
-        (d = 3: Carnahan-Starling chi, the paper's R, chi0, R0; d = 2 has no default R, R0)
+    chi, chi0, R, R0 : closures as plain values, callables of keyword parameters among d,
+        alpha, alpha0, mass_ratio, size_ratio, phi, Tb_star (e.g. chi=lambda phi: ...), or
+        None for the library's default (d = 3: Carnahan-Starling chi, the paper's R, chi0,
+        R0; d = 2 has no default R, nor R0 unless size_ratio = 1).  A user chi carries chi0
+        with it (chi0 = chi at size_ratio = 1) and a user R carries R0, unless they are given
     gamma_star, gamma0_star, tau0, c0, c : overrides of derived quantities, None to solve
     errors : "raise" (default) raises at the first failing point; "nan" fills failing points
         with NaN and adds an integer array "status" (0 = success) to the result

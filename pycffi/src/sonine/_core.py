@@ -7,6 +7,7 @@ keep a long sweep responsive to Ctrl-C and let other Python threads run.
 """
 import numpy as np
 
+from ._closures import CLOSURE_NAMES, Closure, is_callable_closure
 from ._errors import error_from_status
 from ._sonine import ffi, lib
 
@@ -89,9 +90,12 @@ class Points:
         values = dict(DEFAULTS)
         values.update(kwargs)
         self.given = {}
+        self.closures = {}  # closures given as Python callables (sonine._closures)
         self.given["d"] = _as_dimension(values["d"])
         for name in FIELDS:
-            if values[name] is not None:
+            if is_callable_closure(name, values[name]):
+                self.closures[name] = Closure(name, values[name])
+            elif values[name] is not None:
                 self.given[name] = _as_real_array(name, values[name])
         try:
             self.shape = np.broadcast_shapes(*(a.shape for a in self.given.values()))
@@ -147,7 +151,15 @@ class Points:
             keep.append(buf)
             pts.f[k].values = buf
             pts.f[k].stride = 0 if arr.size == 1 else 1
+        for k, name in enumerate(CLOSURE_NAMES):
+            c = self.closures.get(name)
+            pts.closure_ctx[k] = c.handle if c is not None else ffi.NULL
         return pts
+
+    def raise_closure_errors(self):
+        """Re-raise an exception of a callable closure from the last foreign call."""
+        for c in self.closures.values():
+            c.raise_error()
 
 
 _PLANS = {}       # (d, N) -> engine plan; plans are read-only, so threads may share them
@@ -235,6 +247,7 @@ def evaluate(kwargs, state=False, closed=False, order=None, ratio_order=None, er
         out.ratio_order = ratio_order or 0
         out.status = ffi.from_buffer("int[]", st)
         lib.sonine_py_eval(pts, out, stop, err)
+        points.raise_closure_errors()
         for key in res:
             res[key][:, lo:hi] = bufs[key]
         status[lo:hi] = st
@@ -293,6 +306,7 @@ def evaluate_table(kwargs, N_max, P_max, reference_model="full", grains_in_colli
         out.n_valid = ffi.from_buffer("double[]", nv)
         out.status = ffi.from_buffer("int[]", st)
         lib.sonine_py_table(pts, out, stop, err)
+        points.raise_closure_errors()
         grid[:, lo:hi], scalar[:, lo:hi], n_valid[lo:hi], status[lo:hi] = g, sc, nv, st
         if err.nfailed and stop:
             i = lo + err.index if err.index < m else lo

@@ -124,6 +124,7 @@ def _run_point(points, i, o, run):
     st = box["status"]
     if run.error is not None:
         raise run.error
+    points.raise_closure_errors()
     if st:
         message = ffi.string(err.message).decode("utf-8", "replace")
         e = error_from_status(st, message, index=i)
