@@ -32,7 +32,7 @@ PKG = os.path.join(HERE, "src", "sonine")
 def _cdef():
     """The declarations cffi needs: our batch header without its preprocessor lines."""
     body = ""
-    for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_closures.h"):
+    for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_closures.h", "cdef_units.h"):
         with open(os.path.join(SRC, name), encoding="utf-8") as fh:
             body += "".join(line for line in fh
                             if not line.lstrip().startswith(("#include", "#ifndef", "#endif",
@@ -105,19 +105,22 @@ def make_ffibuilder(relative_sources):
     FFI.compile() runs in its own temporary folder and needs them absolute."""
     _check_build_tree()
     link = _private_libs()
-    sources = [os.path.join(SRC, name) for name in ("sonine_py.c", "sonine_py_closures.c")]
+    sources = [os.path.join(SRC, name) for name in ("sonine_py.c", "sonine_py_closures.c",
+                                                       "sonine_py_units.c")]
     builder = FFI()
     builder.cdef(_cdef())
     builder.set_source(
         "sonine._sonine",
-        '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n',
+        '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n'
+        '#include "sonine_py_units.h"\n',
         sources=[os.path.relpath(source, HERE) if relative_sources else source
                  for source in sources],
         include_dirs=[SRC, os.path.join(SOURCE_DIR, "include"), os.path.join(BUILD_DIR, "include")],
         extra_compile_args=["-std=c11", "-O2"],
         # A rebuilt library must relink the module even when the generated C file is unchanged.
         depends=[STATIC_LIB, os.path.join(SRC, "sonine_py.h"), os.path.join(SRC, "cdef_dsmc.h"),
-                 os.path.join(SRC, "cdef_closures.h"), os.path.join(SRC, "sonine_py_closures.h")]
+                 os.path.join(SRC, "cdef_closures.h"), os.path.join(SRC, "sonine_py_closures.h"),
+                 os.path.join(SRC, "cdef_units.h"), os.path.join(SRC, "sonine_py_units.h")]
         + [os.path.join(SOURCE_DIR, "include", h)
            for h in sorted(os.listdir(os.path.join(SOURCE_DIR, "include"))) if h.endswith(".h")],
         extra_objects=[STATIC_LIB],

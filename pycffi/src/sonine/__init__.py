@@ -16,6 +16,7 @@ from ._api import closed_form, converge, max_order, state, table, transport_rati
 from ._dsmc import Estimate, dsmc
 from ._errors import (CancelledError, NumericalError, OutOfMemoryError, ParameterError,
                       SonineError)
+from ._units import Units
 from ._sonine import ffi as _ffi
 from ._sonine import lib as _lib
 
@@ -30,3 +31,4 @@ __all__ = ["state", "closed_form", "transport_ratio", "converge", "table", "max_
            "Estimate",
            "SonineError", "ParameterError", "NumericalError", "OutOfMemoryError",
            "CancelledError", "__version__"]
+__all__ += ["Units"]

@@ -1,0 +1,113 @@
+/* sonine_units.h: physical units.  From the physical description of a suspension of hard
+ * spheres (d = 3) to the paper's reduced parameters, and back for every output.
+ *
+ * Physical inputs (SI): grain and intruder diameters σ, σ0 [m] and material densities
+ * ρ, ρ0 [kg/m³]; the gas's dynamic viscosity η_g [Pa s]; the bath temperature T_b as an
+ * energy [J] (k_B T for a molecular bath; for grains of tens of µm and more the bath is the
+ * gas-induced agitation, T_b = m v_b² for a velocity scale v_b, see docs/units.md); the
+ * solid fraction φ; optionally the gas density ρ_g [kg/m³] for the Reynolds number.
+ *
+ * Definitions (the paper's §2):
+ *   m = ρ π σ³/6, m0 = ρ0 π σ0³/6, n = 6φ/(π σ³)                 (2.6) in d = 3
+ *   γ_St = 3π σ η_g / m (2.4.0), γ0,St = 3π σ0 η_g / m0 (2.27)     Stokes friction [1/s]
+ *   𝒯 = m σ² γ_St²                                                unit of temperature [J]
+ *   T_b* = T_b/𝒯, T* = T/𝒯, T0* = T0/𝒯; m0/m, σ0/σ; φ             reduced parameters
+ *   ν = 4√π n σ² χ √(T/m) = 24 φ χ √T* γ_St/√π                      (2.17) [1/s]
+ *   D* = m0 ν D_s/T, λ* = m0 ν μ_E                                  (4.26)
+ * where D_s = D/n0 [m²/s] is the intruders' self-diffusion coefficient (flux −D_s ∇n0) and
+ * μ_E = λ/n0 [s/kg] their mobility (drift velocity per unit force E), the paper's D and λ
+ * being the per-volume coefficients of j0 = −D ∇ln n0 + λ E (4.13).  The friction
+ * coefficients are γ = γ* ν and γ0 = γ0* ν; the Reynolds number of a grain moving at the
+ * bath's thermal speed is Re_b = ρ_g σ √(2 T_b/m) / η_g (the drag laws (2.19.1), (3.17) are
+ * for Re ≪ 1).
+ *
+ * Plan once, execute many: sonine_units_init() computes the scales once; the conversions
+ * are then cheap and re-entrant.  Every call validates its arguments and returns a status
+ * (SONINE_EINVAL for NULL, SONINE_ENONFINITE, SONINE_EDOM naming the field and its range). */
+#ifndef SONINE_UNITS_H
+#define SONINE_UNITS_H
+
+#include "sonine_api.h"
+#include "sonine_params.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The physical description of a suspension (SI units). */
+typedef struct {
+  double sigma;   /* grain diameter σ [m], > 0 */
+  double sigma0;  /* intruder diameter σ0 [m], > 0 */
+  double rho;     /* grain material density [kg/m³], > 0 */
+  double rho0;    /* intruder material density [kg/m³], > 0 */
+  double eta_g;   /* gas dynamic viscosity η_g [Pa s], > 0 */
+  double T_b;     /* bath temperature as an energy [J], > 0 */
+  double phi;     /* solid fraction of the grains, (0, 1) (the closures limit it further) */
+  double rho_g;   /* gas density [kg/m³], >= 0; 0: not given (Re_b is then 0) */
+} sonine_units_physical;
+
+/* The scales derived from a physical description. */
+typedef struct {
+  sonine_units_physical phys; /* the physical inputs (a copy) */
+  double m, m0;             /* grain and intruder masses [kg] */
+  double n;                 /* grain number density [1/m³] */
+  double gamma_St;          /* γ_St of (2.4.0) [1/s] */
+  double gamma0_St;         /* γ0,St of (2.27) [1/s] */
+  double T_unit;            /* 𝒯 = m σ² γ_St² [J] */
+  double length;            /* σ [m] */
+  double time;              /* 1/γ_St [s] */
+  double Re_b;              /* ρ_g σ √(2 T_b/m)/η_g (0 when ρ_g = 0) */
+} sonine_units;
+
+/* Physical state and transport at one point. */
+typedef struct {
+  double T, T0;          /* grain and intruder temperatures [J] */
+  double nu;             /* collision frequency ν of (2.17) [1/s] */
+  double gamma, gamma0;  /* friction coefficients γ = γ* ν, γ0 = γ0* ν [1/s] */
+  double D_s;            /* intruder self-diffusion coefficient [m²/s] */
+  double mu_E;           /* intruder mobility [s/kg] = [m/(N s)] */
+} sonine_units_values;
+
+/* Validate x and compute the scales. */
+SONINE_API int sonine_units_init(sonine_units *u, const sonine_units_physical *x);
+
+/* The reduced parameters of u: sets d = 3, phi, Tb_star, mass_ratio = m0/m and
+ * size_ratio = σ0/σ in p and leaves every other field (α, α0, closures, overrides) as it is
+ * (call sonine_params_default() first for a fresh point). */
+SONINE_API int sonine_units_params(const sonine_units *u, sonine_params *p);
+
+/* Back to physical inputs: the description with the scales of u (σ, ρ, η_g, ρ_g) whose
+ * reduced parameters are those of p (d = 3): σ0 = size_ratio σ,
+ * ρ0 = mass_ratio ρ / size_ratio³, T_b = Tb_star 𝒯, φ. */
+SONINE_API int sonine_units_physical_from_params(const sonine_units *u, const sonine_params *p,
+                                                 sonine_units_physical *x);
+
+/* ν of (2.17) [1/s] at the reduced grain temperature T_star > 0 and contact value chi > 0
+ * (those of a solved state: s.T_star, s.closures.chi). */
+SONINE_API int sonine_units_nu(const sonine_units *u, double T_star, double chi, double *nu);
+
+/* Temperatures: T = T_star 𝒯 [J] and back. */
+SONINE_API int sonine_units_temperature(const sonine_units *u, double T_star, double *T);
+SONINE_API int sonine_units_temperature_reduce(const sonine_units *u, double T, double *T_star);
+
+/* Transport: D_s = D* T/(m0 ν) [m²/s], μ_E = λ* ÷ (m0 ν) [s/kg] at the state (T_star, chi), and
+ * back.  D* ≥ 0 and λ* ≥ 0 (resp. D_s, μ_E) are required; either output pointer may be NULL. */
+SONINE_API int sonine_units_transport(const sonine_units *u, double T_star, double chi,
+                                      double D_star, double lambda_star, double *D_s,
+                                      double *mu_E);
+SONINE_API int sonine_units_transport_reduce(const sonine_units *u, double T_star, double chi,
+                                             double D_s, double mu_E, double *D_star,
+                                             double *lambda_star);
+
+/* Every physical output at a solved point: T, T0 from T*, τ0; ν; γ, γ0 from γ*, γ0*; D_s, μ_E
+ * from D*, λ* (pass 0 for both when there is no transport result: D_s = μ_E = 0 then).
+ * T_star, tau0, gamma_star, gamma0_star, chi are those of the state. */
+SONINE_API int sonine_units_values_eval(const sonine_units *u, double T_star, double tau0,
+                                        double gamma_star, double gamma0_star, double chi,
+                                        double D_star, double lambda_star,
+                                        sonine_units_values *out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

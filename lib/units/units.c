@@ -1,0 +1,222 @@
+/* Physical units: the reduced parameters of the paper from SI inputs, and back (the
+ * definitions are in include/sonine_units.h). */
+#include <math.h>
+#include <stddef.h>
+
+#include "sonine_errno.h"
+#include "sonine_units.h"
+#include "core/fmt_internal.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+static int positive(const char *name, double v, const char *unit) {
+  if (!isfinite(v))
+    return SONINE_ERROR(SONINE_ENONFINITE, "%s = %s is not finite", name, SONINE_G(v));
+  if (!(v > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "%s = %s is outside its valid range (0, inf) [%s]", name,
+                        SONINE_G(v), unit);
+  return SONINE_SUCCESS;
+}
+
+static int nonnegative(const char *name, double v) {
+  if (!isfinite(v))
+    return SONINE_ERROR(SONINE_ENONFINITE, "%s = %s is not finite", name, SONINE_G(v));
+  if (!(v >= 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "%s = %s is outside its valid range [0, inf)", name,
+                        SONINE_G(v));
+  return SONINE_SUCCESS;
+}
+
+static int finite_scales(const sonine_units *u) {
+  const double v[] = {u->m, u->m0, u->n, u->gamma_St, u->gamma0_St, u->T_unit, u->time, u->Re_b};
+  for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+    if (!(isfinite(v[i]) && v[i] >= 0.0) || (i < 7 && !(v[i] > 0.0)))
+      return SONINE_ERROR(SONINE_EDOM,
+                          "the physical inputs give a scale outside the doubles (m = %s kg, "
+                          "m0 = %s kg, n = %s 1/m^3, gamma_St = %s 1/s, gamma0_St = %s 1/s, "
+                          "T_unit = %s J, Re_b = %s): rescale the inputs",
+                          SONINE_G(u->m), SONINE_G(u->m0), SONINE_G(u->n), SONINE_G(u->gamma_St),
+                          SONINE_G(u->gamma0_St), SONINE_G(u->T_unit), SONINE_G(u->Re_b));
+  return SONINE_SUCCESS;
+}
+
+int sonine_units_init(sonine_units *u, const sonine_units_physical *x) {
+  if (!u || !x) return SONINE_ERROR(SONINE_EINVAL, "units u or physical inputs x is NULL");
+  int st;
+  if ((st = positive("sigma", x->sigma, "m")) || (st = positive("sigma0", x->sigma0, "m")) ||
+      (st = positive("rho", x->rho, "kg/m^3")) || (st = positive("rho0", x->rho0, "kg/m^3")) ||
+      (st = positive("eta_g", x->eta_g, "Pa s")) || (st = positive("T_b", x->T_b, "J")) ||
+      (st = nonnegative("rho_g", x->rho_g)))
+    return st;
+  if (!isfinite(x->phi)) return SONINE_ERROR(SONINE_ENONFINITE, "phi = %s is not finite", SONINE_G(x->phi));
+  if (!(x->phi > 0.0 && x->phi < 1.0))
+    return SONINE_ERROR(SONINE_EDOM, "phi = %s is outside its valid range (0, 1)", SONINE_G(x->phi));
+  sonine_units r;
+  r.phys = *x;
+  const double vol = M_PI / 6.0 * x->sigma * x->sigma * x->sigma;
+  r.m = x->rho * vol;
+  r.m0 = x->rho0 * (M_PI / 6.0 * x->sigma0 * x->sigma0 * x->sigma0);
+  r.n = x->phi / vol;                                 /* (2.6), d = 3 */
+  r.gamma_St = 3.0 * M_PI * x->sigma * x->eta_g / r.m;    /* (2.4.0) */
+  r.gamma0_St = 3.0 * M_PI * x->sigma0 * x->eta_g / r.m0; /* (2.27) */
+  r.T_unit = r.m * (x->sigma * r.gamma_St) * (x->sigma * r.gamma_St);
+  r.length = x->sigma;
+  r.time = 1.0 / r.gamma_St;
+  r.Re_b = x->rho_g * x->sigma * sqrt(2.0 * x->T_b / r.m) / x->eta_g;
+  const double Tb_star = x->T_b / r.T_unit;
+  if (!(isfinite(Tb_star) && Tb_star > 0.0))
+    return SONINE_ERROR(SONINE_EDOM,
+                        "T_b = %s J over the unit T_unit = %s J gives Tb_star = %s, outside "
+                        "(0, inf) in doubles",
+                        SONINE_G(x->T_b), SONINE_G(r.T_unit), SONINE_G(Tb_star));
+  if ((st = finite_scales(&r))) return st;
+  *u = r;
+  return SONINE_SUCCESS;
+}
+
+int sonine_units_params(const sonine_units *u, sonine_params *p) {
+  if (!u || !p) return SONINE_ERROR(SONINE_EINVAL, "units u or params p is NULL");
+  p->d = 3;
+  p->phi = u->phys.phi;
+  p->Tb_star = u->phys.T_b / u->T_unit;
+  p->mass_ratio = u->m0 / u->m;
+  p->size_ratio = u->phys.sigma0 / u->phys.sigma;
+  if (!(isfinite(p->mass_ratio) && p->mass_ratio > 0.0 && isfinite(p->size_ratio) &&
+        p->size_ratio > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "mass_ratio = %s or size_ratio = %s is outside (0, inf) "
+                        "in doubles", SONINE_G(p->mass_ratio), SONINE_G(p->size_ratio));
+  return SONINE_SUCCESS;
+}
+
+int sonine_units_physical_from_params(const sonine_units *u, const sonine_params *p,
+                                      sonine_units_physical *x) {
+  if (!u || !p || !x) return SONINE_ERROR(SONINE_EINVAL, "units u, params p or output x is NULL");
+  if (p->d != 3)
+    return SONINE_ERROR(SONINE_EDIM, "d = %d: physical units are defined for hard spheres, d = 3",
+                        p->d);
+  int st;
+  if ((st = positive("mass_ratio", p->mass_ratio, "1")) ||
+      (st = positive("size_ratio", p->size_ratio, "1")) || (st = positive("Tb_star", p->Tb_star, "1")))
+    return st;
+  if (!(p->phi > 0.0 && p->phi < 1.0))
+    return SONINE_ERROR(SONINE_EDOM, "phi = %s is outside its valid range (0, 1)", SONINE_G(p->phi));
+  sonine_units_physical r = u->phys;
+  r.sigma0 = p->size_ratio * u->phys.sigma;
+  r.rho0 = p->mass_ratio * u->phys.rho / (p->size_ratio * p->size_ratio * p->size_ratio);
+  r.T_b = p->Tb_star * u->T_unit;
+  r.phi = p->phi;
+  if (!(isfinite(r.sigma0) && r.sigma0 > 0.0 && isfinite(r.rho0) && r.rho0 > 0.0 &&
+        isfinite(r.T_b) && r.T_b > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "the physical inputs of these params are outside the "
+                        "doubles (sigma0 = %s m, rho0 = %s kg/m^3, T_b = %s J)",
+                        SONINE_G(r.sigma0), SONINE_G(r.rho0), SONINE_G(r.T_b));
+  *x = r;
+  return SONINE_SUCCESS;
+}
+
+static int state_args(const sonine_units *u, double T_star, double chi) {
+  if (!u) return SONINE_ERROR(SONINE_EINVAL, "units u is NULL");
+  int st;
+  if ((st = positive("T_star", T_star, "1")) || (st = positive("chi", chi, "1"))) return st;
+  return SONINE_SUCCESS;
+}
+
+/* (2.17) in d = 3 with n σ² = 6φ/(πσ) and √(T/m) = σ γ_St √T*. */
+static double nu_of(const sonine_units *u, double T_star, double chi) {
+  return 24.0 / sqrt(M_PI) * u->phys.phi * chi * sqrt(T_star) * u->gamma_St;
+}
+
+int sonine_units_nu(const sonine_units *u, double T_star, double chi, double *nu) {
+  int st = state_args(u, T_star, chi);
+  if (st) return st;
+  if (!nu) return SONINE_ERROR(SONINE_EINVAL, "output nu is NULL");
+  const double v = nu_of(u, T_star, chi);
+  if (!(isfinite(v) && v > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "nu = %s 1/s at T_star = %s, chi = %s is outside (0, inf) "
+                        "in doubles", SONINE_G(v), SONINE_G(T_star), SONINE_G(chi));
+  *nu = v;
+  return SONINE_SUCCESS;
+}
+
+int sonine_units_temperature(const sonine_units *u, double T_star, double *T) {
+  if (!u || !T) return SONINE_ERROR(SONINE_EINVAL, "units u or output T is NULL");
+  int st = positive("T_star", T_star, "1");
+  if (st) return st;
+  const double v = T_star * u->T_unit;
+  if (!(isfinite(v) && v > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "T = %s J from T_star = %s is outside (0, inf) in doubles",
+                        SONINE_G(v), SONINE_G(T_star));
+  *T = v;
+  return SONINE_SUCCESS;
+}
+
+int sonine_units_temperature_reduce(const sonine_units *u, double T, double *T_star) {
+  if (!u || !T_star) return SONINE_ERROR(SONINE_EINVAL, "units u or output T_star is NULL");
+  int st = positive("T", T, "J");
+  if (st) return st;
+  const double v = T / u->T_unit;
+  if (!(isfinite(v) && v > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "T_star = %s from T = %s J is outside (0, inf) in doubles",
+                        SONINE_G(v), SONINE_G(T));
+  *T_star = v;
+  return SONINE_SUCCESS;
+}
+
+static int transport_args(const char *a, double va, const char *b, double vb) {
+  int st;
+  if ((st = nonnegative(a, va)) || (st = nonnegative(b, vb))) return st;
+  return SONINE_SUCCESS;
+}
+
+int sonine_units_transport(const sonine_units *u, double T_star, double chi, double D_star,
+                           double lambda_star, double *D_s, double *mu_E) {
+  int st = state_args(u, T_star, chi);
+  if (st || (st = transport_args("D_star", D_star, "lambda_star", lambda_star))) return st;
+  const double nu = nu_of(u, T_star, chi), T = T_star * u->T_unit;
+  const double D = D_star * T / (u->m0 * nu), L = lambda_star / (u->m0 * nu);
+  if (!(isfinite(D) && isfinite(L)))
+    return SONINE_ERROR(SONINE_EDOM, "D_s = %s m^2/s or mu_E = %s s/kg is not finite in doubles",
+                        SONINE_G(D), SONINE_G(L));
+  if (D_s) *D_s = D;
+  if (mu_E) *mu_E = L;
+  return SONINE_SUCCESS;
+}
+
+int sonine_units_transport_reduce(const sonine_units *u, double T_star, double chi, double D_s,
+                                  double mu_E, double *D_star, double *lambda_star) {
+  int st = state_args(u, T_star, chi);
+  if (st || (st = transport_args("D_s", D_s, "mu_E", mu_E))) return st;
+  const double nu = nu_of(u, T_star, chi), T = T_star * u->T_unit;
+  const double D = u->m0 * nu * D_s / T, L = u->m0 * nu * mu_E;
+  if (!(isfinite(D) && isfinite(L)))
+    return SONINE_ERROR(SONINE_EDOM, "D_star = %s or lambda_star = %s is not finite in doubles",
+                        SONINE_G(D), SONINE_G(L));
+  if (D_star) *D_star = D;
+  if (lambda_star) *lambda_star = L;
+  return SONINE_SUCCESS;
+}
+
+int sonine_units_values_eval(const sonine_units *u, double T_star, double tau0, double gamma_star,
+                             double gamma0_star, double chi, double D_star, double lambda_star,
+                             sonine_units_values *out) {
+  if (!out) return SONINE_ERROR(SONINE_EINVAL, "output out is NULL");
+  int st = state_args(u, T_star, chi);
+  if (st || (st = positive("tau0", tau0, "1")) || (st = nonnegative("gamma_star", gamma_star)) ||
+      (st = nonnegative("gamma0_star", gamma0_star)))
+    return st;
+  sonine_units_values v;
+  if ((st = sonine_units_temperature(u, T_star, &v.T)) ||
+      (st = sonine_units_temperature(u, tau0 * T_star, &v.T0)) ||
+      (st = sonine_units_nu(u, T_star, chi, &v.nu)) ||
+      (st = sonine_units_transport(u, T_star, chi, D_star, lambda_star, &v.D_s, &v.mu_E)))
+    return st;
+  v.gamma = gamma_star * v.nu;
+  v.gamma0 = gamma0_star * v.nu;
+  if (!(isfinite(v.gamma) && isfinite(v.gamma0)))
+    return SONINE_ERROR(SONINE_EDOM, "gamma = %s or gamma0 = %s 1/s is not finite in doubles",
+                        SONINE_G(v.gamma), SONINE_G(v.gamma0));
+  *out = v;
+  return SONINE_SUCCESS;
+}

@@ -1,0 +1,168 @@
+"""Physical units: from the physical description of a suspension of hard spheres to the
+paper's reduced parameters, and back for every output (the C library's sonine_units.h;
+docs/units.md has the definitions and a worked example)::
+
+    u = sonine.Units(sigma=100e-6, sigma0=100e-6, rho=2500, rho0=7800, eta_g=1.81e-5,
+                     T_b=1.309e-13, phi=0.1, rho_g=1.2)
+    s = sonine.state(**u.params)                       # reduced parameters
+    r = sonine.converge(**u.params, order=10)
+    v = u.values(s, D_star=r["orders"]["D_star"][..., -1],
+                 lambda_star=r["orders"]["lambda_star"][..., -1])
+    v["D_s"]                                           # m^2/s
+
+SI units throughout: diameters in m, densities in kg/m^3, the gas viscosity in Pa s, the bath
+temperature as an energy in J (k_B T for a molecular bath).
+"""
+import numpy as np
+
+from ._errors import error_from_status
+from ._sonine import ffi, lib
+
+__all__ = ["Units"]
+
+PHYSICAL_KEYS = ("sigma", "sigma0", "rho", "rho0", "eta_g", "T_b", "phi", "rho_g")
+SCALE_KEYS = ("m", "m0", "n", "gamma_St", "gamma0_St", "T_unit", "length", "time", "Re_b")
+VALUE_KEYS = ("T", "T0", "nu", "gamma", "gamma0", "D_s", "mu_E")
+REDUCED_KEYS = ("phi", "Tb_star", "mass_ratio", "size_ratio")
+
+
+def _real(name, value):
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise error_from_status(lib.SONINE_EINVAL, "%s = %r is not a real number" % (name, value)) from None
+    if isinstance(value, bool):
+        raise error_from_status(lib.SONINE_EINVAL, "%s = %r is not a real number" % (name, value))
+    return v
+
+
+def _raise(err):
+    raise error_from_status(err.status, ffi.string(err.message).decode("utf-8", "replace"))
+
+
+class Units:
+    """The scales of one physical suspension (keyword arguments, SI units).
+
+    Attributes: ``params`` (d, phi, Tb_star, mass_ratio, size_ratio: keyword arguments for
+    sonine.state, converge, table, dsmc), ``scales`` (m, m0 [kg], n [1/m^3], gamma_St,
+    gamma0_St [1/s], T_unit [J], length [m], time [s], Re_b), ``physical`` (the inputs).
+    """
+
+    def __init__(self, *, sigma, sigma0, rho, rho0, eta_g, T_b, phi, rho_g=0.0):
+        values = dict(sigma=sigma, sigma0=sigma0, rho=rho, rho0=rho0, eta_g=eta_g, T_b=T_b,
+                      phi=phi, rho_g=rho_g)
+        x = ffi.new("sonine_units_physical *")
+        for k in PHYSICAL_KEYS:
+            setattr(x, k, _real(k, values[k]))
+        self._u = ffi.new("sonine_units *")
+        reduced = ffi.new("double[4]")
+        err = ffi.new("sonine_py_error *")
+        if lib.sonine_py_units_init(self._u, x, reduced, err):
+            _raise(err)
+        self.physical = {k: getattr(x, k) for k in PHYSICAL_KEYS}
+        self.scales = {k: getattr(self._u, k) for k in SCALE_KEYS}
+        self.params = dict(d=3, **{k: reduced[i] for i, k in enumerate(REDUCED_KEYS)})
+
+    def __repr__(self):
+        return "Units(%s)" % ", ".join("%s=%r" % kv for kv in self.physical.items())
+
+    def physical_from_params(self, *, phi, Tb_star, mass_ratio, size_ratio, d=3):
+        """The physical inputs with this suspension's σ, ρ, η_g, ρ_g whose reduced parameters
+        are the given ones (σ0 = size_ratio σ, ρ0 = mass_ratio ρ/size_ratio³,
+        T_b = Tb_star 𝒯).  Returns a dict of the keyword arguments of Units."""
+        if d != 3:
+            raise error_from_status(lib.SONINE_EDIM, "d = %r: physical units are defined for "
+                                    "hard spheres, d = 3" % (d,))
+        reduced = ffi.new("double[4]", [_real("phi", phi), _real("Tb_star", Tb_star),
+                                        _real("mass_ratio", mass_ratio),
+                                        _real("size_ratio", size_ratio)])
+        x = ffi.new("sonine_units_physical *")
+        err = ffi.new("sonine_py_error *")
+        if lib.sonine_py_units_physical(self._u, reduced, x, err):
+            _raise(err)
+        return {k: getattr(x, k) for k in PHYSICAL_KEYS}
+
+    def values(self, state, *, D_star=None, lambda_star=None):
+        """Every output in physical units at solved points.
+
+        state: the dict of sonine.state (T_star, T0_over_T, gamma_star, gamma0_star, chi);
+        D_star, lambda_star: reduced transport coefficients broadcastable with it (e.g. one
+        order of sonine.converge), or None.  Returns a dict of arrays: T, T0 [J], nu,
+        gamma, gamma0 [1/s], D_s [m^2/s], mu_E [s/kg] (D_s, mu_E zero without transport).
+        """
+        cols = [state["T_star"], state["T0_over_T"], state["gamma_star"],
+                state["gamma0_star"], state["chi"]]
+        names = ["T_star", "T0_over_T", "gamma_star", "gamma0_star", "chi"]
+        have = D_star is not None or lambda_star is not None
+        if have:
+            cols += [0.0 if D_star is None else D_star, 0.0 if lambda_star is None else lambda_star]
+            names += ["D_star", "lambda_star"]
+        arrs = _broadcast(names, cols)
+        shape, n = arrs[0].shape, arrs[0].size
+        flat = [np.ascontiguousarray(a.reshape(-1)) for a in arrs]
+        out = np.empty((len(VALUE_KEYS), n))
+        err = ffi.new("sonine_py_error *")
+        ptr = [ffi.from_buffer("double[]", a) for a in flat]
+        st = lib.sonine_py_units_values(self._u, n, ptr[0], ptr[1], ptr[2], ptr[3], ptr[4],
+                                        ptr[5] if have else ffi.NULL,
+                                        ptr[6] if have else ffi.NULL,
+                                        ffi.from_buffer("double[]", out), err)
+        if st:
+            _raise(err)
+        return {k: _shaped(out[j], shape) for j, k in enumerate(VALUE_KEYS)}
+
+    def reduce(self, *, T=None, state=None, D_s=None, mu_E=None):
+        """Back to reduced outputs: T_star from T [J]; D_star, lambda_star from D_s [m^2/s]
+        and mu_E [s/kg] at the state (its T_star and chi).  Returns a dict with the keys
+        asked for."""
+        res = {}
+        if T is not None:
+            (t,) = _broadcast(["T"], [T])
+            res["T_star"] = self._reduce(t, None, None, None, None)[0]
+        if D_s is not None or mu_E is not None:
+            if state is None:
+                raise error_from_status(lib.SONINE_EINVAL, "reduce: D_s and mu_E need the state "
+                                        "(T_star, chi) they belong to")
+            names = ["T_star", "chi", "D_s", "mu_E"]
+            cols = [state["T_star"], state["chi"], 0.0 if D_s is None else D_s,
+                    0.0 if mu_E is None else mu_E]
+            t, c, d, m = _broadcast(names, cols)
+            _, D, L = self._reduce(None, t, c, d, m)
+            if D_s is not None:
+                res["D_star"] = D
+            if mu_E is not None:
+                res["lambda_star"] = L
+        return res
+
+    def _reduce(self, T, T_star, chi, D_s, mu_E):
+        ref = T if T is not None else T_star
+        shape, n = ref.shape, ref.size
+        flat = {}
+        for k, a in (("T", T), ("T_star", T_star), ("chi", chi), ("D_s", D_s), ("mu_E", mu_E)):
+            flat[k] = None if a is None else np.ascontiguousarray(a.reshape(-1))
+        ptr = {k: ffi.NULL if a is None else ffi.from_buffer("double[]", a) for k, a in flat.items()}
+        out = np.empty((3, n))
+        err = ffi.new("sonine_py_error *")
+        if lib.sonine_py_units_reduce(self._u, n, ptr["T"], ptr["T_star"], ptr["chi"], ptr["D_s"],
+                                      ptr["mu_E"], ffi.from_buffer("double[]", out), err):
+            _raise(err)
+        return [_shaped(out[k], shape) for k in range(3)]
+
+
+def _broadcast(names, cols):
+    arrs = []
+    for name, c in zip(names, cols):
+        a = np.asarray(c)
+        if a.dtype == object or a.dtype.kind not in "biuf":
+            raise error_from_status(lib.SONINE_EINVAL, "%s must be real numbers" % name)
+        arrs.append(a.astype(np.float64, copy=False))
+    try:
+        return list(np.broadcast_arrays(*arrs))
+    except ValueError:
+        raise error_from_status(lib.SONINE_EINVAL, "shapes do not broadcast: " + ", ".join(
+            "%s%s" % (k, a.shape) for k, a in zip(names, arrs))) from None
+
+
+def _shaped(row, shape):
+    r = row.reshape(shape)
+    return r[()] if r.ndim == 0 else r
