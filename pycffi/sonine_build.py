@@ -32,11 +32,12 @@ PKG = os.path.join(HERE, "src", "sonine")
 def _cdef():
     """The declarations cffi needs: our batch header without its preprocessor lines."""
     body = ""
-    for name in ("cdef_dsmc.h", "sonine_py.h"):
+    for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_spectrum.h"):
         with open(os.path.join(SRC, name), encoding="utf-8") as fh:
             body += "".join(line for line in fh
                             if not line.lstrip().startswith(("#include", "#ifndef", "#endif",
-                                                              "#define SONINE_PY_H")))
+                                                              "#define SONINE_PY_H",
+                                                              "#define SONINE_PY_SPECTRUM_H")))
     return body + """
 const char *sonine_strerror(int status);
 #define SONINE_SUCCESS ...
@@ -106,16 +107,20 @@ def make_ffibuilder(relative_sources):
     _check_build_tree()
     link = _private_libs()
     source = os.path.join(SRC, "sonine_py.c")
+    extra_sources = [os.path.join(SRC, "sonine_py_spectrum.c")]
     builder = FFI()
     builder.cdef(_cdef())
     builder.set_source(
         "sonine._sonine",
-        '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n',
-        sources=[os.path.relpath(source, HERE) if relative_sources else source],
+        '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n'
+        '#include "cdef_spectrum.h"\n',
+        sources=[os.path.relpath(f, HERE) if relative_sources else f
+                 for f in [source] + extra_sources],
         include_dirs=[SRC, os.path.join(SOURCE_DIR, "include"), os.path.join(BUILD_DIR, "include")],
         extra_compile_args=["-std=c11", "-O2"],
         # A rebuilt library must relink the module even when the generated C file is unchanged.
         depends=[STATIC_LIB, os.path.join(SRC, "sonine_py.h"), os.path.join(SRC, "cdef_dsmc.h")]
+        + [os.path.join(SRC, f) for f in ("cdef_spectrum.h", "sonine_py_internal.h")]
         + [os.path.join(SOURCE_DIR, "include", h)
            for h in sorted(os.listdir(os.path.join(SOURCE_DIR, "include"))) if h.endswith(".h")],
         extra_objects=[STATIC_LIB],

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "sonine.h"
+#include "sonine_py_internal.h"
 
 static double field_at(const sonine_py_field *f, size_t i) { return f->values[i * f->stride]; }
 
@@ -311,4 +312,9 @@ size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, in
   sonine_table_free(t);
   sonine_set_error_handler(previous);
   return err->nfailed;
+}
+
+/* For the other batch entry points (pycffi/csrc/sonine_py_spectrum.c). */
+void sonine_py_point_params(const sonine_py_points *pts, size_t i, sonine_params *p) {
+  point_params(pts, i, p);
 }

@@ -30,3 +30,7 @@ __all__ = ["state", "closed_form", "transport_ratio", "converge", "table", "max_
            "Estimate",
            "SonineError", "ParameterError", "NumericalError", "OutOfMemoryError",
            "CancelledError", "__version__"]
+
+from ._spectrum import spectrum  # noqa: E402  (frequency-resolved Einstein relation)
+
+__all__ += ["spectrum"]

@@ -1,0 +1,91 @@
+"""sonine.spectrum: shapes and broadcasting, one answer with converge at omega = 0, the exact
+limits that hold at every frequency, the defaults shared with converge, bad input."""
+import inspect
+
+import numpy as np
+import pytest
+
+import sonine
+
+W = np.array([0.0, 0.1, 1.0, 3.0, 10.0, 30.0])
+
+
+def test_shapes_frequency_and_order_last():
+    r = sonine.spectrum(W, order=3, alpha=[[0.3], [0.5], [0.7]], mass_ratio=[0.5, 2.0])
+    assert r["D_star"].shape == (3, 2, W.size, 3)
+    assert r["D_star"].dtype == complex and r["lambda_star"].dtype == complex
+    assert r["eps0"].shape == r["eps"].shape == (3, 2, W.size, 3)
+    assert r["state"]["T0_over_T"].shape == (3, 2)
+    assert list(r["N"]) == [1, 2, 3] and np.array_equal(r["omega"], W)
+    # each element is the scalar call at that point (same C code on the same doubles)
+    s = sonine.spectrum(W[4], order=3, alpha=0.7, mass_ratio=2.0)
+    assert s["D_star"].shape == (1, 3)
+    assert np.array_equal(r["D_star"][2, 1, 4], s["D_star"][0])
+
+
+@pytest.mark.parametrize("opts", [dict(), dict(reference=8, reference_model="full"),
+                                  dict(reference=8, reference_model="full", grain_order=8),
+                                  dict(reference=6, reference_model="paper")])
+def test_zero_frequency_is_converge(opts):
+    """omega = 0 is the static problem: the unpivoted complex LU of the spectrum against the
+    engine's pivoted real LU, cond(K_n) <= 20 at N = 10: 1e-13 relative (1e-13 absolute on
+    eps0 - 1 ~ 1e-4)."""
+    alpha = np.array([0.3, 0.6, 0.9])
+    r = sonine.spectrum(0.0, order=10, alpha=alpha, **opts)
+    c = sonine.converge(order=10, alpha=alpha, **opts)
+    np.testing.assert_allclose(r["D_star"][:, 0].real, c["orders"]["D_star"], rtol=1e-13)
+    np.testing.assert_allclose(r["lambda_star"][:, 0].real, c["orders"]["lambda_star"], rtol=1e-13)
+    np.testing.assert_allclose(r["eps0"][:, 0], c["orders"]["eps0"], rtol=0, atol=1e-13)
+    assert np.all(r["D_star"][:, 0].imag == 0)
+    for key in r["state"]:
+        assert np.array_equal(r["state"][key], c["state"][key]), key
+
+
+def test_maxwellian_intruder_has_eps0_one_at_every_frequency():
+    """c0 = 0 (no other b_p): R(t) = C(t)/T0 exactly, so eps0(omega) = 1; roundoff 1e-13."""
+    r = sonine.spectrum(W, order=8, c0=0.0, alpha=0.3, mass_ratio=3.0)
+    np.testing.assert_allclose(r["eps0"], 1.0, rtol=0, atol=1e-13)
+
+
+def test_high_frequency_is_the_initial_value():
+    """omega Im D* -> tau0 (C(0) = T0/m0) and omega Im lambda* -> 1 (R(0) = 1/m0); at
+    omega* = 1e4 the next term is (|K|/omega)^2 <~ 1e-4 relative."""
+    r = sonine.spectrum([1e4], order=10, reference=11, phi=0.5, alpha=0.3)
+    tau0 = r["state"]["T0_over_T"]
+    assert abs(1e4 * r["D_star"][0, -1].imag / tau0 - 1) < 2e-4
+    assert abs(1e4 * r["lambda_star"][0, -1].imag - 1) < 2e-4
+
+
+def test_sign_change_of_eps0_minus_1():
+    """The default case: T_eff below T0 at low frequency, above at high frequency (N = 10;
+    the values are ~1e-4 against a convergence error < 1e-9, so the signs are robust)."""
+    r = sonine.spectrum([0.0, 100.0], order=10, reference=11)
+    e = r["eps0"][:, -1] - 1
+    assert e[0] < -1e-4 and e[1] > 3e-4
+
+
+def test_defaults_are_converge_defaults():
+    sig_s = inspect.signature(sonine.spectrum).parameters
+    sig_c = inspect.signature(sonine.converge).parameters
+    r = sonine.spectrum(1.0)
+    c = sonine.converge()
+    assert r["D_star"].shape[-1] == c["orders"]["D_star"].shape[-1]
+    assert sig_s["reference"].default == sig_c["reference"].default
+    for key in ("order", "reference_model", "grain_order"):  # None: converge's default
+        assert sig_s[key].default is None or sig_s[key].default == sig_c[key].default
+
+
+@pytest.mark.parametrize("omega", [np.nan, [1.0, np.inf], [[1.0, 2.0]], []])
+def test_bad_omega(omega):
+    with pytest.raises(sonine.ParameterError):
+        sonine.spectrum(omega)
+
+
+def test_bad_order_and_errors_nan():
+    with pytest.raises(sonine.ParameterError):
+        sonine.spectrum(1.0, order=0)
+    r = sonine.spectrum([0.0, 1.0], order=3, alpha=[0.5, 2.0], errors="nan")
+    assert list(r["status"] != 0) == [False, True]
+    assert np.all(np.isnan(r["eps0"][1])) and np.all(np.isfinite(r["eps0"][0]))
+    with pytest.raises(sonine.ParameterError):
+        sonine.spectrum(1.0, alpha=[0.5, 2.0])
