@@ -32,3 +32,7 @@ __all__ = ["state", "closed_form", "transport_ratio", "converge", "table", "max_
            "SonineError", "ParameterError", "NumericalError", "OutOfMemoryError",
            "CancelledError", "__version__"]
 __all__ += ["Units"]
+
+from ._spectrum import spectrum  # noqa: E402  (frequency-resolved Einstein relation)
+
+__all__ += ["spectrum"]
