@@ -2,7 +2,7 @@
  * of the Enskog–Lorentz equation (2.20) for tracer intruders, in the homogeneous steady state.
  *
  * Units: m = σ = γ_St = 1, so 𝒯 = 1 and T = T*; n follows from φ by (2.6).  Drag: γ = R and
- * γ0 = (σ0 m/(σ m0)) R0 (2.27), with the closures of sonine_closures_eval().  When
+ * γ0 = (σ0 m/(σ m0)) R0 (2.27), with the closures of sonine_params_closures_eval().  When
  * gamma_star (gamma0_star) is overridden in the params, γ = γ* ν(T̂) (γ0 = γ0* ν(T̂)) with T̂ the
  * grains' temperature at the latest sample, so that γ/ν = γ* holds in the steady state.  The
  * overrides tau0, c0 and c belong to the theory and are ignored here.

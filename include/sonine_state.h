@@ -78,7 +78,7 @@ SONINE_API int sonine_state_check(const sonine_state *s, const sonine_params *p)
  * the c override (the cubic is c = 0 by definition).  Exceptions: SONINE_EINVAL when
  * gamma_star is overridden (no cubic then); SONINE_ELOSS when fewer than 3 digits would
  * survive (in the default case 1 − α ≲ 2e-12). */
-SONINE_API int sonine_grain_temperature_cubic(const sonine_params *p, double *T_star, double *err);
+SONINE_API int sonine_state_grain_temperature_cubic(const sonine_params *p, double *T_star, double *err);
 
 /* Coefficients of (A1)–(A6) at the given state variables.  sigma_ratio_pow = (σ̄/σ)^{d−1},
  * chi_ratio = χ0/χ, mu = m/(m+m0) in (0, 1], beta = m0 T/(m T0).
@@ -88,9 +88,13 @@ typedef struct {
   double Sigma00, Sigma01, Sigma02;
 } sonine_intruder_moments;
 
-SONINE_API int sonine_intruder_moments_eval(int d, double mu, double beta, double alpha0,
+SONINE_API int sonine_state_intruder_moments_eval(int d, double mu, double beta, double alpha0,
                                  double sigma_ratio_pow, double chi_ratio,
                                  sonine_intruder_moments *out);
+
+/* Former names, kept for source compatibility. */
+#define sonine_grain_temperature_cubic sonine_state_grain_temperature_cubic
+#define sonine_intruder_moments_eval sonine_state_intruder_moments_eval
 
 #ifdef __cplusplus
 }

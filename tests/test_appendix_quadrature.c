@@ -321,7 +321,7 @@ START_TEST(test_library_intruder_moments) {
           for (int is = 0; is < LEN(size_ratios); is++) {
             double P = pow(0.5 * (1.0 + size_ratios[is]), d - 1);
             sonine_intruder_moments m;
-            ck_assert_int_eq(sonine_intruder_moments_eval(d, mu, beta, a0, P, chi_ratio, &m),
+            ck_assert_int_eq(sonine_state_intruder_moments_eval(d, mu, beta, a0, P, chi_ratio, &m),
                              SONINE_SUCCESS);
             double lib[6] = {m.zeta00, m.zeta01, m.zeta02, m.Sigma00, m.Sigma01, m.Sigma02};
             char where[128];
@@ -370,7 +370,7 @@ START_TEST(test_library_mechanically_equal) {
     for (int ia = 0; ia < 4; ia++) {
       const double al = ia == 3 ? 1.0 : 0.1 + 0.3 * ia;
       sonine_intruder_moments m;
-      ck_assert_int_eq(sonine_intruder_moments_eval(d, 0.5, 1.0, al, 1.0, 1.0, &m),
+      ck_assert_int_eq(sonine_state_intruder_moments_eval(d, 0.5, 1.0, al, 1.0, 1.0, &m),
                        SONINE_SUCCESS);
       double e1 = 1 - al * al;
       double ex[4] = {e1 / d, 3 * e1 / (16.0 * d),

@@ -134,7 +134,7 @@ START_TEST(test_quadrature_of_collision_integrals) {
                       d, w + 1, nq, nf[w]);
       }
       sonine_intruder_moments A;
-      ck_assert_int_eq(sonine_intruder_moments_eval(d, 1 / (1 + M), M / tau0, al0, 1, 1, &A),
+      ck_assert_int_eq(sonine_state_intruder_moments_eval(d, 1 / (1 + M), M / tau0, al0, 1, 1, &A),
                        SONINE_SUCCESS);
       /* (3.3) and (3.12) with f0 of (3.6) and f of (2.14); the coefficients of c0 and c are
        * differences of two quadratures (exact, since the moments are linear in each) */

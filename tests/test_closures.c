@@ -121,7 +121,7 @@ START_TEST(test_equal_intruders_control) {
   sonine_closure_values v;
   sonine_params q;
   sonine_params_default(&q);
-  ck_assert_int_eq(sonine_closures_eval(&q, &v), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_params_closures_eval(&q, &v), SONINE_SUCCESS);
   p.chi0 = (sonine_closure){SONINE_CLOSURE_VALUE, v.chi0, NULL, NULL}; /* the old behaviour */
   sonine_state s;
   ck_assert_int_eq(sonine_state_solve(&p, &s), SONINE_SUCCESS);
@@ -147,13 +147,13 @@ START_TEST(test_chi0_follows_at_other_sizes) {
     p.gamma0_star = (sonine_override){1, 1.0}; /* d = 2: no R0 needed */
     p.gamma_star = (sonine_override){1, 1.0};
     sonine_closure_values v;
-    ck_assert_int_eq(sonine_closures_eval(&p, &v), SONINE_SUCCESS);
+    ck_assert_int_eq(sonine_params_closures_eval(&p, &v), SONINE_SUCCESS);
     const double want = 2.5 * (d == 3 ? ratio3 : ratio2);
     /* a dozen operations on each side: a few ulp */
     ck_assert_double_eq_tol(v.chi0, want, 1e-14 * want);
     /* an explicit χ0 never follows */
     p.chi0 = (sonine_closure){SONINE_CLOSURE_VALUE, 1.25, NULL, NULL};
-    ck_assert_int_eq(sonine_closures_eval(&p, &v), SONINE_SUCCESS);
+    ck_assert_int_eq(sonine_params_closures_eval(&p, &v), SONINE_SUCCESS);
     ck_assert(v.chi0 == 1.25);
   }
 }

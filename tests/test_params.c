@@ -36,8 +36,8 @@ START_TEST(test_null_pointers) {
   sonine_params_default(&p);
   sonine_closure_values v;
   EXPECT_FAIL(sonine_params_check(NULL), SONINE_EINVAL, "NULL");
-  EXPECT_FAIL(sonine_closures_eval(NULL, &v), SONINE_EINVAL, "NULL");
-  EXPECT_FAIL(sonine_closures_eval(&p, NULL), SONINE_EINVAL, "out");
+  EXPECT_FAIL(sonine_params_closures_eval(NULL, &v), SONINE_EINVAL, "NULL");
+  EXPECT_FAIL(sonine_params_closures_eval(&p, NULL), SONINE_EINVAL, "out");
   sonine_params_default(NULL); /* must not crash */
 }
 END_TEST
@@ -183,7 +183,7 @@ START_TEST(test_default_closures_3d) {
   sonine_params p;
   sonine_params_default(&p);
   sonine_closure_values v;
-  ck_assert_int_eq(sonine_closures_eval(&p, &v), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_params_closures_eval(&p, &v), SONINE_SUCCESS);
   /* hand-evaluated (2.18.1), (2.19.1) at φ = 0.1 */
   const double chi = 0.95 / 0.729, R = 1.0 / 0.9 + 0.729 * (1.0 + 1.5 * sqrt(0.1));
   ck_assert_double_eq_tol(v.chi, chi, CLOSURE_TOL * chi);
@@ -193,7 +193,7 @@ START_TEST(test_default_closures_3d) {
   ck_assert_double_eq_tol(v.R0, v.R, CLOSURE_TOL * R);
   /* σ0 = 2σ: (3.17) with a(0.1) = 1 − 0.266 + 0.09096 − 0.011338 */
   p.size_ratio = 2.0;
-  ck_assert_int_eq(sonine_closures_eval(&p, &v), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_params_closures_eval(&p, &v), SONINE_SUCCESS);
   const double a = 1.0 - 0.266 + 0.09096 - 0.011338;
   const double R0 = 1.0 + (R - 1.0) * (2.0 * a + 4.0 * (1.0 - a));
   ck_assert_double_eq_tol(v.R0, R0, CLOSURE_TOL * R0);
@@ -207,23 +207,23 @@ START_TEST(test_d2_closures_and_missing_drag) {
   sonine_params_default(&p);
   p.d = 2;
   sonine_closure_values v;
-  EXPECT_FAIL(sonine_closures_eval(&p, &v), SONINE_ECLOSURE,
+  EXPECT_FAIL(sonine_params_closures_eval(&p, &v), SONINE_ECLOSURE,
               "d = 2 has no default drag closure R; supply R (value or callback) or override gamma_star");
   sonine_state s;
   EXPECT_FAIL(sonine_state_solve(&p, &s), SONINE_ECLOSURE, "no default drag closure R");
   /* with R given, R0 follows it at σ0 = σ (the intruder's drag is a grain's) ... */
   p.R.kind = SONINE_CLOSURE_VALUE;
   p.R.value = 2.0;
-  ck_assert_int_eq(sonine_closures_eval(&p, &v), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_params_closures_eval(&p, &v), SONINE_SUCCESS);
   ck_assert(v.R0 == 2.0);
   /* ... but has no default at σ0 ≠ σ (needed for γ0* of (3.11)) */
   p.size_ratio = 2.0;
-  EXPECT_FAIL(sonine_closures_eval(&p, &v), SONINE_ECLOSURE, "no default drag closure R0");
+  EXPECT_FAIL(sonine_params_closures_eval(&p, &v), SONINE_ECLOSURE, "no default drag closure R0");
   p.size_ratio = 1.0;
   /* overriding γ0* removes the need for R0 */
   p.gamma0_star.set = 1;
   p.gamma0_star.value = 1.0;
-  ck_assert_int_eq(sonine_closures_eval(&p, &v), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_params_closures_eval(&p, &v), SONINE_SUCCESS);
   ck_assert(v.R == 2.0);
   /* Henderson; the Jenkins–Mancini χ0 reduces to it at σ0 = σ */
   const double chi = (1.0 - 0.7 / 16.0) / 0.81;
@@ -233,11 +233,11 @@ START_TEST(test_d2_closures_and_missing_drag) {
   p.R.kind = SONINE_CLOSURE_DEFAULT;
   p.gamma_star.set = 1;
   p.gamma_star.value = 1.0;
-  ck_assert_int_eq(sonine_closures_eval(&p, &v), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_params_closures_eval(&p, &v), SONINE_SUCCESS);
   ck_assert_int_eq(sonine_state_solve(&p, &s), SONINE_SUCCESS);
   /* γ* overridden but γ0* from (3.11): R0/R is still needed */
   p.gamma0_star.set = 0;
-  EXPECT_FAIL(sonine_closures_eval(&p, &v), SONINE_ECLOSURE, "override gamma0_star");
+  EXPECT_FAIL(sonine_params_closures_eval(&p, &v), SONINE_ECLOSURE, "override gamma0_star");
 }
 END_TEST
 
@@ -289,7 +289,7 @@ START_TEST(test_callback_closures) {
   p.R.value = 0.01;
   p.size_ratio = 5.0;
   sonine_closure_values v;
-  EXPECT_FAIL(sonine_closures_eval(&p, &v), SONINE_ECLOSURE, "R0");
+  EXPECT_FAIL(sonine_params_closures_eval(&p, &v), SONINE_ECLOSURE, "R0");
 }
 END_TEST
 

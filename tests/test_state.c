@@ -81,7 +81,7 @@ START_TEST(test_mechanically_equal) {
 END_TEST
 
 /* Residuals of the solved equations, with the equations re-evaluated here (the collision
- * moments through the public sonine_intruder_moments_eval).  This checks the solvers, not
+ * moments through the public sonine_state_intruder_moments_eval).  This checks the solvers, not
  * the physics: a converged root leaves residuals at roundoff, ~1e-16 of the terms' size;
  * 1e-14 leaves room for the conditioning of each balance. */
 START_TEST(test_residuals) {
@@ -115,7 +115,7 @@ START_TEST(test_residuals) {
         /* (3.14) */
         sonine_intruder_moments M;
         const double spow = pow((1 + p.size_ratio) / 2, d - 1);
-        ck_assert_int_eq(sonine_intruder_moments_eval(d, s.mu, s.beta, p.alpha0, spow,
+        ck_assert_int_eq(sonine_state_intruder_moments_eval(d, s.mu, s.beta, p.alpha0, spow,
                                                       s.closures.chi0 / s.closures.chi, &M),
                          SONINE_SUCCESS);
         const double g0 = s.gamma0_star, T0 = s.T0_star;
@@ -143,7 +143,7 @@ static void cubic_vs_root(sonine_params *p, double rel_tol) {
   sonine_state s;
   double T, err;
   ck_assert_int_eq(sonine_state_solve(p, &s), SONINE_SUCCESS);
-  ck_assert_int_eq(sonine_grain_temperature_cubic(p, &T, &err), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_state_grain_temperature_cubic(p, &T, &err), SONINE_SUCCESS);
   ck_assert_msg(fabs(T - s.T_star) <= rel_tol * s.T_star, "alpha = %g: cubic %.17g root %.17g",
                 p->alpha, T, s.T_star);
   ck_assert_msg(fabs(T - s.T_star) <= err + 2 * DBL_EPSILON * s.T_star,
@@ -197,14 +197,14 @@ START_TEST(test_cubic_loses_digits_near_elastic) {
   double T, err;
   sonine_state s;
   ck_assert_int_eq(sonine_state_solve(&p, &s), SONINE_SUCCESS);
-  ck_assert_int_eq(sonine_grain_temperature_cubic(&p, &T, &err), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_state_grain_temperature_cubic(&p, &T, &err), SONINE_SUCCESS);
   ck_assert_double_le(fabs(T - s.T_star), err);
   ck_assert_double_gt(err, 1e-11 * s.T_star);
   /* α = 1 − 1e-9: the error estimate is ~1e-6 relative; the actual loss, even with lucky
    * rounding (seen as low as 0.002 of the estimate), is far above the root solver's 1e-15 */
   p.alpha = 1 - 1e-9;
   ck_assert_int_eq(sonine_state_solve(&p, &s), SONINE_SUCCESS);
-  ck_assert_int_eq(sonine_grain_temperature_cubic(&p, &T, &err), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_state_grain_temperature_cubic(&p, &T, &err), SONINE_SUCCESS);
   ck_assert_double_le(fabs(T - s.T_star), err);
   ck_assert_double_gt(fabs(T - s.T_star), 1e-12 * s.T_star);
   /* the root solver itself stays accurate: (2.19) residual at roundoff */
@@ -212,12 +212,12 @@ START_TEST(test_cubic_loses_digits_near_elastic) {
   ck_assert_double_le(fabs(2 * s.delta * (1 - s.T_star) - zeta * pow(s.T_star, 1.5)), 1e-15);
   /* so close to 1 that fewer than 3 digits survive: refused */
   p.alpha = 1 - 1e-15;
-  ck_assert_int_eq(sonine_grain_temperature_cubic(&p, &T, &err), SONINE_ELOSS);
+  ck_assert_int_eq(sonine_state_grain_temperature_cubic(&p, &T, &err), SONINE_ELOSS);
   /* exactly elastic: exact */
   p.alpha = 1.0;
-  ck_assert_int_eq(sonine_grain_temperature_cubic(&p, &T, &err), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_state_grain_temperature_cubic(&p, &T, &err), SONINE_SUCCESS);
   ck_assert(T == 1.0 && err == 0.0);
-  ck_assert_int_eq(sonine_grain_temperature_cubic(&p, &T, NULL), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_state_grain_temperature_cubic(&p, &T, NULL), SONINE_SUCCESS);
 }
 END_TEST
 
@@ -248,7 +248,7 @@ START_TEST(test_gamma_star_override) {
   ck_assert(so.T_star == q.Tb_star && so.c == 0.0);
   /* and the cubic refuses an overridden γ* (there is no cubic then) */
   double T;
-  ck_assert_int_eq(sonine_grain_temperature_cubic(&q, &T, NULL), SONINE_EINVAL);
+  ck_assert_int_eq(sonine_state_grain_temperature_cubic(&q, &T, NULL), SONINE_EINVAL);
 }
 END_TEST
 
@@ -301,9 +301,9 @@ START_TEST(test_singular_c0) {
   p.tau0.set = 1;
   p.tau0.value = 1e-6; /* β = m0 T/(m T0) = 1 */
   sonine_closure_values cv;
-  ck_assert_int_eq(sonine_closures_eval(&p, &cv), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_params_closures_eval(&p, &cv), SONINE_SUCCESS);
   sonine_intruder_moments M;
-  ck_assert_int_eq(sonine_intruder_moments_eval(2, 1.0 / (1.0 + p.mass_ratio), 1.0, 0.95, 1.0,
+  ck_assert_int_eq(sonine_state_intruder_moments_eval(2, 1.0 / (1.0 + p.mass_ratio), 1.0, 0.95, 1.0,
                                                 cv.chi0 / cv.chi, &M),
                    SONINE_SUCCESS);
   ck_assert_double_gt(M.Sigma01, 0.0);
@@ -324,12 +324,12 @@ START_TEST(test_bad_arguments) {
   sonine_intruder_moments M;
   ck_assert_int_eq(sonine_state_solve(NULL, &s), SONINE_EINVAL);
   ck_assert_int_eq(sonine_state_solve(&p, NULL), SONINE_EINVAL);
-  ck_assert_int_eq(sonine_grain_temperature_cubic(NULL, &T, NULL), SONINE_EINVAL);
-  ck_assert_int_eq(sonine_grain_temperature_cubic(&p, NULL, NULL), SONINE_EINVAL);
-  ck_assert_int_eq(sonine_intruder_moments_eval(3, 0.5, 1, 0.5, 1, 1, NULL), SONINE_EINVAL);
-  ck_assert_int_eq(sonine_intruder_moments_eval(4, 0.5, 1, 0.5, 1, 1, &M), SONINE_EDIM);
-  ck_assert_int_eq(sonine_intruder_moments_eval(3, 0.5, 0, 0.5, 1, 1, &M), SONINE_EDOM);
-  ck_assert_int_eq(sonine_intruder_moments_eval(3, 0.5, NAN, 0.5, 1, 1, &M), SONINE_ENONFINITE);
+  ck_assert_int_eq(sonine_state_grain_temperature_cubic(NULL, &T, NULL), SONINE_EINVAL);
+  ck_assert_int_eq(sonine_state_grain_temperature_cubic(&p, NULL, NULL), SONINE_EINVAL);
+  ck_assert_int_eq(sonine_state_intruder_moments_eval(3, 0.5, 1, 0.5, 1, 1, NULL), SONINE_EINVAL);
+  ck_assert_int_eq(sonine_state_intruder_moments_eval(4, 0.5, 1, 0.5, 1, 1, &M), SONINE_EDIM);
+  ck_assert_int_eq(sonine_state_intruder_moments_eval(3, 0.5, 0, 0.5, 1, 1, &M), SONINE_EDOM);
+  ck_assert_int_eq(sonine_state_intruder_moments_eval(3, 0.5, NAN, 0.5, 1, 1, &M), SONINE_ENONFINITE);
   p.alpha = 2.0; /* validation runs first */
   ck_assert_int_eq(sonine_state_solve(&p, &s), SONINE_EDOM);
 }

@@ -123,7 +123,7 @@ int sonine_internal_closures_eval(const sonine_params *p, sonine_closure_values 
   return SONINE_SUCCESS;
 }
 
-int sonine_closures_eval(const sonine_params *p, sonine_closure_values *out) {
+int sonine_params_closures_eval(const sonine_params *p, sonine_closure_values *out) {
   if (!out) return SONINE_ERROR(SONINE_EINVAL, "output pointer out is NULL");
   int st = sonine_params_check(p);
   if (st) return st;

@@ -80,7 +80,7 @@ int sonine_dsmc_check(const sonine_params *p, const sonine_dsmc_options *o) {
   if (st) return st;
   if (!o) return SONINE_ERROR(SONINE_EINVAL, "options pointer o is NULL");
   sonine_closure_values cv;
-  st = sonine_closures_eval(p, &cv);
+  st = sonine_params_closures_eval(p, &cv);
   if (st) return st;
   if (p->gamma_star.set && p->gamma_star.value < 0.0)
     return SONINE_ERROR(SONINE_EDOM, "gamma_star = %g is outside its valid range [0, inf)",
@@ -164,7 +164,7 @@ static int setup_model(sonine_dsmc *w) {
   const sonine_dsmc_options *o = &w->o;
   sonine_dsmc_model *m = &w->m;
   sonine_closure_values cv;
-  int st = sonine_closures_eval(p, &cv);
+  int st = sonine_params_closures_eval(p, &cv);
   if (st) return st;
   memset(m, 0, sizeof *m);
   m->d = p->d;

@@ -291,7 +291,7 @@ static int setup_make(const sonine_params *p, size_t Pmax, int model, reference_
   if (model != SONINE_REFERENCE_PAPER && model != SONINE_REFERENCE_FULL)
     return SONINE_ERROR(SONINE_EINVAL, "reference model = %d is neither SONINE_REFERENCE_PAPER nor SONINE_REFERENCE_FULL", model);
   sonine_closure_values cv;
-  if ((st = sonine_closures_eval(p, &cv))) return st;
+  if ((st = sonine_params_closures_eval(p, &cv))) return st;
   const int d = p->d;
   const size_t n1 = Pmax + 1;
   su->g = (grain_problem){.d = d, .P = Pmax, .model = model, .alpha_coef = 0.5 * d - 1.0,

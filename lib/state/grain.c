@@ -117,7 +117,7 @@ int sonine_internal_grain_solve(const sonine_params *p, const sonine_closure_val
   return finish(&g, T, g.delta / sqrt(T), s);
 }
 
-int sonine_grain_temperature_cubic(const sonine_params *p, double *T_star, double *err) {
+int sonine_state_grain_temperature_cubic(const sonine_params *p, double *T_star, double *err) {
   if (!T_star) return SONINE_ERROR(SONINE_EINVAL, "output pointer T_star is NULL");
   int st = sonine_params_check(p);
   if (st) return st;

@@ -29,7 +29,7 @@ typedef struct {
 static void c0_zeta0(intr_ctx *g, double tau0, double *c0, double *zeta0, double *den,
                      double *zscale) {
   sonine_intruder_moments M;
-  if (sonine_intruder_moments_eval(g->d, g->mu, g->mass_ratio / tau0, g->alpha0, g->spow, g->chir,
+  if (sonine_state_intruder_moments_eval(g->d, g->mu, g->mass_ratio / tau0, g->alpha0, g->spow, g->chir,
                                    &M)) {
     g->bad = 1;
     *c0 = *zeta0 = *den = *zscale = 0.0;

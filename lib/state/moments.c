@@ -6,7 +6,7 @@
 #include "sonine_state.h"
 #include "core/mixture_args.h"
 
-int sonine_intruder_moments_eval(int d, double mu, double beta, double alpha0,
+int sonine_state_intruder_moments_eval(int d, double mu, double beta, double alpha0,
                                  double sigma_ratio_pow, double chi_ratio,
                                  sonine_intruder_moments *out) {
   if (!out) return SONINE_ERROR(SONINE_EINVAL, "output pointer out is NULL");

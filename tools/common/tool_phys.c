@@ -206,7 +206,7 @@ int tool_phys_finish(tool_phys *ph, char *msg, size_t msglen) {
     tool_phys_point(ph, k, &p);
     sonine_clear_error();
     int status = sonine_params_check(&p);
-    if (status == SONINE_SUCCESS) status = sonine_closures_eval(&p, &cv);
+    if (status == SONINE_SUCCESS) status = sonine_params_closures_eval(&p, &cv);
     if (status == SONINE_SUCCESS) continue;
     /* Library messages name the parameter and its valid range; only the bare status name
      * (no message) needs the option's range added. */

@@ -59,7 +59,7 @@ const char *tool_phys_name(int i);
 int tool_phys_parse(tool_phys *ph, int i, const char *arg, char *msg, size_t msglen);
 
 /* Count the points; then check every point with sonine_params_check() and
- * sonine_closures_eval().  0 on success, -1 with a message naming the option in msg. */
+ * sonine_params_closures_eval().  0 on success, -1 with a message naming the option in msg. */
 int tool_phys_finish(tool_phys *ph, char *msg, size_t msglen);
 
 /* Parameters of point k < npoints: sonine_params_default() with the given options applied;
