@@ -129,3 +129,33 @@ def test_callable_closures_from_threads():
         t.join()
     for k in range(4):
         np.testing.assert_array_equal(threaded[k], serial[k])
+
+
+# ----------------------------------------------------------------------------------------
+# Random states: success implies admissible cumulants (the library's range, not a copy)
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_opt = lambda s: st.one_of(st.none(), s)  # noqa: E731
+
+
+@settings(max_examples=300, deadline=None)
+@given(d=st.sampled_from([2, 3]), alpha=st.floats(0.01, 1.0), mass_ratio=st.floats(1e-3, 1e3),
+       size_ratio=st.sampled_from([0.5, 1.0, 2.0]), phi=st.floats(1e-3, 0.5),
+       Tb_star=st.floats(1e-3, 1e3), chi=_opt(st.floats(0.5, 5.0)),
+       gamma_star=_opt(st.floats(0.0, 100.0)), gamma0_star=_opt(st.floats(0.0, 100.0)),
+       tau0=_opt(st.floats(1e-6, 1e6)))
+def test_success_implies_admissible_cumulants(d, alpha, mass_ratio, size_ratio, phi, Tb_star,
+                                              chi, gamma_star, gamma0_star, tau0):
+    kw = dict(d=d, alpha=alpha, mass_ratio=mass_ratio, size_ratio=size_ratio, phi=phi,
+              Tb_star=Tb_star, chi=chi, gamma_star=gamma_star, gamma0_star=gamma0_star,
+              tau0=tau0, R=2.0 if d == 2 else None, R0=2.0 if d == 2 else None)
+    try:
+        s = sonine.state(**kw)
+    except sonine.SonineError as e:
+        assert str(e)  # a message that names something
+        return
+    lo, hi = -2.0 / (d + 2), 4.0 / (d + 2)
+    assert lo < s["c"] < hi and lo < s["c0"] < hi
+    assert np.isfinite(s["T_star"]) and s["T_star"] > 0 and s["T0_over_T"] > 0
