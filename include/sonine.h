@@ -14,5 +14,6 @@
 #include "sonine_table.h"
 #include "sonine_dsmc.h"
 #include "sonine_spectrum.h"
+#include "sonine_dsmc_spectrum.h"
 
 #endif

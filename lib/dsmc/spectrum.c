@@ -1,0 +1,499 @@
+/* DSMC spectra (sonine_dsmc_spectrum.h): C(t) and R(t) from re-synchronised, kicked twins,
+ * their transforms by FFTW with a linear-interpolation window, jackknife errors over blocks. */
+#include "dsmc_internal.h"
+#include "sonine_dsmc_spectrum.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sonine_errno.h"
+
+void sonine_dsmc_spectrum_options_default(sonine_dsmc_spectrum_options *so) {
+  if (!so) return;
+  so->window = 6.0;
+  so->kick = 0.05;
+  so->omega_max = 30.0;
+  so->pad = 8;
+}
+
+/* Group-0 intruders whose velocities enter the all-origins VACF. */
+#define VACF_MAX 1024
+
+static long long steps_of(double t, double dt) {
+  const double s = floor(t / dt + 0.5);
+  return s < 1.0 ? 1 : (long long)s;
+}
+
+int sonine_dsmc_spectrum_check(const sonine_params *p, const sonine_dsmc_options *o,
+                               const sonine_dsmc_spectrum_options *so) {
+  if (!o) return SONINE_ERROR(SONINE_EINVAL, "options pointer o is NULL");
+  sonine_dsmc_options q = *o;
+  q.field = 1.0; /* three intruder groups; no field is applied */
+  q.msd_window = q.time;
+  q.vacf_time = q.dt;
+  q.histograms = 0;
+  int st = sonine_dsmc_check(p, &q);
+  if (st) return st;
+  sonine_dsmc_spectrum_options d;
+  sonine_dsmc_spectrum_options_default(&d);
+  if (!so) so = &d;
+  if (!isfinite(so->window) || !(so->window >= 4.0 * o->dt))
+    return SONINE_ERROR(SONINE_EDOM, "spectrum window = %g is outside its valid range [4 dt, "
+                        "time] mean free times", so->window);
+  const long long K = steps_of(so->window, o->dt), nm = steps_of(o->time, o->dt);
+  if (nm / K < (long long)o->blocks)
+    return SONINE_ERROR(SONINE_EDOM, "time = %g holds %lld spectrum windows of %g per replica, "
+                        "fewer than blocks = %d", o->time, nm / K, so->window, o->blocks);
+  if (!isfinite(so->kick) || !(so->kick > 0.0) || so->kick > 1.0)
+    return SONINE_ERROR(SONINE_EDOM, "spectrum kick = %g is outside its valid range (0, 1] "
+                        "thermal speeds", so->kick);
+  if (!isfinite(so->omega_max) || !(so->omega_max > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "spectrum omega_max = %g is outside its valid range "
+                        "(0, inf)", so->omega_max);
+  if (so->pad < 1 || so->pad > 1024)
+    return SONINE_ERROR(SONINE_EDOM, "spectrum pad = %zu is outside its valid range [1, 1024]",
+                        so->pad);
+  return SONINE_SUCCESS;
+}
+
+/* The window weights of the estimator at θ = ω* h*: interior sinc²(θ/2), first sample
+ * i/θ − (e^{iθ} − 1)/θ² (series to second order near θ = 0). */
+static double interior_weight(double th) {
+  if (fabs(th) < 1e-4) return 1.0 - th * th / 12.0;
+  const double s = sin(0.5 * th) / (0.5 * th);
+  return s * s;
+}
+
+static double complex first_weight(double th) {
+  if (fabs(th) < 1e-3) return CMPLX(0.5 - th * th / 24.0, th / 6.0 - th * th * th / 120.0);
+  return I / th - (cexp(I * th) - 1.0) / (th * th);
+}
+
+int sonine_dsmc_spectrum_estimate(const double *f, size_t nt, double h, size_t nomega,
+                                  const double *omega, double *re, double *im) {
+  if (!f || !omega || !re || !im || nt < 1)
+    return SONINE_ERROR(SONINE_EINVAL, "series, frequencies or outputs are NULL or empty");
+  if (!isfinite(h) || !(h > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "h_star = %g is outside its valid range (0, inf)", h);
+  for (size_t j = 0; j < nomega; j++) {
+    if (!isfinite(omega[j]))
+      return SONINE_ERROR(SONINE_ENONFINITE, "omega[%zu] = %g is not finite", j, omega[j]);
+    const double th = omega[j] * h;
+    double complex s = 0.0;
+    for (size_t k = 1; k < nt; k++) s += f[k] * cexp(I * th * (double)k);
+    const double complex z = h * (interior_weight(th) * s + first_weight(th) * f[0]);
+    re[j] = creal(z);
+    im[j] = cimag(z);
+  }
+  return SONINE_SUCCESS;
+}
+
+/* Per-block accumulators of one replica. */
+typedef struct {
+  double *C, *R;   /* K-point sums of the segment series */
+  double *v2;      /* Σ over recorded steps of the group-0 mean v² */
+  double *T;       /* Σ of the grains' temperature samples */
+  double *nT;      /* their number */
+  long *nseg;      /* segments */
+  long *nC;        /* VACF buffers (two segments each) */
+} spec_acc;
+
+/* One time step: the composition of sonine_dsmc_replica_run (Strang or sequential). */
+static void step(sonine_dsmc_replica *r, double h, int strang) {
+  if (strang) {
+    sonine_dsmc_bath_grains(r, 0.5 * h);
+    sonine_dsmc_bath_intruders(r, 0.5 * h, 0);
+    sonine_dsmc_collide_grains(r, 0.5 * h);
+    sonine_dsmc_collide_intruders(r, h);
+    sonine_dsmc_collide_grains(r, 0.5 * h);
+    sonine_dsmc_bath_grains(r, 0.5 * h);
+    sonine_dsmc_bath_intruders(r, 0.5 * h, 0);
+  } else {
+    sonine_dsmc_collide_grains(r, h);
+    sonine_dsmc_collide_intruders(r, h);
+    sonine_dsmc_bath_grains(r, h);
+    sonine_dsmc_bath_intruders(r, h, 0);
+  }
+}
+
+static double grain_T(const sonine_dsmc_replica *r) {
+  const sonine_dsmc_model *m = r->m;
+  const size_t n = m->N * (size_t)m->d;
+  double s = 0.0;
+  for (size_t j = 0; j < n; j++) s += r->v[j] * r->v[j];
+  return s / (double)n;
+}
+
+/* Per-replica scratch of the all-origins VACF of one segment. */
+typedef struct {
+  size_t nc;             /* group-0 intruders in the VACF */
+  double *vb;            /* L = 2K velocities (nc · d each) of two consecutive segments */
+  double *in;            /* 2L, fftw_malloc */
+  fftw_complex *out;     /* L + 1 */
+  double *power;         /* L + 1 */
+  double *corr;          /* 2L */
+} vacf_scratch;
+
+/* Σ_{t+k<L} v_t·v_{t+k} / (nc d (L − k)) for lags k < K over a buffer of L = 2K steps, by
+ * Wiener–Khinchin on the zero-padded buffer (the estimator of the VACF in
+ * sonine_dsmc_replica_run: every lag has at least K time origins), added to C[0..K). */
+static void vacf_add(vacf_scratch *vs, size_t K, size_t d, fftw_plan fwd, fftw_plan bwd,
+                     double *C) {
+  const size_t nc = vs->nc, L = 2 * K;
+  memset(vs->power, 0, (L + 1) * sizeof *vs->power);
+  for (size_t i = 0; i < nc; i++)
+    for (size_t c = 0; c < d; c++) {
+      for (size_t t = 0; t < L; t++) vs->in[t] = vs->vb[(t * nc + i) * d + c];
+      memset(vs->in + L, 0, L * sizeof *vs->in);
+      fftw_execute_dft_r2c(fwd, vs->in, vs->out);
+      for (size_t k = 0; k <= L; k++)
+        vs->power[k] += vs->out[k][0] * vs->out[k][0] + vs->out[k][1] * vs->out[k][1];
+    }
+  for (size_t k = 0; k <= L; k++) {
+    vs->out[k][0] = vs->power[k];
+    vs->out[k][1] = 0.0;
+  }
+  fftw_execute_dft_c2r(bwd, vs->out, vs->corr);
+  for (size_t k = 0; k < K; k++)
+    C[k] += vs->corr[k] / ((double)(2 * L) * (double)(nc * d) * (double)(L - k));
+}
+
+static void run_replica(sonine_dsmc *w, sonine_dsmc_replica *r, size_t K, double delta,
+                        int nblocks, spec_acc *acc, vacf_scratch *vs, fftw_plan fwd,
+                        fftw_plan bwd) {
+  const sonine_dsmc_model *m = r->m;
+  const size_t d = (size_t)m->d, gs = m->group_size, nc = vs->nc;
+  const double h = m->dt;
+  const int strang = m->splitting == SONINE_DSMC_SPLIT_STRANG;
+  const int every = w->o.sample_every;
+  const int override = m->gamma_override || m->gamma0_override;
+  const long long nseg = w->nmeas / (long long)K;
+  long long s = 0;
+  for (; s < w->nwarm; s++) {
+    step(r, h, strang);
+    if (override && (s + 1) % every == 0) {
+      r->T_hat = grain_T(r);
+      const double nu = sonine_dsmc_nu(m->d, m->n, m->chi, r->T_hat);
+      if (m->gamma_override) r->gamma = m->gamma_star * nu;
+      if (m->gamma0_override) r->gamma0 = m->gamma0_star * nu;
+    }
+  }
+  for (long long g = 0; g < nseg; g++) {
+    const int b = (int)((g * nblocks) / nseg);
+    double *C = acc->C + (size_t)b * K, *R = acc->R + (size_t)b * K;
+    /* re-synchronise the twins with group 0 and kick them by ±δ along x */
+    memcpy(r->v0 + gs * d, r->v0, gs * d * sizeof *r->v0);
+    memcpy(r->v0 + 2 * gs * d, r->v0, gs * d * sizeof *r->v0);
+    for (size_t i = 0; i < gs; i++) {
+      r->v0[(gs + i) * d] += delta;
+      r->v0[(2 * gs + i) * d] -= delta;
+    }
+    for (size_t k = 0; k < K; k++) {
+      double q = 0.0, v2 = 0.0;
+      const double *v1 = r->v0 + gs * d, *v2p = r->v0 + 2 * gs * d;
+      for (size_t i = 0; i < gs; i++) {
+        for (size_t a = 0; a < d; a++) v2 += r->v0[i * d + a] * r->v0[i * d + a];
+        q += v1[i * d] - v2p[i * d];
+      }
+      memcpy(vs->vb + ((size_t)(g % 2) * K + k) * nc * d, r->v0, nc * d * sizeof *vs->vb);
+      R[k] += q / (2.0 * delta * (double)gs);
+      acc->v2[b] += v2 / (double)(gs * d);
+      step(r, h, strang);
+      s++;
+      if ((s + 1) % every == 0) {
+        const double T = grain_T(r);
+        acc->T[b] += T;
+        acc->nT[b] += 1.0;
+        if (override) {
+          r->T_hat = T;
+          const double nu = sonine_dsmc_nu(m->d, m->n, m->chi, T);
+          if (m->gamma_override) r->gamma = m->gamma_star * nu;
+          if (m->gamma0_override) r->gamma0 = m->gamma0_star * nu;
+        }
+      }
+    }
+    if (g % 2 == 1) {
+      vacf_add(vs, K, d, fwd, bwd, C);
+      acc->nC[b]++;
+    }
+    acc->nseg[b]++;
+  }
+}
+
+void sonine_dsmc_spectrum_result_free(sonine_dsmc_spectrum_result *r) {
+  if (!r) return;
+  free(r->t_star);
+  free(r->omega);
+  free(r->D_re);
+  free(r);
+}
+
+/* All outputs of one jackknife sample (or of the full set): the block-mean series with
+ * weights wgt[b] (0 drops a block). */
+typedef struct {
+  double T, tau0, nu, h;
+  double *C, *R;         /* K */
+  double *Dre, *Dim, *Lre, *Lim, *eps0, *Drat, *Lrat;  /* nomega each */
+} spec_sample;
+
+static void evaluate(const sonine_dsmc *w, const spec_acc *acc, size_t nb, size_t K,
+                     const double *wgt, fftw_plan plan, double *fin, fftw_complex *fout,
+                     size_t M, size_t nomega, spec_sample *o) {
+  const sonine_dsmc_model *m = &w->m;
+  double ns = 0.0, nC = 0.0, T = 0.0, nT = 0.0, v2 = 0.0;
+  for (size_t k = 0; k < K; k++) o->C[k] = o->R[k] = 0.0;
+  for (size_t b = 0; b < nb; b++) {
+    if (wgt[b] == 0.0) continue;
+    ns += (double)acc->nseg[b];
+    nC += (double)acc->nC[b];
+    T += acc->T[b];
+    nT += acc->nT[b];
+    v2 += acc->v2[b];
+    for (size_t k = 0; k < K; k++) {
+      o->C[k] += acc->C[b * K + k];
+      o->R[k] += acc->R[b * K + k];
+    }
+  }
+  o->T = T / nT;
+  const double T0 = m->m0 * v2 / (ns * (double)K);
+  o->tau0 = T0 / o->T;
+  o->nu = sonine_dsmc_nu(m->d, m->n, m->chi, o->T);
+  o->h = o->nu * m->dt;
+  for (size_t k = 0; k < K; k++) {
+    o->C[k] *= m->m0 / (o->T * nC);
+    o->R[k] /= ns;
+  }
+  for (int pass = 0; pass < 2; pass++) {
+    const double *f = pass ? o->R : o->C;
+    memset(fin, 0, M * sizeof *fin);
+    memcpy(fin, f, K * sizeof *fin);
+    fftw_execute_dft_r2c(plan, fin, fout);
+    for (size_t j = 0; j < nomega; j++) {
+      const double th = 2.0 * M_PI * (double)j / (double)M;
+      /* Σ_{k≥1} f_k e^{iθk} = conj(X_j) − f_0 */
+      const double complex s = CMPLX(fout[j][0], -fout[j][1]) - f[0];
+      const double complex z = o->h * (interior_weight(th) * s + first_weight(th) * f[0]);
+      (pass ? o->Lre : o->Dre)[j] = creal(z);
+      (pass ? o->Lim : o->Dim)[j] = cimag(z);
+    }
+  }
+  for (size_t j = 0; j < nomega; j++) {
+    o->eps0[j] = o->Dre[j] / (o->tau0 * o->Lre[j]);
+    o->Drat[j] = o->Dre[j] / o->Dre[0];
+    o->Lrat[j] = o->Lre[j] / o->Lre[0];
+  }
+}
+
+static int alloc_sample(spec_sample *s, size_t K, size_t nw) {
+  double *buf = malloc((2 * K + 7 * nw) * sizeof *buf);
+  if (!buf) return SONINE_ENOMEM;
+  s->C = buf;
+  s->R = buf + K;
+  s->Dre = buf + 2 * K;
+  s->Dim = s->Dre + nw;
+  s->Lre = s->Dim + nw;
+  s->Lim = s->Lre + nw;
+  s->eps0 = s->Lim + nw;
+  s->Drat = s->eps0 + nw;
+  s->Lrat = s->Drat + nw;
+  return SONINE_SUCCESS;
+}
+
+int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *o,
+                             const sonine_dsmc_spectrum_options *so,
+                             sonine_dsmc_spectrum_result **out) {
+  if (!out) return SONINE_ERROR(SONINE_EINVAL, "result pointer out is NULL");
+  *out = NULL;
+  sonine_dsmc_spectrum_options sd;
+  sonine_dsmc_spectrum_options_default(&sd);
+  if (!so) so = &sd;
+  int st = sonine_dsmc_spectrum_check(p, o, so);
+  if (st) return st;
+  const double t0 = sonine_dsmc_wtime();
+  sonine_dsmc_options q = *o;
+  q.field = 1.0;
+  q.msd_window = q.time;
+  q.vacf_time = q.dt;
+  q.vacf_intruders = 1;
+  q.histograms = 0;
+  sonine_dsmc *w = sonine_dsmc_alloc(p, &q);
+  if (!w) return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  w->m.E = 0.0; /* the twins get impulses instead of a field */
+  const size_t K = (size_t)steps_of(so->window, o->dt), M = so->pad * K;
+  const int B = o->blocks, R = w->R;
+  const size_t nb = (size_t)B * (size_t)R, gs = w->m.group_size, d = (size_t)w->m.d;
+  const double delta = so->kick * sqrt(w->m.Tb / w->m.m0);
+  spec_acc acc;
+  acc.C = calloc(nb * K, sizeof *acc.C);
+  acc.R = calloc(nb * K, sizeof *acc.R);
+  acc.v2 = calloc(nb, sizeof *acc.v2);
+  acc.T = calloc(nb, sizeof *acc.T);
+  acc.nT = calloc(nb, sizeof *acc.nT);
+  acc.nseg = calloc(nb, sizeof *acc.nseg);
+  acc.nC = calloc(nb, sizeof *acc.nC);
+  const size_t nc = gs < VACF_MAX ? gs : VACF_MAX;
+  vacf_scratch *vs = calloc((size_t)R, sizeof *vs);
+  fftw_plan vfwd = NULL, vbwd = NULL;
+  int vs_ok = vs != NULL;
+  for (int k = 0; vs_ok && k < R; k++) {
+    vs[k].nc = nc;
+    vs[k].vb = malloc(2 * K * nc * d * sizeof *vs[k].vb);
+    vs[k].in = fftw_malloc(4 * K * sizeof *vs[k].in);
+    vs[k].out = fftw_malloc((2 * K + 1) * sizeof *vs[k].out);
+    vs[k].power = malloc((2 * K + 1) * sizeof *vs[k].power);
+    vs[k].corr = fftw_malloc(4 * K * sizeof *vs[k].corr);
+    vs_ok = vs[k].vb && vs[k].in && vs[k].out && vs[k].power && vs[k].corr;
+  }
+  double *fin = fftw_malloc(M * sizeof *fin);
+  fftw_complex *fout = fftw_malloc((M / 2 + 1) * sizeof *fout);
+  double *wgt = malloc(nb * sizeof *wgt);
+  fftw_plan plan = NULL;
+  sonine_dsmc_spectrum_result *res = NULL;
+  spec_sample full = {0}, jk = {0};
+  double *jsum = NULL, *jsum2 = NULL;
+  if (!acc.C || !acc.R || !acc.v2 || !acc.T || !acc.nT || !acc.nseg || !acc.nC || !vs_ok || !fin || !fout ||
+      !wgt) {
+    st = SONINE_ERROR(SONINE_ENOMEM, "cannot allocate the spectrum accumulators");
+    goto done;
+  }
+  plan = fftw_plan_dft_r2c_1d((int)M, fin, fout, FFTW_ESTIMATE);
+  vfwd = fftw_plan_dft_r2c_1d((int)(4 * K), vs[0].in, vs[0].out, FFTW_ESTIMATE);
+  vbwd = fftw_plan_dft_c2r_1d((int)(4 * K), vs[0].out, vs[0].corr, FFTW_ESTIMATE);
+  if (!plan || !vfwd || !vbwd) {
+    st = SONINE_ERROR(SONINE_ENOMEM, "cannot plan an FFT of length %zu", M);
+    goto done;
+  }
+  for (int k = 0; k < R; k++) sonine_dsmc_replica_reset(w, &w->rep[k], k);
+  {
+    int nthreads = o->threads > 0 ? o->threads : R;
+    if (nthreads > R) nthreads = R;
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(nthreads) schedule(static, 1)
+#endif
+    for (int k = 0; k < R; k++) {
+      spec_acc a = {acc.C + (size_t)k * B * K, acc.R + (size_t)k * B * K, acc.v2 + (size_t)k * B,
+                    acc.T + (size_t)k * B, acc.nT + (size_t)k * B, acc.nseg + (size_t)k * B,
+                    acc.nC + (size_t)k * B};
+      run_replica(w, &w->rep[k], K, delta, B, &a, &vs[k], vfwd, vbwd);
+    }
+    (void)nthreads;
+  }
+  /* frequencies: ω*_j = 2π j/(M h*) up to omega_max, h* from the full-sample ν */
+  for (size_t b = 0; b < nb; b++) wgt[b] = 1.0;
+  const size_t nwmax = M / 2 + 1;
+  if ((st = alloc_sample(&full, K, nwmax)) || (st = alloc_sample(&jk, K, nwmax))) {
+    st = SONINE_ERROR(SONINE_ENOMEM, "cannot allocate the spectrum samples");
+    goto done;
+  }
+  evaluate(w, &acc, nb, K, wgt, plan, fin, fout, M, nwmax, &full);
+  size_t nw = 0;
+  while (nw < nwmax && 2.0 * M_PI * (double)nw / ((double)M * full.h) <= so->omega_max * (1 + 1e-12))
+    nw++;
+  res = calloc(1, sizeof *res);
+  if (res) {
+    res->t_star = malloc(5 * K * sizeof *res->t_star);
+    res->omega = malloc(nw * sizeof *res->omega);
+    res->D_re = malloc(7 * nw * sizeof *res->D_re);
+  }
+  jsum = calloc((2 * K + 7 * nw), sizeof *jsum);
+  jsum2 = calloc((2 * K + 7 * nw), sizeof *jsum2);
+  if (!res || !res->t_star || !res->omega || !res->D_re || !jsum || !jsum2) {
+    st = SONINE_ERROR(SONINE_ENOMEM, "cannot allocate the spectrum result");
+    goto done;
+  }
+  res->nt = K;
+  res->C_star = res->t_star + K;
+  res->C_err = res->C_star + K;
+  res->R_star = res->C_err + K;
+  res->R_err = res->R_star + K;
+  res->nomega = nw;
+  res->D_im = res->D_re + nw;
+  res->lambda_re = res->D_im + nw;
+  res->lambda_im = res->lambda_re + nw;
+  res->D_ratio = res->lambda_im + nw;
+  res->lambda_ratio = res->D_ratio + nw;
+  res->eps0 = res->lambda_ratio + nw;
+  /* jackknife over blocks: delete one block at a time */
+  double jT = 0, jT2 = 0, jt = 0, jt2 = 0;
+  for (size_t b = 0; b < nb; b++) {
+    for (size_t c = 0; c < nb; c++) wgt[c] = c == b ? 0.0 : 1.0;
+    evaluate(w, &acc, nb, K, wgt, plan, fin, fout, M, nwmax, &jk);
+    /* the same frequencies as the full sample: the grid index j is fixed, its ω* moves with
+     * ν by O(error); compare at fixed j (the theory is then evaluated at the full-sample ω*) */
+    const double *src[9] = {jk.C, jk.R, jk.Dre, jk.Dim, jk.Lre, jk.Lim, jk.Drat, jk.Lrat, jk.eps0};
+    size_t off = 0;
+    for (int a = 0; a < 9; a++) {
+      const size_t n = a < 2 ? K : nw;
+      for (size_t j = 0; j < n; j++) {
+        jsum[off + j] += src[a][j];
+        jsum2[off + j] += src[a][j] * src[a][j];
+      }
+      off += n;
+    }
+    jT += jk.T;
+    jT2 += jk.T * jk.T;
+    jt += jk.tau0;
+    jt2 += jk.tau0 * jk.tau0;
+  }
+  const double fac = (double)(nb - 1) / (double)nb;
+#define JK_ERR(s, s2) sqrt(fmax(0.0, fac * ((s2) - (s) * (s) / (double)nb)))
+  {
+    const double *src[9] = {full.C, full.R, full.Dre, full.Dim, full.Lre, full.Lim, full.Drat,
+                            full.Lrat, full.eps0};
+    sonine_dsmc_estimate *dst[7] = {res->D_re, res->D_im, res->lambda_re, res->lambda_im,
+                                    res->D_ratio, res->lambda_ratio, res->eps0};
+    size_t off = 0;
+    for (int a = 0; a < 9; a++) {
+      const size_t n = a < 2 ? K : nw;
+      for (size_t j = 0; j < n; j++) {
+        const double v = src[a][j], e = JK_ERR(jsum[off + j], jsum2[off + j]);
+        if (!isfinite(v) || !isfinite(e)) {
+          st = SONINE_ERROR(SONINE_ESANITY, "a measured spectrum value is not finite");
+          goto done;
+        }
+        if (a == 0) { res->C_star[j] = v; res->C_err[j] = e; }
+        else if (a == 1) { res->R_star[j] = v; res->R_err[j] = e; }
+        else dst[a - 2][j] = (sonine_dsmc_estimate){v, e, (long)nb};
+      }
+      off += n;
+    }
+  }
+  for (size_t k = 0; k < K; k++) res->t_star[k] = (double)k * full.h;
+  for (size_t j = 0; j < nw; j++) res->omega[j] = 2.0 * M_PI * (double)j / ((double)M * full.h);
+  res->h_star = full.h;
+  res->nu = full.nu;
+  res->T_star = (sonine_dsmc_estimate){full.T, JK_ERR(jT, jT2), (long)nb};
+  res->T0_over_T = (sonine_dsmc_estimate){full.tau0, JK_ERR(jt, jt2), (long)nb};
+#undef JK_ERR
+  res->segments = 0;
+  for (size_t b = 0; b < nb; b++) res->segments += acc.nseg[b];
+  res->blocks = (long)nb;
+  res->wall_s = sonine_dsmc_wtime() - t0;
+  *out = res;
+  res = NULL;
+done:
+  sonine_dsmc_spectrum_result_free(res);
+  free(full.C);
+  free(jk.C);
+  free(jsum);
+  free(jsum2);
+  if (plan) fftw_destroy_plan(plan);
+  fftw_free(fin);
+  fftw_free(fout);
+  free(wgt);
+  if (vfwd) fftw_destroy_plan(vfwd);
+  if (vbwd) fftw_destroy_plan(vbwd);
+  for (int k = 0; vs && k < R; k++) {
+    free(vs[k].vb);
+    fftw_free(vs[k].in);
+    fftw_free(vs[k].out);
+    free(vs[k].power);
+    fftw_free(vs[k].corr);
+  }
+  free(vs);
+  free(acc.C); free(acc.R); free(acc.v2); free(acc.T); free(acc.nT); free(acc.nseg); free(acc.nC);
+  sonine_dsmc_free(w);
+  return st;
+}

@@ -1,0 +1,165 @@
+/* DSMC spectra (sonine_dsmc_spectrum.h), short run of the default suite: the exact identities
+ * of the estimators (m0 R(0) = 1 by construction, C*(0) = τ0, the FFT route equals the direct
+ * sum of the same estimator), the window's bias on an exactly known transform, a loose
+ * comparison with the converged theory through the same estimator, and bad input.  The
+ * statistical validation over ω* ∈ [0, 30] is tests/test_long_dsmc_spectrum.c. */
+#include <check.h>
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check_run.h"
+#include "dsmc_check.h"
+#include "spectrum_check.h"
+
+static void setup(void) { sonine_set_error_handler_off(); }
+
+static void short_options(sonine_dsmc_options *o) {
+  sonine_dsmc_options_default(o);
+  o->grains = 4000;
+  o->intruders = 3000;
+  o->time = 150.0;
+  o->warmup = 5.0;
+  o->replicas = 1;
+  o->blocks = 8;
+  o->seed = 7;
+}
+
+START_TEST(test_short_run) {
+  sonine_params p;
+  sonine_params_default(&p);
+  sonine_dsmc_options o;
+  short_options(&o);
+  sonine_dsmc_spectrum_result *r = NULL;
+  ck_assert_msg(sonine_dsmc_spectrum_run(&p, &o, NULL, &r) == SONINE_SUCCESS, "%s",
+                sonine_last_error());
+  printf("short DSMC spectrum: %ld segments, %zu samples (h* = %.4f), %zu frequencies, %.2f s\n",
+         r->segments, r->nt, r->h_star, r->nomega, r->wall_s);
+  /* m0 R(0) = ((v + δ) − (v − δ))/(2δ) = 1 up to the rounding of v ± δ (|v|/δ ~ 20) */
+  ck_assert_msg(fabs(r->R_star[0] - 1) < 1e-12, "R*(0) - 1 = %.3g", r->R_star[0] - 1);
+  ck_assert(r->R_err[0] < 1e-12);
+  /* C*(0) = m0 <v²>/(d T) over the VACF subset; τ0 from every group-0 intruder: the same
+   * quantity from two samples */
+  dsmc_within("C*(0) vs tau0", (sonine_dsmc_estimate){r->C_star[0], hypot(r->C_err[0],
+              r->T0_over_T.err), 1}, r->T0_over_T.value, 0.0);
+  /* the FFT route against the direct sum of the same estimator: roundoff of a length-8K FFT */
+  double *re = malloc(4 * r->nomega * sizeof *re), *im = re + r->nomega;
+  double *lre = im + r->nomega, *lim = lre + r->nomega;
+  ck_assert_int_eq(sonine_dsmc_spectrum_estimate(r->C_star, r->nt, r->h_star, r->nomega,
+                                                 r->omega, re, im), 0);
+  ck_assert_int_eq(sonine_dsmc_spectrum_estimate(r->R_star, r->nt, r->h_star, r->nomega,
+                                                 r->omega, lre, lim), 0);
+  for (size_t j = 0; j < r->nomega; j++) {
+    ck_assert_msg(fabs(re[j] - r->D_re[j].value) < 1e-12 * re[0] &&
+                  fabs(im[j] - r->D_im[j].value) < 1e-12 * re[0] &&
+                  fabs(lre[j] - r->lambda_re[j].value) < 1e-12 * lre[0] &&
+                  fabs(lim[j] - r->lambda_im[j].value) < 1e-12 * lre[0],
+                  "w*=%g: FFT %.15g vs direct %.15g", r->omega[j], r->D_re[j].value, re[j]);
+    ck_assert(fabs(r->eps0[j].value - r->D_re[j].value / (r->T0_over_T.value *
+                                                          r->lambda_re[j].value)) < 1e-12);
+  }
+  free(re);
+  ck_assert(r->D_ratio[0].value == 1.0 && r->lambda_ratio[0].value == 1.0);
+  ck_assert(r->omega[0] == 0.0 && r->omega[r->nomega - 1] <= 30.0 * (1 + 1e-12));
+  /* the converged theory through the same estimator, at ω* ≈ 1, 3, 10, 30: within 4
+   * standard errors (jackknife over 8 blocks) */
+  double *tD = malloc(2 * r->nomega * sizeof *tD), *tL = tD + r->nomega;
+  spectrum_theory_ratios(&p, 10, r, tD, tL);
+  const double w[4] = {1.0, 3.0, 10.0, 30.0};
+  size_t idx[4];
+  spectrum_pick(r, 4, w, idx);
+  for (int k = 0; k < 4; k++) {
+    const size_t j = idx[k];
+    char what[64];
+    snprintf(what, sizeof what, "D ratio at w* = %.3g", r->omega[j]);
+    dsmc_within(what, r->D_ratio[j], tD[j], 0.0);
+    snprintf(what, sizeof what, "lambda ratio at w* = %.3g", r->omega[j]);
+    dsmc_within(what, r->lambda_ratio[j], tL[j], 0.0);
+  }
+  free(tD);
+  sonine_dsmc_spectrum_result_free(r);
+}
+END_TEST
+
+/* The window: the estimator is the exact transform of the linear interpolant truncated at the
+ * last sample.  For f = e^{−Γt} the sampled sum is geometric, so the estimator is known in
+ * closed form, h [sinc²(θ/2) (1/(1 − q) − 1) + w0(θ)] with q = e^{−(Γ−iω)h}; and against the
+ * exact 1/(Γ − iω) the bias is that of linear interpolation, ≲ (Γh)²/12 relative at ω = 0
+ * (printed, bound 1.2 × (Γh)²/12 + 1e-12 at all ω ≤ 30). */
+START_TEST(test_window_bias) {
+  const double G = 3.4, h = 0.05;
+  const size_t nt = 4000; /* e^{−Γ nt h} ~ 1e-295: no truncation */
+  double *f = malloc(nt * sizeof *f);
+  for (size_t k = 0; k < nt; k++) f[k] = exp(-G * h * (double)k);
+  const double w[] = {0.0, 0.5, 3.0, 10.0, 30.0};
+  double re[5], im[5];
+  ck_assert_int_eq(sonine_dsmc_spectrum_estimate(f, nt, h, 5, w, re, im), 0);
+  double worst = 0;
+  for (int k = 0; k < 5; k++) {
+    const double th = w[k] * h;
+    const double complex q = cexp(-(G - I * w[k]) * h);
+    const double sc = th == 0 ? 1.0 : pow(sin(0.5 * th) / (0.5 * th), 2);
+    const double complex w0 = th == 0 ? 0.5 : I / th - (cexp(I * th) - 1.0) / (th * th);
+    const double complex closed = h * (sc * (1.0 / (1.0 - q) - 1.0) + w0);
+    const double complex est = CMPLX(re[k], im[k]), exact = 1.0 / (G - I * w[k]);
+    ck_assert_msg(cabs(est - closed) < 1e-12 * cabs(closed), "w=%g: %.15g vs closed %.15g",
+                  w[k], creal(est), creal(closed));
+    const double bias = cabs(est - exact) / cabs(exact);
+    if (bias > worst) worst = bias;
+  }
+  const double bound = (G * h) * (G * h) / 12.0;
+  printf("window bias on e^{-Gt}, G h = %.3f: worst relative %.3e over w* <= 30 ((G h)^2/12 = "
+         "%.3e)\n", G * h, worst, bound);
+  ck_assert(worst <= 1.2 * bound + 1e-12);
+  free(f);
+}
+END_TEST
+
+START_TEST(test_bad_input) {
+  sonine_params p;
+  sonine_params_default(&p);
+  sonine_dsmc_options o;
+  short_options(&o);
+  sonine_dsmc_spectrum_options so;
+  sonine_dsmc_spectrum_options_default(&so);
+  sonine_dsmc_spectrum_result *r = (void *)&p;
+  ck_assert_int_eq(sonine_dsmc_spectrum_run(&p, &o, &so, NULL), SONINE_EINVAL);
+  so.kick = 0.0;
+  ck_assert_int_eq(sonine_dsmc_spectrum_run(&p, &o, &so, &r), SONINE_EDOM);
+  ck_assert_ptr_null(r);
+  ck_assert(strstr(sonine_last_error(), "kick") != NULL);
+  sonine_dsmc_spectrum_options_default(&so);
+  so.window = 0.01;
+  ck_assert_int_eq(sonine_dsmc_spectrum_check(&p, &o, &so), SONINE_EDOM);
+  ck_assert(strstr(sonine_last_error(), "window") != NULL);
+  so.window = 100.0; /* 150 mean free times hold one window: fewer than 8 blocks */
+  ck_assert_int_eq(sonine_dsmc_spectrum_check(&p, &o, &so), SONINE_EDOM);
+  sonine_dsmc_spectrum_options_default(&so);
+  so.omega_max = NAN;
+  ck_assert_int_eq(sonine_dsmc_spectrum_check(&p, &o, &so), SONINE_EDOM);
+  sonine_dsmc_spectrum_options_default(&so);
+  so.pad = 0;
+  ck_assert_int_eq(sonine_dsmc_spectrum_check(&p, &o, &so), SONINE_EDOM);
+  o.grains = 1;
+  ck_assert_int_eq(sonine_dsmc_spectrum_check(&p, &o, NULL), SONINE_EDOM);
+  ck_assert(strstr(sonine_last_error(), "grains") != NULL);
+  double f[2] = {1, 0}, w = 1.0, a, b;
+  ck_assert_int_eq(sonine_dsmc_spectrum_estimate(f, 2, -1.0, 1, &w, &a, &b), SONINE_EDOM);
+  w = NAN;
+  ck_assert_int_eq(sonine_dsmc_spectrum_estimate(f, 2, 0.1, 1, &w, &a, &b), SONINE_ENONFINITE);
+}
+END_TEST
+
+int main(void) {
+  Suite *s = suite_create("dsmc_spectrum");
+  TCase *tc = tcase_create("short");
+  tcase_add_checked_fixture(tc, setup, NULL);
+  tcase_set_timeout(tc, 300);
+  tcase_add_test(tc, test_short_run);
+  tcase_add_test(tc, test_window_bias);
+  tcase_add_test(tc, test_bad_input);
+  suite_add_tcase(s, tc);
+  return sonine_check_run(s);
+}
