@@ -15,5 +15,6 @@
 #include "sonine_dsmc.h"
 #include "sonine_units.h"
 #include "sonine_spectrum.h"
+#include "sonine_dsmc_spectrum.h"
 
 #endif
