@@ -197,7 +197,7 @@ START_TEST(test_derived_c0_range) {
     p.tau0 = (sonine_override){1, bad[i]};
     sonine_state s;
     EXPECT_FAIL(sonine_state_solve(&p, &s), SONINE_EDOM, needle[i]);
-    ck_assert_msg(strstr(sonine_last_error(), "tau0 = ") != NULL, "%s", sonine_last_error());
+    ck_assert_msg(strncmp(sonine_last_error(), "tau0 = ", 7) == 0, "%s", sonine_last_error());
     ck_assert_msg(strstr(sonine_last_error(), "(-0.4, 0.8)") != NULL, "%s", sonine_last_error());
     /* with c0 given as well, the state is the user's choice and is accepted */
     p.c0 = (sonine_override){1, 0.0};
@@ -214,7 +214,7 @@ START_TEST(test_derived_c0_range) {
   sonine_params_default(&p);
   p.gamma0_star = (sonine_override){1, 100.0};
   p.tau0 = (sonine_override){1, 0.5};
-  EXPECT_FAIL(sonine_state_solve(&p, &s), SONINE_EDOM, "the inputs tau0 = 0.5, gamma0_star = 100");
+  EXPECT_FAIL(sonine_state_solve(&p, &s), SONINE_EDOM, "tau0 = 0.5, gamma0_star = 100 give c0 = ");
   /* a user's c0 override keeps its documented range (−1, 1), not the derived one */
   sonine_params_default(&p);
   p.c0 = (sonine_override){1, -0.9};

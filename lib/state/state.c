@@ -51,14 +51,14 @@ static int cumulant_check(const sonine_params *p, const sonine_state *s, int int
   const char *eq = intruders ? "(3.14)" : "(2.15)";
   char who[512];
   const int n = user_inputs(p, intruders, who, sizeof who);
+  /* the cause first, so that a front-end names the option the user gave */
   if (n)
     return SONINE_ERROR(SONINE_EDOM,
-                        "%s = %s derived from %s is outside its admissible range (%s, %s) in "
-                        "d = %d (first Sonine approximation: %s > -2/(d+2) for realisable "
-                        "moments, %s < 4/(d+2) for a non-negative distribution); caused by "
-                        "%s %s",
-                        name, SONINE_G(v), eq, SONINE_G(lo), SONINE_G(hi), p->d, name, name,
-                        n > 1 ? "the inputs" : "the input", who);
+                        "%s %s %s = %s from %s, outside its admissible range (%s, %s) in d = %d "
+                        "(first Sonine approximation: %s > -2/(d+2) for realisable moments, "
+                        "%s < 4/(d+2) for a non-negative distribution)",
+                        who, n > 1 ? "give" : "gives", name, SONINE_G(v), eq, SONINE_G(lo),
+                        SONINE_G(hi), p->d, name, name);
   return SONINE_ERROR(SONINE_ENOCONV,
                       "%s = %s derived from %s is outside its admissible range (%s, %s) in "
                       "d = %d: the first Sonine approximation does not hold at alpha = %s, "

@@ -30,21 +30,23 @@ def finish():
 
 def case_derived_c0():
     """A τ0 override far from the steady state gives a c0 of (3.14) outside the first Sonine
-    approximation's range (-0.4, 0.8) in d = 3: the point fails (exit 1, never 0 with
-    numbers), and stderr names c0, its value and the override that caused it."""
+    approximation's range (-0.4, 0.8) in d = 3: bad input, refused before any work (exit 2,
+    nothing on stdout), with a message that names --tau0, the derived c0 and its range."""
     for tau0, c0 in (("1e-4", "898005"), ("0.1", "10.39"), ("100", "-0.688")):
-        rc, out, err = run("--tau0", tau0, "--order", "2")
-        check(rc in (1, 2), f"--tau0 {tau0}: exit {rc}")
-        check(f"c0 = {c0}" in err and f"tau0 = {float(tau0):g}" in err and "(-0.4, 0.8)" in err,
-              f"--tau0 {tau0}: stderr {err.strip()}")
-        check("D*" not in out and "ε0" not in out, f"--tau0 {tau0}: transport printed: {out}")
-        rc, out, err = run("--tau0", tau0, "--order", "2", "--format", "json")
-        data = json.loads(out)
-        check(rc in (1, 2) and "orders" not in data[0] and "error" in data[0],
-              f"--tau0 {tau0} json: exit {rc}, keys {sorted(data[0])}")
+        for fmt in ("text", "json", "csv"):
+            rc, out, err = run("--tau0", tau0, "--order", "2", "--format", fmt)
+            check(rc == 2 and out == "", f"--tau0 {tau0} --format {fmt}: exit {rc}, stdout {out!r}")
+            check(err.startswith(f"sonine-converge: --tau0: tau0 = {float(tau0):g} gives c0 = {c0}")
+                  and "(-0.4, 0.8)" in err, f"--tau0 {tau0}: stderr {err.strip()}")
+    # In a sweep, one inadmissible point refuses the whole run (nothing is computed).
+    rc, out, err = run("--tau0", "1,1e-4", "--order", "2", "--format", "csv")
+    check(rc == 2 and out == "" and "--tau0" in err, f"sweep: exit {rc} {err.strip()}")
     # Control: the same override with c0 given too is the user's state and runs.
     rc, out, err = run("--tau0", "1e-4", "--c0", "0", "--order", "2")
     check(rc == 0, f"--tau0 1e-4 --c0 0: exit {rc}: {err.strip()}")
+    # Control: an admissible override runs.
+    rc, out, err = run("--tau0", "1", "--order", "2")
+    check(rc == 0, f"--tau0 1: exit {rc}: {err.strip()}")
     # A user c0 must lie in (-1, 1): bad input, exit 2, nothing computed.
     rc, out, err = run("--c0", "1.5")
     check(rc == 2 and out == "" and "--c0" in err and "(-1, 1)" in err, f"--c0 1.5: {rc} {err}")

@@ -207,7 +207,13 @@ int tool_phys_finish(tool_phys *ph, char *msg, size_t msglen) {
     sonine_clear_error();
     int status = sonine_params_check(&p);
     if (status == SONINE_SUCCESS) status = sonine_params_closures_eval(&p, &cv);
-    if (status == SONINE_SUCCESS) continue;
+    if (status == SONINE_SUCCESS) {
+      /* derived quantities are range-checked like inputs: an override that makes c or c0
+       * inadmissible is bad input (SONINE_EDOM); other failures belong to the point */
+      sonine_state s;
+      status = sonine_state_solve(&p, &s);
+      if (status != SONINE_EDOM) continue;
+    }
     /* Library messages name the parameter and its valid range; only the bare status name
      * (no message) needs the option's range added. */
     const char *why = sonine_last_error();

@@ -58,8 +58,10 @@ const char *tool_phys_name(int i);
  * -1 with "--name: reason (valid range)" in msg. */
 int tool_phys_parse(tool_phys *ph, int i, const char *arg, char *msg, size_t msglen);
 
-/* Count the points; then check every point with sonine_params_check() and
- * sonine_params_closures_eval().  0 on success, -1 with a message naming the option in msg. */
+/* Count the points; then check every point with sonine_params_check(),
+ * sonine_params_closures_eval() and the derived-quantity check of sonine_state_solve()
+ * (SONINE_EDOM: an override that makes c or c0 inadmissible).  0 on success, -1 with a
+ * message naming the option in msg. */
 int tool_phys_finish(tool_phys *ph, char *msg, size_t msglen);
 
 /* Parameters of point k < npoints: sonine_params_default() with the given options applied;
