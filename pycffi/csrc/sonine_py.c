@@ -7,6 +7,8 @@
 #include <string.h>
 
 #include "sonine.h"
+#include "sonine_py_closures.h"
+#include "sonine_py_internal.h"
 
 static double field_at(const sonine_py_field *f, size_t i) { return f->values[i * f->stride]; }
 
@@ -30,7 +32,8 @@ static void point_params(const sonine_py_points *pts, size_t i, sonine_params *p
   if (pts->d) p->d = pts->d[i * pts->d_stride];
   if (f[SONINE_PY_ALPHA].values) p->alpha = field_at(&f[SONINE_PY_ALPHA], i);
   /* alpha0 left out means "same as alpha", the paper's common case. */
-  p->alpha0 = f[SONINE_PY_ALPHA0].values ? field_at(&f[SONINE_PY_ALPHA0], i) : p->alpha;
+  if (f[SONINE_PY_ALPHA0].values) p->alpha0 = field_at(&f[SONINE_PY_ALPHA0], i);
+  else sonine_params_follow_alpha(p);
   if (f[SONINE_PY_MASS_RATIO].values) p->mass_ratio = field_at(&f[SONINE_PY_MASS_RATIO], i);
   if (f[SONINE_PY_SIZE_RATIO].values) p->size_ratio = field_at(&f[SONINE_PY_SIZE_RATIO], i);
   if (f[SONINE_PY_PHI].values) p->phi = field_at(&f[SONINE_PY_PHI], i);
@@ -39,6 +42,10 @@ static void point_params(const sonine_py_points *pts, size_t i, sonine_params *p
   set_closure(&p->chi0, &f[SONINE_PY_CHI0], i);
   set_closure(&p->R, &f[SONINE_PY_R], i);
   set_closure(&p->R0, &f[SONINE_PY_R0], i);
+  sonine_closure *cl[4] = {&p->chi, &p->chi0, &p->R, &p->R0};
+  for (int k = 0; k < 4; k++)
+    if (pts->closure_ctx[k]) *cl[k] = (sonine_closure){SONINE_CLOSURE_FUNCTION, 0.0,
+                                                        sonine_py_closure_call, pts->closure_ctx[k]};
   set_override(&p->gamma_star, &f[SONINE_PY_GAMMA_STAR], i);
   set_override(&p->gamma0_star, &f[SONINE_PY_GAMMA0_STAR], i);
   set_override(&p->tau0, &f[SONINE_PY_TAU0], i);
@@ -524,4 +531,9 @@ size_t sonine_py_ratio(const sonine_py_points *pts, sonine_py_ratio_out *out, in
   sonine_table_free(t);
   sonine_set_error_handler(previous);
   return err->nfailed;
+}
+
+/* For the other batch entry points (pycffi/csrc/sonine_py_spectrum.c). */
+void sonine_py_point_params(const sonine_py_points *pts, size_t i, sonine_params *p) {
+  point_params(pts, i, p);
 }
