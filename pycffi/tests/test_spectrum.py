@@ -23,9 +23,9 @@ def test_shapes_frequency_and_order_last():
     assert np.array_equal(r["D_star"][2, 1, 4], s["D_star"][0])
 
 
-@pytest.mark.parametrize("opts", [dict(), dict(reference=8, reference_model="full"),
-                                  dict(reference=8, reference_model="full", grain_order=8),
-                                  dict(reference=6, reference_model="paper")])
+@pytest.mark.parametrize("opts", [dict(), dict(ref_order=8, grains="maxwellian"),
+                                  dict(ref_order=8),
+                                  dict(ref_order=6, reference="paper", grains="maxwellian")])
 def test_zero_frequency_is_converge(opts):
     """omega = 0 is the static problem: the unpivoted complex LU of the spectrum against the
     engine's pivoted real LU, cond(K_n) <= 20 at N = 10: 1e-13 relative (1e-13 absolute on
@@ -37,20 +37,25 @@ def test_zero_frequency_is_converge(opts):
     np.testing.assert_allclose(r["lambda_star"][:, 0].real, c["orders"]["lambda_star"], rtol=1e-13)
     np.testing.assert_allclose(r["eps0"][:, 0], c["orders"]["eps0"], rtol=0, atol=1e-13)
     assert np.all(r["D_star"][:, 0].imag == 0)
+    # the same reference state from two root solves (the table continues the series order by
+    # order, the spectrum solves P directly): 1e-12 relative, 1e-14 absolute on c, c0
     for key in r["state"]:
-        assert np.array_equal(r["state"][key], c["state"][key]), key
+        np.testing.assert_allclose(r["state"][key], c["state"][key], rtol=1e-12, atol=1e-14,
+                                   err_msg=key)
 
 
 def test_maxwellian_intruder_has_eps0_one_at_every_frequency():
-    """c0 = 0 (no other b_p): R(t) = C(t)/T0 exactly, so eps0(omega) = 1; roundoff 1e-13."""
-    r = sonine.spectrum(W, order=8, c0=0.0, alpha=0.3, mass_ratio=3.0)
+    """c0 = 0 on the paper's state (no other b_p): R(t) = C(t)/T0 exactly, so eps0(omega) = 1;
+    roundoff 1e-13."""
+    r = sonine.spectrum(W, order=8, c0=0.0, alpha=0.3, mass_ratio=3.0, reference="paper",
+                        ref_order=2, grains="maxwellian")
     np.testing.assert_allclose(r["eps0"], 1.0, rtol=0, atol=1e-13)
 
 
 def test_high_frequency_is_the_initial_value():
     """omega Im D* -> tau0 (C(0) = T0/m0) and omega Im lambda* -> 1 (R(0) = 1/m0); at
     omega* = 1e4 the next term is (|K|/omega)^2 <~ 1e-4 relative."""
-    r = sonine.spectrum([1e4], order=10, reference=11, phi=0.5, alpha=0.3)
+    r = sonine.spectrum([1e4], order=10, ref_order=11, phi=0.5, alpha=0.3)
     tau0 = r["state"]["T0_over_T"]
     assert abs(1e4 * r["D_star"][0, -1].imag / tau0 - 1) < 2e-4
     assert abs(1e4 * r["lambda_star"][0, -1].imag - 1) < 2e-4
@@ -59,7 +64,7 @@ def test_high_frequency_is_the_initial_value():
 def test_sign_change_of_eps0_minus_1():
     """The default case: T_eff below T0 at low frequency, above at high frequency (N = 10;
     the values are ~1e-4 against a convergence error < 1e-9, so the signs are robust)."""
-    r = sonine.spectrum([0.0, 100.0], order=10, reference=11)
+    r = sonine.spectrum([0.0, 100.0], order=10, ref_order=11)
     e = r["eps0"][:, -1] - 1
     assert e[0] < -1e-4 and e[1] > 3e-4
 
@@ -70,8 +75,7 @@ def test_defaults_are_converge_defaults():
     r = sonine.spectrum(1.0)
     c = sonine.converge()
     assert r["D_star"].shape[-1] == c["orders"]["D_star"].shape[-1]
-    assert sig_s["reference"].default == sig_c["reference"].default
-    for key in ("order", "reference_model", "grain_order"):  # None: converge's default
+    for key in ("order", "reference", "ref_order", "grains"):  # None: converge's default
         assert sig_s[key].default is None or sig_s[key].default == sig_c[key].default
 
 

@@ -32,8 +32,8 @@ def test_worked_example_by_hand():
 def test_outputs_in_physical_units():
     u = sonine.Units(**GLASS_IN_AIR)
     alpha = np.array([0.3, 0.5, 0.9])
-    s = sonine.state(**u.params, alpha=alpha)
     r = sonine.converge(**u.params, alpha=alpha, order=6)
+    s = r["state"]  # the state the transport rests on (the model's: full reference at P = 7)
     D, L = r["orders"]["D_star"][..., -1], r["orders"]["lambda_star"][..., -1]
     v = u.values(s, D_star=D, lambda_star=L)
     # (2.17) in SI: nu = sqrt(2) pi / Gamma(3/2) n sigma^2 chi sqrt(2T/m)

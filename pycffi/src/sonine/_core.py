@@ -155,6 +155,27 @@ class Points:
             c.raise_error()
 
 
+_PLANS = {}       # (d, N, grain order) -> engine plan (read-only, so threads may share them)
+_PLANS_KEPT = 8
+
+
+def engine_plan(d, order, grain_order=0):
+    """The cached engine plan for dimension d, orders 1..order and the grains' Sonine order
+    in the collision block (built on first use; used by sonine.spectrum)."""
+    key = (int(d), int(order), int(grain_order))
+    plan = _PLANS.get(key)
+    if plan is None:
+        err = ffi.new("sonine_py_error *")
+        raw = lib.sonine_py_plan_alloc(key[0], key[1], key[2], err)
+        if raw == ffi.NULL:
+            raise error_from_status(err.status, ffi.string(err.message).decode("utf-8", "replace"))
+        plan = ffi.gc(raw, lib.sonine_py_plan_free)
+        while len(_PLANS) >= _PLANS_KEPT:
+            _PLANS.pop(next(iter(_PLANS)))
+        _PLANS[key] = plan
+    return plan
+
+
 def _describe(points, i):
     p = points.point(i)
     where = np.unravel_index(i, points.shape) if points.shape else ()
@@ -230,9 +251,11 @@ def _raise_first(points, n, lo, m, err):
     raise error_from_status(err.status, message, index=where, params=p)
 
 
-def evaluate(kwargs, state=False, closed=False, ratio_order=None, errors="raise"):
-    """Run sonine_py_eval (the paper's state, closed forms, closed-form ratios) over the
-    broadcast points.  Returns (points, dict of arrays)."""
+def evaluate(kwargs, state=False, closed=False, ratio_order=None, errors="raise", ref_P=0,
+             ref_model="full"):
+    """Run sonine_py_eval (the paper's state, closed forms, closed-form ratios; with ref_P >= 2
+    the state of the reference to order ref_P, sonine_reference_solve) over the broadcast
+    points.  Returns (points, dict of arrays)."""
     _check_errors(errors)
     points = Points(kwargs)
     n, shape = points.size, points.shape
@@ -263,8 +286,8 @@ def evaluate(kwargs, state=False, closed=False, ratio_order=None, errors="raise"
         out.order = 0
         out.plans[0] = out.plans[1] = ffi.NULL
         out.grain_order = 0
-        out.ref_P = 0
-        out.ref_model = lib.SONINE_REFERENCE_FULL
+        out.ref_P = ref_P
+        out.ref_model = getattr(lib, REFERENCE_MODELS[ref_model])
         out.ratio = ffi.from_buffer("double[]", bufs["ratio"]) if ratio_order is not None else ffi.NULL
         out.ratio_order = ratio_order or 0
         out.status = ffi.from_buffer("int[]", st)
@@ -321,6 +344,7 @@ def evaluate_converge(kwargs, opts, errors="raise"):
         st = np.zeros(m, dtype=np.intc)
         out.status = ffi.from_buffer("int[]", st)
         lib.sonine_py_converge(pts, out, stop, err)
+        points.raise_closure_errors()
         for k in res:
             full[k][:, lo:hi] = bufs[k]
         status[lo:hi] = st
@@ -356,6 +380,7 @@ def evaluate_ratio(kwargs, opts, errors="raise"):
         out.ratio = ffi.from_buffer("double[]", buf)
         out.status = ffi.from_buffer("int[]", st)
         lib.sonine_py_ratio(pts, out, stop, err)
+        points.raise_closure_errors()
         ratio[:, lo:hi], status[lo:hi] = buf, st
         if err.nfailed and stop:
             _raise_first(points, n, lo, m, err)

@@ -4,7 +4,7 @@ import inspect
 import numpy as np
 
 from . import _api
-from ._core import REFERENCE_MODELS, _small_int, engine_plan, evaluate, to_mapping
+from ._core import REFERENCE_MODELS, converge_options, engine_plan, evaluate, to_mapping
 from ._errors import error_from_status
 from ._sonine import ffi, lib
 
@@ -17,8 +17,8 @@ def _converge_default(name):
     return inspect.signature(_api.converge).parameters[name].default
 
 
-def spectrum(omega, *, order=None, errors="raise", reference=None, reference_model=None,
-             grain_order=None, **params):
+def spectrum(omega, *, order=None, reference=None, ref_order=None, grains=None, errors="raise",
+             **params):
     """D*(omega), lambda*(omega), eps0(omega), eps(omega) at Sonine orders 1..order.
 
     omega: reduced frequency omega* = omega/nu (nu of (2.17)), a scalar or a 1-D array of
@@ -28,8 +28,8 @@ def spectrum(omega, *, order=None, errors="raise", reference=None, reference_mod
     eps0(omega) = Re D* / (tau0 Re lambda*) = T_eff(omega)/T0 and
     eps(omega) = (T*/T_b*) Re D* / Re lambda*.
 
-    order, reference, reference_model, grain_order: as in converge (same defaults).  The
-    parameters broadcast as in converge.  Returns a dict with
+    order, reference, ref_order, grains: the model, as in converge (same names and defaults;
+    None: converge's default, the full model).  The parameters broadcast as in converge.  Returns a dict with
       params, state   as converge (state: the state the spectrum rests on),
       omega           the frequencies (1-D),
       N               1..order,
@@ -39,11 +39,14 @@ def spectrum(omega, *, order=None, errors="raise", reference=None, reference_mod
     """
     if order is None:
         order = _converge_default("order")
-    if reference_model is None:
-        reference_model = _converge_default("reference_model")
-    if grain_order is None:
-        grain_order = _converge_default("grain_order")
-    order = _api._check_order(order, _api.max_order())
+    if reference is None:
+        reference = _converge_default("reference")
+    if grains is None:
+        grains = _converge_default("grains")
+    opts = converge_options(order, reference, ref_order, grains)
+    order, reference_model = opts["order"], opts["reference"]
+    ref_P = opts["ref_order"]
+    grain_order = ref_P if opts["grains"] == "sonine" else 0
     w = np.asarray(omega)
     if w.dtype == object or w.dtype.kind not in "biuf":
         raise TypeError("omega must be a real number or a 1-D array of real numbers")
@@ -56,14 +59,9 @@ def spectrum(omega, *, order=None, errors="raise", reference=None, reference_mod
                                 % float(w[~np.isfinite(w)][0]))
     if errors not in ("raise", "nan"):
         raise ValueError("errors must be 'raise' or 'nan', not %r" % (errors,))
-    if reference_model not in REFERENCE_MODELS:
-        raise error_from_status(lib.SONINE_EINVAL, "reference_model = %r: use 'full' or 'paper'"
-                                % (reference_model,))
-    ref_P = _small_int("reference", reference, allow_none=True)
-    grain_order = _small_int("grain_order", grain_order)
-    # params and state: exactly as converge reports them.
-    points, st_out = evaluate(params, state=True, errors=errors, reference=reference,
-                              reference_model=reference_model, grain_order=grain_order)
+    # params and the state of the reference the spectrum rests on
+    points, st_out = evaluate(params, state=True, errors=errors, ref_P=ref_P,
+                              ref_model=reference_model)
     n, shape, nw = points.size, points.shape, w.size
     spec = np.empty((lib.SONINE_PY_NSPECTRUM, n, nw, order))
     status = np.zeros(n, dtype=np.intc)

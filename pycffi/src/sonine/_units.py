@@ -4,8 +4,8 @@ docs/units.md has the definitions and a worked example)::
 
     u = sonine.Units(sigma=100e-6, sigma0=100e-6, rho=2500, rho0=7800, eta_g=1.81e-5,
                      T_b=1.309e-13, phi=0.1, rho_g=1.2)
-    s = sonine.state(**u.params)                       # reduced parameters
-    r = sonine.converge(**u.params, order=10)
+    r = sonine.converge(**u.params, order=10)          # reduced parameters, full model
+    s = r["state"]                                     # the state the transport rests on
     v = u.values(s, D_star=r["orders"]["D_star"][..., -1],
                  lambda_star=r["orders"]["lambda_star"][..., -1])
     v["D_s"]                                           # m^2/s
