@@ -33,7 +33,7 @@ def _cdef():
     """The declarations cffi needs: our batch header without its preprocessor lines."""
     body = ""
     for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_md.h", "cdef_spectrum.h", "cdef_closures.h",
-                 "cdef_units.h"):
+                 "cdef_units.h", "sonine_py_spectrum.h"):
         with open(os.path.join(SRC, name), encoding="utf-8") as fh:
             body += "".join(line for line in fh
                             if not line.lstrip().startswith(("#include", "#ifndef", "#endif",
@@ -115,7 +115,7 @@ def make_ffibuilder(relative_sources):
     builder.set_source(
         "sonine._sonine",
         '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n'
-        '#include "cdef_spectrum.h"\n'
+        '#include "sonine_py_spectrum.h"\n'
         '#include "sonine_py_units.h"\n',
         sources=[os.path.relpath(f, HERE) if relative_sources else f
                  for f in [source] + extra_sources],
@@ -123,7 +123,8 @@ def make_ffibuilder(relative_sources):
         extra_compile_args=["-std=c11", "-O2"],
         # A rebuilt library must relink the module even when the generated C file is unchanged.
         depends=[STATIC_LIB, os.path.join(SRC, "sonine_py.h"), os.path.join(SRC, "cdef_dsmc.h")]
-        + [os.path.join(SRC, f) for f in ("cdef_spectrum.h", "sonine_py_internal.h")]
+        + [os.path.join(SRC, f) for f in ("cdef_spectrum.h", "sonine_py_spectrum.h",
+                                          "sonine_py_internal.h")]
         + [os.path.join(SRC, f) for f in ("cdef_closures.h", "sonine_py_closures.h", "cdef_units.h",
                                           "sonine_py_units.h")]
         + [os.path.join(SOURCE_DIR, "include", h)

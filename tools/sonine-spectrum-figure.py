@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Figures and table of the frequency-resolved Einstein relation (docs/spectrum.md).
 
-    tools/sonine-spectrum-figure.py --out DIR [--dsmc CSV]
+    tools/sonine-spectrum-figure.py --out DIR [--dsmc | --dsmc-csv CSV]
 
 Writes
   DIR/spectrum_teff.png   T_eff(omega)/T0 - 1 = eps0(omega) - 1 against omega* = omega/nu for
@@ -11,8 +11,10 @@ Writes
   DIR/spectrum_default.png  the default case (phi = 0.1, m0/m = 0.5, alpha = 0.5): normalised
                           spectra Re D*(omega)/D*(0), Re lambda*(omega)/lambda*(0) and
                           eps0(omega) - 1 at N = 2 on the paper's state, converged (N = 10) on
-                          the paper's state, and the full model; with --dsmc, the DSMC points
-                          of that CSV (written by tools/sonine-spectrum-dsmc.py);
+                          the paper's state, and the full model; with --dsmc, DSMC points
+                          (sonine.dsmc_spectrum: 20000 grains, 6000 intruders, 2 replicas,
+                          1200 mean free times, about 20 s), also written to
+                          DIR/spectrum_dsmc.csv with the theory through the same estimator;
   DIR/spectrum_summary.csv  per mixture: eps0 - 1 at omega* = 0 and as omega* -> infinity,
                           the omega* of each sign change, the largest |eps0 - 1| and where.
 The full model is the engine at N = 10 on the full reference state at P = 11 with the grains'
@@ -119,9 +121,34 @@ def teff_figure(out):
     return rows
 
 
+def dsmc_points(out):
+    """The DSMC spectrum of the default case, and the theory (full model) at its frequencies."""
+    r = sonine.dsmc_spectrum(phi=0.1, mass_ratio=0.5, alpha=0.5, **CASE, grains=20000,
+                             intruders=6000, replicas=2, time=1200, blocks=16, seed=11)
+    th = sonine.spectrum(r["omega"], phi=0.1, mass_ratio=0.5, alpha=0.5, **CASE, **FULL)
+    D, L = th["D_star"][:, -1].real, th["lambda_star"][:, -1].real
+    rows = []
+    for j, w in enumerate(r["omega"]):
+        rows.append(dict(case="default", omega="%.6g" % w,
+                         D_ratio="%.6g" % r["D_ratio"].value[j], D_ratio_err="%.3g" % r["D_ratio"].err[j],
+                         lambda_ratio="%.6g" % r["lambda_ratio"].value[j],
+                         lambda_ratio_err="%.3g" % r["lambda_ratio"].err[j],
+                         eps0_minus_1="%.4g" % (r["eps0"].value[j] - 1), eps0_err="%.3g" % r["eps0"].err[j],
+                         theory_D_ratio="%.6g" % (D[j] / D[0]),
+                         theory_lambda_ratio="%.6g" % (L[j] / L[0]),
+                         theory_eps0_minus_1="%.4g" % (th["eps0"][j, -1] - 1)))
+    path = os.path.join(out, "spectrum_dsmc.csv")
+    with open(path, "w", newline="") as fh:
+        wr = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        wr.writeheader()
+        wr.writerows(rows)
+    return path
+
+
 def default_figure(out, dsmc_csv=None):
     w = np.concatenate([[0.0], OMEGA])
-    fig, (a1, a3, a2) = plt.subplots(1, 3, figsize=(16, 4.6))
+    fig, axs = plt.subplots(2, 2, figsize=(13, 9))
+    (a1, a3), (a2, a4) = axs
     for opts, lab, ls in ((PAPER2, "N = 2, paper's state", "--"),
                           (PAPER10, "N = 10, paper's state", "-."),
                           (FULL, "full model N = 10, P = 11", "-")):
@@ -143,11 +170,27 @@ def default_figure(out, dsmc_csv=None):
     if dsmc_csv:
         with open(dsmc_csv) as fh:
             rows = [r for r in csv.DictReader(fh) if r["case"] == "default"]
+        rows = rows[1::6]  # every sixth point of the FFT grid, ω* > 0
         wd = np.array([float(r["omega"]) for r in rows])
         for key, col, lab in (("D_ratio", "tab:red", "DSMC Re D*(ω)/D*(0)"),
                               ("lambda_ratio", "tab:blue", "DSMC Re λ*(ω)/λ*(0)")):
             a1.errorbar(wd, [float(r[key]) for r in rows], yerr=[float(r[key + "_err"]) for r in rows],
                         fmt="o", ms=3, color=col, label=lab)
+        # DSMC ε0 − 1 carries error bars of ~3e-3 here, 10× the effect: not drawn; the
+        # residuals of the ratios against the full model are
+        for key, col, lab, dx in (("D_ratio", "tab:red", "Re D*(ω)/D*(0)", 0.98),
+                                  ("lambda_ratio", "tab:blue", "Re λ*(ω)/λ*(0)", 1.02)):
+            th = np.array([float(r["theory_" + key]) for r in rows])
+            a4.errorbar(wd * dx, np.array([float(r[key]) for r in rows]) / th - 1,
+                        yerr=np.array([float(r[key + "_err"]) for r in rows]) / th, fmt="o",
+                        ms=3, color=col, label="DSMC / full model − 1, " + lab)
+        a4.axhline(0, color="k", lw=0.5)
+        a4.set_xscale("log")
+        a4.set_xlabel("ω* = ω/ν")
+        a4.set_ylabel("DSMC / theory − 1")
+        a4.legend(fontsize=8)
+    else:
+        a4.axis("off")
     a1.set_xscale("log")
     a1.set_yscale("log")
     a1.set_ylim(1e-6, 2)
@@ -173,11 +216,13 @@ def default_figure(out, dsmc_csv=None):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", required=True, help="output folder")
-    ap.add_argument("--dsmc", help="CSV of DSMC spectra to overlay on the default case")
+    ap.add_argument("--dsmc", action="store_true", help="run the DSMC of the default case and "
+                    "overlay its points (about 20 s)")
+    ap.add_argument("--dsmc-csv", help="overlay the DSMC points of an earlier --dsmc run's CSV")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     rows = teff_figure(args.out)
-    default_figure(args.out, args.dsmc)
+    default_figure(args.out, dsmc_points(args.out) if args.dsmc else args.dsmc_csv)
     for r in rows:
         print("phi=%(phi)g m0/m=%(mass_ratio)g alpha=%(alpha)g: eps0-1 at 0 %(eps0_minus_1_at_0)s, "
               "at inf %(eps0_minus_1_at_inf)s, sign changes at %(sign_changes_omega)s, "

@@ -1,29 +1,31 @@
-/* cffi declarations of the spectrum entry point (pycffi/csrc/sonine_py_spectrum.c).  Plain C
- * declarations only; the build script strips the preprocessor lines. */
-#ifndef SONINE_PY_SPECTRUM_H
-#define SONINE_PY_SPECTRUM_H
-
-#include "sonine_py.h"
-
-/* Outputs of sonine_py_spectrum.  Quantity k (D_re D_im lambda_re lambda_im eps0 eps) of point
- * i at frequency w and order N at [((k * n + i) * nomega + w) * order + (N − 1)]. */
-enum { SONINE_PY_NSPECTRUM = 6 };
+/* cffi declarations of the spectrum types used by the bindings (the compiler fills in the
+ * rest of each struct: "..." keeps them in step with include/sonine_dsmc_spectrum.h).  Not
+ * compiled; the entry points are in sonine_py_spectrum.h. */
+/* DSMC spectra (include/sonine_dsmc_spectrum.h). */
+typedef struct {
+  double window;
+  double kick;
+  double omega_max;
+  size_t pad;
+  ...;
+} sonine_dsmc_spectrum_options;
 
 typedef struct {
-  int order;          /* orders 1..order */
-  void *plans[2];     /* engine plans for d = 2, 3 at .order (sonine_py_plan_alloc), or NULL */
-  int grain_order;    /* plans built here: grains' Sonine order in the collision block */
-  int ref_P;          /* 0: the paper's reference state; P >= 2: the reference state to order P */
-  int ref_model;      /* SONINE_REFERENCE_PAPER or SONINE_REFERENCE_FULL */
+  size_t nt;
+  double h_star;
+  double *t_star, *C_star, *C_err, *R_star, *R_err;
   size_t nomega;
-  const double *omega; /* reduced frequencies ω* */
-  double *spectrum;   /* SONINE_PY_NSPECTRUM quantities, layout above */
-  int *status;        /* per point status (may be NULL) */
-} sonine_py_spectrum_out;
+  double *omega;
+  sonine_dsmc_estimate *D_re, *D_im, *lambda_re, *lambda_im;
+  sonine_dsmc_estimate *D_ratio, *lambda_ratio, *eps0;
+  sonine_dsmc_estimate T_star, T0_over_T;
+  double nu;
+  long segments;
+  long blocks;
+  double wall_s;
+  ...;
+} sonine_dsmc_spectrum_result;
 
-/* sonine_spectrum_eval at every point (failures as in sonine_py_eval: NaN and a status when
- * stop_on_error is 0).  Returns the number of failed points. */
-size_t sonine_py_spectrum(const sonine_py_points *pts, sonine_py_spectrum_out *out,
-                          int stop_on_error, sonine_py_error *err);
+void sonine_dsmc_spectrum_options_default(sonine_dsmc_spectrum_options *so);
+void sonine_dsmc_spectrum_result_free(sonine_dsmc_spectrum_result *r);
 
-#endif

@@ -6,7 +6,7 @@
 
 #include "sonine.h"
 #include "sonine_py.h"
-#include "cdef_spectrum.h"
+#include "sonine_py_spectrum.h"
 #include "sonine_py_internal.h"
 
 static int spectrum_point(const sonine_params *p, size_t i, size_t n,
@@ -90,4 +90,24 @@ size_t sonine_py_spectrum(const sonine_py_points *pts, sonine_py_spectrum_out *o
   sonine_spectrum_result_free(r);
   sonine_set_error_handler(previous);
   return err->nfailed;
+}
+
+int sonine_py_dsmc_spectrum(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
+                            const sonine_dsmc_spectrum_options *so,
+                            sonine_dsmc_spectrum_result **out, sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  sonine_clear_error();
+  sonine_params p;
+  sonine_py_point_params(pts, i, &p);
+  const int st = sonine_dsmc_spectrum_run(&p, o, so, out);
+  if (st) {
+    err->status = st;
+    err->index = i;
+    err->nfailed = 1;
+    snprintf(err->message, sizeof err->message, "%s",
+             sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(st));
+  }
+  sonine_set_error_handler(previous);
+  return st;
 }

@@ -89,3 +89,24 @@ def test_bad_order_and_errors_nan():
     assert np.all(np.isnan(r["eps0"][1])) and np.all(np.isfinite(r["eps0"][0]))
     with pytest.raises(sonine.ParameterError):
         sonine.spectrum(1.0, alpha=[0.5, 2.0])
+
+
+def test_dsmc_spectrum_short_run():
+    """A short DSMC run (the C tests validate it statistically): m0 R(0) = 1 by construction,
+    the ratios are 1 at omega = 0, and Re D*(omega)/D*(0), Re lambda*(omega)/lambda*(0) at
+    omega* ~ 3 agree with the converged theory within 4 standard errors (jackknife over 8
+    blocks) plus 1e-3 (the window's bias there, ~1e-5, and the kick's O(delta^2) residual)."""
+    r = sonine.dsmc_spectrum(grains=4000, intruders=3000, time=150, replicas=1, blocks=8, seed=7)
+    assert abs(r["R_star"][0] - 1) < 1e-12 and r["omega"][0] == 0
+    assert r["D_ratio"].value[0] == 1 and r["lambda_ratio"].value[0] == 1
+    assert r["D_star"].dtype == complex and r["D_star"].shape == r["omega"].shape
+    j = int(np.argmin(abs(r["omega"] - 3.0)))
+    th = sonine.spectrum([0.0, r["omega"][j]], order=10, reference=11, grain_order=11)
+    D, L = th["D_star"][:, -1].real, th["lambda_star"][:, -1].real
+    for key, ratio in (("D_ratio", D[1] / D[0]), ("lambda_ratio", L[1] / L[0])):
+        e = r[key]
+        assert abs(e.value[j] - ratio) < 4 * e.err[j] + 1e-3, (key, e.value[j], e.err[j], ratio)
+    with pytest.raises(sonine.ParameterError):
+        sonine.dsmc_spectrum(kick=0.0, time=150, blocks=8)
+    with pytest.raises(sonine.ParameterError):
+        sonine.dsmc_spectrum(alpha=[0.5, 0.6], time=150, blocks=8)

@@ -33,6 +33,6 @@ __all__ = ["state", "closed_form", "transport_ratio", "converge", "table", "max_
            "CancelledError", "__version__"]
 __all__ += ["Units"]
 
-from ._spectrum import spectrum  # noqa: E402  (frequency-resolved Einstein relation)
+from ._spectrum import dsmc_spectrum, spectrum  # noqa: E402  (frequency-resolved Einstein relation)
 
-__all__ += ["spectrum"]
+__all__ += ["spectrum", "dsmc_spectrum"]

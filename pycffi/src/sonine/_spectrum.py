@@ -125,3 +125,78 @@ def spectrum(omega, *, order=None, errors="raise", reference=None, reference_mod
 
 
 spectrum.__doc__ += _api._PARAMS_DOC
+
+_DSMC_OPTIONS = ("grains", "intruders", "replicas", "threads", "seed", "time", "warmup", "dt",
+                 "sample_every", "blocks")
+_DSMC_SPECTRUM_OPTIONS = ("window", "kick", "omega_max", "pad")
+
+
+def dsmc_spectrum(*, grains=None, intruders=None, replicas=None, threads=None, seed=None,
+                  time=None, warmup=None, dt=None, bath="exact", splitting="strang",
+                  sample_every=None, blocks=None, window=None, kick=None, omega_max=None,
+                  pad=None, **params):
+    """The frequency-resolved Einstein relation measured by DSMC (sonine_dsmc_spectrum.h).
+
+    One run for one parameter point (scalar parameters, as for sonine.state).  Run options as
+    for sonine.dsmc (None: the library's default); window (segment length, mean free times),
+    kick (impulse, thermal speeds), omega_max and pad (FFT zero padding) of the spectrum.
+    The twins are re-synchronised with their partners at the start of every window and kicked
+    by +-kick; C(t) is the all-origins VACF.  Returns a dict with
+      t_star, C_star, C_err, R_star, R_err   the series (reduced units, t* = nu t),
+      omega                                   omega* of the FFT grid up to omega_max,
+      D_star, lambda_star                     complex, with D_err, lambda_err (complex: the
+                                              errors of the real and imaginary parts),
+      D_ratio, lambda_ratio, eps0             Estimate(value, err, n) arrays over omega,
+      T_star, T0_over_T                       Estimate,
+      h_star, nu, segments, blocks, wall_s.
+    """
+    from ._core import Points
+    from ._dsmc import Estimate, _options
+    o = _options(dict(grains=grains, intruders=intruders, replicas=replicas, threads=threads,
+                      seed=seed, time=time, warmup=warmup, dt=dt, bath=bath, splitting=splitting,
+                      sample_every=sample_every, blocks=blocks))
+    so = ffi.new("sonine_dsmc_spectrum_options *")
+    lib.sonine_dsmc_spectrum_options_default(so)
+    for name, value in (("window", window), ("kick", kick), ("omega_max", omega_max),
+                        ("pad", pad)):
+        if value is not None:
+            setattr(so, name, _small_int(name, value) if name == "pad" else float(value))
+    points = Points(params)
+    if points.shape:
+        raise error_from_status(lib.SONINE_EINVAL, "dsmc_spectrum takes scalar parameters "
+                                "(one run), not arrays of shape %s" % (points.shape,))
+    keep = []
+    pts = points.c_points(0, 1, keep)
+    outp = ffi.new("sonine_dsmc_spectrum_result **")
+    err = ffi.new("sonine_py_error *")
+    st = lib.sonine_py_dsmc_spectrum(pts, 0, o, so, outp, err)
+    if st:
+        raise error_from_status(st, ffi.string(err.message).decode("utf-8", "replace"))
+    r = outp[0]
+    try:
+        nt, nw = r.nt, r.nomega
+
+        def arr(ptr, n):
+            return np.frombuffer(ffi.buffer(ptr, n * ffi.sizeof("double")), dtype=np.float64).copy()
+
+        def est(ptr):
+            return Estimate(np.array([ptr[j].value for j in range(nw)]),
+                            np.array([ptr[j].err for j in range(nw)]),
+                            np.array([ptr[j].n for j in range(nw)]))
+
+        Dre, Dim, Lre, Lim = est(r.D_re), est(r.D_im), est(r.lambda_re), est(r.lambda_im)
+        out = {
+            "t_star": arr(r.t_star, nt), "C_star": arr(r.C_star, nt), "C_err": arr(r.C_err, nt),
+            "R_star": arr(r.R_star, nt), "R_err": arr(r.R_err, nt),
+            "omega": arr(r.omega, nw),
+            "D_star": Dre.value + 1j * Dim.value, "D_err": Dre.err + 1j * Dim.err,
+            "lambda_star": Lre.value + 1j * Lim.value, "lambda_err": Lre.err + 1j * Lim.err,
+            "D_ratio": est(r.D_ratio), "lambda_ratio": est(r.lambda_ratio), "eps0": est(r.eps0),
+            "T_star": Estimate(r.T_star.value, r.T_star.err, r.T_star.n),
+            "T0_over_T": Estimate(r.T0_over_T.value, r.T0_over_T.err, r.T0_over_T.n),
+            "h_star": r.h_star, "nu": r.nu, "segments": r.segments, "blocks": r.blocks,
+            "wall_s": r.wall_s,
+        }
+    finally:
+        lib.sonine_dsmc_spectrum_result_free(r)
+    return out
