@@ -57,7 +57,7 @@ def import_sonine():
 sonine = import_sonine()
 
 CASE = dict(d=3, Tb_star=1.0, size_ratio=1.0)  # alpha0 follows alpha
-FULL = dict(order=10, reference=11, reference_model="full", grain_order=11)
+FULL = dict(order=10, ref_order=11)  # the full model (the default): full reference, grains sonine
 PAPER2 = dict(order=2)
 PAPER10 = dict(order=10)
 OMEGA = np.logspace(-2, 3, 301)

@@ -105,7 +105,7 @@ def test_dsmc_spectrum_short_run():
     assert r["D_ratio"].value[0] == 1 and r["lambda_ratio"].value[0] == 1
     assert r["D_star"].dtype == complex and r["D_star"].shape == r["omega"].shape
     j = int(np.argmin(abs(r["omega"] - 3.0)))
-    th = sonine.spectrum([0.0, r["omega"][j]], order=10, reference=11, grain_order=11)
+    th = sonine.spectrum([0.0, r["omega"][j]], order=10, ref_order=11)  # the full model
     D, L = th["D_star"][:, -1].real, th["lambda_star"][:, -1].real
     for key, ratio in (("D_ratio", D[1] / D[0]), ("lambda_ratio", L[1] / L[0])):
         e = r[key]
