@@ -13,12 +13,16 @@ docs/units.md has the definitions and a worked example)::
 SI units throughout: diameters in m, densities in kg/m^3, the gas viscosity in Pa s, the bath
 temperature as an energy in J (k_B T for a molecular bath).
 """
+from typing import Any, Dict, Mapping, Optional
+
 import numpy as np
 
 from ._errors import error_from_status
 from ._sonine import ffi, lib
 
 __all__ = ["Units"]
+
+ArrayLike = Any  # a float or a numpy array of floats
 
 PHYSICAL_KEYS = ("sigma", "sigma0", "rho", "rho0", "eta_g", "T_b", "phi", "rho_g")
 SCALE_KEYS = ("m", "m0", "n", "gamma_St", "gamma0_St", "T_unit", "length", "time", "Re_b")
@@ -48,7 +52,8 @@ class Units:
     gamma0_St [1/s], T_unit [J], length [m], time [s], Re_b), ``physical`` (the inputs).
     """
 
-    def __init__(self, *, sigma, sigma0, rho, rho0, eta_g, T_b, phi, rho_g=0.0):
+    def __init__(self, *, sigma: float, sigma0: float, rho: float, rho0: float,
+                 eta_g: float, T_b: float, phi: float, rho_g: float = 0.0) -> None:
         values = dict(sigma=sigma, sigma0=sigma0, rho=rho, rho0=rho0, eta_g=eta_g, T_b=T_b,
                       phi=phi, rho_g=rho_g)
         x = ffi.new("sonine_units_physical *")
@@ -66,7 +71,8 @@ class Units:
     def __repr__(self):
         return "Units(%s)" % ", ".join("%s=%r" % kv for kv in self.physical.items())
 
-    def physical_from_params(self, *, phi, Tb_star, mass_ratio, size_ratio, d=3):
+    def physical_from_params(self, *, phi: float, Tb_star: float, mass_ratio: float,
+                             size_ratio: float, d: int = 3) -> Dict[str, float]:
         """The physical inputs with this suspension's σ, ρ, η_g, ρ_g whose reduced parameters
         are the given ones (σ0 = size_ratio σ, ρ0 = mass_ratio ρ/size_ratio³,
         T_b = Tb_star 𝒯).  Returns a dict of the keyword arguments of Units."""
@@ -82,7 +88,8 @@ class Units:
             _raise(err)
         return {k: getattr(x, k) for k in PHYSICAL_KEYS}
 
-    def values(self, state, *, D_star=None, lambda_star=None):
+    def values(self, state: Mapping[str, ArrayLike], *, D_star: Optional[ArrayLike] = None,
+               lambda_star: Optional[ArrayLike] = None) -> Dict[str, ArrayLike]:
         """Every output in physical units at solved points.
 
         state: the dict of sonine.state (T_star, T0_over_T, gamma_star, gamma0_star, chi);
@@ -111,7 +118,10 @@ class Units:
             _raise(err)
         return {k: _shaped(out[j], shape) for j, k in enumerate(VALUE_KEYS)}
 
-    def reduce(self, *, T=None, state=None, D_s=None, mu_E=None):
+    def reduce(self, *, T: Optional[ArrayLike] = None,
+               state: Optional[Mapping[str, ArrayLike]] = None,
+               D_s: Optional[ArrayLike] = None, mu_E: Optional[ArrayLike] = None
+               ) -> Dict[str, ArrayLike]:
         """Back to reduced outputs: T_star from T [J]; D_star, lambda_star from D_s [m^2/s]
         and mu_E [s/kg] at the state (its T_star and chi).  Returns a dict with the keys
         asked for."""
