@@ -164,8 +164,8 @@ def test_success_implies_admissible_cumulants(d, alpha, mass_ratio, size_ratio, 
 def test_callable_closures_in_the_table():
     # the (N, P) table route (sonine_py_table) takes callables too: the same closures by
     # value and by callable go through the same arithmetic and give the same numbers
-    a = sonine.table(chi=1.5, R=3.0, mass_ratio=2.0, N_max=3, P_max=4)
-    b = sonine.table(chi=lambda phi: 1.5, R=lambda phi: 3.0, mass_ratio=2.0, N_max=3, P_max=4)
+    a = sonine.table(chi=1.5, R=3.0, mass_ratio=2.0, order=3, ref_order=4)
+    b = sonine.table(chi=lambda phi: 1.5, R=lambda phi: 3.0, mass_ratio=2.0, order=3, ref_order=4)
     np.testing.assert_array_equal(a["eps0"], b["eps0"])
     with pytest.raises(KeyError):
-        sonine.table(chi=lambda phi: {}["x"], N_max=2, P_max=3)
+        sonine.table(chi=lambda phi: {}["x"], order=2, ref_order=3)
