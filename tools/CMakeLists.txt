@@ -3,6 +3,7 @@
 # but stay in the build tree, and link the internal static target (they may use lib/ headers).  tools/common/ holds code
 # shared by the tools (option parsing, output formats).
 file(GLOB SONINE_TOOL_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.c)
+list(FILTER SONINE_TOOL_COMMON EXCLUDE REGEX "/tool_mpi\\.c$") # sonine_tool_mpi below
 add_library(sonine_tool_common STATIC ${SONINE_TOOL_COMMON})
 target_include_directories(sonine_tool_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 # The shared code carries no library: each program links either libsonine.so or the internal
@@ -25,3 +26,24 @@ endforeach()
 # sonine-md: molecular dynamics with LAMMPS (Python, module sonine.md); installed beside the
 # compiled tools, it needs the Python package and the lmp executable at run time.
 install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/sonine-md DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# MPI: only the tools hold it (tools/common/tool_mpi.c, the sonine_tool_mpi target); the
+# library stays free of it, so that its users, the Python package and the installed
+# libsonine never depend on an MPI runtime.  With MPI found (FindMPI) the tools that scale
+# out (sonine-dsmc, sonine-converge) link it and run over the ranks of mpirun/srun; without
+# it tool_mpi.c builds for one process and everything behaves as before.
+find_package(MPI COMPONENTS C)
+add_library(sonine_tool_mpi STATIC ${CMAKE_CURRENT_SOURCE_DIR}/common/tool_mpi.c)
+target_include_directories(sonine_tool_mpi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+if(MPI_C_FOUND)
+  target_compile_definitions(sonine_tool_mpi PUBLIC TOOL_HAVE_MPI=1)
+  target_link_libraries(sonine_tool_mpi PUBLIC MPI::MPI_C)
+  message(STATUS "tools: MPI found (${MPI_C_LIBRARIES}): sonine-dsmc and sonine-converge run over mpirun ranks")
+else()
+  message(STATUS "tools: MPI not found: the tools run in one process")
+endif()
+foreach(name sonine-dsmc sonine-converge)
+  if(TARGET ${name})
+    target_link_libraries(${name} PRIVATE sonine_tool_mpi)
+  endif()
+endforeach()

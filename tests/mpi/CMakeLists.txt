@@ -1,0 +1,20 @@
+# Tests of the tools over MPI ranks (label "mpi"): tools/common/tool_mpi.c through a small
+# driver, and the tools under mpirun -np 1, 2, 3 (oversubscribed on a 2-core machine) against
+# one process, byte for byte.  They set what Open MPI needs to run as root themselves.
+if(NOT TARGET sonine_tool_mpi)
+  return()
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+find_package(MPI COMPONENTS C)
+add_executable(mpi_selftest ${CMAKE_CURRENT_SOURCE_DIR}/mpi_selftest.c)
+target_link_libraries(mpi_selftest PRIVATE sonine_tool_mpi m)
+if(NOT MPI_C_FOUND OR NOT MPIEXEC_EXECUTABLE OR NOT Python3_Interpreter_FOUND)
+  message(STATUS "tests/mpi: MPI or python3 missing, the MPI tests are skipped")
+  return()
+endif()
+foreach(case selftest_sweep selftest_share selftest_stop selftest_serial)
+  add_test(NAME mpi_${case}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.py
+                   ${MPIEXEC_EXECUTABLE} ${case} $<TARGET_FILE:mpi_selftest>)
+  set_tests_properties(mpi_${case} PROPERTIES LABELS "mpi;tool" TIMEOUT 180)
+endforeach()
