@@ -4,6 +4,13 @@
 if(NOT TARGET sonine_tool_mpi)
   return()
 endif()
+# Rows as bytes, rank blocks and the one-process sweep as a Check program (label "c": the
+# sanitizer run covers it; it needs no launcher).
+add_executable(test_tool_pack ${CMAKE_CURRENT_SOURCE_DIR}/test_tool_pack.c)
+target_link_libraries(test_tool_pack PRIVATE sonine_tool_mpi sonine_tool_common PkgConfig::CHECK m)
+add_test(NAME test_tool_pack COMMAND test_tool_pack)
+set_tests_properties(test_tool_pack PROPERTIES LABELS "c;tool" ENVIRONMENT "CK_FORK=no")
+
 find_package(Python3 COMPONENTS Interpreter)
 find_package(MPI COMPONENTS C)
 add_executable(mpi_selftest ${CMAKE_CURRENT_SOURCE_DIR}/mpi_selftest.c)

@@ -431,3 +431,111 @@ int tool_table_write(const tool_table *t, FILE *out) {
   if (fflush(out) != 0 || ferror(out)) status = -1;
   return status;
 }
+
+/* ---- rows as bytes (the tools over MPI ranks move rows between processes) ---------------- */
+
+typedef struct {
+  unsigned char *p;
+  size_t len, cap;
+  int oom;
+} packbuf;
+
+static void pack_put(packbuf *b, const void *x, size_t n) {
+  if (b->oom) return;
+  if (grow((void **)&b->p, &b->cap, b->len + n, 1) != 0) {
+    b->oom = 1;
+    return;
+  }
+  if (n) memcpy(b->p + b->len, x, n);
+  b->len += n;
+}
+
+static void pack_u64(packbuf *b, unsigned long long x) { pack_put(b, &x, sizeof x); }
+
+static void pack_str(packbuf *b, const char *s) {
+  const size_t n = strlen(s);
+  pack_u64(b, n);
+  pack_put(b, s, n);
+}
+
+int tool_table_pack_rows(const tool_table *t, size_t from, void **bytes, size_t *len) {
+  packbuf b = {NULL, 0, 0, 0};
+  pack_u64(&b, from < t->nrows ? t->nrows - from : 0);
+  for (size_t r = from; r < t->nrows; r++) {
+    size_t nset = 0;
+    for (size_t c = 0; c < t->rows[r].ncells; c++) nset += t->rows[r].cells[c].type != CELL_EMPTY;
+    pack_u64(&b, nset);
+    for (size_t c = 0; c < t->rows[r].ncells; c++) {
+      const cell *x = &t->rows[r].cells[c];
+      if (x->type == CELL_EMPTY) continue;
+      pack_str(&b, t->cols[c].key);
+      pack_u64(&b, (unsigned long long)x->type);
+      if (x->type == CELL_NUM) pack_put(&b, &x->num, sizeof x->num);
+      else if (x->type == CELL_INT) pack_put(&b, &x->integer, sizeof x->integer);
+      else pack_str(&b, x->str);
+    }
+  }
+  if (b.oom) {
+    free(b.p);
+    return -1;
+  }
+  *bytes = b.p;
+  *len = b.len;
+  return 0;
+}
+
+typedef struct {
+  const unsigned char *p;
+  size_t len, pos;
+} unpackbuf;
+
+static int unpack_get(unpackbuf *u, void *x, size_t n) {
+  if (n > u->len - u->pos) return -1;
+  memcpy(x, u->p + u->pos, n);
+  u->pos += n;
+  return 0;
+}
+
+/* A NUL-terminated copy of the next string (malloc'd), NULL on failure. */
+static char *unpack_str(unpackbuf *u) {
+  unsigned long long n;
+  if (unpack_get(u, &n, sizeof n) != 0 || n > u->len - u->pos) return NULL;
+  char *s = malloc((size_t)n + 1);
+  if (s == NULL) return NULL;
+  memcpy(s, u->p + u->pos, (size_t)n);
+  s[n] = '\0';
+  u->pos += (size_t)n;
+  return s;
+}
+
+int tool_table_unpack_rows(tool_table *t, const void *bytes, size_t len) {
+  unpackbuf u = {bytes, len, 0};
+  unsigned long long nrows;
+  if (unpack_get(&u, &nrows, sizeof nrows) != 0) return -1;
+  for (unsigned long long r = 0; r < nrows; r++) {
+    unsigned long long nset;
+    if (unpack_get(&u, &nset, sizeof nset) != 0 || tool_table_row(t) != 0) return -1;
+    for (unsigned long long c = 0; c < nset; c++) {
+      char *key = unpack_str(&u);
+      unsigned long long type;
+      int bad = key == NULL || unpack_get(&u, &type, sizeof type) != 0;
+      if (!bad && type == CELL_NUM) {
+        double v;
+        bad = unpack_get(&u, &v, sizeof v) != 0 || tool_table_set_num(t, key, v) != 0;
+      } else if (!bad && type == CELL_INT) {
+        long v;
+        bad = unpack_get(&u, &v, sizeof v) != 0 || tool_table_set_int(t, key, v) != 0;
+      } else if (!bad && (type == CELL_STR || type == CELL_RAW)) {
+        char *s = unpack_str(&u);
+        bad = s == NULL || (type == CELL_STR ? tool_table_set_str(t, key, s)
+                                             : tool_table_set_raw(t, key, s)) != 0;
+        free(s);
+      } else {
+        bad = 1;
+      }
+      free(key);
+      if (bad) return -1;
+    }
+  }
+  return u.pos == u.len ? 0 : -1;
+}

@@ -63,4 +63,13 @@ size_t tool_table_rows(const tool_table *t);
 /* Write the whole table in its format; 0 on success, -1 on an output error. */
 int tool_table_write(const tool_table *t, FILE *out);
 
+/* Rows from..rows-1 as bytes: for each row its set fields in column order, by key, type and
+ * value (numbers by their bits).  *bytes is malloc'd (free it).  0, or -1 out of memory. */
+int tool_table_pack_rows(const tool_table *t, size_t from, void **bytes, size_t *len);
+
+/* Append the rows packed by tool_table_pack_rows, e.g. in another process, as if their fields
+ * had been set here in column order (a key not declared here is declared without a label).
+ * 0, or -1 out of memory or malformed bytes. */
+int tool_table_unpack_rows(tool_table *t, const void *bytes, size_t len);
+
 #endif
