@@ -1,16 +1,28 @@
 """cffi builder of the extension ``sonine._sonine`` (API mode, out of line).
 
-The extension links the position-independent static library of the CMake build tree
-(``<build>/lib/libsonine.a``) plus GSL, FFTW and OpenMP, so the installed module needs no
-``libsonine.so`` at run time and keeps working when the build tree is removed.
+The extension is linked with libsonine in one of three ways:
 
-Where things are found:
-  SONINE_SOURCE_DIR  the project's source tree (default: the parent of this folder)
-  SONINE_BUILD_DIR   its CMake build tree (default: <source>/build)
+``bundled`` (the default)
+    libsonine is compiled here, from the C sources, by the project's own CMake build
+    (``CMakeLists.txt`` + ``lib/``), configured with the tools and tests off, into a private
+    build folder; its position-independent static library ``libsonine.a`` is linked into the
+    module together with GSL, FFTW and OpenMP.  The C sources are those of the project tree
+    (the parent of this folder) or, in an sdist, the copy vendored in ``libsonine-src/``.
+    CMake is the system's when it is recent enough, otherwise PyPI's ``cmake`` (the build
+    backend in ``_build_backend/`` asks for it only then).
+``SONINE_BUILD_DIR=DIR``
+    the static library of an existing CMake build tree (``DIR/lib/libsonine.a``) is linked
+    instead; nothing is compiled but the module.
+``SONINE_USE_PKG_CONFIG=1``
+    an installed libsonine found by ``pkg-config sonine`` (``PKG_CONFIG_PATH`` as usual) is
+    linked dynamically, with a run path to its folder unless that is a system folder.
+
+In the first two cases the module needs no ``libsonine.so`` at run time.
+``SONINE_SOURCE_DIR`` names the C sources explicitly.
 
 Run as a script, ``python3 sonine_build.py DIR`` builds a complete importable copy of the
 package into DIR/sonine (Python files plus the compiled module) without pip; the ctest
-registration uses this to test the current build tree.
+registration uses this (with SONINE_BUILD_DIR) to test the current build tree.
 """
 import os
 import re
@@ -22,11 +34,37 @@ import sys
 from cffi import FFI
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SOURCE_DIR = os.path.abspath(os.environ.get("SONINE_SOURCE_DIR") or os.path.join(HERE, ".."))
-BUILD_DIR = os.path.abspath(os.environ.get("SONINE_BUILD_DIR") or os.path.join(SOURCE_DIR, "build"))
-STATIC_LIB = os.path.join(BUILD_DIR, "lib", "libsonine.a")
 SRC = os.path.join(HERE, "csrc")
 PKG = os.path.join(HERE, "src", "sonine")
+# Name of the vendored C sources inside an sdist, and what is vendored (setup.py copies them).
+VENDORED = "libsonine-src"
+VENDORED_ITEMS = ("CMakeLists.txt", "cmake", "include", "lib")
+CMAKE_MIN = (3, 18)
+
+
+def _is_c_tree(path):
+    return all(os.path.exists(os.path.join(path, item)) for item in VENDORED_ITEMS)
+
+
+def c_source_dir():
+    """The C sources: SONINE_SOURCE_DIR, the project tree around this folder, or the sdist's
+    vendored copy."""
+    env = os.environ.get("SONINE_SOURCE_DIR")
+    candidates = [env] if env else [os.path.join(HERE, ".."), os.path.join(HERE, VENDORED)]
+    for cand in candidates:
+        if _is_c_tree(cand):
+            return os.path.abspath(cand)
+    sys.exit("sonine: the C sources of libsonine were not found (looked in %s; each needs %s)"
+             % (", ".join(os.path.abspath(c) for c in candidates), ", ".join(VENDORED_ITEMS)))
+
+
+def mode():
+    """How libsonine is linked: "pkg-config", "build-dir" or "bundled"."""
+    if os.environ.get("SONINE_USE_PKG_CONFIG", "") not in ("", "0"):
+        return "pkg-config"
+    if os.environ.get("SONINE_BUILD_DIR"):
+        return "build-dir"
+    return "bundled"
 
 
 def _cdef():
@@ -63,19 +101,24 @@ gsl_error_handler_t *gsl_set_error_handler_off(void);
 """
 
 
-def _pkg_config_libs(packages):
+
+def _pkg_config(args):
     try:
-        out = subprocess.run(["pkg-config", "--libs"] + packages, check=True,
-                             capture_output=True, text=True).stdout
+        out = subprocess.run(["pkg-config"] + args, check=True, capture_output=True,
+                             text=True).stdout
         return shlex.split(out)
     except (OSError, subprocess.CalledProcessError):
         return None
 
 
-def _private_libs():
+def _pkg_config_libs(packages):
+    return _pkg_config(["--libs"] + packages)
+
+
+def _private_libs(build_dir):
     """Link flags the static library needs: read from the build tree's sonine.pc, which CMake
     writes with the libraries (and OpenMP flag) it used; pkg-config resolves GSL and FFTW."""
-    pc = os.path.join(BUILD_DIR, "sonine.pc")
+    pc = os.path.join(build_dir, "sonine.pc")
     private, requires = ["-lm", "-lpthread"], ["gsl", "fftw3"]
     if os.path.exists(pc):
         with open(pc, encoding="utf-8") as fh:
@@ -92,36 +135,117 @@ def _private_libs():
     return deps + private
 
 
-def _check_build_tree():
-    if not os.path.exists(STATIC_LIB):
+def cmake_command():
+    """A cmake of at least CMAKE_MIN: the one on PATH, else PyPI's cmake module."""
+    found = []
+    exe = shutil.which("cmake")
+    if exe:
+        found.append(exe)
+    try:
+        import cmake as _pypi_cmake  # PyPI's cmake, when the build backend installed it
+        found.append(os.path.join(_pypi_cmake.CMAKE_BIN_DIR, "cmake"))
+    except ImportError:
+        pass
+    for exe in found:
+        try:
+            out = subprocess.run([exe, "--version"], check=True, capture_output=True,
+                                 text=True).stdout
+        except (OSError, subprocess.CalledProcessError):
+            continue
+        m = re.search(r"version (\d+)\.(\d+)", out)
+        if m and (int(m.group(1)), int(m.group(2))) >= CMAKE_MIN:
+            return exe
+    return None
+
+
+def build_bundled(build_dir):
+    """Configure and build libsonine's static library from the C sources into build_dir."""
+    cmake = cmake_command()
+    if cmake is None:
+        sys.exit("sonine: CMake >= %d.%d is needed to compile libsonine (python3 -m pip install "
+                 "cmake, or the system's package)" % CMAKE_MIN)
+    source = c_source_dir()
+    configure = [cmake, "-S", source, "-B", build_dir, "-DCMAKE_BUILD_TYPE=Release",
+                 "-DBUILD_TESTING=OFF", "-DSONINE_BUILD_TOOLS=OFF", "-DSONINE_SANITIZE=OFF"]
+    jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL") or str(min(os.cpu_count() or 1, 4))
+    build = [cmake, "--build", build_dir, "--target", "sonine_static", "--parallel", jobs]
+    for cmd in (configure, build):
+        print("sonine:", " ".join(shlex.quote(c) for c in cmd), flush=True)
+        if subprocess.call(cmd) != 0:
+            sys.exit("sonine: building libsonine failed (%s)" % " ".join(cmd[:2]))
+    return build_dir
+
+
+def link_options(bundled_build_dir=None):
+    """Compiler and linker arguments of the extension for the selected mode; in the bundled
+    mode this compiles libsonine first (into bundled_build_dir)."""
+    how = mode()
+    if how == "pkg-config":
+        cflags = _pkg_config(["--cflags", "sonine", "gsl"])
+        libs = _pkg_config(["--libs", "sonine", "gsl"])
+        if cflags is None or libs is None or "-lsonine" not in libs:
+            sys.exit("sonine: SONINE_USE_PKG_CONFIG is set but `pkg-config --libs sonine` "
+                     "fails: install libsonine and set PKG_CONFIG_PATH to its pkgconfig folder")
+        libdirs = [a[2:] for a in libs if a.startswith("-L")]
+        system = ("/usr/lib", "/usr/lib64", "/lib", "/lib64", "/usr/local/lib")
+        rpath = [d for d in libdirs
+                 if not (os.path.realpath(d) in system
+                         or re.match(r"^/(usr/)?lib/[^/]+-linux-gnu[^/]*$", os.path.realpath(d)))]
+        return dict(include_dirs=[a[2:] for a in cflags if a.startswith("-I")],
+                    extra_compile_args=[a for a in cflags if not a.startswith("-I")],
+                    library_dirs=libdirs,
+                    libraries=[a[2:] for a in libs if a.startswith("-l")],
+                    runtime_library_dirs=rpath,
+                    extra_objects=[], extra_link_args=[], depends=[])
+    if how == "build-dir":
+        build_dir = os.path.abspath(os.environ["SONINE_BUILD_DIR"])
+    else:
+        build_dir = build_bundled(os.path.abspath(bundled_build_dir))
+    static_lib = os.path.join(build_dir, "lib", "libsonine.a")
+    if not os.path.exists(static_lib):
         sys.exit(
             "sonine: the C library is not built: %s is missing.\n"
             "Build it first (cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && "
-            "cmake --build build -j2) or point SONINE_BUILD_DIR at the build tree." % STATIC_LIB)
+            "cmake --build build -j2), point SONINE_BUILD_DIR at a build tree, or unset "
+            "SONINE_BUILD_DIR to let the package compile libsonine itself." % static_lib)
+    source = c_source_dir()
+    link = _private_libs(build_dir)
+    include = os.path.join(source, "include")
+    return dict(include_dirs=[include, os.path.join(build_dir, "include")],
+                extra_compile_args=[], library_dirs=[], runtime_library_dirs=[],
+                extra_objects=[static_lib],
+                extra_link_args=[a for a in link if not a.startswith("-l")],
+                libraries=[a[2:] for a in link if a.startswith("-l")],
+                # A rebuilt library must relink the module even when the generated C file is
+                # unchanged.
+                depends=[static_lib] + [os.path.join(include, h) for h in
+                                        sorted(os.listdir(include)) if h.endswith(".h")])
 
 
-def make_ffibuilder(relative_sources):
+def apply_link_options(ext, opts):
+    """Add the options of link_options() to a setuptools Extension."""
+    for key, values in opts.items():
+        setattr(ext, key, list(getattr(ext, key, None) or []) + list(values))
+
+
+def make_ffibuilder(relative_sources, opts=None):
     """The FFI builder.  setuptools insists on source paths relative to setup.py, while
-    FFI.compile() runs in its own temporary folder and needs them absolute."""
-    _check_build_tree()
-    link = _private_libs()
+    FFI.compile() runs in its own temporary folder and needs them absolute.  Under setuptools
+    opts is None: setup.py's build_ext adds the link options (and compiles libsonine) only
+    when the extension is built, so that making an sdist compiles nothing."""
     source = os.path.join(SRC, "sonine_py.c")
+    opts = dict(opts or {})
     builder = FFI()
     builder.cdef(_cdef())
     builder.set_source(
         "sonine._sonine",
         '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n',
         sources=[os.path.relpath(source, HERE) if relative_sources else source],
-        include_dirs=[SRC, os.path.join(SOURCE_DIR, "include"), os.path.join(BUILD_DIR, "include")],
-        extra_compile_args=["-std=c11", "-O2"],
-        # A rebuilt library must relink the module even when the generated C file is unchanged.
-        depends=[STATIC_LIB, os.path.join(SRC, "sonine_py.h"), os.path.join(SRC, "cdef_dsmc.h")]
-        + [os.path.join(SOURCE_DIR, "include", h)
-           for h in sorted(os.listdir(os.path.join(SOURCE_DIR, "include"))) if h.endswith(".h")],
-        extra_objects=[STATIC_LIB],
-        extra_link_args=[a for a in link if not a.startswith("-l")],
-        libraries=[a[2:] for a in link if a.startswith("-l")],
-    )
+        include_dirs=[SRC] + opts.pop("include_dirs", []),
+        extra_compile_args=["-std=c11", "-O2"] + opts.pop("extra_compile_args", []),
+        depends=[os.path.join(SRC, h) for h in sorted(os.listdir(SRC)) if h.endswith(".h")]
+        + opts.pop("depends", []),
+        **opts)
     return builder
 
 
@@ -130,7 +254,8 @@ ffibuilder = make_ffibuilder(relative_sources=True) if __name__ != "__main__" el
 
 
 def build_into(dest):
-    """Importable copy of the package in dest/sonine, compiled against the current build tree."""
+    """Importable copy of the package in dest/sonine, compiled with link_options() (in the
+    bundled mode libsonine is compiled into dest/libsonine-build)."""
     dest = os.path.abspath(dest)
     pkg = os.path.join(dest, "sonine")
     os.makedirs(pkg, exist_ok=True)
@@ -139,7 +264,8 @@ def build_into(dest):
             shutil.copy2(os.path.join(PKG, name), os.path.join(pkg, name))
     tmp = os.path.join(dest, "cffi-tmp")
     os.makedirs(tmp, exist_ok=True)
-    so = make_ffibuilder(relative_sources=False).compile(tmpdir=tmp, verbose=False)
+    opts = link_options(os.path.join(dest, "libsonine-build"))
+    so = make_ffibuilder(relative_sources=False, opts=opts).compile(tmpdir=tmp, verbose=False)
     for old in os.listdir(pkg):
         if old.startswith("_sonine.") and old.endswith(".so"):
             os.remove(os.path.join(pkg, old))

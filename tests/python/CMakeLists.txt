@@ -20,3 +20,13 @@ add_test(NAME python_pytest
   COMMAND ${SONINE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.py
           --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR})
 set_tests_properties(python_pytest PROPERTIES LABELS "python" SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The packaging test (labels "python;packaging"): sdist and wheel by `python -m build`, each
+# installed into a fresh venv with its tests run there, and the pkg-config build against an
+# installed libsonine (tests/python/run_packaging.py).  It compiles libsonine twice, hence
+# two processors and a long timeout.
+add_test(NAME python_packaging
+  COMMAND ${SONINE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_packaging.py
+          --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR} --cmake ${CMAKE_COMMAND})
+set_tests_properties(python_packaging PROPERTIES LABELS "python;packaging"
+  SKIP_RETURN_CODE 77 TIMEOUT 900 PROCESSORS 2)
