@@ -21,3 +21,7 @@ foreach(src ${SONINE_TOOLS})
     target_link_libraries(${name} PRIVATE sonine_tool_common sonine_internal m)
   endif()
 endforeach()
+
+# sonine-md: molecular dynamics with LAMMPS (Python, module sonine.md); installed beside the
+# compiled tools, it needs the Python package and the lmp executable at run time.
+install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/sonine-md DESTINATION ${CMAKE_INSTALL_BINDIR})
