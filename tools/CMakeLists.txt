@@ -1,7 +1,7 @@
 # Each tools/*.c is one program of the same name.  Programs named sonine-* are the user tools
 # and are installed into bin/; benchmarks (sonine-bench*) and any other program are built
-# but stay in the build tree, and link the internal static target (they may use lib/ headers).  tools/common/ holds code
-# shared by the tools (option parsing, output formats).
+# but stay in the build tree, and link the internal static target (they may use lib/
+# headers).  tools/common/ holds code shared by the tools (option parsing, output formats).
 file(GLOB SONINE_TOOL_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.c)
 add_library(sonine_tool_common STATIC ${SONINE_TOOL_COMMON})
 target_include_directories(sonine_tool_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
