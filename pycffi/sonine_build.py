@@ -70,11 +70,12 @@ def mode():
 def _cdef():
     """The declarations cffi needs: our batch header without its preprocessor lines."""
     body = ""
-    for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_md.h"):
+    for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_md.h", "cdef_spectrum.h"):
         with open(os.path.join(SRC, name), encoding="utf-8") as fh:
             body += "".join(line for line in fh
                             if not line.lstrip().startswith(("#include", "#ifndef", "#endif",
-                                                              "#define SONINE_PY_H")))
+                                                              "#define SONINE_PY_H",
+                                                              "#define SONINE_PY_SPECTRUM_H")))
     return body + """
 const char *sonine_strerror(int status);
 #define SONINE_SUCCESS ...
@@ -234,13 +235,16 @@ def make_ffibuilder(relative_sources, opts=None):
     opts is None: setup.py's build_ext adds the link options (and compiles libsonine) only
     when the extension is built, so that making an sdist compiles nothing."""
     source = os.path.join(SRC, "sonine_py.c")
+    extra_sources = [os.path.join(SRC, "sonine_py_spectrum.c")]
     opts = dict(opts or {})
     builder = FFI()
     builder.cdef(_cdef())
     builder.set_source(
         "sonine._sonine",
-        '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n',
-        sources=[os.path.relpath(source, HERE) if relative_sources else source],
+        '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n'
+        '#include "cdef_spectrum.h"\n',
+        sources=[os.path.relpath(f, HERE) if relative_sources else f
+                 for f in [source] + extra_sources],
         include_dirs=[SRC] + opts.pop("include_dirs", []),
         extra_compile_args=["-std=c11", "-O2"] + opts.pop("extra_compile_args", []),
         depends=[os.path.join(SRC, h) for h in sorted(os.listdir(SRC)) if h.endswith(".h")]
