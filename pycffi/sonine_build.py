@@ -70,7 +70,8 @@ def mode():
 def _cdef():
     """The declarations cffi needs: our batch header without its preprocessor lines."""
     body = ""
-    for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_md.h", "cdef_spectrum.h"):
+    for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_md.h", "cdef_spectrum.h", "cdef_closures.h",
+                 "cdef_units.h"):
         with open(os.path.join(SRC, name), encoding="utf-8") as fh:
             body += "".join(line for line in fh
                             if not line.lstrip().startswith(("#include", "#ifndef", "#endif",
@@ -236,13 +237,18 @@ def make_ffibuilder(relative_sources, opts=None):
     when the extension is built, so that making an sdist compiles nothing."""
     source = os.path.join(SRC, "sonine_py.c")
     extra_sources = [os.path.join(SRC, "sonine_py_spectrum.c")]
+    extra_sources += [os.path.join(SRC, f) for f in ("sonine_py_closures.c", "sonine_py_units.c")]
+    # Every csrc/*.c is compiled in, listed above or not (each once).
+    extra_sources = sorted(set(extra_sources) | {os.path.join(SRC, f) for f in os.listdir(SRC)
+                                                 if f.endswith(".c")} - {source})
     opts = dict(opts or {})
     builder = FFI()
     builder.cdef(_cdef())
     builder.set_source(
         "sonine._sonine",
         '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n'
-        '#include "cdef_spectrum.h"\n',
+        '#include "cdef_spectrum.h"\n'
+        '#include "sonine_py_units.h"\n',
         sources=[os.path.relpath(f, HERE) if relative_sources else f
                  for f in [source] + extra_sources],
         include_dirs=[SRC] + opts.pop("include_dirs", []),
