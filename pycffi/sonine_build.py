@@ -71,7 +71,7 @@ def _cdef():
     """The declarations cffi needs: our batch header without its preprocessor lines."""
     body = ""
     for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_md.h", "cdef_spectrum.h", "cdef_closures.h",
-                 "cdef_units.h"):
+                 "cdef_units.h", "sonine_py_spectrum.h"):
         with open(os.path.join(SRC, name), encoding="utf-8") as fh:
             body += "".join(line for line in fh
                             if not line.lstrip().startswith(("#include", "#ifndef", "#endif",
@@ -247,7 +247,7 @@ def make_ffibuilder(relative_sources, opts=None):
     builder.set_source(
         "sonine._sonine",
         '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n'
-        '#include "cdef_spectrum.h"\n'
+        '#include "sonine_py_spectrum.h"\n'
         '#include "sonine_py_units.h"\n',
         sources=[os.path.relpath(f, HERE) if relative_sources else f
                  for f in [source] + extra_sources],
