@@ -3,7 +3,8 @@
  * intruder (c0 = 0, all b_p = 0) has ε0(ω) = 1 at every ω and N; the large-ω expansion follows
  * from C(0) = T0/m0, R(0) = 1/m0 and C′(0); without collisions the spectrum is the bath's
  * Lorentzian of width γ0*, and in the Rayleigh limit (m0 ≫ m) a single Lorentzian of width
- * γ0* + ν1* with ν1* of (B14) in closed form; C(t) of the eigen-decomposition equals the matrix
+ * γ0* + ν1* with ν1* of (B14) in closed form, and for the inelastic Maxwell model one
+ * Lorentzian with ε0(ω) = 1 at every ω; C(t) of the eigen-decomposition equals the matrix
  * exponential, and its Fourier integral (by oscillatory quadrature) equals the LU spectrum; the
  * unpivoted LU equals GSL's pivoted complex LU; bad input is refused with a status. */
 #include <check.h>
@@ -214,6 +215,48 @@ START_TEST(test_no_collisions) {
   sonine_spectrum_result_free(r);
   sonine_spectrum_free(sp);
   sonine_engine_free(e);
+}
+END_TEST
+
+/* Inelastic Maxwell model (App. C): row 0 of K is (K00, 0, …), so e_0ᵀ(K − iω)^{−1} =
+ * e_0ᵀ/(K00 − iω) and D*(ω) = τ0/(K00 − iω) with K00 = ν1* + γ0* = τ0/D*_IMM of (C6)
+ * (sonine_imm_transport, closed form), at every order and for any b_p (here b2 = c0 ≠ 0):
+ * the spectrum is one Lorentzian and ε0(ω) = 1 although f0 is not Maxwellian.  Closed form
+ * vs quadrature and roundoff: 1e-12. */
+START_TEST(test_imm_lorentzian) {
+  const size_t N = 10;
+  sonine_engine_options o;
+  sonine_engine_options_default(&o);
+  o.kernel = SONINE_ENGINE_MAXWELL;
+  for (int d = 2; d <= 3; d++) {
+    sonine_params p;
+    sonine_params_default(&p);
+    p.d = d;
+    if (d == 2) sonine_test_set_drag(&p, 1.8, 2.1);
+    p.alpha = 0.6;
+    p.alpha0 = 0.4;
+    p.mass_ratio = 2.5;
+    sonine_engine *e = sonine_engine_alloc(d, N, &o);
+    sonine_state s;
+    sonine_spectrum *sp = make(e, &p, &s, NULL);
+    ck_assert(fabs(s.c0) > 1e-3);
+    double D, L;
+    ck_assert_int_eq(sonine_imm_transport(&p, &s, &D, &L), SONINE_SUCCESS);
+    const double K00 = s.tau0 / D;
+    sonine_spectrum_result *r = sonine_spectrum_result_alloc(NOM, N);
+    ck_assert_int_eq(sonine_spectrum_eval(sp, NOM, OMEGAS, r), SONINE_SUCCESS);
+    for (size_t k = 0; k < NOM; k++)
+      for (size_t n = 0; n < N; n++) {
+        const size_t i = k * N + n;
+        const double complex Dw = CMPLX(r->D_re[i], r->D_im[i]);
+        ck_assert_msg(cabs(Dw * CMPLX(K00, -OMEGAS[k]) / s.tau0 - 1) < 1e-12 &&
+                      fabs(r->eps0[i] - 1) < 1e-12, "d=%d w=%g N=%zu: eps0-1 = %.3g", d,
+                      OMEGAS[k], n + 1, r->eps0[i] - 1);
+      }
+    sonine_spectrum_result_free(r);
+    sonine_spectrum_free(sp);
+    sonine_engine_free(e);
+  }
 }
 END_TEST
 
@@ -525,6 +568,7 @@ int main(void) {
   tcase_add_test(tc, test_maxwellian_intruder);
   tcase_add_test(tc, test_large_omega);
   tcase_add_test(tc, test_no_collisions);
+  tcase_add_test(tc, test_imm_lorentzian);
   tcase_add_test(tc, test_rayleigh);
   tcase_add_test(tc, test_time_route);
   tcase_add_test(tc, test_pivoted_agrees);

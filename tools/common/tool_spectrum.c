@@ -1,0 +1,158 @@
+#include "tool_spectrum.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+/* s right-aligned in w columns, counting UTF-8 characters (not bytes), then a space. */
+static int put_label(FILE *out, const char *s, int w) {
+  int chars = 0;
+  for (const unsigned char *c = (const unsigned char *)s; *c; c++)
+    if ((*c & 0xC0) != 0x80) chars++;
+  for (int k = chars; k < w; k++)
+    if (fputc(' ', out) == EOF) return -1;
+  return fprintf(out, "%s ", s) < 0 ? -1 : 0;
+}
+
+static int put_labels(FILE *out, const char *const *lab, const int *w, int n) {
+  int bad = 0;
+  for (int k = 0; k < n; k++) bad |= put_label(out, lab[k], w[k]);
+  return (bad || fputc('\n', out) == EOF) ? -1 : 0;
+}
+
+int tool_spectrum_check_omega(const tool_sweep *w, char *msg, size_t len) {
+  for (size_t k = 0; k < w->n; k++)
+    if (!isfinite(w->v[k]) || w->v[k] < 0.0) {
+      snprintf(msg, len, "--omega: %g is outside its valid range [0, inf) (reduced frequency "
+               "ω* = ω/ν)", w->v[k]);
+      return -1;
+    }
+  return 0;
+}
+
+int tool_spectrum_compute(tool_spectrum_plans *pl, const sonine_params *p, const sonine_state *s,
+                          const sonine_reference *ref, const tool_sweep *w,
+                          sonine_spectrum_result **r) {
+  if (p->d != 2 && p->d != 3)
+    return SONINE_ERROR(SONINE_EDIM, "d = %d is outside its valid range {2, 3}", p->d);
+  sonine_engine **e = &pl->plan[p->d - 2];
+  if (!*e) {
+    sonine_engine_options eo;
+    sonine_engine_options_default(&eo);
+    eo.grain_order = ref ? pl->grain_order : 0;
+    if (!(*e = sonine_engine_alloc(p->d, pl->N, &eo)))
+      return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  }
+  if (*r && ((*r)->nomega != w->n || (*r)->N != pl->N)) {
+    sonine_spectrum_result_free(*r);
+    *r = NULL;
+  }
+  if (!*r && !(*r = sonine_spectrum_result_alloc(w->n, pl->N)))
+    return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  sonine_spectrum *sp = sonine_spectrum_alloc(*e, p, s, ref, NULL);
+  if (!sp) return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  const int st = sonine_spectrum_eval(sp, w->n, w->v, *r);
+  sonine_spectrum_free(sp);
+  return st;
+}
+
+void tool_spectrum_plans_free(tool_spectrum_plans *pl) {
+  for (int k = 0; k < 2; k++) {
+    sonine_engine_free(pl->plan[k]);
+    pl->plan[k] = NULL;
+  }
+}
+
+void tool_spectrum_json(tool_buf *b, const sonine_spectrum_result *r) {
+  const size_t N = r->N;
+  tool_buf_printf(b, "[");
+  int first = 1;
+  for (size_t k = 0; k < r->nomega; k++)
+    for (size_t n = 0; n < r->n_valid; n++) {
+      const size_t i = k * N + n;
+      const char *key[8] = {"omega", "N", "D_re", "D_im", "lambda_re", "lambda_im", "eps0", "eps"};
+      const double v[8] = {r->omega[k], (double)(n + 1), r->D_re[i], r->D_im[i], r->lambda_re[i],
+                           r->lambda_im[i], r->eps0[i], r->eps[i]};
+      tool_buf_printf(b, first ? "{" : ", {");
+      first = 0;
+      for (int q = 0; q < 8; q++) {
+        tool_buf_printf(b, q ? ", \"%s\": " : "\"%s\": ", key[q]);
+        if (q == 1) tool_buf_printf(b, "%zu", n + 1);
+        else tool_buf_json_num(b, v[q]);
+      }
+      tool_buf_printf(b, "}");
+    }
+  tool_buf_printf(b, "]");
+}
+
+int tool_spectrum_text(FILE *out, const sonine_spectrum_result *r) {
+  const size_t N = r->N, n = r->n_valid;
+  if (n < 1) return 0;
+  int bad = fprintf(out, "\nFrequency-resolved Einstein relation at order N = %zu (ω* = ω/ν; "
+                    "D*(ω), λ*(ω): transforms of C(t) and R(t) in the units of (4.26);\n"
+                    "ε0(ω) = Re D*/(τ0 Re λ*) = T_eff(ω)/T0, ε(ω) = T_eff(ω)/T_b; Δ: change of "
+                    "ε0 - 1 from order N - 1):\n", n) < 0;
+  {
+    static const char *const lab[8] = {"ω*", "Re D*", "Im D*", "Re λ*", "Im λ*", "ε0(ω) - 1", "Δ",
+                                       "ε(ω)"};
+    static const int w[8] = {10, 15, 15, 15, 15, 15, 10, 15};
+    bad |= put_labels(out, lab, w, 8);
+  }
+  for (size_t k = 0; k < r->nomega; k++) {
+    const size_t i = k * N + n - 1;
+    const double d = n > 1 ? r->eps0[i] - r->eps0[i - 1] : 0.0;
+    bad |= fprintf(out, "%10.4g %15.9f %15.9f %15.9f %15.9f %15.6e %10.1e %15.12f\n",
+                   r->omega[k], r->D_re[i], r->D_im[i], r->lambda_re[i], r->lambda_im[i],
+                   r->eps0[i] - 1.0, d, r->eps[i]) < 0;
+  }
+  return bad ? -1 : 0;
+}
+
+void tool_spectrum_dsmc_json(tool_buf *b, const sonine_dsmc_spectrum_result *r, int series) {
+  tool_buf_printf(b, "[");
+  for (size_t j = 0; j < r->nomega; j++) {
+    const char *key[7] = {"D_re", "D_im", "lambda_re", "lambda_im", "D_ratio", "lambda_ratio",
+                          "eps0"};
+    const sonine_dsmc_estimate *e[7] = {&r->D_re[j], &r->D_im[j], &r->lambda_re[j],
+                                        &r->lambda_im[j], &r->D_ratio[j], &r->lambda_ratio[j],
+                                        &r->eps0[j]};
+    tool_buf_printf(b, j ? ", {\"omega\": " : "{\"omega\": ");
+    tool_buf_json_num(b, r->omega[j]);
+    for (int q = 0; q < 7; q++) {
+      tool_buf_printf(b, ", \"%s\": ", key[q]);
+      tool_buf_json_num(b, e[q]->value);
+      tool_buf_printf(b, ", \"%s_stderr\": ", key[q]);
+      tool_buf_json_num(b, e[q]->err);
+    }
+    tool_buf_printf(b, "}");
+  }
+  tool_buf_printf(b, "]");
+  if (!series) return;
+  tool_buf_printf(b, ", \"spectrum_series\": {\"t_star\": ");
+  tool_buf_json_list(b, r->t_star, r->nt);
+  tool_buf_printf(b, ", \"C_star\": ");
+  tool_buf_json_list(b, r->C_star, r->nt);
+  tool_buf_printf(b, ", \"C_stderr\": ");
+  tool_buf_json_list(b, r->C_err, r->nt);
+  tool_buf_printf(b, ", \"R_star\": ");
+  tool_buf_json_list(b, r->R_star, r->nt);
+  tool_buf_printf(b, ", \"R_stderr\": ");
+  tool_buf_json_list(b, r->R_err, r->nt);
+  tool_buf_printf(b, "}");
+}
+
+int tool_spectrum_dsmc_text(FILE *out, const sonine_dsmc_spectrum_result *r, size_t every) {
+  if (every < 1) every = 1;
+  int bad = fprintf(out, "\nDSMC spectra (%ld windows, %ld jackknife blocks; ω* = ω/ν, ± one "
+                    "standard error): Re D*(ω)/D*(0), Re λ*(ω)/λ*(0), ε0(ω) - 1\n",
+                    r->segments, r->blocks) < 0;
+  {
+    static const char *const lab[4] = {"ω*", "Re D*(ω)/D*(0)", "Re λ*(ω)/λ*(0)", "ε0(ω) - 1"};
+    static const int w[4] = {10, 24, 24, 24};
+    bad |= put_labels(out, lab, w, 4);
+  }
+  for (size_t j = 0; j < r->nomega; j += every)
+    bad |= fprintf(out, "%10.4g %12.6f ± %9.6f %12.6f ± %9.6f %12.5f ± %9.5f\n", r->omega[j],
+                   r->D_ratio[j].value, r->D_ratio[j].err, r->lambda_ratio[j].value,
+                   r->lambda_ratio[j].err, r->eps0[j].value - 1.0, r->eps0[j].err) < 0;
+  return bad ? -1 : 0;
+}
