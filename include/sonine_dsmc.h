@@ -4,8 +4,7 @@
  * Units: m = σ = γ_St = 1, so 𝒯 = 1 and T = T*; n follows from φ by (2.6).  Drag: γ = R and
  * γ0 = (σ0 m/(σ m0)) R0 (2.27), with the closures of sonine_closures_eval().  When
  * gamma_star (gamma0_star) is overridden in the params, γ = γ* ν(T̂) (γ0 = γ0* ν(T̂)) with T̂ the
- * grains' temperature at the latest sample, so that γ/ν = γ* holds in the steady state.  The
- * overrides tau0, c0 and c belong to the theory and are ignored here.
+ * grains' temperature at the latest sample, so that γ/ν = γ* holds in the steady state.
  *
  * Time is counted in mean free times 1/ν_b, ν_b = ν of (2.17) at T = T_b.  Grain–grain and
  * intruder–grain collisions use Bird's no-time-counter scheme with the Enskog factors χ, χ0;
@@ -15,16 +14,32 @@
  *
  * Independent replicas (each with its own N grains and N0 intruders and its own random stream)
  * run on OpenMP threads; results depend on the seed and the number of replicas only, not on
- * the number of threads.  The intruders are split into groups: group 0 feels no field and
+ * the number of threads: replica k draws from stream 2k of the seed (its companion, below,
+ * from stream 2k + 1) whatever else runs, and the reduction visits the replicas in index
+ * order, so that a front-end running subsets of replicas in several processes and gathering
+ * their accumulators in index order reproduces one process bit for bit.
+ *
+ * Time-step bias: each estimate carries an estimate of its O(Δt²) splitting bias, from
+ * companion replicas run at k·Δt (k = 4, or 2 when 4Δt would break the splitting's
+ * rate limit) for the same measured time: bias = (X(kΔt) − X(Δt))/(k² − 1), with its own
+ * statistical error; value − bias is the extrapolated value.  Automatic defaults
+ * (sonine_dsmc_resolve) choose Δt from the run's length and the model's fastest rate so that
+ * the bias stays below a third of the standard error, and the warm-up from the relaxation
+ * of the temperatures; results that cannot be trusted (steady state not reached, field
+ * outside the linear regime, non-finite statistics) end with a numerical status.  The intruders are split into groups: group 0 feels no field and
  * gives T0, c0 and D; groups 1 and 2 feel the fields E and 2E along x and give λ.  Intruder i
  * of groups 1 and 2 is a twin of intruder i of group 0 (same start, bath noise and collision
- * candidates), so the velocity difference measures the response with little noise. */
+ * candidates), so the velocity difference measures the response with little noise.
+ *
+ * The overrides tau0, c0 and c of the params belong to the theory: the DSMC measures these
+ * quantities and refuses params that set them (SONINE_EINVAL). */
 #ifndef SONINE_DSMC_H
 #define SONINE_DSMC_H
 
 #include <stddef.h>
 #include <stdint.h>
 
+#include "sonine_api.h"
 #include "sonine_params.h"
 
 #ifdef __cplusplus
@@ -52,15 +67,21 @@ typedef struct {
   int threads;           /* OpenMP threads, 0: as many as replicas (default 0) */
   uint64_t seed;         /* random seed (default 1) */
   double time;           /* measured time in mean free times (default 200) */
-  double warmup;         /* discarded time before measuring, mean free times (default 10) */
-  double dt;             /* time step in mean free times (default 0.05) */
-  double field;          /* E* = E / (ν_b √(m0 T_b)); 0: no field groups (default 0.05) */
+  double warmup;         /* discarded time before measuring, mean free times; < 0: automatic
+                            (default −1): at least 10, and long enough for the temperatures'
+                            relaxation (sonine_dsmc_resolve) */
+  double dt;             /* time step in mean free times; 0: automatic (default 0), chosen
+                            from the run's length so that the bias stays below stderr/3 */
+  double field;          /* E* = E / (ν_b √(m0 T_b)), 0 or in [1e-6, 0.5]; 0: no field
+                            groups (default 0.05) */
   int bath;              /* SONINE_DSMC_BATH_EXACT or _PAPER */
   int splitting;         /* SONINE_DSMC_SPLIT_STRANG or _SEQUENTIAL */
   double msd_window;     /* MSD window W in mean free times; D from the slope between W/4
-                            and W with time origins every W/4 (default 32: the slope is
-                            biased low by ~τ_c C(W/4)/(3W/4 C(0)), e^{−W/(4τ_c)} in effect) */
-  double vacf_time;      /* Green–Kubo cut-off in mean free times (default 10) */
+                            and W with time origins every W/4; 0: automatic (default),
+                            min(32, time) (at 32 the slope is biased low by
+                            ~τ_c C(W/4)/(3W/4 C(0)), e^{−W/(4τ_c)} in effect) */
+  double vacf_time;      /* Green–Kubo cut-off in mean free times; 0: automatic (default),
+                            min(10, time/2 with two replicas or more, time/4 with one) */
   size_t vacf_intruders; /* group-0 intruders whose velocities enter the VACF (default 1024) */
   int sample_every;      /* steps between samples of the grains' moments (default 10) */
   int blocks;            /* blocks per replica for the error bars (default 16) */
@@ -70,13 +91,37 @@ typedef struct {
   sonine_dsmc_progress_fn progress; /* may be NULL */
   void *progress_ctx;
   double progress_every; /* seconds of wall time between calls (default 0.5) */
+  int bias;              /* nonzero: estimate the time-step bias by companion replicas at
+                            k·dt (default 1; costs 1/k of the main run) */
 } sonine_dsmc_options;
+
+/* What sonine_dsmc_resolve chose and what the run will cost. */
+typedef struct {
+  double dt;             /* step in mean free times */
+  int dt_auto;           /* 1: chosen by the rule, 0: as given */
+  double warmup;         /* warm-up in mean free times */
+  int warmup_auto;
+  double relax_time;     /* time the temperatures need to relax to 1e-5, mean free times */
+  double msd_window, vacf_time;
+  int bias_ratio;        /* k of the companion replicas, 0: no bias estimate */
+  /* rates of the split processes per mean free time 1/ν_b: grains' and intruders' bath
+   * (γ, γ0), grains' collisions and the intruders' momentum relaxation by collisions */
+  double rate_gamma, rate_gamma0, rate_coll, rate_coll0;
+  double rate_max;       /* the largest: dt·rate_max ≤ 0.5 is required */
+  const char *rate_name; /* "gamma", "gamma0", "grain collisions" or "intruder collisions" */
+  long long steps;       /* per replica: warm-up + measurement (companion: steps/k) */
+  double candidates;     /* expected collision candidates over all replicas */
+  double bytes;          /* memory of the workspace */
+} sonine_dsmc_plan;
 
 /* A measured value with its standard error (err); n independent estimates entered it.
  * n == 0: not measured (value and err are NaN), e.g. when the run was stopped early. */
 typedef struct {
   double value, err;
   long n;
+  double bias;           /* estimated time-step bias of value (NaN: not estimated); the
+                            extrapolated value is value − bias */
+  double bias_err;       /* statistical error of bias */
 } sonine_dsmc_estimate;
 
 typedef struct {
@@ -113,6 +158,12 @@ typedef struct {
   double wall_s;                    /* wall time of the run */
   double measured_time;             /* mean free times measured per replica */
   int interrupted;                  /* nonzero when the callback stopped the run */
+  /* appended: the choices of the run and its trust checks */
+  double dt_mft, warmup_mft;        /* step and warm-up in mean free times */
+  int bias_ratio;                   /* k of the companion, 0: none */
+  int bias_dominates;               /* some |bias| > stderr/3 + bias_err (see docs/dsmc.md) */
+  double steady_z;                  /* largest |z| of the drift of T and T0/T between the
+                                       halves of the measurement (> 6: no steady state) */
 } sonine_dsmc_result;
 
 typedef struct sonine_dsmc sonine_dsmc;
@@ -122,6 +173,18 @@ void sonine_dsmc_options_default(sonine_dsmc_options *o);
 
 /* Validate p (sonine_params_check, closures) and o; the message names the bad field. */
 int sonine_dsmc_check(const sonine_params *p, const sonine_dsmc_options *o);
+
+/* Validate p and o and fill the automatic options: *resolved (may be NULL) is o with dt,
+ * warmup, msd_window and vacf_time chosen, *plan (may be NULL) what was chosen and why.
+ * Refuses (SONINE_EDOM, the message naming the option and its valid range here) runs whose
+ * step counts, collision counts or memory exceed the limits (2^40 steps per replica, 2^58
+ * candidates, the machine's memory) and steps that break the splitting
+ * (dt·rate_max > 0.5). */
+SONINE_API int sonine_dsmc_resolve(const sonine_params *p, const sonine_dsmc_options *o,
+                                   sonine_dsmc_options *resolved, sonine_dsmc_plan *plan);
+
+/* The plan of a workspace (what sonine_dsmc_resolve chose for it). */
+SONINE_API const sonine_dsmc_plan *sonine_dsmc_plan_of(const sonine_dsmc *w);
 
 /* Workspace for one simulation (copies p and o).  NULL on failure, with the status in
  * sonine_last_status().  Exceptions: creates FFTW plans, which FFTW does not allow
@@ -133,7 +196,11 @@ void sonine_dsmc_free(sonine_dsmc *w);
 
 /* Run the simulation from fresh initial conditions (Maxwellians at T_b) and fill r.
  * Returns SONINE_EINTR when the progress callback stopped it: r then holds what was measured
- * so far (estimates with n == 0 were not reached). */
+ * so far (estimates with n == 0 were not reached).  Numerical statuses, r filled but not to
+ * be trusted: SONINE_ENOSTEADY (T or T0/T drifts during the measurement: longer warm-up),
+ * SONINE_EDOM (λ(2E)/λ(E) − 1 beyond 0.01 and 4 standard errors: field outside the linear
+ * regime), SONINE_ENONFINITE (a non-finite or inadmissible estimate: T, T0, D, λ ≤ 0),
+ * SONINE_ESANITY (a collision count left the 64-bit range). */
 int sonine_dsmc_run(sonine_dsmc *w, sonine_dsmc_result *r);
 
 /* Number of points of the VACF series of the last run (lags 0 .. len−1 steps). */

@@ -92,7 +92,7 @@ START_TEST(test_validation) {
   sonine_dsmc_options o;
   sonine_dsmc_options_default(&o);
   ck_assert_int_eq(sonine_dsmc_check(&p, &o), SONINE_SUCCESS);
-  o.dt = 0.0;
+  o.dt = -0.01; /* 0 is "automatic" */
   ck_assert_int_eq(sonine_dsmc_check(&p, &o), SONINE_EDOM);
   ck_assert_ptr_null(sonine_dsmc_alloc(&p, &o));
   ck_assert_int_eq(sonine_last_status(), SONINE_EDOM);
@@ -106,7 +106,8 @@ START_TEST(test_validation) {
   o.bath = 7;
   ck_assert_int_eq(sonine_dsmc_check(&p, &o), SONINE_EINVAL);
   sonine_dsmc_options_default(&o);
-  o.time = 5.0; /* shorter than the MSD window */
+  o.time = 5.0;
+  o.msd_window = 32.0; /* explicit and longer than the run */
   ck_assert_int_eq(sonine_dsmc_check(&p, &o), SONINE_EDOM);
   sonine_dsmc_options_default(&o);
   p.alpha = 1.5;
@@ -168,6 +169,7 @@ START_TEST(test_cancel) {
   o.replicas = 1;
   o.time = 200.0;
   o.progress_every = 1e-9; /* every check: the run is short */
+  o.bias = 0;               /* no companion: half of the steps is half of the time */
   int calls = 0;
   o.progress = stop_at_half;
   o.progress_ctx = &calls;
@@ -212,7 +214,7 @@ START_TEST(test_elastic_3d) {
   within("linearity", r.linearity, 0.0, 0.0);
   /* the two D estimates use overlapping intruders; combined error as if independent */
   sonine_dsmc_estimate diff = {r.D_star.value - r.D_star_gk.value,
-                               hypot(r.D_star.err, r.D_star_gk.err), 1};
+                               hypot(r.D_star.err, r.D_star_gk.err), 1, NAN, NAN};
   within("D_MSD - D_GK", diff, 0.0, 0.0);
   /* speed histograms against the Maxwellian: χ² over bins with their block errors
    * (20 bins: P(χ² > 45) ≈ 1e-3) */
@@ -293,7 +295,7 @@ START_TEST(test_equal_intruders) {
   sonine_dsmc_result r;
   run(&p, &o, &r);
   within("T0/T (equal intruders)", r.T0_over_T, 1.0, 0.0);
-  sonine_dsmc_estimate dc = {r.c0.value - r.c.value, hypot(r.c0.err, r.c.err), 1};
+  sonine_dsmc_estimate dc = {r.c0.value - r.c.value, hypot(r.c0.err, r.c.err), 1, NAN, NAN};
   within("c0 - c (equal intruders)", dc, 0.0, 0.0);
 }
 END_TEST

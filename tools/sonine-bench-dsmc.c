@@ -62,14 +62,14 @@ int main(int argc, char **argv) {
   o.time = 40.0;
   sonine_dsmc *w = sonine_dsmc_alloc(&p, &o);
   if (!w) return 1;
-  sonine_dsmc_replica *r = &w->rep[0];
-  sonine_dsmc_replica_reset(w, r, 0);
+  sonine_dsmc_replica *r = &w->rep[0][0];
+  sonine_dsmc_replica_reset(r, o.seed, 0);
   /* settle the grains near their steady state first */
   for (int s = 0; s < 200; s++) {
-    sonine_dsmc_bath_grains(r, w->m.dt);
-    sonine_dsmc_collide_grains(r, w->m.dt);
-    sonine_dsmc_bath_intruders(r, w->m.dt, 0);
-    sonine_dsmc_collide_intruders(r, w->m.dt);
+    sonine_dsmc_bath_grains(r, r->m->dt);
+    sonine_dsmc_collide_grains(r, r->m->dt);
+    sonine_dsmc_bath_intruders(r, r->m->dt, 0);
+    sonine_dsmc_collide_intruders(r, r->m->dt);
   }
   double *tc = malloc((size_t)reps * sizeof *tc), *tb = malloc((size_t)reps * sizeof *tb),
          *ti = malloc((size_t)reps * sizeof *ti);
@@ -80,28 +80,28 @@ int main(int argc, char **argv) {
     double t = 0.0;
     for (int s = 0; s < 50; s++) {
       const double t1 = cpu_time();
-      sonine_dsmc_collide_grains(r, w->m.dt);
+      sonine_dsmc_collide_grains(r, r->m->dt);
       t += cpu_time() - t1;
-      sonine_dsmc_bath_grains(r, w->m.dt);
+      sonine_dsmc_bath_grains(r, r->m->dt);
     }
     tc[k] = (double)(r->coll - c0) / t;
     t = cpu_time();
-    for (int s = 0; s < 50; s++) sonine_dsmc_bath_grains(r, w->m.dt);
+    for (int s = 0; s < 50; s++) sonine_dsmc_bath_grains(r, r->m->dt);
     t = cpu_time() - t;
-    tb[k] = 50.0 * (double)w->m.N / t;
+    tb[k] = 50.0 * (double)r->m->N / t;
     const long long i0 = r->coll0;
     t = 0.0;
     for (int s = 0; s < 50; s++) {
       const double t1 = cpu_time();
-      sonine_dsmc_collide_intruders(r, w->m.dt);
+      sonine_dsmc_collide_intruders(r, r->m->dt);
       t += cpu_time() - t1;
-      sonine_dsmc_bath_intruders(r, w->m.dt, 0);
+      sonine_dsmc_bath_intruders(r, r->m->dt, 0);
     }
     ti[k] = (double)(r->coll0 - i0) / t;
   }
   const double acc = (double)r->coll / (double)r->cand;
   printf("# DSMC kernels, d = 3, N = %zu grains, one core, per second of thread CPU time (median of %d; shared machine: noisy)\n",
-         w->m.N, reps);
+         r->m->N, reps);
   printf("grain collisions per second (accepted)    %.3g   (acceptance %.3f)\n",
          median(tc, reps), acc);
   printf("intruder collisions per second (accepted) %.3g\n", median(ti, reps));
@@ -129,7 +129,7 @@ int main(int argc, char **argv) {
   if (sonine_dsmc_run(w, &res)) return 1; /* its wall_s is wall-clock time */
   const double rel = res.D_star.err / res.D_star.value;
   const double tneed = res.measured_time * (rel / 0.003) * (rel / 0.003);
-  const double wall_per_t = res.wall_s / (o.warmup + o.time);
+  const double wall_per_t = res.wall_s / (res.warmup_mft + o.time);
   printf("# default case (phi = 0.1, alpha = alpha0 = 0.5, m0/m = 0.5), N = %zu, N0 = %zu, "
          "%d replicas on 2 threads\n", o.grains, o.intruders, o.replicas);
   printf("D* = %.5f +- %.5f (%.2f %%) after %.0f mean free times in %.1f s\n", res.D_star.value,

@@ -136,6 +136,11 @@ static inline __attribute__((always_inline)) void collide_grains_d(sonine_dsmc_r
   /* N/2 pairs per grain, each grain meets others at rate n χ σ^{d−1} S g_max (before the
    * acceptance |g|/g_max), so that the rate per grain is n χ σ^{d−1} S ⟨|g|⟩ */
   const double want = 0.5 * (double)m->N * m->n * m->chi * m->S * r->gmax * h + r->carry;
+  /* the plan bounds the counts far below 2^62; only a runaway g_max could leave it */
+  if (!(want < 0x1p52) || r->cand > (1LL << 61)) {
+    r->overflow = 1;
+    return;
+  }
   const long long ncand = (long long)want;
   r->carry = want - (double)ncand;
   const double fac = 0.5 * (1.0 + m->alpha);
@@ -192,6 +197,10 @@ static inline __attribute__((always_inline)) void collide_intruders_d(sonine_dsm
   const double sb = d == 3 ? m->sigma_bar * m->sigma_bar : m->sigma_bar;
   /* one candidate per slot i serves intruder i of every group (twins) */
   const double want = (double)gs * m->n * m->chi0 * sb * m->S * r->g0max * h + r->carry0;
+  if (!(want < 0x1p52) || r->cand0 > (1LL << 61)) {
+    r->overflow = 1;
+    return;
+  }
   const long long ncand = (long long)want;
   r->carry0 = want - (double)ncand;
   const double fac = m->mu * (1.0 + m->alpha0);

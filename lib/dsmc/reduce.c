@@ -1,7 +1,7 @@
 /* From the replicas' accumulators to estimates with error bars, and the series accessors.
  * Error bars: blocks of equal length pooled over replicas (T, c, τ0, c0, λ, collision
  * rates), intruders as independent samples (D from the MSD), VACF segments (Green–Kubo). */
-#include "dsmc_internal.h"
+#include "reduce.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -9,7 +9,7 @@
 
 #include "sonine_errno.h"
 
-static const sonine_dsmc_estimate NONE = {NAN, NAN, 0};
+static const sonine_dsmc_estimate NONE = {NAN, NAN, 0, NAN, NAN};
 
 /* Running mean and variance (Welford). */
 typedef struct {
@@ -27,7 +27,8 @@ static void stat_add(stat *s, double x) {
 
 static sonine_dsmc_estimate stat_est(const stat *s) {
   if (s->n < 2) return NONE;
-  sonine_dsmc_estimate e = {s->mean, sqrt(s->m2 / (double)(s->n - 1) / (double)s->n), s->n};
+  sonine_dsmc_estimate e = {s->mean, sqrt(s->m2 / (double)(s->n - 1) / (double)s->n), s->n,
+                            NAN, NAN};
   return e;
 }
 
@@ -40,29 +41,69 @@ static sonine_dsmc_estimate est_mul(sonine_dsmc_estimate a, double pa, sonine_ds
   const double ra = pa * a.err / a.value, rb = pb * b.err / b.value;
   e.err = fabs(e.value) * sqrt(ra * ra + rb * rb);
   e.n = a.n < b.n ? a.n : b.n;
+  e.bias = e.bias_err = NAN;
   return e;
 }
 
-void sonine_dsmc_reduce(const sonine_dsmc *w, sonine_dsmc_result *res) {
+int sonine_dsmc_group_size(const sonine_dsmc_set *w, double corr) {
+  const double blen = (double)w->nmeas * w->dt_mft / (double)w->nblocks;
+  if (!(corr > 0.0) || !(blen > 0.0)) return 1;
+  const double g = ceil(2.0 * corr / blen);
+  /* at least two groups per replica */
+  return g < 1.0 ? 1 : g > 0.5 * w->nblocks ? w->nblocks / 2 : (int)g;
+}
+
+void sonine_dsmc_reduce(const sonine_dsmc_set *w, const sonine_dsmc_replica *reps, int R,
+                        sonine_dsmc_result *res) {
   const sonine_dsmc_model *m = &w->m;
   const double d = m->d;
   memset(res, 0, sizeof *res);
   stat T = {0}, c = {0}, T0 = {0}, tau = {0}, c0 = {0}, mu1 = {0}, mu2 = {0}, cf = {0},
        cf0 = {0};
   long long meas_steps = 0;
-  for (int k = 0; k < w->R; k++) {
-    const sonine_dsmc_replica *r = &w->rep[k];
-    for (int b = 0; b < r->nblocks; b++) {
-      const sonine_dsmc_block *B = &r->blocks[b];
+  /* pass 0: the temperatures and cumulants (groups of twice their relaxation time);
+   * pass 1: the drift and the collision rates (twice the intruders' velocity relaxation) */
+  for (int pass = 0; pass < 2; pass++)
+  for (int k = 0; k < R; k++) {
+    const sonine_dsmc_replica *r = &reps[k];
+    const int g = sonine_dsmc_group_size(w, pass == 0 ? w->corr_time : w->corr_time_v);
+    for (int q = 0; q < r->nblocks / g; q++) {
+      /* a group of g consecutive blocks, at least twice the correlation time long */
+      sonine_dsmc_block G;
+      memset(&G, 0, sizeof G);
+      for (int b = q * g; b < (q + 1) * g; b++) {
+        const sonine_dsmc_block *A = &r->blocks[b];
+        G.grain.sv2 += A->grain.sv2;
+        G.grain.sv4 += A->grain.sv4;
+        G.grain.count += A->grain.count;
+        G.intr.sv2 += A->intr.sv2;
+        G.intr.sv4 += A->intr.sv4;
+        G.intr.count += A->intr.count;
+        for (int j = 0; j < 3; j++) {
+          G.svx[j] += A->svx[j];
+          G.nvx[j] += A->nvx[j];
+        }
+        G.time += A->time;
+        G.coll += A->coll;
+        G.coll0 += A->coll0;
+      }
+      const sonine_dsmc_block *B = &G;
+      if (pass == 1) {
+        if (B->grain.count > 0.0 && B->time > 0.0) {
+          const double nu = sonine_dsmc_nu(m->d, m->n, m->chi, B->grain.sv2 / (d * B->grain.count));
+          stat_add(&cf, 2.0 * (double)B->coll / ((double)m->N * B->time) / nu);
+          stat_add(&cf0, (double)B->coll0 / ((double)m->N0 * B->time) / nu);
+        }
+        if (m->ngroups == 3 && B->nvx[1] > 0.0 && B->nvx[2] > 0.0) {
+          stat_add(&mu1, B->svx[1] / B->nvx[1] / m->E);
+          stat_add(&mu2, B->svx[2] / B->nvx[2] / (2.0 * m->E));
+        }
+        continue;
+      }
       if (B->grain.count > 0.0) {
         const double Tb = B->grain.sv2 / (d * B->grain.count);
         stat_add(&T, Tb);
         stat_add(&c, B->grain.sv4 / B->grain.count / (d * (d + 2) * Tb * Tb) - 1.0);
-        const double nu = sonine_dsmc_nu(m->d, m->n, m->chi, Tb);
-        if (B->time > 0.0) {
-          stat_add(&cf, 2.0 * (double)B->coll / ((double)m->N * B->time) / nu);
-          stat_add(&cf0, (double)B->coll0 / ((double)m->N0 * B->time) / nu);
-        }
         if (B->intr.count > 0.0) {
           const double T0b = m->m0 * B->intr.sv2 / (d * B->intr.count);
           stat_add(&T0, T0b);
@@ -71,11 +112,8 @@ void sonine_dsmc_reduce(const sonine_dsmc *w, sonine_dsmc_result *res) {
                             1.0);
         }
       }
-      if (m->ngroups == 3 && B->nvx[1] > 0.0 && B->nvx[2] > 0.0) {
-        stat_add(&mu1, B->svx[1] / B->nvx[1] / m->E);
-        stat_add(&mu2, B->svx[2] / B->nvx[2] / (2.0 * m->E));
-      }
     }
+    if (pass == 0) continue;
     res->collisions += r->coll;
     res->collisions0 += r->coll0;
     res->candidates += r->cand;
@@ -91,7 +129,7 @@ void sonine_dsmc_reduce(const sonine_dsmc *w, sonine_dsmc_result *res) {
     for (int b = 0; b < r->nblocks; b++) meas_steps += (long long)floor(r->blocks[b].time / m->dt + 0.5);
   }
   res->steps = (w->nwarm + w->nmeas);
-  res->measured_time = (double)meas_steps / (double)w->R * w->o.dt;
+  res->measured_time = (double)meas_steps / (double)R * w->dt_mft;
   res->T_star = stat_est(&T);
   res->c = stat_est(&c);
   res->T0_over_T = stat_est(&tau);
@@ -103,8 +141,8 @@ void sonine_dsmc_reduce(const sonine_dsmc *w, sonine_dsmc_result *res) {
   res->n = m->n;
   res->chi = m->chi;
   res->chi0 = m->chi0;
-  res->gamma = w->rep[0].gamma;
-  res->gamma0 = w->rep[0].gamma0;
+  res->gamma = reps[0].gamma;
+  res->gamma0 = reps[0].gamma0;
   res->nu_b = m->nu_b;
   res->dt = m->dt;
   res->E = m->E;
@@ -113,17 +151,26 @@ void sonine_dsmc_reduce(const sonine_dsmc *w, sonine_dsmc_result *res) {
   /* D_s from the MSD slope over [W/4, W]: one estimate per intruder (independent tracers) */
   stat Ds = {0};
   const double span = 3.0 * (double)w->tick_steps * m->dt;
-  for (int k = 0; k < w->R; k++) {
-    const sonine_dsmc_replica *r = &w->rep[k];
+  for (int k = 0; k < R; k++) {
+    const sonine_dsmc_replica *r = &reps[k];
     if (r->nwin == 0) continue;
     for (size_t i = 0; i < r->n_msd; i++)
       stat_add(&Ds, r->qsum[i] / ((double)r->nwin * 2.0 * d * span));
   }
   res->D_s = stat_est(&Ds);
-  stat gk = {0};
-  for (int k = 0; k < w->R; k++)
-    for (size_t s = 0; s < w->rep[k].nseg; s++) stat_add(&gk, w->rep[k].dgk[s]);
-  const sonine_dsmc_estimate Dgk = stat_est(&gk);
+  /* Green–Kubo: one estimate per VACF segment, from the replicas' sums */
+  double gs = 0.0, gs2 = 0.0, gn = 0.0;
+  for (int k = 0; k < R; k++) {
+    gs += reps[k].dgk_sum;
+    gs2 += reps[k].dgk_sum2;
+    gn += (double)reps[k].nseg;
+  }
+  sonine_dsmc_estimate Dgk = NONE;
+  if (gn >= 2.0) {
+    Dgk.value = gs / gn;
+    Dgk.err = sqrt(fmax(gs2 / gn - Dgk.value * Dgk.value, 0.0) * gn / (gn - 1.0) / gn);
+    Dgk.n = (long)gn;
+  }
 
   /* D* = m0 ν D_s/T ∝ D_s T^{-1/2}; λ* = m0 ν μ_E ∝ μ_E T^{1/2} (ν ∝ √T at fixed n) */
   const double k_nu = res->T_star.n ? res->nu / sqrt(res->T_star.value) : NAN;
@@ -144,24 +191,20 @@ void sonine_dsmc_reduce(const sonine_dsmc *w, sonine_dsmc_result *res) {
   }
 }
 
-size_t sonine_dsmc_series_length(const sonine_dsmc *w) { return w ? w->rep[0].K : 0; }
-
-int sonine_dsmc_series(const sonine_dsmc *w, double *t, double *vacf, double *vacf_err,
-                       double *msd, size_t len) {
-  if (!w) return SONINE_ERROR(SONINE_EINVAL, "workspace pointer w is NULL");
-  const size_t K = w->rep[0].K;
-  if (len > K) return SONINE_ERROR(SONINE_EDOM, "len = %zu is outside its valid range [0, %zu]",
-                                   len, K);
+int sonine_dsmc_reduce_series(const sonine_dsmc_set *w, const sonine_dsmc_replica *reps, int R,
+                              double *t, double *vacf, double *vacf_err, double *msd,
+                              size_t len) {
+  const size_t K = w->K;
   double nseg = 0.0;
-  for (int k = 0; k < w->R; k++) nseg += (double)w->rep[k].nseg;
+  for (int k = 0; k < R; k++) nseg += (double)reps[k].nseg;
   const double h = w->m.dt, d = w->m.d;
   double *C = calloc(K ? K : 1, sizeof *C);
   if (!C) return SONINE_ERROR(SONINE_ENOMEM, "out of memory in sonine_dsmc_series");
   for (size_t j = 0; j < len; j++) {
     double s = 0.0, s2 = 0.0;
-    for (int k = 0; k < w->R; k++) {
-      s += w->rep[k].vacf_sum[j];
-      s2 += w->rep[k].vacf_sum2[j];
+    for (int k = 0; k < R; k++) {
+      s += reps[k].vacf_sum[j];
+      s2 += reps[k].vacf_sum2[j];
     }
     const double mean = nseg > 0 ? s / nseg : NAN;
     C[j] = mean;
@@ -182,14 +225,14 @@ int sonine_dsmc_series(const sonine_dsmc *w, double *t, double *vacf, double *va
   return SONINE_SUCCESS;
 }
 
-int sonine_dsmc_msd_direct(const sonine_dsmc *w, double t[4], double msd[4], double msd_err[4]) {
-  if (!w) return SONINE_ERROR(SONINE_EINVAL, "workspace pointer w is NULL");
+void sonine_dsmc_reduce_msd(const sonine_dsmc_set *w, const sonine_dsmc_replica *reps, int R,
+                            double t[4], double msd[4], double msd_err[4]) {
   for (int j = 0; j < 4; j++) {
     double s = 0.0, s2 = 0.0, n = 0.0;
-    for (int k = 0; k < w->R; k++) {
-      s += w->rep[k].msd_sum[j];
-      s2 += w->rep[k].msd_sum2[j];
-      n += w->rep[k].msd_cnt[j];
+    for (int k = 0; k < R; k++) {
+      s += reps[k].msd_sum[j];
+      s2 += reps[k].msd_sum2[j];
+      n += reps[k].msd_cnt[j];
     }
     const double mean = n > 0 ? s / n : NAN;
     if (t) t[j] = (double)(j + 1) * (double)w->tick_steps * w->m.dt;
@@ -198,25 +241,17 @@ int sonine_dsmc_msd_direct(const sonine_dsmc *w, double t[4], double msd[4], dou
      * independent and is a lower bound; D itself uses per-intruder estimates */
     if (msd_err) msd_err[j] = n > 1 ? sqrt(fmax(s2 / n - mean * mean, 0.0) / (n - 1.0)) : NAN;
   }
-  return SONINE_SUCCESS;
 }
 
-int sonine_dsmc_histogram(const sonine_dsmc *w, int species, double *xi, double *pdf,
-                          double *pdf_err, size_t nbins) {
-  if (!w) return SONINE_ERROR(SONINE_EINVAL, "workspace pointer w is NULL");
-  if (species != 0 && species != 1)
-    return SONINE_ERROR(SONINE_EDOM, "species = %d is outside its valid range {0, 1}", species);
-  if (!w->o.histograms)
-    return SONINE_ERROR(SONINE_EINVAL, "histograms were not requested (options.histograms = 0)");
-  const size_t bins = w->o.hist_bins;
-  if (nbins != bins)
-    return SONINE_ERROR(SONINE_EDOM, "nbins = %zu must equal hist_bins = %zu", nbins, bins);
-  const double dx = w->o.hist_max / (double)bins;
+void sonine_dsmc_reduce_histogram(const sonine_dsmc_set *w, const sonine_dsmc_replica *reps,
+                                  int R, int species, double *xi, double *pdf, double *pdf_err) {
+  const size_t bins = w->hist_bins;
+  const double dx = w->hist_max / (double)bins;
   for (size_t j = 0; j < bins; j++) {
     stat s = {0};
     double tot_all = 0.0, cnt_all = 0.0;
-    for (int k = 0; k < w->R; k++) {
-      const sonine_dsmc_replica *r = &w->rep[k];
+    for (int k = 0; k < R; k++) {
+      const sonine_dsmc_replica *r = &reps[k];
       const double *h = species == 0 ? r->hist_g : r->hist_0;
       for (int b = 0; b < r->nblocks; b++) {
         /* normalise by the samples taken (all particles, including those beyond hist_max) */
@@ -234,5 +269,4 @@ int sonine_dsmc_histogram(const sonine_dsmc *w, int species, double *xi, double 
     if (pdf) pdf[j] = cnt_all > 0.0 ? tot_all / (cnt_all * dx) : NAN;
     if (pdf_err) pdf_err[j] = s.n > 1 ? stat_est(&s).err : NAN;
   }
-  return SONINE_SUCCESS;
 }

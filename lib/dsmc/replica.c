@@ -1,5 +1,7 @@
 /* A replica's life: allocation, initial state, the step loop and its measurements. */
-#include "dsmc_internal.h"
+#include "replica.h"
+
+#include "sonine_dsmc.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -7,17 +9,33 @@
 
 #include "sonine_errno.h"
 
-int sonine_dsmc_replica_alloc(sonine_dsmc *w, sonine_dsmc_replica *r) {
-  const sonine_dsmc_model *m = &w->m;
-  const sonine_dsmc_options *o = &w->o;
+static size_t vacf_count(const sonine_dsmc_set *s) {
+  const size_t n_msd = s->m.ngroups == 1 ? s->m.N0 : s->m.group_size;
+  return s->vacf_intruders < n_msd ? s->vacf_intruders : n_msd;
+}
+
+double sonine_dsmc_replica_bytes(const sonine_dsmc_set *s) {
+  const sonine_dsmc_model *m = &s->m;
+  const double d = m->d, n_msd = (double)(m->ngroups == 1 ? m->N0 : m->group_size);
+  const double L = 2.0 * (double)s->K, nv = (double)vacf_count(s);
+  double b = 8.0 * d * ((double)m->N + (double)m->N0 + 6.0 * n_msd) + 8.0 * n_msd;
+  b += 8.0 * L * nv * d + 8.0 * (5.0 * L + 4.0 * (double)s->K + 8.0);
+  b += (double)s->nblocks * sizeof(sonine_dsmc_block);
+  if (s->histograms) b += 16.0 * (double)s->nblocks * (double)s->hist_bins;
+  b += sizeof(sonine_dsmc_ubuf) + 4.0 * (3 * 1024 + SONINE_DSMC_NBLOCK) + 4.0 * 4096;
+  return b;
+}
+
+int sonine_dsmc_replica_alloc(const sonine_dsmc_set *s, sonine_dsmc_replica *r) {
+  const sonine_dsmc_model *m = &s->m;
   const size_t d = (size_t)m->d;
   memset(r, 0, sizeof *r);
+  r->set = s;
   r->m = m;
-  r->nblocks = o->blocks;
+  r->nblocks = s->nblocks;
   r->n_msd = m->ngroups == 1 ? m->N0 : m->group_size;
-  r->n_vacf = o->vacf_intruders < r->n_msd ? o->vacf_intruders : r->n_msd;
-  r->K = (size_t)floor(o->vacf_time / o->dt + 0.5);
-  if (r->K < 1) r->K = 1;
+  r->n_vacf = vacf_count(s);
+  r->K = s->K;
   r->L = 2 * r->K;
   r->zcap = 4096;
   r->v = malloc(m->N * d * sizeof *r->v);
@@ -36,17 +54,15 @@ int sonine_dsmc_replica_alloc(sonine_dsmc *w, sonine_dsmc_replica *r) {
   r->power = calloc(r->L + 1, sizeof *r->power);
   r->vacf_sum = calloc(r->K, sizeof *r->vacf_sum);
   r->vacf_sum2 = calloc(r->K, sizeof *r->vacf_sum2);
-  r->segcap = (size_t)(w->nmeas / (long long)r->L) + 1;
-  r->dgk = calloc(r->segcap, sizeof *r->dgk);
-  if (o->histograms) {
-    r->hbins = o->hist_bins;
+  if (s->histograms) {
+    r->hbins = s->hist_bins;
     r->hist_g = calloc((size_t)r->nblocks * r->hbins, sizeof *r->hist_g);
     r->hist_0 = calloc((size_t)r->nblocks * r->hbins, sizeof *r->hist_0);
     if (!r->hist_g || !r->hist_0) return SONINE_ENOMEM;
   }
-  if (!r->ub || !r->cw || !r->v || !r->v0 || !r->r0 || !r->z || !r->blocks || !r->snap || !r->qsum || !r->vbuf ||
-      !r->fft_in || !r->fft_out || !r->cbuf || !r->power || !r->vacf_sum || !r->vacf_sum2 ||
-      !r->dgk)
+  if (!r->ub || !r->cw || !r->v || !r->v0 || !r->r0 || !r->z || !r->blocks || !r->snap ||
+      !r->qsum || !r->vbuf || !r->fft_in || !r->fft_out || !r->cbuf || !r->power ||
+      !r->vacf_sum || !r->vacf_sum2)
     return SONINE_ENOMEM;
   return SONINE_SUCCESS;
 }
@@ -68,15 +84,14 @@ void sonine_dsmc_replica_free(sonine_dsmc_replica *r) {
   free(r->power);
   free(r->vacf_sum);
   free(r->vacf_sum2);
-  free(r->dgk);
   free(r->hist_g);
   free(r->hist_0);
 }
 
-void sonine_dsmc_replica_reset(sonine_dsmc *w, sonine_dsmc_replica *r, int stream) {
-  const sonine_dsmc_model *m = &w->m;
+void sonine_dsmc_replica_reset(sonine_dsmc_replica *r, uint64_t seed, uint64_t stream) {
+  const sonine_dsmc_model *m = r->m;
   const size_t d = (size_t)m->d;
-  sonine_dsmc_rng_seed(&r->rng, w->o.seed, (uint64_t)stream);
+  sonine_dsmc_rng_seed(&r->rng, seed, stream);
   sonine_dsmc_nrng_seed(&r->nrng, &r->rng);
   sonine_dsmc_nrng_seed(&r->ub->lanes, &r->rng);
   r->ub->pos = SONINE_DSMC_UBUF;
@@ -98,6 +113,7 @@ void sonine_dsmc_replica_reset(sonine_dsmc *w, sonine_dsmc_replica *r, int strea
   r->gamma0 = m->gamma0_override ? m->gamma0_star * sonine_dsmc_nu(m->d, m->n, m->chi, m->Tb)
                                  : m->gamma0;
   r->coll = r->coll0 = r->cand = r->cand0 = r->raises = r->raises0 = 0;
+  r->overflow = 0;
   r->measuring = 0;
   r->raises_at_start = r->raises0_at_start = 0;
   memset(r->blocks, 0, (size_t)r->nblocks * sizeof *r->blocks);
@@ -112,6 +128,7 @@ void sonine_dsmc_replica_reset(sonine_dsmc *w, sonine_dsmc_replica *r, int strea
   memset(r->vacf_sum, 0, r->K * sizeof *r->vacf_sum);
   memset(r->vacf_sum2, 0, r->K * sizeof *r->vacf_sum2);
   r->nseg = 0;
+  r->dgk_sum = r->dgk_sum2 = 0.0;
   if (r->hist_g) {
     memset(r->hist_g, 0, (size_t)r->nblocks * r->hbins * sizeof *r->hist_g);
     memset(r->hist_0, 0, (size_t)r->nblocks * r->hbins * sizeof *r->hist_0);
@@ -150,7 +167,8 @@ static void histogram(double *h, size_t bins, double xmax, const double *v, size
 
 /* Wiener–Khinchin on the finished segment: zero padding to 2L makes the circular correlation
  * of the transform the linear one, Σ_t v_t v_{t+k} for t + k < L. */
-static void vacf_segment(sonine_dsmc *w, sonine_dsmc_replica *r) {
+static void vacf_segment(sonine_dsmc_replica *r) {
+  const sonine_dsmc_set *w = r->set;
   const size_t d = (size_t)r->m->d, L = r->L, K = r->K, nv = r->n_vacf;
   memset(r->power, 0, (L + 1) * sizeof *r->power);
   for (size_t i = 0; i < nv; i++)
@@ -175,7 +193,9 @@ static void vacf_segment(sonine_dsmc *w, sonine_dsmc_replica *r) {
     r->vacf_sum2[k] += C * C;
     D += (k == 0 ? 0.5 : 1.0) * C;
   }
-  if (r->nseg < r->segcap) r->dgk[r->nseg++] = D * h;
+  r->dgk_sum += D * h;
+  r->dgk_sum2 += (D * h) * (D * h);
+  r->nseg++;
 }
 
 static void msd_tick(sonine_dsmc_replica *r) {
@@ -213,22 +233,22 @@ static void msd_tick(sonine_dsmc_replica *r) {
   r->nticks++;
 }
 
-static void progress(sonine_dsmc *w, sonine_dsmc_shared *sh, long long steps) {
+static void progress(sonine_dsmc_shared *sh, long long steps) {
   long long done;
 #ifdef _OPENMP
 #pragma omp atomic capture
 #endif
   done = sh->done += steps;
-  if (!w->o.progress) return;
+  if (!sh->progress) return;
   const double now = sonine_dsmc_wtime();
   double frac = (double)done / (double)sh->total;
 #ifdef _OPENMP
 #pragma omp critical(sonine_dsmc_progress)
 #endif
   {
-    if (now - sh->t_last >= w->o.progress_every) {
+    if (now - sh->t_last >= sh->progress_every) {
       sh->t_last = now;
-      if (w->o.progress(frac > 1.0 ? 1.0 : frac, w->o.progress_ctx)) {
+      if (sh->progress(frac > 1.0 ? 1.0 : frac, sh->progress_ctx)) {
 #ifdef _OPENMP
 #pragma omp atomic write
 #endif
@@ -238,12 +258,13 @@ static void progress(sonine_dsmc *w, sonine_dsmc_shared *sh, long long steps) {
   }
 }
 
-int sonine_dsmc_replica_run(sonine_dsmc *w, sonine_dsmc_replica *r, sonine_dsmc_shared *sh) {
-  const sonine_dsmc_model *m = &w->m;
+int sonine_dsmc_replica_run(sonine_dsmc_replica *r, sonine_dsmc_shared *sh) {
+  const sonine_dsmc_set *w = r->set;
+  const sonine_dsmc_model *m = r->m;
   const size_t d = (size_t)m->d;
   const double h = m->dt;
   const long long nw = w->nwarm, nm = w->nmeas, total = nw + nm;
-  const int every = w->o.sample_every;
+  const int every = w->sample_every;
   const int strang = m->splitting == SONINE_DSMC_SPLIT_STRANG;
   /* the OU semigroup lets the grains' closing half step merge with the next opening one
    * whenever nothing is sampled in between */
@@ -257,7 +278,7 @@ int sonine_dsmc_replica_run(sonine_dsmc *w, sonine_dsmc_replica *r, sonine_dsmc_
 #endif
     stop = sh->stop;
     if (stop) {
-      progress(w, sh, pending);
+      progress(sh, pending);
       return SONINE_EINTR;
     }
     if (s == nw) {
@@ -325,24 +346,25 @@ int sonine_dsmc_replica_run(sonine_dsmc *w, sonine_dsmc_replica *r, sonine_dsmc_
         B->grain.count += (double)m->N;
         if (r->hist_g) {
           const double T0 = m->m0 * s2 / ((double)r->n_msd * (double)d);
-          histogram(r->hist_g + (size_t)b * r->hbins, r->hbins, w->o.hist_max, r->v, m->N, m->d,
+          histogram(r->hist_g + (size_t)b * r->hbins, r->hbins, w->hist_max, r->v, m->N, m->d,
                     sqrt(2.0 * r->T_hat));
-          histogram(r->hist_0 + (size_t)b * r->hbins, r->hbins, w->o.hist_max, r->v0, r->n_msd,
+          histogram(r->hist_0 + (size_t)b * r->hbins, r->hbins, w->hist_max, r->v0, r->n_msd,
                     m->d, sqrt(2.0 * T0 / m->m0));
         }
       }
       /* VACF subset */
       memcpy(r->vbuf + r->vpos * r->n_vacf * d, r->v0, r->n_vacf * d * sizeof *r->vbuf);
       if (++r->vpos == r->L) {
-        vacf_segment(w, r);
+        vacf_segment(r);
         r->vpos = 0;
       }
       if ((sm + 1) % w->tick_steps == 0) msd_tick(r);
     }
     if (++pending == 64 || s + 1 == total) {
-      progress(w, sh, pending);
+      progress(sh, pending);
       pending = 0;
     }
+    if (r->overflow) return SONINE_ESANITY;
   }
   return SONINE_SUCCESS;
 }

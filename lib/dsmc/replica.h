@@ -1,5 +1,7 @@
 /* One independent DSMC system (a replica): the particles, its random streams, its kernels
- * (bath, collisions) and its measurement accumulators. */
+ * (bath, collisions) and its measurement accumulators.  A replica sees only its set (the
+ * model and the step counts it shares with the other replicas of the same time step) and
+ * the shared progress state: replica.c and reduce.c do not know the workspace. */
 #ifndef SONINE_DSMC_REPLICA_H
 #define SONINE_DSMC_REPLICA_H
 
@@ -32,6 +34,37 @@ typedef struct {
   double nu_b;
 } sonine_dsmc_model;
 
+/* What the replicas of one time step share: the model (with its dt), the step counts and
+ * the sizes of the accumulators, and the FFTW plans of the VACF transform.  A run has one
+ * set for the main replicas and one for the companion replicas at k·dt (bias estimate). */
+typedef struct {
+  sonine_dsmc_model m;
+  double dt_mft;            /* the step in mean free times 1/nu_b */
+  long long nwarm, nmeas;   /* steps */
+  long long tick_steps;     /* steps between MSD snapshots (W/4) */
+  int nblocks, sample_every;
+  size_t vacf_intruders;
+  size_t K;                 /* VACF lags kept (segments of L = 2K steps) */
+  int histograms;
+  size_t hist_bins;
+  double hist_max;
+  double corr_time;         /* correlation times in mean free times of the temperatures */
+  double corr_time_v;       /* and of the intruders' velocities (error-bar groups are twice
+                               as long at least) */
+  fftw_plan fwd, bwd;
+} sonine_dsmc_set;
+
+/* Progress and cancellation shared by all replicas of a run. */
+typedef struct {
+  long long total;          /* steps over all replicas */
+  long long done;           /* updated atomically */
+  int stop;                 /* set when the callback asks to stop */
+  double t_last;            /* wall time of the last callback */
+  int (*progress)(double fraction, void *ctx);
+  void *progress_ctx;
+  double progress_every;
+} sonine_dsmc_shared;
+
 typedef struct {
   double sv2, sv4;   /* Σ v², Σ v⁴ over particles and samples */
   double count;      /* particle-samples */
@@ -46,7 +79,8 @@ typedef struct {
 } sonine_dsmc_block;
 
 typedef struct {
-  const sonine_dsmc_model *m;
+  const sonine_dsmc_set *set;
+  const sonine_dsmc_model *m; /* &set->m */
   sonine_dsmc_rng rng;        /* initial state, seeding */
   sonine_dsmc_ubuf *ub;       /* collisions */
   uint32_t *cw;               /* candidate words, 3 per candidate of a chunk */
@@ -61,6 +95,7 @@ typedef struct {
   double gamma, gamma0;       /* drag in use */
   double T_hat;               /* grains' temperature at the latest sample */
   long long coll, coll0, cand, cand0, raises, raises0;
+  int overflow;               /* a candidate count left the 64-bit range (g_max ran away) */
   /* measurement */
   int measuring;
   long long raises_at_start, raises0_at_start;
@@ -83,13 +118,25 @@ typedef struct {
   double *power;              /* L + 1: Σ |X|² over series of the segment */
   double *cbuf;               /* 2L: inverse transform */
   double *vacf_sum, *vacf_sum2;  /* K: Σ over segments of the segment VACF and its square */
-  double *dgk;                /* D_GK of each segment */
-  size_t nseg, segcap;
+  double dgk_sum, dgk_sum2;   /* Σ over segments of D_GK of the segment and its square */
+  size_t nseg;
   /* histograms */
   size_t hbins;
   double hmax_g, hmax_0;      /* upper edges in absolute speed */
   double *hist_g, *hist_0;    /* per block: nblocks · hbins counts */
 } sonine_dsmc_replica;
+
+/* Allocate / release the arrays of a replica of set s (0 or SONINE_ENOMEM). */
+int sonine_dsmc_replica_alloc(const sonine_dsmc_set *s, sonine_dsmc_replica *r);
+void sonine_dsmc_replica_free(sonine_dsmc_replica *r);
+/* Fresh initial conditions (Maxwellians at T_b) from stream `stream` of `seed`. */
+void sonine_dsmc_replica_reset(sonine_dsmc_replica *r, uint64_t seed, uint64_t stream);
+/* Warm-up and measurement; SONINE_EINTR if stopped, SONINE_ESANITY on a count overflow. */
+int sonine_dsmc_replica_run(sonine_dsmc_replica *r, sonine_dsmc_shared *sh);
+/* Monotonic wall clock in seconds. */
+double sonine_dsmc_wtime(void);
+/* Bytes that a replica of set s allocates (an estimate good to a few per cent). */
+double sonine_dsmc_replica_bytes(const sonine_dsmc_set *s);
 
 /* Bath (OU or the paper's rule) over h on the grains. */
 void sonine_dsmc_bath_grains(sonine_dsmc_replica *r, double h);
