@@ -1,7 +1,10 @@
 /* sonine-dsmc: DSMC of the grains (Enskog equation with a Fokker–Planck bath) and of tracer
  * intruders (Enskog–Lorentz equation) for one parameter point: T*, c, T0/T, c0, D*, λ*, ε, ε0
  * with their statistical errors, beside nothing else (compare with sonine-converge). */
+#include <errno.h>
 #include <getopt.h>
+#include <inttypes.h>
+#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -20,7 +23,7 @@ enum { EXIT_NUMERIC = 1, EXIT_USAGE = 2 };
 enum {
   OPT_GRAINS = 256, OPT_INTRUDERS, OPT_TIME, OPT_WARMUP, OPT_DT, OPT_SEED, OPT_THREADS,
   OPT_REPLICAS, OPT_FIELD, OPT_BATH, OPT_SPLITTING, OPT_FORMAT, OPT_HIST, OPT_SERIES,
-  OPT_MSD_WINDOW, OPT_VACF_TIME, OPT_VACF_INTRUDERS,
+  OPT_MSD_WINDOW, OPT_VACF_TIME, OPT_VACF_INTRUDERS, OPT_NO_BIAS,
   OPT_PHYS0 = 1000
 };
 
@@ -42,49 +45,71 @@ static int progress_cb(double frac, void *ctx) {
 static void usage(FILE *out) {
   fputs("Usage: " PROG " [OPTION]...\n"
         "Direct simulation Monte Carlo of a granular suspension with tracer intruders in the\n"
-        "homogeneous steady state (paper §2 and §4): grains and intruders collide by Bird's\n"
-        "no-time-counter scheme with the Enskog factors, the bath is the exact Ornstein–\n"
-        "Uhlenbeck update (or the paper's rule) in a symmetric splitting.  Measures T*, c,\n"
-        "T0/T, c0, D* (mean square displacement and Green–Kubo), λ* (drift under the fields\n"
-        "E and 2E), ε = D/(T_b λ), ε0 = D/(T0 λ), each with a standard error.  Without\n"
-        "options: the paper's default case (d = 3, φ = 0.1, T_b* = 1, σ0 = σ, m0/m = 0.5,\n"
-        "α = α0 = 0.5).\n\n",
+        "homogeneous steady state (paper §2 and §4), for one parameter point (no sweeps):\n"
+        "grains and intruders collide by Bird's no-time-counter scheme with the Enskog\n"
+        "factors, the bath is the exact Ornstein–Uhlenbeck update (or the paper's rule) in a\n"
+        "symmetric splitting.  Measures T*, c, T0/T, c0, D* (mean square displacement and\n"
+        "Green–Kubo), λ* (drift under the fields E and 2E), ε = D/(T_b λ), ε0 = D/(T0 λ), each\n"
+        "with a standard error and an estimate of its time-step bias (companion replicas at\n"
+        "k·dt, k = 4 or 2: bias = (X(k dt) − X(dt))/(k² − 1)).  Without options: the paper's\n"
+        "default case (d = 3, φ = 0.1, T_b* = 1, σ0 = σ, m0/m = 0.5, α = α0 = 0.5).\n\n",
         out);
   tool_phys_help(out);
-  fputs("  (one value per option here: no sweeps; the overrides tau0, c0, c are ignored)\n"
+  fputs("  (one value per option here: no sweeps; the theory's overrides tau0, c0, c are\n"
+        "  refused, the DSMC measures these quantities)\n"
         "\nSimulation:\n"
-        "  --grains N         grains per replica, N >= 2 (default 100000)\n"
+        "  --grains N         grains per replica, 2 <= N <= 2^31 - 1 (default 100000)\n"
         "  --intruders N0     intruders per replica, split into three groups (fields 0, E, 2E)\n"
-        "                     when E > 0 (default 30000)\n"
+        "                     when E > 0, so N0 >= 3 then, N0 >= 1 without a field (default\n"
+        "                     30000)\n"
         "  --time T           measured time in mean free times 1/ν_b, ν_b = ν(T_b) of (2.17)\n"
         "                     (default 200)\n"
-        "  --warmup T         discarded time before measuring (default 10)\n"
-        "  --dt H             time step in mean free times, 0 < H <= 1 (default 0.05)\n"
-        "  --seed S           random seed, a non-negative integer (default 1)\n"
+        "  --warmup T         discarded time before measuring (default: automatic, at least 10\n"
+        "                     and the temperatures' relaxation time to 1e-5)\n"
+        "  --dt H             time step in mean free times, 0 < H <= 1 and H times the fastest\n"
+        "                     rate (γ, γ0, collisions) <= 0.5 (default: automatic, from the\n"
+        "                     run's length so that the bias stays below a third of the error)\n"
+        "  --seed S           random seed, 0 <= S <= 2^64 - 1 (default 1)\n"
         "  --replicas R       independent systems, 1..4096 (default 2)\n"
-        "  --threads K        OpenMP threads, 0 = one per replica (default 0); results do not\n"
-        "                     depend on K\n"
-        "  --field E          E* = E/(ν_b √(m0 T_b)) >= 0; 0: no mobility (default 0.05)\n"
+        "  --threads K        OpenMP threads, 0..4096, 0 = one per replica (default 0);\n"
+        "                     results do not depend on K\n"
+        "  --field E          E* = E/(ν_b √(m0 T_b)): 0 (no mobility) or 1e-6..0.5\n"
+        "                     (default 0.05)\n"
         "  --bath B           exact (default) or paper (first order, heats by ~γΔt)\n"
         "  --splitting S      strang (default) or sequential\n"
         "  --msd-window W     MSD window in mean free times: D from the slope between W/4\n"
-        "                     and W (default 32, or --time if shorter)\n"
-        "  --vacf-time T      Green-Kubo cut-off in mean free times (default 10, shrunk to\n"
-        "                     fit two VACF segments into short runs)\n"
+        "                     and W (default: 32, or --time if shorter)\n"
+        "  --vacf-time T      Green-Kubo cut-off in mean free times (default: 10, or --time/2\n"
+        "                     (one replica: --time/4) if shorter)\n"
         "  --vacf-intruders K intruders whose VACF is computed (default 1024)\n"
+        "  --no-bias          no companion replicas: no bias estimate (saves 1/k of the cost)\n"
         "\nOutput:\n"
-        "  --format F         text (default), csv (header + one row) or json (one object):\n"
-        "                     T_star, c, T0_over_T, c0, D_star, D_star_gk, lambda_star,\n"
-        "                     lambda_star_2E, linearity, eps, eps0, coll_freq, coll_freq0, each\n"
-        "                     {value, stderr}; perf{collisions, collisions0, candidates,\n"
-        "                     candidates0, raises, raises0, raises_measured, wall_s, steps};\n"
-        "                     run{...}; interrupted (0/1)\n"
+        "  --format F         text (default), csv (header + one row, keys as in JSON joined by\n"
+        "                     '.') or json, a list of one object:\n"
+        "                     [{\"d\": .., \"phi\": .., ... (the physical parameters),\n"
+        "                       \"T_star\": {\"value\", \"stderr\", \"bias\", \"bias_err\",\n"
+        "                                  \"extrapolated\"}, and the same for c, T0_over_T,\n"
+        "                       c0, D_star, D_star_gk, lambda_star, lambda_star_2E,\n"
+        "                       linearity, eps, eps0, coll_freq, coll_freq0,\n"
+        "                       \"perf\": {collisions, collisions0, candidates, candidates0,\n"
+        "                                raises, raises0, raises_measured, wall_s, steps},\n"
+        "                       \"run\": {grains, intruders, replicas, time, dt, dt_auto,\n"
+        "                               warmup, warmup_auto, bias_ratio, bias_dominates,\n"
+        "                               field, bath, seed, gamma, gamma0, nu, n},\n"
+        "                       \"interrupted\": 0 or 1}]\n"
+        "                     (null: not measured; bias null: not estimated)\n"
         "  --histograms FILE  speed histograms of both species vs their Sonine forms (text)\n"
         "  --series FILE      VACF and MSD time series (text)\n"
         "  --help             this help\n"
-        "\nA progress line is shown on stderr when it is a terminal.  Ctrl-C stops the run and\n"
-        "prints what was measured so far (exit status 1).\n"
-        "Exit status: 0 success; 1 numerical failure or interrupted; 2 bad option or value.\n",
+        "  --version          version of the tool and of the library\n"
+        "\nText output: value +- standard error, then the estimated time-step bias of the\n"
+        "value +- its error (value - bias is the extrapolated value).  A warning on stderr\n"
+        "(and a line in the output) says when a bias exceeds a third of its standard error,\n"
+        "or when the run will be long.  A progress line is shown on stderr only when it is a\n"
+        "terminal.  Ctrl-C stops the run and prints what was measured so far (exit status 1).\n"
+        "Exit status: 0 success; 1 numerical failure (no steady state, field outside the\n"
+        "linear regime, non-finite statistics, write error) or interrupted; 2 bad option or\n"
+        "value.\n",
         out);
 }
 
@@ -116,7 +141,7 @@ static const sonine_dsmc_estimate *est_of(const sonine_dsmc_result *r, size_t i)
 }
 
 static int write_csv_json(tool_format fmt, const sonine_params *p, const sonine_dsmc_options *o,
-                          const sonine_dsmc_result *r) {
+                          const sonine_dsmc_plan *pl, const sonine_dsmc_result *r) {
   tool_table *t = tool_table_alloc(fmt);
   if (!t) return -1;
   int bad = tool_table_row(t);
@@ -128,6 +153,12 @@ static int write_csv_json(tool_format fmt, const sonine_params *p, const sonine_
     bad |= tool_table_set_num(t, k, e->value);
     snprintf(k, sizeof k, "%s.stderr", EST[i].key);
     bad |= tool_table_set_num(t, k, e->err);
+    snprintf(k, sizeof k, "%s.bias", EST[i].key);
+    bad |= tool_table_set_num(t, k, e->bias);
+    snprintf(k, sizeof k, "%s.bias_err", EST[i].key);
+    bad |= tool_table_set_num(t, k, e->bias_err);
+    snprintf(k, sizeof k, "%s.extrapolated", EST[i].key);
+    bad |= tool_table_set_num(t, k, e->value - e->bias);
   }
   bad |= tool_table_set_num(t, "perf.collisions", (double)r->collisions);
   bad |= tool_table_set_num(t, "perf.collisions0", (double)r->collisions0);
@@ -142,10 +173,19 @@ static int write_csv_json(tool_format fmt, const sonine_params *p, const sonine_
   bad |= tool_table_set_int(t, "run.intruders", (long)o->intruders);
   bad |= tool_table_set_int(t, "run.replicas", o->replicas);
   bad |= tool_table_set_num(t, "run.time", r->measured_time);
-  bad |= tool_table_set_num(t, "run.dt", o->dt);
+  bad |= tool_table_set_num(t, "run.dt", r->dt_mft);
+  bad |= tool_table_set_int(t, "run.dt_auto", pl->dt_auto);
+  bad |= tool_table_set_num(t, "run.warmup", r->warmup_mft);
+  bad |= tool_table_set_int(t, "run.warmup_auto", pl->warmup_auto);
+  bad |= tool_table_set_int(t, "run.bias_ratio", r->bias_ratio);
+  bad |= tool_table_set_int(t, "run.bias_dominates", r->bias_dominates);
   bad |= tool_table_set_num(t, "run.field", o->field);
   bad |= tool_table_set_str(t, "run.bath", o->bath == SONINE_DSMC_BATH_EXACT ? "exact" : "paper");
-  bad |= tool_table_set_num(t, "run.seed", (double)o->seed);
+  {
+    char seed[32];
+    snprintf(seed, sizeof seed, "%" PRIu64, o->seed);
+    bad |= tool_table_set_str(t, "run.seed", seed);
+  }
   bad |= tool_table_set_num(t, "run.gamma", r->gamma);
   bad |= tool_table_set_num(t, "run.gamma0", r->gamma0);
   bad |= tool_table_set_num(t, "run.nu", r->nu);
@@ -156,21 +196,48 @@ static int write_csv_json(tool_format fmt, const sonine_params *p, const sonine_
   return bad ? -1 : 0;
 }
 
+/* Columns of display width w for UTF-8 text (bytes 10xxxxxx continue a character). */
+static void print_padded(const char *str, int width) {
+  int n = 0;
+  for (const unsigned char *q = (const unsigned char *)str; *q; q++) n += (*q & 0xC0) != 0x80;
+  fputs(str, stdout);
+  for (; n < width; n++) putchar(' ');
+}
+
 static void write_text(const sonine_params *p, const sonine_dsmc_options *o,
-                       const sonine_dsmc_result *r) {
+                       const sonine_dsmc_plan *pl, const sonine_dsmc_result *r) {
   printf("# DSMC: d = %d, phi = %g, Tb* = %g, alpha = %g, alpha0 = %g, m0/m = %g, sigma0/sigma = %g\n",
          p->d, p->phi, p->Tb_star, p->alpha, p->alpha0, p->mass_ratio, p->size_ratio);
   printf("# N = %zu grains, N0 = %zu intruders, %d replicas, %.0f mean free times measured, "
-         "dt = %g, field E* = %g, bath %s, seed %llu%s\n",
-         o->grains, o->intruders, o->replicas, r->measured_time, o->dt, o->field,
-         o->bath == SONINE_DSMC_BATH_EXACT ? "exact" : "paper", (unsigned long long)o->seed,
+         "field E* = %g, bath %s, seed %" PRIu64 "%s\n",
+         o->grains, o->intruders, o->replicas, r->measured_time, o->field,
+         o->bath == SONINE_DSMC_BATH_EXACT ? "exact" : "paper", o->seed,
          r->interrupted ? " (INTERRUPTED: partial)" : "");
+  printf("# dt = %g mean free times (%s; fastest rate: %s, %.3g per mean free time), warm-up "
+         "%.3g (%s)\n", r->dt_mft,
+         pl->dt_auto ? "automatic: bias below a third of the error" : "as given", pl->rate_name,
+         pl->rate_max, r->warmup_mft,
+         pl->warmup_auto ? "automatic: relaxation of the temperatures" : "as given");
+  if (r->bias_ratio)
+    printf("# bias: companion replicas at %d dt, bias = (X(%d dt) - X(dt))/%d\n", r->bias_ratio,
+           r->bias_ratio, r->bias_ratio * r->bias_ratio - 1);
+  else
+    printf("# bias: not estimated%s\n", o->bias ? " (the run is too short for a companion at "
+           "2 dt, or 2 dt breaks the splitting)" : " (--no-bias)");
+  print_padded("# quantity", 24);
+  printf("%14s    %-10s %12s    %s\n", "value", "stderr", "bias", "bias_err");
   for (size_t i = 0; i < NEST; i++) {
     const sonine_dsmc_estimate *e = est_of(r, i);
-    if (e->n)
-      printf("%-22s %12.6g +- %.2g\n", EST[i].label, e->value, e->err);
+    print_padded(EST[i].label, 24);
+    if (!e->n) {
+      printf("%14s\n", "-");
+      continue;
+    }
+    printf("%14.6g +- %-10.2g", e->value, e->err);
+    if (isfinite(e->bias))
+      printf(" %12.2g +- %.2g\n", e->bias, e->bias_err);
     else
-      printf("%-22s %12s\n", EST[i].label, "-");
+      printf(" %12s\n", "-");
   }
   printf("# gamma = %g, gamma0 = %g, n = %g, nu(T) = %g; collisions %lld + %lld (acceptance "
          "%.3f, %.3f); g_max raised %lld + %lld times (%lld while measuring); %.1f s\n",
@@ -178,6 +245,9 @@ static void write_text(const sonine_params *p, const sonine_dsmc_options *o,
          r->candidates ? (double)r->collisions / (double)r->candidates : 0.0,
          r->candidates0 ? (double)r->collisions0 / (double)r->candidates0 : 0.0, r->raises,
          r->raises0, r->raises_measured + r->raises0_measured, r->wall_s);
+  if (r->bias_dominates)
+    printf("# WARNING: the time-step bias of some quantity exceeds a third of its standard "
+           "error: use a smaller --dt, or quote value - bias\n");
 }
 
 static int write_histograms(const char *path, const sonine_dsmc *w, const sonine_params *p,
@@ -226,11 +296,29 @@ static int write_series(const char *path, const sonine_dsmc *w, const sonine_dsm
   return bad ? -1 : 0;
 }
 
-static int parse_size(const char *opt, const char *arg, long lo, long *out, char *msg, size_t len) {
-  if (tool_parse_long(arg, out) != 0 || *out < lo) {
-    snprintf(msg, len, "--%s: '%s' is not an integer >= %ld", opt, arg, lo);
+/* A decimal integer in [lo, hi]; the message names the option and the range. */
+static int parse_int(const char *opt, const char *arg, unsigned long long lo,
+                     unsigned long long hi, const char *range, unsigned long long *out,
+                     char *msg, size_t len) {
+  const char *q = arg;
+  while (*q == ' ') q++;
+  char *end = NULL;
+  errno = 0;
+  const unsigned long long v = *q == '-' || *q == '+' ? 0 : strtoull(q, &end, 10);
+  if (*q == '-' || *q == '+' || end == q || errno == ERANGE || (end && *end)) {
+    if (*q == '-' && q[1] >= '0' && q[1] <= '9')
+      snprintf(msg, len, "--%s: %s is outside its valid range %s", opt, arg, range);
+    else if (errno == ERANGE)
+      snprintf(msg, len, "--%s: %s is outside its valid range %s", opt, arg, range);
+    else
+      snprintf(msg, len, "--%s: '%s' is not an integer (valid: %s)", opt, arg, range);
     return -1;
   }
+  if (v < lo || v > hi) {
+    snprintf(msg, len, "--%s: %s is outside its valid range %s", opt, arg, range);
+    return -1;
+  }
+  *out = v;
   return 0;
 }
 
@@ -244,7 +332,7 @@ static int parse_num(const char *opt, const char *arg, double *out, char *msg, s
 
 int main(int argc, char **argv) {
   sonine_set_error_handler_off();
-  struct option opts[TOOL_PHYS_COUNT + 20];
+  struct option opts[TOOL_PHYS_COUNT + 24];
   int nopt = tool_phys_long_options(opts, OPT_PHYS0);
   static const struct { const char *name; int val; } own[] = {
     {"grains", OPT_GRAINS}, {"intruders", OPT_INTRUDERS}, {"time", OPT_TIME},
@@ -254,6 +342,8 @@ int main(int argc, char **argv) {
     {"series", OPT_SERIES}, {"msd-window", OPT_MSD_WINDOW}, {"vacf-time", OPT_VACF_TIME},
     {"vacf-intruders", OPT_VACF_INTRUDERS},
   };
+  opts[nopt++] = (struct option){"no-bias", no_argument, NULL, OPT_NO_BIAS};
+  opts[nopt++] = (struct option){"version", no_argument, NULL, 'V'};
   for (size_t i = 0; i < sizeof own / sizeof own[0]; i++)
     opts[nopt++] = (struct option){own[i].name, required_argument, NULL, own[i].val};
   opts[nopt++] = (struct option){"help", no_argument, NULL, 'h'};
@@ -267,12 +357,10 @@ int main(int argc, char **argv) {
   const char *hist_path = NULL, *series_path = NULL;
   char msg[1024];
   int status = 0;
-  long lv;
-  double dv;
-  int set_w = 0, set_v = 0;
+  unsigned long long uv;
   opterr = 0;
   int c;
-  while (status == 0 && (c = getopt_long(argc, argv, ":h", opts, NULL)) != -1) {
+  while (status == 0 && (c = getopt_long(argc, argv, ":hV", opts, NULL)) != -1) {
     if (c >= OPT_PHYS0 && c < OPT_PHYS0 + TOOL_PHYS_COUNT) {
       if (tool_phys_parse(&ph, c - OPT_PHYS0, optarg, msg, sizeof msg) != 0)
         status = usage_error(msg);
@@ -283,15 +371,31 @@ int main(int argc, char **argv) {
     case 'h':
       usage(stdout);
       tool_phys_free(&ph);
+      if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, PROG ": cannot write the help: %s\n", strerror(errno));
+        return EXIT_NUMERIC;
+      }
       return 0;
-    case OPT_GRAINS: bad = parse_size("grains", optarg, 2, &lv, msg, sizeof msg); o.grains = (size_t)lv; break;
-    case OPT_INTRUDERS: bad = parse_size("intruders", optarg, 1, &lv, msg, sizeof msg); o.intruders = (size_t)lv; break;
-    case OPT_SEED: bad = parse_size("seed", optarg, 0, &lv, msg, sizeof msg); o.seed = (uint64_t)lv; break;
-    case OPT_THREADS: bad = parse_size("threads", optarg, 0, &lv, msg, sizeof msg); o.threads = (int)(lv > 4097 ? 4097 : lv); break;
-    case OPT_REPLICAS: bad = parse_size("replicas", optarg, 1, &lv, msg, sizeof msg); o.replicas = (int)(lv > 4097 ? 4097 : lv); break;
+    case OPT_GRAINS: bad = parse_int("grains", optarg, 2, INT32_MAX, "[2, 2^31 - 1]", &uv, msg, sizeof msg); o.grains = (size_t)uv; break;
+    case OPT_INTRUDERS: bad = parse_int("intruders", optarg, 1, INT32_MAX, "[1, 2^31 - 1] (at least 3 with a field)", &uv, msg, sizeof msg); o.intruders = (size_t)uv; break;
+    case OPT_SEED: bad = parse_int("seed", optarg, 0, UINT64_MAX, "[0, 2^64 - 1]", &uv, msg, sizeof msg); o.seed = (uint64_t)uv; break;
+    case OPT_THREADS: bad = parse_int("threads", optarg, 0, 4096, "[0, 4096]", &uv, msg, sizeof msg); o.threads = (int)uv; break;
+    case OPT_REPLICAS: bad = parse_int("replicas", optarg, 1, 4096, "[1, 4096]", &uv, msg, sizeof msg); o.replicas = (int)uv; break;
     case OPT_TIME: bad = parse_num("time", optarg, &o.time, msg, sizeof msg); break;
-    case OPT_WARMUP: bad = parse_num("warmup", optarg, &o.warmup, msg, sizeof msg); break;
-    case OPT_DT: bad = parse_num("dt", optarg, &o.dt, msg, sizeof msg); break;
+    case OPT_WARMUP:
+      bad = parse_num("warmup", optarg, &o.warmup, msg, sizeof msg);
+      if (!bad && o.warmup < 0.0) {
+        snprintf(msg, sizeof msg, "--warmup: %s is outside its valid range [0, inf) mean free times", optarg);
+        bad = 1;
+      }
+      break;
+    case OPT_DT:
+      bad = parse_num("dt", optarg, &o.dt, msg, sizeof msg);
+      if (!bad && !(o.dt > 0.0)) {
+        snprintf(msg, sizeof msg, "--dt: %s is outside its valid range (0, 1] mean free times", optarg);
+        bad = 1;
+      }
+      break;
     case OPT_FIELD: bad = parse_num("field", optarg, &o.field, msg, sizeof msg); break;
     case OPT_BATH:
       if (!strcmp(optarg, "exact")) o.bath = SONINE_DSMC_BATH_EXACT;
@@ -309,9 +413,30 @@ int main(int argc, char **argv) {
         bad = 1;
       }
       break;
-    case OPT_MSD_WINDOW: bad = parse_num("msd-window", optarg, &o.msd_window, msg, sizeof msg); set_w = 1; break;
-    case OPT_VACF_TIME: bad = parse_num("vacf-time", optarg, &o.vacf_time, msg, sizeof msg); set_v = 1; break;
-    case OPT_VACF_INTRUDERS: bad = parse_size("vacf-intruders", optarg, 1, &lv, msg, sizeof msg); o.vacf_intruders = (size_t)lv; break;
+    case OPT_MSD_WINDOW:
+      bad = parse_num("msd-window", optarg, &o.msd_window, msg, sizeof msg);
+      if (!bad && !(o.msd_window > 0.0)) {
+        snprintf(msg, sizeof msg, "--msd-window: %s is outside its valid range [4 dt, time]", optarg);
+        bad = 1;
+      }
+      break;
+    case OPT_VACF_TIME:
+      bad = parse_num("vacf-time", optarg, &o.vacf_time, msg, sizeof msg);
+      if (!bad && !(o.vacf_time > 0.0)) {
+        snprintf(msg, sizeof msg, "--vacf-time: %s is outside its valid range [dt, time/2]", optarg);
+        bad = 1;
+      }
+      break;
+    case OPT_VACF_INTRUDERS: bad = parse_int("vacf-intruders", optarg, 1, INT32_MAX, "[1, 2^31 - 1]", &uv, msg, sizeof msg); o.vacf_intruders = (size_t)uv; break;
+    case OPT_NO_BIAS: o.bias = 0; break;
+    case 'V':
+      printf(PROG " (sonine) %s\n", sonine_version());
+      tool_phys_free(&ph);
+      if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, PROG ": cannot write the version: %s\n", strerror(errno));
+        return EXIT_NUMERIC;
+      }
+      return 0;
     case OPT_HIST: hist_path = optarg; o.histograms = 1; break;
     case OPT_SERIES: series_path = optarg; break;
     case ':':
@@ -323,14 +448,7 @@ int main(int argc, char **argv) {
       bad = 1;
       break;
     }
-    (void)dv;
     if (bad) status = usage_error(msg);
-  }
-  /* short runs: shrink the default windows to fit (explicit values are checked as given) */
-  if (!set_w && isfinite(o.time) && o.time > 0.0 && o.msd_window > o.time) o.msd_window = o.time;
-  if (!set_v && isfinite(o.time) && o.time > 0.0 && o.replicas > 0) {
-    const double fit = 0.5 * o.time * (o.replicas >= 2 ? 1.0 : 0.5);
-    if (o.vacf_time > fit) o.vacf_time = fit;
   }
   if (status == 0 && optind < argc) {
     snprintf(msg, sizeof msg, "unexpected argument '%s' (see --help)", argv[optind]);
@@ -340,15 +458,23 @@ int main(int argc, char **argv) {
   if (status == 0 && tool_phys_finish(&ph, msg, sizeof msg) != 0) status = usage_error(msg);
   if (status == 0 && ph.npoints != 1)
     status = usage_error("sweeps are not supported here: give one value per physical option");
+  sonine_dsmc_plan pl;
   if (status == 0) {
     tool_phys_point(&ph, 0, &p);
-    if (sonine_dsmc_check(&p, &o) != 0) {
+    if (sonine_dsmc_resolve(&p, &o, &o, &pl) != 0) {
       snprintf(msg, sizeof msg, "%s", sonine_last_error());
       status = usage_error(msg);
     }
   }
   tool_phys_free(&ph);
   if (status) return status;
+  /* about 10^7 candidates per second and core: say so when it will take minutes */
+  if (pl.candidates > 3e9)
+    fprintf(stderr, PROG ": warning: this run needs about %.2g collision candidates, about %.0f "
+            "minutes on %d cores%s\n", pl.candidates,
+            pl.candidates / 1e7 / 60.0 / (o.threads > 0 ? o.threads : o.replicas),
+            o.threads > 0 ? o.threads : o.replicas,
+            p.size_ratio > 10.0 ? " (a large size_ratio multiplies the intruders' collisions)" : "");
 
   const int tty = isatty(STDERR_FILENO);
   o.progress = progress_cb;
@@ -373,11 +499,19 @@ int main(int argc, char **argv) {
     return EXIT_NUMERIC;
   }
   if (st == SONINE_EINTR) fprintf(stderr, PROG ": interrupted; printing what was measured so far\n");
+  if (r.bias_dominates)
+    fprintf(stderr, PROG ": warning: the time-step bias of some quantity exceeds a third of its "
+            "standard error (dt = %g): use a smaller --dt, or quote value - bias\n", r.dt_mft);
   int out = 0;
+  errno = 0;
   if (fmt == TOOL_FORMAT_TEXT)
-    write_text(&p, &o, &r);
+    write_text(&p, &o, &pl, &r);
   else
-    out = write_csv_json(fmt, &p, &o, &r);
+    out = write_csv_json(fmt, &p, &o, &pl, &r);
+  if (fflush(stdout) != 0 || ferror(stdout) || out) {
+    fprintf(stderr, PROG ": cannot write the output: %s\n", errno ? strerror(errno) : "write error");
+    out = -1;
+  }
   if (hist_path && write_histograms(hist_path, w, &p, &o, &r)) {
     fprintf(stderr, PROG ": cannot write the histograms to '%s'\n", hist_path);
     out = -1;

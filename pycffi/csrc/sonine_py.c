@@ -225,18 +225,23 @@ size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_
 }
 
 int sonine_py_dsmc_run(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
-                       sonine_dsmc_result *r, sonine_py_error *err) {
+                       sonine_dsmc_result *r, sonine_py_error *err, sonine_dsmc **keep,
+                       int *phase) {
   sonine_error_handler_t *previous = sonine_set_error_handler_off();
   memset(err, 0, sizeof *err);
   sonine_clear_error();
   sonine_params p;
   point_params(pts, i, &p);
   int st = SONINE_SUCCESS;
+  if (keep) *keep = NULL;
+  if (phase) *phase = 0;
   sonine_dsmc *w = sonine_dsmc_alloc(&p, o);
-  if (!w)
+  if (!w) {
     st = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
-  else
+  } else {
+    if (phase) *phase = 1;
     st = sonine_dsmc_run(w, r);
+  }
   if (st) {
     err->status = st;
     err->index = i;
@@ -244,7 +249,10 @@ int sonine_py_dsmc_run(const sonine_py_points *pts, size_t i, const sonine_dsmc_
     snprintf(err->message, sizeof err->message, "%s",
              sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(st));
   }
-  sonine_dsmc_free(w);
+  if (keep && w && (st == SONINE_SUCCESS || st == SONINE_EINTR))
+    *keep = w;
+  else
+    sonine_dsmc_free(w);
   sonine_set_error_handler(previous);
   return st;
 }

@@ -95,8 +95,12 @@ size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, in
 
 /* One DSMC run at point i of pts with options o (caller's progress callback included);
  * returns the status, the message of a failure in *err.  SONINE_EINTR: stopped by the
- * callback, r holds what was measured so far. */
+ * callback, r holds what was measured so far.  keep (may be NULL): receives the workspace
+ * (for the series and histograms; the caller frees it) when the run succeeded or was
+ * stopped.  phase (may be NULL): 0 when the failure came before the run (bad input), 1 from
+ * the run itself (a numerical failure). */
 int sonine_py_dsmc_run(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
-                       sonine_dsmc_result *r, sonine_py_error *err);
+                       sonine_dsmc_result *r, sonine_py_error *err, sonine_dsmc **keep,
+                       int *phase);
 
 #endif

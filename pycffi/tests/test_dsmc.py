@@ -97,3 +97,106 @@ def test_bad_options(kwargs, word):
     with pytest.raises(sonine.ParameterError) as info:
         sonine.dsmc(**dict(TINY, **kwargs))
     assert word in str(info.value)
+
+
+# Issue "numeric edges": each bad value raises ParameterError naming the parameter, before
+# anything is allocated (grains=1e12 would need 2.4 TB), and never kills the interpreter.
+@pytest.mark.parametrize("kwargs, word", [
+    (dict(grains=-5), "grains"),
+    (dict(grains=1e12), "grains"),
+    (dict(grains=2.5), "grains"),
+    (dict(grains=True), "grains"),
+    (dict(seed=2**64), "seed"),
+    (dict(seed=-1), "seed"),
+    (dict(seed="1"), "seed"),
+    (dict(threads=99999999999), "threads"),
+    (dict(tau0=1.1), "tau0"),
+    (dict(c0=0.1), "c0"),
+    (dict(dt=1e-300, time=2, msd_window=2, vacf_time=0.5), "2^40"),
+    (dict(time=1e18), "time"),
+    (dict(field=1e308), "field"),
+    (dict(field=float("nan")), "field"),
+    (dict(Tb_star=1e-300), "Tb_star"),
+    (dict(Tb_star=1e-6, dt=0.005), "dt"),
+    (dict(intruders=2), "intruders"),
+    (dict(bias="yes"), "bias"),
+])
+def test_numeric_edges_raise_parameter_error(kwargs, word):
+    with pytest.raises(sonine.ParameterError) as info:
+        sonine.dsmc(**dict(TINY, **kwargs))
+    assert word in str(info.value), str(info.value)
+
+
+def test_untrustworthy_run_is_a_numerical_error():
+    # T_b* = 1e6: E* = 0.05 is far outside the linear regime there (the C test measures
+    # lambda(2E)/lambda(E) - 1 = -0.15)
+    with pytest.raises(sonine.NumericalError, match="linear regime"):
+        sonine.dsmc(grains=2000, intruders=600, time=2, Tb_star=1e6)
+
+
+def test_cli_window_rule_and_series():
+    # the library shrinks the MSD window and the Green-Kubo cut-off to fit, as the tool does
+    r = sonine.dsmc(time=5, grains=1000, intruders=300, histograms=True, hist_bins=30)
+    assert r["plan"]["msd_window"] == 5.0 and r["plan"]["vacf_time"] == 2.5
+    s = r["series"]
+    assert len(s["t"]) == len(s["vacf"]) == len(s["msd"]) > 10
+    assert s["vacf"][0] > 0 and np.all(np.diff(s["msd_t"]) > 0)
+    h = r["histograms"]
+    # a density of xi: integrates to one up to the tail beyond hist_max (3.5 v_th: 1e-5)
+    dx = h["xi"][1] - h["xi"][0]
+    assert abs(np.sum(h["grains"]) * dx - 1.0) < 1e-3
+    for k in ("T_star", "D_star", "lambda_star"):
+        e = r[k]
+        assert np.isfinite(e.bias) and e.bias_err > 0, (k, e)
+
+
+def test_seeds_give_independent_points():
+    # a scalar seed s gives point i the seed s + i; the same point with seed s + 1 alone is
+    # the same run bit for bit (the CLI's --seed); an array of seeds is taken as given
+    r = sonine.dsmc(alpha=[0.5, 0.5], seed=11, **TINY)
+    assert list(r["seed"]) == [11, 12]
+    assert r["T_star"].value[0] != r["T_star"].value[1]
+    one = sonine.dsmc(alpha=0.5, seed=12, **TINY)
+    assert one["T_star"].value == r["T_star"].value[1]
+    both = sonine.dsmc(alpha=[0.5, 0.5], seed=[12, 12], **TINY)
+    assert both["T_star"].value[0] == both["T_star"].value[1] == one["T_star"].value
+
+
+def test_fuzz_every_keyword():
+    """Seeded random hostile values for every keyword of sonine.dsmc on a cheap run:
+    success => finite, admissible numbers; failure => ParameterError or NumericalError with
+    a message.  Bounded: 150 inputs or 20 s."""
+    import inspect
+    import math
+    import random
+    rng = random.Random(20261215)
+    names = [k for k in inspect.signature(sonine.dsmc).parameters
+             if k not in ("progress", "params")] + ["alpha", "mass_ratio", "phi", "Tb_star",
+                                                   "size_ratio", "tau0", "chi", "R0"]
+    pool = [0, -1, 1, 2, 3, 0.5, 1e-300, 1e300, float("nan"), float("inf"), 1e-9, 1e18,
+            2**64, 2**31, 4097, 1.5, True, "x", None, [1, 2], 1e-6, 0.01, 1e6]
+    base = dict(grains=300, intruders=300, time=4, vacf_intruders=50)
+    t0 = time.monotonic()
+    n = 0
+    while n < 150 and time.monotonic() - t0 < 20:
+        n += 1
+        kw = dict(base)
+        for _ in range(rng.randint(1, 3)):
+            kw[rng.choice(names)] = rng.choice(pool) if rng.random() < 0.7 else \
+                10 ** rng.uniform(-4, 4)
+        start = time.monotonic()
+        try:
+            # a run still going after 2 s (a hostile but valid long run) is stopped
+            r = sonine.dsmc(progress=lambda f: time.monotonic() - start > 2.0,
+                            progress_every=0.1, **kw)
+        except sonine.CancelledError:
+            continue
+        except (sonine.ParameterError, sonine.NumericalError, TypeError, ValueError) as e:
+            assert str(e), kw
+            continue
+        for k in ("T_star", "T0_over_T", "D_star"):
+            v = np.asarray(r[k].value, dtype=float)
+            assert np.all(np.isfinite(v)) and np.all(v > 0), (kw, k, r[k])
+        for k in ("c", "c0"):
+            assert np.all(np.abs(np.asarray(r[k].value, dtype=float)) < 1), (kw, k)
+    assert n >= 30

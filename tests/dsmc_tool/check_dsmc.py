@@ -3,10 +3,15 @@ import csv
 import io
 import json
 import math
+import os
+import random
+import re
+import select
 import subprocess
 import sys
+import time
 
-TINY = ["--grains", "500", "--intruders", "300", "--time", "8", "--warmup", "1", "--seed", "3"]
+TINY = ["--grains", "500", "--intruders", "300", "--time", "8", "--seed", "3"]
 KEYS = ["T_star", "c", "T0_over_T", "c0", "D_star", "D_star_gk", "lambda_star",
         "lambda_star_2E", "linearity", "eps", "eps0", "coll_freq", "coll_freq0"]
 
@@ -36,7 +41,7 @@ def json_keys(binary):
     assert len(rows) == 1
     r = rows[0]
     for k in KEYS:
-        assert set(r[k]) == {"value", "stderr"}, (k, r[k])
+        assert set(r[k]) == {"value", "stderr", "bias", "bias_err", "extrapolated"}, (k, r[k])
     for k in ["T_star", "c", "T0_over_T", "D_star", "lambda_star", "eps", "eps0"]:
         assert isinstance(r[k]["value"], float) and math.isfinite(r[k]["value"]), k
         assert r[k]["stderr"] > 0, k
@@ -45,6 +50,14 @@ def json_keys(binary):
     assert r["perf"]["collisions"] > 0
     assert r["interrupted"] == 0
     assert 0.85 < r["T_star"]["value"] < 0.97
+    # the bias estimate sits beside the error bar, and extrapolated = value - bias
+    assert r["run"]["bias_ratio"] in (2, 4), r["run"]
+    for k in ["T_star", "T0_over_T", "D_star", "lambda_star", "eps0"]:
+        e = r[k]
+        assert math.isfinite(e["bias"]) and e["bias_err"] > 0, (k, e)
+        assert e["extrapolated"] == e["value"] - e["bias"], (k, e)
+    assert r["run"]["dt_auto"] == 1 and r["run"]["warmup_auto"] == 1
+    assert p.stderr == "", p.stderr  # no progress line into a pipe
 
 
 def csv_json_agree(binary):
@@ -59,6 +72,178 @@ def csv_json_agree(binary):
         for f in ("value", "stderr"):
             a, b = float(c[k + "." + f]), j[k][f]
             assert a == b, (k, f, a, b)  # same seed: bit-identical runs
+
+
+# The numeric edges of issue "Numeric edges": each reproducer with its exit status and a word
+# its message must contain.  Base: a small run (2000 grains, 600 intruders, 2 mean free
+# times).  Exit 2: refused before any work; exit 1: the run cannot be trusted.
+SMALL = ["--grains", "2000", "--intruders", "600", "--time", "2"]
+EDGES = [
+    (["--dt", "1e-300"], 2, "2^40"),            # was SIGFPE
+    (["--dt", "1e-19"], 2, "2^40"),
+    (["--time", "1e18"], 2, "time + warmup"),   # was a negative count
+    (["--dt", "1e-9"], 2, "memory"),            # was "out of memory"
+    (["--time", "1e12"], 2, "time + warmup"),
+    (["--time", "1e17"], 2, "time + warmup"),
+    (["--field", "1e308"], 2, "field"),         # was D* 0.44 with exit 0
+    (["--field", "1e6"], 2, "field"),           # was eps0 = 13.35, "linear"
+    (["--field", "1e-300"], 2, "field"),        # was lambda* = 0, eps = inf
+    (["--Tb-star", "1e-300"], 2, "Tb_star"),    # was nan
+    (["--Tb-star", "1e300"], 2, "Tb_star"),     # was "+- inf"
+    (["--Tb-star", "1e-6", "--dt", "0.005"], 2, "dt"),  # gamma dt = 12: splitting broken
+    (["--Tb-star", "0.01", "--dt", "0.05"], 2, "gamma0"),  # was eps0 = 1.18 +- 0.07
+    (["--Tb-star", "1e6", "--warmup", "1", "--field", "0.002"], 1, "warmup"),
+    (["--Tb-star", "1e6"], 1, "linear regime"),  # E* = 0.05 is far from linear there
+    (["--threads", "99999999999"], 2, "[0, 4096]"),  # was "4097"
+    (["--replicas", "99999999999"], 2, "[1, 4096]"),
+    (["--seed", "18446744073709551616"], 2, "2^64 - 1"),
+    (["--seed", "-1"], 2, "2^64 - 1"),
+    (["--intruders", "2"], 2, "[3, "),          # the minimum with a field
+    (["--tau0", "1.1"], 2, "tau0"),             # was silently ignored
+    (["--size-ratio", "1e3"], 2, "memory"),     # was 2e9 collisions without a word
+    (["--vacf-time", "1e18"], 2, "vacf_time"),  # found by the fuzz test: SIGFPE
+]
+
+
+def edges(binary):
+    for extra, code, word in EDGES:
+        p = run(binary, SMALL + extra)
+        assert p.returncode == code, (extra, p.returncode, p.stderr)
+        assert p.stdout == "", (extra, p.stdout)
+        assert p.stderr.startswith("sonine-dsmc: ") and word in p.stderr, (extra, p.stderr)
+    # "blocks" is no option of the tool: a too short run says what it needs instead
+    p = run(binary, SMALL[:4] + ["--time", "0.5"])
+    assert p.returncode == 2 and "blocks" not in p.stderr and "time" in p.stderr, p.stderr
+    # where the tool can choose a safe step it does and says so: T_b* = 1e-6 runs at
+    # dt ~ 5e-5 (gamma0 dt = 0.125) and gives the overdamped D* = lambda* (theory: 4.03e-4
+    # from sonine-converge; 4 standard errors plus the bias estimate's own size)
+    p = run(binary, ["--grains", "500", "--intruders", "300", "--time", "1", "--Tb-star",
+                     "1e-6", "--format", "json", "--seed", "2"])
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout)[0]
+    assert r["run"]["dt_auto"] == 1 and r["run"]["dt"] < 1e-4, r["run"]
+    lam = r["lambda_star"]
+    assert abs(lam["value"] - 4.03e-4) < 4 * lam["stderr"] + abs(lam["bias"]) + 2e-6, lam
+
+
+def write_errors(binary):
+    if not os.path.exists("/dev/full"):
+        return
+    for fmt in ("text", "csv", "json"):
+        with open("/dev/full", "w") as full:
+            p = subprocess.run([binary] + TINY + ["--format", fmt], stdout=full,
+                               stderr=subprocess.PIPE, text=True, timeout=100)
+        assert p.returncode == 1, (fmt, p.returncode, p.stderr)
+        assert "cannot write" in p.stderr, (fmt, p.stderr)
+    for args in (["--help"], ["--version"]):
+        with open("/dev/full", "w") as full:
+            p = subprocess.run([binary] + args, stdout=full, stderr=subprocess.PIPE, text=True)
+        assert p.returncode == 1 and "cannot write" in p.stderr, (args, p.stderr)
+
+
+def version_help(binary):
+    p = run(binary, ["--version"])
+    assert p.returncode == 0 and re.match(r"sonine-dsmc \(sonine\) \d+\.\d+", p.stdout), p.stdout
+    h = run(binary, ["--help"]).stdout
+    for word in ("no sweeps", "\"bias\"", "extrapolated", "terminal", "--no-bias", "--version"):
+        assert word in h, word
+
+
+def utf8_columns(binary):
+    """The value columns line up in display characters although labels carry λ, ε, ν."""
+    p = run(binary, TINY)
+    assert p.returncode == 0, p.stderr
+    cols = set()
+    for line in p.stdout.splitlines():
+        if line.startswith("#") or " +- " not in line:
+            continue
+        cols.add(len(line[:line.index(" +- ")]))  # characters, not bytes
+    assert len(cols) == 1, cols
+
+
+def cost_warning(binary):
+    """A run that will take hours says so before it starts (then it is stopped here)."""
+    proc = subprocess.Popen([binary] + SMALL + ["--mass-ratio", "1e8"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        ready, _, _ = select.select([proc.stderr], [], [], 60)
+        assert ready, "no warning within 60 s"
+        line = proc.stderr.readline()
+        assert "warning" in line and "minutes" in line, line
+    finally:
+        proc.kill()
+        proc.wait()
+
+
+def _options_of(binary):
+    """Every option of the tool, from its --help (name, takes a value)."""
+    out = []
+    for line in run(binary, ["--help"]).stdout.splitlines():
+        m = re.match(r"\s+--([a-z0-9-]+)(\s+[A-Z0-9]+)?", line)
+        if m and m.group(1) not in out:
+            out.append((m.group(1), m.group(2) is not None))
+    return out
+
+
+HOSTILE = ["0", "-1", "1", "2", "3", "0.5", "1e-300", "1e300", "1e308", "-1e308", "nan", "inf",
+           "-inf", "1e-9", "1e-6", "0.01", "1e6", "1e18", "99999999999", "18446744073709551616",
+           "4097", "1.5", "abc", "", " 7", "0x10", "1,2", "1:3:1", "exact", "paper", "strang",
+           "sequential"]
+
+
+def _finite_and_admissible(r, extra):
+    for k in ("T_star", "T0_over_T", "c", "c0", "D_star", "eps0", "coll_freq"):
+        v = r[k]["value"]
+        assert isinstance(v, float) and math.isfinite(v), (extra, k, r[k])
+        assert math.isfinite(r[k]["stderr"]) and r[k]["stderr"] >= 0, (extra, k, r[k])
+    for k in ("T_star", "T0_over_T", "D_star"):
+        assert r[k]["value"] > 0, (extra, k, r[k])
+    for k in ("c", "c0"):
+        assert abs(r[k]["value"]) < 1, (extra, k, r[k])
+    if r["run"]["field"] > 0:
+        assert r["lambda_star"]["value"] > 0, (extra, r["lambda_star"])
+
+
+def fuzz(binary, budget=40.0, cases=400, seed=20261215):
+    """Seeded random hostile values for every option of --help (one to three at a time on a
+    cheap base run).  Exit 0 => finite, admissible numbers; exit 1 or 2 => a one-line-or-more
+    message naming something; a run stopped at 10 s must have warned that it would be long.
+    Bounded: `cases` inputs or `budget` seconds, whichever comes first."""
+    rng = random.Random(seed)
+    opts = [o for o in _options_of(binary)
+            if o[0] not in ("help", "version", "format", "histograms", "series")]
+    assert len(opts) > 25, opts
+    base = ["--grains", "300", "--intruders", "300", "--time", "4", "--vacf-intruders", "50"]
+    t0 = time.monotonic()
+    tally = {0: 0, 1: 0, 2: 0, "slow": 0}
+    n = 0
+    while n < cases and time.monotonic() - t0 < budget:
+        n += 1
+        extra = []
+        for _ in range(rng.randint(1, 3)):
+            name, takes = rng.choice(opts)
+            extra.append("--" + name)
+            if takes:
+                v = rng.choice(HOSTILE) if rng.random() < 0.7 else "%.3g" % 10 ** rng.uniform(-4, 4)
+                extra.append(v)
+        args = [binary] + base + extra + ["--format", "json"]
+        try:
+            p = subprocess.run(args, capture_output=True, text=True, timeout=10)
+        except subprocess.TimeoutExpired as e:
+            err = e.stderr.decode() if isinstance(e.stderr, bytes) else (e.stderr or "")
+            assert "warning" in err, ("slow without a word", extra)
+            tally["slow"] += 1
+            continue
+        assert p.returncode in (0, 1, 2), (extra, p.returncode, p.stderr)
+        tally[p.returncode] += 1
+        if p.returncode == 0:
+            _finite_and_admissible(json.loads(p.stdout)[0], extra)
+        else:
+            msg = p.stderr.strip().splitlines()
+            assert msg and msg[-1].startswith("sonine-dsmc: ") and len(msg[-1]) > 25, (extra, p.stderr)
+    print("fuzz: %d inputs in %.1f s: exit 0: %d, exit 1: %d, exit 2: %d, stopped slow: %d"
+          % (n, time.monotonic() - t0, tally[0], tally[1], tally[2], tally["slow"]))
+    assert n >= 50, n
 
 
 if __name__ == "__main__":

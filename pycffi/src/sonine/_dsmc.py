@@ -6,29 +6,44 @@ that Ctrl-C reaches it at once: the callback then asks the C code to stop, and t
 KeyboardInterrupt is re-raised once the run has returned (never earlier: the workspace and
 the callback's handle must outlive the C call).  A progress function that returns
 a true value also stops the run; that raises CancelledError carrying the partial result.
+
+Options are validated here (type and the range of their C type) before anything is
+allocated, then by the library (sonine_dsmc_resolve), which also chooses the automatic step,
+warm-up and windows exactly as for the command line tool.
 """
 import collections
+import math
+import numbers
 import sys
 import threading
 import time as _time
+import warnings
 
 import numpy as np
 
 from ._core import Points
-from ._errors import CancelledError, error_from_status
+from ._errors import CancelledError, NumericalError, error_from_status
 from ._sonine import ffi, lib
 
-Estimate = collections.namedtuple("Estimate", "value err n")
-Estimate.__doc__ = "A DSMC estimate: value, standard error, number of independent estimates."
+Estimate = collections.namedtuple("Estimate", "value err n bias bias_err")
+Estimate.__doc__ = ("A DSMC estimate: value, standard error, number of independent estimates, "
+                    "estimated time-step bias of value (NaN: not estimated; value - bias is the "
+                    "extrapolated value) and the bias's statistical error.")
 
 ESTIMATES = ("T_star", "c", "T0_over_T", "c0", "D_star", "D_star_gk", "lambda_star",
              "lambda_star_2E", "linearity", "eps", "eps0", "coll_freq", "coll_freq0", "D_s",
              "mu_E")
 SCALARS = ("n", "chi", "chi0", "gamma", "gamma0", "nu_b", "nu", "dt", "E", "steps",
            "collisions", "collisions0", "candidates", "candidates0", "g_max", "g0_max",
-           "wall_s", "measured_time", "interrupted")
-OPTIONS = ("grains", "intruders", "replicas", "threads", "seed", "time", "warmup", "dt",
-           "field", "msd_window", "vacf_time", "vacf_intruders", "sample_every", "blocks")
+           "wall_s", "measured_time", "interrupted", "dt_mft", "warmup_mft", "bias_ratio",
+           "bias_dominates", "steady_z")
+# Integer options and their valid ranges (those of the library; seed: its uint64_t).
+_INTS = dict(grains=(2, 2**31 - 1), intruders=(1, 2**31 - 1), replicas=(1, 4096),
+             threads=(0, 4096), seed=(0, 2**64 - 1), vacf_intruders=(1, 2**31 - 1),
+             sample_every=(1, 10**6), blocks=(2, 100000), hist_bins=(1, 100000))
+_REALS = ("time", "warmup", "dt", "field", "msd_window", "vacf_time", "hist_max",
+          "progress_every")
+OPTIONS = tuple(_INTS) + _REALS
 _BATH = {"exact": "SONINE_DSMC_BATH_EXACT", "paper": "SONINE_DSMC_BATH_PAPER"}
 _SPLIT = {"strang": "SONINE_DSMC_SPLIT_STRANG", "sequential": "SONINE_DSMC_SPLIT_SEQUENTIAL"}
 
@@ -70,12 +85,48 @@ def _stderr_progress(fraction):
     sys.stderr.flush()
 
 
+def _bad(message):
+    return error_from_status(lib.SONINE_EDOM, message)
+
+
+def _as_int(name, v):
+    """An integer option: int, numpy integer or an integral float, inside its C range."""
+    lo, hi = _INTS[name]
+    if isinstance(v, bool) or not isinstance(v, numbers.Real):
+        raise error_from_status(lib.SONINE_EINVAL,
+                                "%s = %r is not an integer (valid: [%d, %d])" % (name, v, lo, hi))
+    if not isinstance(v, numbers.Integral):
+        f = float(v)
+        if not math.isfinite(f) or f != math.floor(f):
+            raise error_from_status(lib.SONINE_EINVAL, "%s = %r is not an integer (valid: "
+                                    "[%d, %d])" % (name, v, lo, hi))
+        if not lo <= f <= hi:
+            raise _bad("%s = %g is outside its valid range [%d, %d]" % (name, f, lo, hi))
+        v = int(f)
+    v = int(v)
+    if not lo <= v <= hi:
+        raise _bad("%s = %d is outside its valid range [%d, %d]" % (name, v, lo, hi))
+    return v
+
+
+def _as_real(name, v):
+    if isinstance(v, bool) or not isinstance(v, numbers.Real):
+        raise error_from_status(lib.SONINE_EINVAL, "%s = %r is not a real number" % (name, v))
+    f = float(v)
+    if not math.isfinite(f):
+        raise error_from_status(lib.SONINE_ENONFINITE, "%s = %r is not finite" % (name, v))
+    return f
+
+
 def _options(kw):
     o = ffi.new("sonine_dsmc_options *")
     lib.sonine_dsmc_options_default(o)
-    for name in OPTIONS:
+    for name in _INTS:
+        if name != "seed" and kw.get(name) is not None:
+            setattr(o, name, _as_int(name, kw[name]))
+    for name in _REALS:
         if kw.get(name) is not None:
-            setattr(o, name, kw[name])
+            setattr(o, name, _as_real(name, kw[name]))
     bath, split = kw.get("bath", "exact"), kw.get("splitting", "strang")
     if bath not in _BATH:
         raise error_from_status(lib.SONINE_EINVAL, "bath = %r: use 'exact' or 'paper'" % (bath,))
@@ -84,14 +135,46 @@ def _options(kw):
                                 "splitting = %r: use 'strang' or 'sequential'" % (split,))
     o.bath = getattr(lib, _BATH[bath])
     o.splitting = getattr(lib, _SPLIT[split])
+    for name in ("bias", "histograms"):
+        v = kw.get(name)
+        if not isinstance(v, (bool, np.bool_)):
+            raise error_from_status(lib.SONINE_EINVAL, "%s = %r is not True or False" % (name, v))
+        setattr(o, name, 1 if v else 0)
     return o
 
 
-def _run_point(points, i, o, run):
+def _seeds(seed, shape, size):
+    """The seed of each flat point: a scalar s gives point i the seed s + i (independent
+    streams: the library expands each seed by splitmix64, so neighbouring seeds share
+    nothing); an array gives each point its own, broadcast to the parameters' shape."""
+    if seed is None:
+        seed = 1
+    if np.ndim(seed) == 0:
+        s = _as_int("seed", seed.item() if isinstance(seed, np.generic) else seed)
+        if s + size - 1 > 2**64 - 1:
+            raise _bad("seed = %d is outside its valid range [0, 2^64 - %d] for %d points "
+                       "(point i uses seed + i)" % (s, size, size))
+        return [s + i for i in range(size)]
+    arr = np.asarray(seed, dtype=object)
+    try:
+        arr = np.broadcast_to(arr, shape) if arr.shape != tuple(shape) else arr
+    except ValueError:
+        raise _bad("seed of shape %s does not broadcast to the parameters' shape %s"
+                   % (arr.shape, tuple(shape))) from None
+    flat = [_as_int("seed", v.item() if isinstance(v, np.generic) else v)
+            for v in np.asarray(arr).reshape(-1)]
+    if not shape and len(flat) != 1:
+        raise _bad("seed has %d values for one point" % len(flat))
+    return flat
+
+
+def _run_point(points, i, o, run, want_hist):
     keep = []
     pts = points.c_points(0, points.size, keep)
     res = ffi.new("sonine_dsmc_result *")
     err = ffi.new("sonine_py_error *")
+    wp = ffi.new("sonine_dsmc **")
+    phase = ffi.new("int *")
     handle = ffi.new_handle(run)
     o.progress = lib.sonine_py_dsmc_progress
     o.progress_ctx = handle
@@ -104,7 +187,7 @@ def _run_point(points, i, o, run):
     def work():
         try:
             with _RUN_LOCK:
-                box["status"] = lib.sonine_py_dsmc_run(pts, i, o, res, err)
+                box["status"] = lib.sonine_py_dsmc_run(pts, i, o, res, err, wp, phase)
         finally:
             done.set()
 
@@ -120,8 +203,14 @@ def _run_point(points, i, o, run):
                 done.wait(0.1)
             except KeyboardInterrupt:
                 pass
+        lib.sonine_dsmc_free(wp[0])
         raise
     st = box["status"]
+    w = wp[0]
+    try:
+        extra = _extras(w, o, want_hist) if w != ffi.NULL else {}
+    finally:
+        lib.sonine_dsmc_free(w)
     if run.error is not None:
         raise run.error
     if st:
@@ -129,13 +218,45 @@ def _run_point(points, i, o, run):
         e = error_from_status(st, message, index=i)
         if isinstance(e, CancelledError):
             e.result = _result(res)
+            e.result.update(extra)
+        elif phase[0] == 1 and not isinstance(e, NumericalError):
+            # a failure of the run itself (no steady state, nonlinear response, non-finite
+            # statistics) is numerical, whatever its status
+            e = NumericalError(message, status=st, index=i)
         raise e
-    return res
+    return res, extra
+
+
+def _extras(w, o, want_hist):
+    """The series (VACF, MSD) and, if asked for, the histograms of a finished run."""
+    n = lib.sonine_dsmc_series_length(w)
+    plan = lib.sonine_dsmc_plan_of(w)
+    t, c, ce, m = (np.empty(n) for _ in range(4))
+    f = lambda a: ffi.from_buffer("double[]", a)  # noqa: E731
+    lib.sonine_dsmc_series(w, f(t), f(c), f(ce), f(m), n)
+    tm, mm, me = np.empty(4), np.empty(4), np.empty(4)
+    lib.sonine_dsmc_msd_direct(w, f(tm), f(mm), f(me))
+    out = {"series": dict(t=t, vacf=c, vacf_err=ce, msd=m, msd_t=tm, msd_direct=mm,
+                          msd_direct_err=me),
+           "plan": dict(dt_auto=bool(plan.dt_auto), warmup_auto=bool(plan.warmup_auto),
+                        relax_time=plan.relax_time, msd_window=plan.msd_window,
+                        vacf_time=plan.vacf_time, rate_max=plan.rate_max,
+                        rate_name=ffi.string(plan.rate_name).decode(),
+                        candidates=plan.candidates, bytes=plan.bytes)}
+    if want_hist:
+        nb = o.hist_bins
+        xi, g, ge, h, he = (np.empty(nb) for _ in range(5))
+        lib.sonine_dsmc_histogram(w, 0, f(xi), f(g), f(ge), nb)
+        lib.sonine_dsmc_histogram(w, 1, ffi.NULL, f(h), f(he), nb)
+        out["histograms"] = dict(xi=xi, grains=g, grains_err=ge, intruders=h, intruders_err=he)
+    return out
 
 
 def _result(res):
-    out = {k: Estimate(getattr(res, k).value, getattr(res, k).err, getattr(res, k).n)
-           for k in ESTIMATES}
+    out = {}
+    for k in ESTIMATES:
+        e = getattr(res, k)
+        out[k] = Estimate(e.value, e.err, e.n, e.bias, e.bias_err)
     out.update({k: getattr(res, k) for k in SCALARS})
     return out
 
@@ -143,39 +264,75 @@ def _result(res):
 def dsmc(*, progress=None, grains=None, intruders=None, replicas=None, threads=None, seed=None,
          time=None, warmup=None, dt=None, field=None, bath="exact", splitting="strang",
          msd_window=None, vacf_time=None, vacf_intruders=None, sample_every=None, blocks=None,
+         bias=True, histograms=False, hist_bins=None, hist_max=None,
          progress_every=None, **params):
     """Direct simulation Monte Carlo of grains and intruders in the homogeneous steady state.
 
     Parameters: the model's keyword arguments as for sonine.state (scalars or arrays, which
-    broadcast; each point is one run) and the run options of sonine_dsmc_options (None: the
-    library's default): grains, intruders, replicas, threads, seed, time, warmup, dt (mean
-    free times), field, bath ("exact" Ornstein-Uhlenbeck or "paper"), splitting ("strang" or
-    "sequential"), msd_window, vacf_time, vacf_intruders, sample_every, blocks.
+    broadcast; each point is one run; the theory's overrides tau0, c0, c are refused) and the
+    run options of sonine_dsmc_options, with the defaults of the library and of sonine-dsmc
+    (None: the library's default): grains, intruders, replicas, threads, time, warmup
+    (None: automatic, from the temperatures' relaxation), dt (mean free times; None:
+    automatic, from the run's length, so that the bias stays below a third of the error),
+    field, bath ("exact" Ornstein-Uhlenbeck or "paper"), splitting ("strang" or
+    "sequential"), msd_window, vacf_time (None: as the tool, shrunk to fit short runs),
+    vacf_intruders, sample_every, blocks, bias (companion replicas for the time-step bias),
+    histograms (speed histograms, hist_bins and hist_max).
+    seed: an integer in [0, 2^64 - 1] (default 1) or an array of them broadcast to the
+    parameters' shape.  A scalar seed s gives the flat point i (C order) the seed s + i, so
+    that distinct points have independent random streams (each seed is expanded by
+    splitmix64); a single point with seed s is the run of `sonine-dsmc --seed s`.
     progress: None, True (a line on stderr) or a function f(fraction) called every
     progress_every seconds (default 0.5) with the overall fraction done in [0, 1], and once
-    with 1.0 at the end; if it
-    returns a true value the run stops and CancelledError is raised, its .result holding
-    what was measured.  Ctrl-C stops the run and raises KeyboardInterrupt.
+    with 1.0 at the end; if it returns a true value the run stops and CancelledError is
+    raised, its .result holding what was measured.  Ctrl-C stops the run and raises
+    KeyboardInterrupt.
 
     Returns a dict: the estimates T_star, c, T0_over_T, c0, D_star, D_star_gk, lambda_star,
-    lambda_star_2E, linearity, eps, eps0, coll_freq, coll_freq0, D_s, mu_E as Estimate(value,
-    err, n) -- for array parameters each field an array of the broadcast shape -- and the run's
-    scalars (n, chi, ..., wall_s, measured_time).
+    lambda_star_2E, linearity, eps, eps0, coll_freq, coll_freq0, D_s, mu_E as
+    Estimate(value, err, n, bias, bias_err) -- for array parameters each field an array of
+    the broadcast shape -- the run's scalars (n, chi, ..., wall_s, measured_time, dt_mft,
+    warmup_mft, bias_ratio, bias_dominates, steady_z), "seed", "series" (t in mean free
+    times... as `--series`: t, vacf, vacf_err, msd, msd_t, msd_direct, msd_direct_err, in
+    simulation units except t), "plan" (what the automatic choices were) and, with
+    histograms=True, "histograms" (xi, grains, grains_err, intruders, intruders_err) -- for
+    array parameters, object arrays of such dicts.  A RuntimeWarning says when some bias
+    exceeds a third of its standard error (bias_dominates).
+
+    Raises ParameterError for bad input (before any allocation), NumericalError when the
+    run cannot be trusted (steady state not reached, field outside the linear regime,
+    non-finite statistics).
     """
-    kw = dict(grains=grains, intruders=intruders, replicas=replicas, threads=threads, seed=seed,
+    kw = dict(grains=grains, intruders=intruders, replicas=replicas, threads=threads,
               time=time, warmup=warmup, dt=dt, field=field, bath=bath, splitting=splitting,
               msd_window=msd_window, vacf_time=vacf_time, vacf_intruders=vacf_intruders,
-              sample_every=sample_every, blocks=blocks)
+              sample_every=sample_every, blocks=blocks, bias=bias, histograms=histograms,
+              hist_bins=hist_bins, hist_max=hist_max)
     o = _options(kw)
     # Without a user callback the C code still calls ours, so that Ctrl-C is honoured.
-    o.progress_every = progress_every if progress_every is not None else (0.5 if progress else 0.2)
+    pe = _as_real("progress_every", progress_every) if progress_every is not None else None
+    o.progress_every = pe if pe is not None else (0.5 if progress else 0.2)
     callback = _stderr_progress if progress is True else (progress or None)
+    if callback is not None and not callable(callback):
+        raise error_from_status(lib.SONINE_EINVAL,
+                                "progress = %r is not None, True or a function" % (progress,))
     points = Points(params)
     n = points.size
+    seeds = _seeds(seed, points.shape, n)
     results = []
     for i in range(n):
         run = _Run(callback, i / n, 1.0 / n)
-        results.append(_result(_run_point(points, i, o, run)))
+        o.seed = seeds[i]
+        res, extra = _run_point(points, i, o, run, bool(histograms))
+        r = _result(res)
+        r.update(extra)
+        r["seed"] = seeds[i]
+        if r["bias_dominates"]:
+            warnings.warn("sonine.dsmc: the time-step bias of some quantity exceeds a third "
+                          "of its standard error (dt = %g%s): use a smaller dt, or quote "
+                          "value - bias" % (r["dt_mft"], "" if n == 1 else ", point %d" % i),
+                          RuntimeWarning, stacklevel=2)
+        results.append(r)
     if callback is not None:
         callback(1.0)  # the C code's last call may come before the end of the run
     if not points.shape:
@@ -184,7 +341,14 @@ def dsmc(*, progress=None, grains=None, intruders=None, replicas=None, threads=N
     out = {}
     for k in ESTIMATES:
         out[k] = Estimate(*(np.array([getattr(r[k], f) for r in results]).reshape(shape)
-                            for f in ("value", "err", "n")))
+                            for f in Estimate._fields))
     for k in SCALARS:
         out[k] = np.array([r[k] for r in results]).reshape(shape)
+    out["seed"] = np.array(seeds, dtype=object).reshape(shape)
+    for k in ("series", "plan", "histograms"):
+        if k in results[0]:
+            arr = np.empty(n, dtype=object)
+            for j, r in enumerate(results):
+                arr[j] = r[k]
+            out[k] = arr.reshape(shape)
     return out
