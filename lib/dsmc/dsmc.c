@@ -113,7 +113,7 @@ static double mean_speed(int d, double s2) {
 static int setup_model(const sonine_params *p, const sonine_dsmc_options *o,
                        sonine_dsmc_model *m) {
   sonine_closure_values cv;
-  int st = sonine_closures_eval(p, &cv);
+  int st = sonine_params_closures_eval(p, &cv);
   if (st) return st;
   memset(m, 0, sizeof *m);
   m->d = p->d;
@@ -234,7 +234,7 @@ int sonine_dsmc_resolve(const sonine_params *p, const sonine_dsmc_options *oin,
   sonine_dsmc_plan pl;
   memset(&pl, 0, sizeof pl);
   sonine_closure_values cv;
-  st = sonine_closures_eval(p, &cv);
+  st = sonine_params_closures_eval(p, &cv);
   if (st) return st;
   if (p->tau0.set || p->c0.set || p->c.set)
     return SONINE_ERROR(SONINE_EINVAL, "%s is set: the DSMC measures T0/T, c0 and c and takes "

@@ -25,7 +25,8 @@ from ._core import Points
 from ._errors import CancelledError, NumericalError, error_from_status
 from ._sonine import ffi, lib
 
-Estimate = collections.namedtuple("Estimate", "value err n bias bias_err")
+Estimate = collections.namedtuple("Estimate", "value err n bias bias_err",
+                                  defaults=(math.nan, math.nan))
 Estimate.__doc__ = ("A DSMC estimate: value, standard error, number of independent estimates, "
                     "estimated time-step bias of value (NaN: not estimated; value - bias is the "
                     "extrapolated value) and the bias's statistical error.")
@@ -122,7 +123,7 @@ def _options(kw):
     o = ffi.new("sonine_dsmc_options *")
     lib.sonine_dsmc_options_default(o)
     for name in _INTS:
-        if name != "seed" and kw.get(name) is not None:
+        if kw.get(name) is not None:
             setattr(o, name, _as_int(name, kw[name]))
     for name in _REALS:
         if kw.get(name) is not None:
@@ -135,8 +136,8 @@ def _options(kw):
                                 "splitting = %r: use 'strang' or 'sequential'" % (split,))
     o.bath = getattr(lib, _BATH[bath])
     o.splitting = getattr(lib, _SPLIT[split])
-    for name in ("bias", "histograms"):
-        v = kw.get(name)
+    for name, default in (("bias", True), ("histograms", False)):
+        v = kw.get(name, default)
         if not isinstance(v, (bool, np.bool_)):
             raise error_from_status(lib.SONINE_EINVAL, "%s = %r is not True or False" % (name, v))
         setattr(o, name, 1 if v else 0)
@@ -213,6 +214,7 @@ def _run_point(points, i, o, run, want_hist):
         lib.sonine_dsmc_free(w)
     if run.error is not None:
         raise run.error
+    points.raise_closure_errors()
     if st:
         message = ffi.string(err.message).decode("utf-8", "replace")
         e = error_from_status(st, message, index=i)
