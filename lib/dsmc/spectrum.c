@@ -32,7 +32,7 @@ static long long steps_of(double t, double dt) {
 static int spectrum_options(const sonine_params *p, const sonine_dsmc_options *o,
                             sonine_dsmc_options *q) {
   *q = *o;
-  q->field = 1.0; /* three intruder groups; no field is applied */
+  q->field = 0.5; /* three intruder groups; no field is applied */
   q->msd_window = q->time;
   q->vacf_time = 0.0;
   q->histograms = 0;
@@ -476,7 +476,7 @@ int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *
         }
         if (a == 0) { res->C_star[j] = v; res->C_err[j] = e; }
         else if (a == 1) { res->R_star[j] = v; res->R_err[j] = e; }
-        else dst[a - 2][j] = (sonine_dsmc_estimate){v, e, (long)nb};
+        else dst[a - 2][j] = (sonine_dsmc_estimate){v, e, (long)nb, NAN, NAN};
       }
       off += n;
     }
@@ -485,8 +485,8 @@ int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *
   for (size_t j = 0; j < nw; j++) res->omega[j] = 2.0 * M_PI * (double)j / ((double)M * full.h);
   res->h_star = full.h;
   res->nu = full.nu;
-  res->T_star = (sonine_dsmc_estimate){full.T, JK_ERR(jT, jT2), (long)nb};
-  res->T0_over_T = (sonine_dsmc_estimate){full.tau0, JK_ERR(jt, jt2), (long)nb};
+  res->T_star = (sonine_dsmc_estimate){full.T, JK_ERR(jT, jT2), (long)nb, NAN, NAN};
+  res->T0_over_T = (sonine_dsmc_estimate){full.tau0, JK_ERR(jt, jt2), (long)nb, NAN, NAN};
 #undef JK_ERR
   res->segments = 0;
   for (size_t b = 0; b < nb; b++) res->segments += acc.nseg[b];

@@ -22,7 +22,7 @@ def test_mapping_matches_the_dsmc_setup_and_closed_forms():
                dict(alpha=0.5, alpha0=0.7, mass_ratio=0.5, size_ratio=1.5, phi=0.45)):
         m = md.mapping(**kw)
         # the DSMC's C set-up (a tiny run) computes n, chi, gamma, gamma0, nu_b by its own code
-        d = sonine.dsmc(grains=64, intruders=3, time=2, warmup=0, msd_window=1, vacf_time=0.5,
+        d = sonine.dsmc(grains=64, intruders=3, time=2, msd_window=1, vacf_time=0.5,
                         field=0, **kw)
         for key in ("n", "chi", "gamma", "gamma0", "nu_b"):
             assert m[key] == pytest.approx(d[key], rel=1e-12), key  # same formulas: rounding
