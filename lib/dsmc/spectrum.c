@@ -26,16 +26,39 @@ static long long steps_of(double t, double dt) {
   return s < 1.0 ? 1 : (long long)s;
 }
 
-int sonine_dsmc_spectrum_check(const sonine_params *p, const sonine_dsmc_options *o,
+/* The DSMC options of a spectrum run: an automatic step (dt = 0) is the historical 0.05,
+ * or less where the splitting's fastest rate needs it (dt·rate_max <= 0.125, the rule of
+ * sonine_dsmc_resolve); the automatic warm-up is kept; no companion replicas. */
+static int spectrum_options(const sonine_params *p, const sonine_dsmc_options *o,
+                            sonine_dsmc_options *q) {
+  *q = *o;
+  q->field = 0.5; /* three intruder groups; no field is applied */
+  q->msd_window = q->time;
+  q->vacf_time = 0.0;
+  q->histograms = 0;
+  q->bias = 0;
+  int st;
+  if (q->dt == 0.0) {
+    sonine_dsmc_plan pl;
+    if ((st = sonine_dsmc_resolve(p, q, NULL, &pl))) return st;
+    const double dt = fmin(0.05, 0.125 / pl.rate_max);
+    const double e = pow(10.0, floor(log10(dt)) - 2.0);
+    q->dt = floor(dt / e) * e;
+  }
+  q->vacf_time = q->dt;
+  sonine_dsmc_options r;
+  if ((st = sonine_dsmc_resolve(p, q, &r, NULL))) return st;
+  *q = r;
+  return SONINE_SUCCESS;
+}
+
+int sonine_dsmc_spectrum_check(const sonine_params *p, const sonine_dsmc_options *oin,
                                const sonine_dsmc_spectrum_options *so) {
-  if (!o) return SONINE_ERROR(SONINE_EINVAL, "options pointer o is NULL");
-  sonine_dsmc_options q = *o;
-  q.field = 1.0; /* three intruder groups; no field is applied */
-  q.msd_window = q.time;
-  q.vacf_time = q.dt;
-  q.histograms = 0;
-  int st = sonine_dsmc_check(p, &q);
+  if (!oin) return SONINE_ERROR(SONINE_EINVAL, "options pointer o is NULL");
+  sonine_dsmc_options q;
+  int st = spectrum_options(p, oin, &q);
   if (st) return st;
+  const sonine_dsmc_options *o = &q;
   sonine_dsmc_spectrum_options d;
   sonine_dsmc_spectrum_options_default(&d);
   if (!so) so = &d;
@@ -169,9 +192,9 @@ static void run_replica(sonine_dsmc *w, sonine_dsmc_replica *r, size_t K, double
   const int strang = m->splitting == SONINE_DSMC_SPLIT_STRANG;
   const int every = w->o.sample_every;
   const int override = m->gamma_override || m->gamma0_override;
-  const long long nseg = w->nmeas / (long long)K;
+  const long long nseg = w->set[0].nmeas / (long long)K;
   long long s = 0;
-  for (; s < w->nwarm; s++) {
+  for (; s < w->set[0].nwarm; s++) {
     step(r, h, strang);
     if (override && (s + 1) % every == 0) {
       r->T_hat = grain_T(r);
@@ -241,7 +264,7 @@ typedef struct {
 static void evaluate(const sonine_dsmc *w, const spec_acc *acc, size_t nb, size_t K,
                      const double *wgt, fftw_plan plan, double *fin, fftw_complex *fout,
                      size_t M, size_t nomega, spec_sample *o) {
-  const sonine_dsmc_model *m = &w->m;
+  const sonine_dsmc_model *m = &w->set[0].m;
   double ns = 0.0, nC = 0.0, T = 0.0, nT = 0.0, v2 = 0.0;
   for (size_t k = 0; k < K; k++) o->C[k] = o->R[k] = 0.0;
   for (size_t b = 0; b < nb; b++) {
@@ -312,19 +335,17 @@ int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *
   int st = sonine_dsmc_spectrum_check(p, o, so);
   if (st) return st;
   const double t0 = sonine_dsmc_wtime();
-  sonine_dsmc_options q = *o;
-  q.field = 1.0;
-  q.msd_window = q.time;
-  q.vacf_time = q.dt;
+  sonine_dsmc_options q;
+  if ((st = spectrum_options(p, o, &q))) return st;
   q.vacf_intruders = 1;
-  q.histograms = 0;
+  o = &q; /* the resolved step and warm-up from here on */
   sonine_dsmc *w = sonine_dsmc_alloc(p, &q);
   if (!w) return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
-  w->m.E = 0.0; /* the twins get impulses instead of a field */
+  w->set[0].m.E = 0.0; /* the twins get impulses instead of a field */
   const size_t K = (size_t)steps_of(so->window, o->dt), M = so->pad * K;
   const int B = o->blocks, R = w->R;
-  const size_t nb = (size_t)B * (size_t)R, gs = w->m.group_size, d = (size_t)w->m.d;
-  const double delta = so->kick * sqrt(w->m.Tb / w->m.m0);
+  const size_t nb = (size_t)B * (size_t)R, gs = w->set[0].m.group_size, d = (size_t)w->set[0].m.d;
+  const double delta = so->kick * sqrt(w->set[0].m.Tb / w->set[0].m.m0);
   spec_acc acc;
   acc.C = calloc(nb * K, sizeof *acc.C);
   acc.R = calloc(nb * K, sizeof *acc.R);
@@ -365,7 +386,7 @@ int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *
     st = SONINE_ERROR(SONINE_ENOMEM, "cannot plan an FFT of length %zu", M);
     goto done;
   }
-  for (int k = 0; k < R; k++) sonine_dsmc_replica_reset(w, &w->rep[k], k);
+  for (int k = 0; k < R; k++) sonine_dsmc_replica_reset(&w->rep[0][k], w->o.seed, (uint64_t)k);
   {
     int nthreads = o->threads > 0 ? o->threads : R;
     if (nthreads > R) nthreads = R;
@@ -376,7 +397,7 @@ int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *
       spec_acc a = {acc.C + (size_t)k * B * K, acc.R + (size_t)k * B * K, acc.v2 + (size_t)k * B,
                     acc.T + (size_t)k * B, acc.nT + (size_t)k * B, acc.nseg + (size_t)k * B,
                     acc.nC + (size_t)k * B};
-      run_replica(w, &w->rep[k], K, delta, B, &a, &vs[k], vfwd, vbwd);
+      run_replica(w, &w->rep[0][k], K, delta, B, &a, &vs[k], vfwd, vbwd);
     }
     (void)nthreads;
   }
@@ -455,7 +476,7 @@ int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *
         }
         if (a == 0) { res->C_star[j] = v; res->C_err[j] = e; }
         else if (a == 1) { res->R_star[j] = v; res->R_err[j] = e; }
-        else dst[a - 2][j] = (sonine_dsmc_estimate){v, e, (long)nb};
+        else dst[a - 2][j] = (sonine_dsmc_estimate){v, e, (long)nb, NAN, NAN};
       }
       off += n;
     }
@@ -464,8 +485,8 @@ int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *
   for (size_t j = 0; j < nw; j++) res->omega[j] = 2.0 * M_PI * (double)j / ((double)M * full.h);
   res->h_star = full.h;
   res->nu = full.nu;
-  res->T_star = (sonine_dsmc_estimate){full.T, JK_ERR(jT, jT2), (long)nb};
-  res->T0_over_T = (sonine_dsmc_estimate){full.tau0, JK_ERR(jt, jt2), (long)nb};
+  res->T_star = (sonine_dsmc_estimate){full.T, JK_ERR(jT, jT2), (long)nb, NAN, NAN};
+  res->T0_over_T = (sonine_dsmc_estimate){full.tau0, JK_ERR(jt, jt2), (long)nb, NAN, NAN};
 #undef JK_ERR
   res->segments = 0;
   for (size_t b = 0; b < nb; b++) res->segments += acc.nseg[b];
