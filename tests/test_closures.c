@@ -121,7 +121,7 @@ START_TEST(test_equal_intruders_control) {
   sonine_closure_values v;
   sonine_params q;
   sonine_params_default(&q);
-  ck_assert_int_eq(sonine_closures_eval(&q, &v), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_params_closures_eval(&q, &v), SONINE_SUCCESS);
   p.chi0 = (sonine_closure){SONINE_CLOSURE_VALUE, v.chi0, NULL, NULL}; /* the old behaviour */
   sonine_state s;
   ck_assert_int_eq(sonine_state_solve(&p, &s), SONINE_SUCCESS);
@@ -147,13 +147,13 @@ START_TEST(test_chi0_follows_at_other_sizes) {
     p.gamma0_star = (sonine_override){1, 1.0}; /* d = 2: no R0 needed */
     p.gamma_star = (sonine_override){1, 1.0};
     sonine_closure_values v;
-    ck_assert_int_eq(sonine_closures_eval(&p, &v), SONINE_SUCCESS);
+    ck_assert_int_eq(sonine_params_closures_eval(&p, &v), SONINE_SUCCESS);
     const double want = 2.5 * (d == 3 ? ratio3 : ratio2);
     /* a dozen operations on each side: a few ulp */
     ck_assert_double_eq_tol(v.chi0, want, 1e-14 * want);
     /* an explicit χ0 never follows */
     p.chi0 = (sonine_closure){SONINE_CLOSURE_VALUE, 1.25, NULL, NULL};
-    ck_assert_int_eq(sonine_closures_eval(&p, &v), SONINE_SUCCESS);
+    ck_assert_int_eq(sonine_params_closures_eval(&p, &v), SONINE_SUCCESS);
     ck_assert(v.chi0 == 1.25);
   }
 }
@@ -197,7 +197,7 @@ START_TEST(test_derived_c0_range) {
     p.tau0 = (sonine_override){1, bad[i]};
     sonine_state s;
     EXPECT_FAIL(sonine_state_solve(&p, &s), SONINE_EDOM, needle[i]);
-    ck_assert_msg(strstr(sonine_last_error(), "tau0 = ") != NULL, "%s", sonine_last_error());
+    ck_assert_msg(strncmp(sonine_last_error(), "tau0 = ", 7) == 0, "%s", sonine_last_error());
     ck_assert_msg(strstr(sonine_last_error(), "(-0.4, 0.8)") != NULL, "%s", sonine_last_error());
     /* with c0 given as well, the state is the user's choice and is accepted */
     p.c0 = (sonine_override){1, 0.0};
@@ -214,7 +214,7 @@ START_TEST(test_derived_c0_range) {
   sonine_params_default(&p);
   p.gamma0_star = (sonine_override){1, 100.0};
   p.tau0 = (sonine_override){1, 0.5};
-  EXPECT_FAIL(sonine_state_solve(&p, &s), SONINE_EDOM, "the inputs tau0 = 0.5, gamma0_star = 100");
+  EXPECT_FAIL(sonine_state_solve(&p, &s), SONINE_EDOM, "tau0 = 0.5, gamma0_star = 100 give c0 = ");
   /* a user's c0 override keeps its documented range (−1, 1), not the derived one */
   sonine_params_default(&p);
   p.c0 = (sonine_override){1, -0.9};

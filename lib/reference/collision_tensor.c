@@ -5,7 +5,8 @@
  *     σ̂ integral is S_d times its value at σ̂ = ẑ.
  *  2. With σ̂ = ẑ a collision changes only z components: v1' ⊥ = v1 ⊥.  The integrand depends
  *     on the transverse velocities only through s1 = β|v1⊥|² and s2 = |v2⊥|², each a radial
- *     Gauss–Laguerre variable with α = (d−3)/2 (exact: polynomial in s).
+ *     Gauss–Laguerre variable with α = (d−3)/2 (exact: polynomial in s); the s1 average of
+ *     the products is done in closed form by the Laguerre addition formula (accumulate).
  *  3. (v1z, v2z) → centre of mass G and relative g in one dimension (Jacobian 1): the Gaussian
  *     factorises into exp(−(1+β)G²) exp(−κ g²), κ = β/(1+β).  G: Gauss–Hermite.  The integrand
  *     depends on v1z², v1z'², v2z², all invariant under (G, g) → (−G, −g), so after the
@@ -19,6 +20,7 @@
 #include <string.h>
 
 #include "laguerre.h"
+#include "reference_internal.h"
 #include "sonine_errno.h"
 #include "sonine_reference.h"
 
@@ -45,44 +47,91 @@ static void rule_free(rule *r) {
   r->ws = NULL;
 }
 
+/* The four rules of orders (P, Q, R) (see ref_tensor_rules in reference_internal.h). */
+struct ref_tensor_rules {
+  int d;
+  size_t P, Q, R;
+  rule s2, hG, lg;
+};
+
+void ref_tensor_rules_free(ref_tensor_rules *r) {
+  if (!r) return;
+  rule_free(&r->s2);
+  rule_free(&r->hG);
+  rule_free(&r->lg);
+  free(r);
+}
+
+ref_tensor_rules *ref_tensor_rules_alloc(int d, size_t P, size_t Q, size_t R) {
+  ref_tensor_rules *r = calloc(1, sizeof *r);
+  if (!r) {
+    SONINE_ERROR(SONINE_ENOMEM, "collision tensor: out of memory");
+    return NULL;
+  }
+  r->d = d;
+  r->P = P;
+  r->Q = Q;
+  r->R = R;
+  const size_t deg = P + Q + R; /* half the total polynomial degree in (G, g) */
+  const double alpha_s = 0.5 * (d - 3);
+  /* Node counts from the degrees: s2 carries degree r, (G, g) degree 2·deg (s1 is closed). */
+  if (rule_make(&r->s2, gsl_integration_fixed_laguerre, R / 2 + 1, alpha_s) ||
+      rule_make(&r->hG, gsl_integration_fixed_hermite, deg + 1, 0.0) ||
+      rule_make(&r->lg, gsl_integration_fixed_laguerre, deg / 2 + 1, 0.0)) {
+    ref_tensor_rules_free(r);
+    return NULL;
+  }
+  const double g_alpha = tgamma(alpha_s + 1.0);
+  for (size_t i = 0; i < r->s2.n; i++) r->s2.w[i] /= g_alpha;
+  return r;
+}
+
 typedef struct {
   int d;
   double beta, a, b, kick; /* kick = μ(1+α): v1z' = v1z − kick·g */
-  size_t P, Q, R;
-  rule s1, s2;             /* transverse radial rules, weights normalised to 1 */
-  double *Lq, *Lp0, *Lp1, *Lr, *T, *M;
+  size_t P, Q, R, nL;      /* nL = max(P, Q) */
+  const rule *s2;          /* the grain's transverse radial rule, weights normalised to 1 */
+  double *Lr, *T, *M;
+  double hs[4 * SONINE_REFERENCE_PMAX + 2]; /* h_k of L_k^{(α_s)}, α_s = (d−3)/2 */
   const double *avec;      /* if set, contract r with avec: out = (Σ_r a_r K_pqr, K_pq0) */
 } tensor_ctx;
 
-/* Adds weight × T_pq(G, g) M_r(G, g) to K. */
+/* Adds weight × T_pq(G, g) M_r(G, g) to K.  The transverse (s1) average is closed: with
+ * s1 distributed as s^{α_s} e^{−s}/Γ(α_s+1), α_s = (d−3)/2, the addition formula
+ *   L_p^{(d/2−1)}(s + y) = Σ_k L_k^{(α_s)}(s) L_{p−k}^{(−1/2)}(y)
+ * and the orthogonality ⟨L_k^{(α_s)} L_l^{(α_s)}⟩ = h_k δ_kl give
+ *   T_pq = ⟨[L_p(s + y1) − L_p(s + y0)] L_q(s + y0)⟩ = Σ_k h_k [A1_{p−k} − A0_{p−k}] A0_{q−k},
+ * A_j = L_j^{(−1/2)}(y), y0 = β v1z², y1 = β v1z'²: no s1 rule, ~P³/3 operations. */
 static void accumulate(tensor_ctx *c, double G, double g, double weight, double *K) {
-  const double alpha = 0.5 * c->d - 1.0;
   const double v1z = G + c->a * g, v2z = G - c->b * g, v1zp = v1z - c->kick * g;
-  const size_t P = c->P, Q = c->Q, R = c->R;
-  memset(c->T, 0, (P + 1) * (Q + 1) * sizeof *c->T);
-  for (size_t i = 0; i < c->s1.n; i++) {
-    const double s = c->s1.x[i], w = c->s1.w[i];
-    ref_laguerre_all(Q, alpha, s + c->beta * v1z * v1z, c->Lq);
-    ref_laguerre_all(P, alpha, s + c->beta * v1z * v1z, c->Lp0);
-    ref_laguerre_all(P, alpha, s + c->beta * v1zp * v1zp, c->Lp1);
-    for (size_t p = 0; p <= P; p++) {
-      const double dpsi = w * (c->Lp1[p] - c->Lp0[p]);
-      for (size_t q = 0; q <= Q; q++) c->T[p * (Q + 1) + q] += dpsi * c->Lq[q];
+  const size_t P = c->P, Q = c->Q, R = c->R, Q1 = Q + 1;
+  double A0[4 * SONINE_REFERENCE_PMAX + 2], D[4 * SONINE_REFERENCE_PMAX + 2];
+  ref_laguerre_all(c->nL, -0.5, c->beta * v1z * v1z, A0);
+  ref_laguerre_all(P, -0.5, c->beta * v1zp * v1zp, D);
+  for (size_t p = 0; p <= P; p++) D[p] -= A0[p]; /* D_0 = 0 */
+  memset(c->T, 0, (P + 1) * Q1 * sizeof *c->T);
+  for (size_t k = 0; k < P && k <= Q; k++) {
+    const double hk = c->hs[k];
+    for (size_t p = k + 1; p <= P; p++) {
+      const double hd = hk * D[p - k];
+      double *Tp = c->T + p * Q1;
+      for (size_t q = k; q <= Q; q++) Tp[q] += hd * A0[q - k];
     }
   }
+  const double alpha = 0.5 * c->d - 1.0;
   memset(c->M, 0, (R + 1) * sizeof *c->M);
-  for (size_t i = 0; i < c->s2.n; i++) {
-    ref_laguerre_all(R, alpha, c->s2.x[i] + v2z * v2z, c->Lr);
-    for (size_t r = 0; r <= R; r++) c->M[r] += c->s2.w[i] * c->Lr[r];
+  for (size_t i = 0; i < c->s2->n; i++) {
+    ref_laguerre_all(R, alpha, c->s2->x[i] + v2z * v2z, c->Lr);
+    for (size_t r = 0; r <= R; r++) c->M[r] += c->s2->w[i] * c->Lr[r];
   }
   if (c->avec) {
     double Ma = 0.0;
     for (size_t r = 0; r <= R; r++) Ma += c->avec[r] * c->M[r];
     const size_t npq = (P + 1) * (Q + 1);
+    const double wa = weight * Ma, w0 = weight * c->M[0];
     for (size_t pq = 0; pq < npq; pq++) {
-      const double t = weight * c->T[pq];
-      K[pq] += t * Ma;
-      K[npq + pq] += t * c->M[0];
+      K[pq] += wa * c->T[pq];
+      K[npq + pq] += w0 * c->T[pq];
     }
     return;
   }
@@ -93,8 +142,8 @@ static void accumulate(tensor_ctx *c, double G, double g, double weight, double 
   }
 }
 
-static int tensor_eval(int d, double beta, double mu, double alpha, double scale, size_t P, size_t Q,
-                       size_t R, const double *avec, double *K) {
+static int tensor_eval(const ref_tensor_rules *rules, int d, double beta, double mu, double alpha,
+                       double scale, size_t P, size_t Q, size_t R, const double *avec, double *K) {
   if (d != 2 && d != 3) return SONINE_ERROR(SONINE_EDIM, "d = %d is not 2 or 3", d);
   if (!K) return SONINE_ERROR(SONINE_EINVAL, "collision tensor: output array is NULL");
   if (!(beta > 0.0) || !isfinite(beta))
@@ -103,65 +152,58 @@ static int tensor_eval(int d, double beta, double mu, double alpha, double scale
     return SONINE_ERROR(SONINE_EDOM, "mu = %g is outside its valid range (0, 1)", mu);
   if (!(alpha > 0.0 && alpha <= 1.0))
     return SONINE_ERROR(SONINE_EDOM, "alpha = %g is outside its valid range (0, 1]", alpha);
-  if (P > 4 * SONINE_REFERENCE_PMAX || Q > 4 * SONINE_REFERENCE_PMAX || R > 4 * SONINE_REFERENCE_PMAX)
+  if (P > 4 * SONINE_REFERENCE_PMAX || Q > 4 * SONINE_REFERENCE_PMAX || R > 4 * SONINE_REFERENCE_PMAX ||
+      P + Q > 4 * SONINE_REFERENCE_PMAX)
     return SONINE_ERROR(SONINE_EDOM, "collision tensor: orders (%zu, %zu, %zu) exceed %d", P, Q, R,
                         4 * SONINE_REFERENCE_PMAX);
+  if (rules && (rules->d != d || rules->P != P || rules->Q != Q || rules->R != R))
+    return SONINE_ERROR(SONINE_EINVAL, "collision tensor: rules for other orders");
 
-  const size_t deg = P + Q + R; /* half the total polynomial degree in (G, g) */
-  const double alpha_s = 0.5 * (d - 3);
+  ref_tensor_rules *own = NULL;
+  if (!rules && !(rules = own = ref_tensor_rules_alloc(d, P, Q, R)))
+    return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
   tensor_ctx c = {.d = d, .beta = beta, .a = 1.0 / (1.0 + beta), .b = beta / (1.0 + beta),
-                  .kick = mu * (1.0 + alpha), .P = P, .Q = Q, .R = R, .avec = avec};
-  rule hG = {0}, lg = {0};
+                  .kick = mu * (1.0 + alpha), .P = P, .Q = Q, .R = R, .nL = P > Q ? P : Q,
+                  .s2 = &rules->s2, .avec = avec};
+  for (size_t n = 0; n < c.nL + 1 && n < 4 * SONINE_REFERENCE_PMAX + 2; n++)
+    c.hs[n] = ref_laguerre_norm(n, 0.5 * (d - 3));
   int status = SONINE_SUCCESS;
-  size_t nmax = (P > Q ? P : Q) > R ? (P > Q ? P : Q) : R;
-  double *buf = calloc(4 * (nmax + 1) + (P + 1) * (Q + 1) + (R + 1), sizeof *buf);
-  if (!buf) return SONINE_ERROR(SONINE_ENOMEM, "collision tensor: out of memory");
-  c.Lq = buf;
-  c.Lp0 = c.Lq + nmax + 1;
-  c.Lp1 = c.Lp0 + nmax + 1;
-  c.Lr = c.Lp1 + nmax + 1;
-  c.T = c.Lr + nmax + 1;
+  double *buf = calloc((R + 1) + (P + 1) * (Q + 1) + (R + 1), sizeof *buf);
+  if (!buf) {
+    ref_tensor_rules_free(own);
+    return SONINE_ERROR(SONINE_ENOMEM, "collision tensor: out of memory");
+  }
+  c.Lr = buf;
+  c.T = c.Lr + R + 1;
   c.M = c.T + (P + 1) * (Q + 1);
 
-  /* Node counts from the degrees: s1 carries degree p+q, s2 degree r, (G, g) degree 2·deg. */
-  if ((status = rule_make(&c.s1, gsl_integration_fixed_laguerre, (P + Q) / 2 + 1, alpha_s)) ||
-      (status = rule_make(&c.s2, gsl_integration_fixed_laguerre, R / 2 + 1, alpha_s)) ||
-      (status = rule_make(&hG, gsl_integration_fixed_hermite, deg + 1, 0.0)) ||
-      (status = rule_make(&lg, gsl_integration_fixed_laguerre, deg / 2 + 1, 0.0)))
-    goto done;
-  const double g_alpha = tgamma(alpha_s + 1.0);
-  for (size_t i = 0; i < c.s1.n; i++) c.s1.w[i] /= g_alpha;
-  for (size_t i = 0; i < c.s2.n; i++) c.s2.w[i] /= g_alpha;
-
+  const rule *hG = &rules->hG, *lg = &rules->lg;
   const size_t ntot = avec ? 2 * (P + 1) * (Q + 1) : (P + 1) * (Q + 1) * (R + 1);
   memset(K, 0, ntot * sizeof *K);
   const double kappa = beta / (1.0 + beta), sG = 1.0 / sqrt(1.0 + beta), sk = 1.0 / sqrt(kappa);
-  for (size_t i = 0; i < hG.n; i++) {
-    const double G = hG.x[i] * sG, wG = hG.w[i];
-    for (size_t j = 0; j < lg.n; j++) accumulate(&c, G, sqrt(lg.x[j]) * sk, wG * lg.w[j], K);
+  for (size_t i = 0; i < hG->n; i++) {
+    const double G = hG->x[i] * sG, wG = hG->w[i];
+    for (size_t j = 0; j < lg->n; j++) accumulate(&c, G, sqrt(lg->x[j]) * sk, wG * lg->w[j], K);
   }
   const double pref = scale * sqrt(2.0 * M_PI) * sqrt(beta) / M_PI * sG / (2.0 * kappa);
   for (size_t i = 0; i < ntot; i++) K[i] *= pref;
   for (size_t i = 0; i < ntot; i++)
     if (!isfinite(K[i])) {
-      status = SONINE_ERROR(SONINE_ELOSS, "collision tensor has non-finite elements at order %zu", nmax);
+      status = SONINE_ERROR(SONINE_ELOSS, "collision tensor has non-finite elements at order %zu", c.nL);
       break;
     }
-done:
-  rule_free(&c.s1);
-  rule_free(&c.s2);
-  rule_free(&hG);
-  rule_free(&lg);
+  ref_tensor_rules_free(own);
   free(buf);
   return status;
 }
 
 int sonine_reference_collision_tensor(int d, double beta, double mu, double alpha, double scale,
                                       size_t P, size_t Q, size_t R, double *K) {
-  return tensor_eval(d, beta, mu, alpha, scale, P, Q, R, NULL, K);
+  return tensor_eval(NULL, d, beta, mu, alpha, scale, P, Q, R, NULL, K);
 }
 
-int ref_collision_contracted(int d, double beta, double mu, double alpha, double scale, size_t P,
-                             size_t R, const double *a, double *out) {
-  return tensor_eval(d, beta, mu, alpha, scale, P, P, R, a, out);
+int ref_collision_contracted(const ref_tensor_rules *rules, int d, double beta, double mu,
+                             double alpha, double scale, size_t P, size_t R, const double *a,
+                             double *out) {
+  return tensor_eval(rules, d, beta, mu, alpha, scale, P, P, R, a, out);
 }

@@ -1,0 +1,200 @@
+"""sonine.spectrum: the frequency-resolved Einstein relation (include/sonine_spectrum.h)."""
+import inspect
+
+import numpy as np
+
+from . import _api
+from ._core import REFERENCE_MODELS, _small_int, converge_options, engine_plan, evaluate, to_mapping
+from ._errors import error_from_status
+from ._sonine import ffi, lib
+
+_SPECTRUM_KEYS = ("D_re", "D_im", "lambda_re", "lambda_im", "eps0", "eps")
+assert len(_SPECTRUM_KEYS) == lib.SONINE_PY_NSPECTRUM
+
+
+def _converge_default(name):
+    """converge's default for option `name`: spectrum answers the same question the same way."""
+    return inspect.signature(_api.converge).parameters[name].default
+
+
+def spectrum(omega, *, order=None, reference=None, ref_order=None, grains=None, errors="raise",
+             **params):
+    """D*(omega), lambda*(omega), eps0(omega), eps(omega) at Sonine orders 1..order.
+
+    omega: reduced frequency omega* = omega/nu (nu of (2.17)), a scalar or a 1-D array of
+    finite values.  D*(omega) = int_0^inf e^{i omega t} C(t) dt with C(t) = <v_x(t) v_x(0)>
+    and lambda*(omega) the same transform of the response R(t) to a force impulse, in the
+    reduced units of (4.26), so that the values at omega = 0 are those of converge().
+    eps0(omega) = Re D* / (tau0 Re lambda*) = T_eff(omega)/T0 and
+    eps(omega) = (T*/T_b*) Re D* / Re lambda*.
+
+    order, reference, ref_order, grains: the model, as in converge (same names and defaults;
+    None: converge's default, the full model).  The parameters broadcast as in converge.  Returns a dict with
+      params, state   as converge (state: the state the spectrum rests on),
+      omega           the frequencies (1-D),
+      N               1..order,
+      D_star, lambda_star  complex, shape broadcast shape + (len(omega), order),
+      eps0, eps            real, the same shape:
+    frequency and Sonine order are the last two axes (order last).
+    """
+    if order is None:
+        order = _converge_default("order")
+    if reference is None:
+        reference = _converge_default("reference")
+    if grains is None:
+        grains = _converge_default("grains")
+    opts = converge_options(order, reference, ref_order, grains)
+    order, reference_model = opts["order"], opts["reference"]
+    ref_P = opts["ref_order"]
+    grain_order = ref_P if opts["grains"] == "sonine" else 0
+    w = np.asarray(omega)
+    if w.dtype == object or w.dtype.kind not in "biuf":
+        raise TypeError("omega must be a real number or a 1-D array of real numbers")
+    w = np.ascontiguousarray(np.atleast_1d(w).astype(np.float64))
+    if w.ndim != 1 or w.size == 0:
+        raise error_from_status(lib.SONINE_EINVAL, "omega must be a scalar or a non-empty 1-D "
+                                "array, not of shape %s" % (np.shape(omega),))
+    if not np.all(np.isfinite(w)):
+        raise error_from_status(lib.SONINE_ENONFINITE, "omega = %r is not finite"
+                                % float(w[~np.isfinite(w)][0]))
+    if errors not in ("raise", "nan"):
+        raise ValueError("errors must be 'raise' or 'nan', not %r" % (errors,))
+    # params and the state of the reference the spectrum rests on
+    points, st_out = evaluate(params, state=True, errors=errors, ref_P=ref_P,
+                              ref_model=reference_model)
+    n, shape, nw = points.size, points.shape, w.size
+    spec = np.empty((lib.SONINE_PY_NSPECTRUM, n, nw, order))
+    status = np.zeros(n, dtype=np.intc)
+    plans = [ffi.NULL, ffi.NULL]
+    if n:
+        for d in np.unique(points.flat["d"]):
+            if d in (2, 3):
+                plans[d - 2] = engine_plan(d, order, grain_order)
+    err = ffi.new("sonine_py_error *")
+    stop = 1 if errors == "raise" else 0
+    wbuf = ffi.from_buffer("double[]", w)
+    step = max(1, 4096 // max(1, nw))  # points per foreign call
+    for lo in range(0, n, step):
+        hi = min(n, lo + step)
+        m = hi - lo
+        keep = []
+        pts = points.c_points(lo, hi, keep)
+        buf = np.empty((lib.SONINE_PY_NSPECTRUM, m, nw, order))
+        st = np.zeros(m, dtype=np.intc)
+        out = ffi.new("sonine_py_spectrum_out *")
+        out.order = order
+        out.plans[0], out.plans[1] = plans
+        out.grain_order = grain_order
+        out.ref_P = ref_P
+        out.ref_model = getattr(lib, REFERENCE_MODELS[reference_model])
+        out.nomega = nw
+        out.omega = wbuf
+        out.spectrum = ffi.from_buffer("double[]", buf)
+        out.status = ffi.from_buffer("int[]", st)
+        lib.sonine_py_spectrum(pts, out, stop, err)
+        spec[:, lo:hi] = buf
+        status[lo:hi] = st
+        if err.nfailed and stop:
+            i = lo + err.index
+            message = ffi.string(err.message).decode("utf-8", "replace")
+            where = np.unravel_index(i, shape) if shape else ()
+            where = tuple(int(x) for x in where)
+            p = points.point(i)
+            if n > 1:
+                message += " [at index %s: %s]" % (where, ", ".join(
+                    "%s=%s" % (k, v) for k, v in p.items() if v is not None))
+            raise error_from_status(err.status, message, index=where, params=p)
+    spec = spec.reshape((spec.shape[0],) + shape + (nw, order))
+    cols = dict(zip(_SPECTRUM_KEYS, spec))
+    result = {
+        "params": to_mapping(_api.PARAM_KEYS, [points.full(k) for k in _api.PARAM_KEYS]),
+        "state": to_mapping(_api.STATE_KEYS, st_out["state"]),
+        "omega": w,
+        "N": np.arange(1, order + 1),
+        "D_star": cols["D_re"] + 1j * cols["D_im"],
+        "lambda_star": cols["lambda_re"] + 1j * cols["lambda_im"],
+        "eps0": cols["eps0"],
+        "eps": cols["eps"],
+    }
+    if errors == "nan":
+        result["status"] = np.where(st_out["status"] != 0, st_out["status"],
+                                    status.reshape(shape))
+    return result
+
+
+spectrum.__doc__ += _api._PARAMS_DOC
+
+_DSMC_OPTIONS = ("grains", "intruders", "replicas", "threads", "seed", "time", "warmup", "dt",
+                 "sample_every", "blocks")
+_DSMC_SPECTRUM_OPTIONS = ("window", "kick", "omega_max", "pad")
+
+
+def dsmc_spectrum(*, grains=None, intruders=None, replicas=None, threads=None, seed=None,
+                  time=None, warmup=None, dt=None, bath="exact", splitting="strang",
+                  sample_every=None, blocks=None, window=None, kick=None, omega_max=None,
+                  pad=None, **params):
+    """The frequency-resolved Einstein relation measured by DSMC (sonine_dsmc_spectrum.h).
+
+    One run for one parameter point (scalar parameters, as for sonine.state).  Run options as
+    for sonine.dsmc (None: the library's default); window (segment length, mean free times),
+    kick (impulse, thermal speeds), omega_max and pad (FFT zero padding) of the spectrum.
+    The twins are re-synchronised with their partners at the start of every window and kicked
+    by +-kick; C(t) is the all-origins VACF.  Returns a dict with
+      t_star, C_star, C_err, R_star, R_err   the series (reduced units, t* = nu t),
+      omega                                   omega* of the FFT grid up to omega_max,
+      D_star, lambda_star                     complex, with D_err, lambda_err (complex: the
+                                              errors of the real and imaginary parts),
+      D_ratio, lambda_ratio, eps0             Estimate(value, err, n) arrays over omega,
+      T_star, T0_over_T                       Estimate,
+      h_star, nu, segments, blocks, wall_s.
+    """
+    from ._core import Points
+    from ._dsmc import Estimate, _options
+    o = _options(dict(grains=grains, intruders=intruders, replicas=replicas, threads=threads,
+                      seed=seed, time=time, warmup=warmup, dt=dt, bath=bath, splitting=splitting,
+                      sample_every=sample_every, blocks=blocks))
+    so = ffi.new("sonine_dsmc_spectrum_options *")
+    lib.sonine_dsmc_spectrum_options_default(so)
+    for name, value in (("window", window), ("kick", kick), ("omega_max", omega_max),
+                        ("pad", pad)):
+        if value is not None:
+            setattr(so, name, _small_int(name, value) if name == "pad" else float(value))
+    points = Points(params)
+    if points.shape:
+        raise error_from_status(lib.SONINE_EINVAL, "dsmc_spectrum takes scalar parameters "
+                                "(one run), not arrays of shape %s" % (points.shape,))
+    keep = []
+    pts = points.c_points(0, 1, keep)
+    outp = ffi.new("sonine_dsmc_spectrum_result **")
+    err = ffi.new("sonine_py_error *")
+    st = lib.sonine_py_dsmc_spectrum(pts, 0, o, so, outp, err)
+    if st:
+        raise error_from_status(st, ffi.string(err.message).decode("utf-8", "replace"))
+    r = outp[0]
+    try:
+        nt, nw = r.nt, r.nomega
+
+        def arr(ptr, n):
+            return np.frombuffer(ffi.buffer(ptr, n * ffi.sizeof("double")), dtype=np.float64).copy()
+
+        def est(ptr):
+            return Estimate(np.array([ptr[j].value for j in range(nw)]),
+                            np.array([ptr[j].err for j in range(nw)]),
+                            np.array([ptr[j].n for j in range(nw)]))
+
+        Dre, Dim, Lre, Lim = est(r.D_re), est(r.D_im), est(r.lambda_re), est(r.lambda_im)
+        out = {
+            "t_star": arr(r.t_star, nt), "C_star": arr(r.C_star, nt), "C_err": arr(r.C_err, nt),
+            "R_star": arr(r.R_star, nt), "R_err": arr(r.R_err, nt),
+            "omega": arr(r.omega, nw),
+            "D_star": Dre.value + 1j * Dim.value, "D_err": Dre.err + 1j * Dim.err,
+            "lambda_star": Lre.value + 1j * Lim.value, "lambda_err": Lre.err + 1j * Lim.err,
+            "D_ratio": est(r.D_ratio), "lambda_ratio": est(r.lambda_ratio), "eps0": est(r.eps0),
+            "T_star": Estimate(r.T_star.value, r.T_star.err, r.T_star.n),
+            "T0_over_T": Estimate(r.T0_over_T.value, r.T0_over_T.err, r.T0_over_T.n),
+            "h_star": r.h_star, "nu": r.nu, "segments": r.segments, "blocks": r.blocks,
+            "wall_s": r.wall_s,
+        }
+    finally:
+        lib.sonine_dsmc_spectrum_result_free(r)
+    return out
