@@ -71,3 +71,10 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/sonineConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/sonineConfig.cmake ${PROJECT_BINARY_DIR}/sonineConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sonine)
+
+# ---- API reference: `cmake --build build --target docs` (docs/api/build.sh) ----
+# C from the public headers (Doxygen), Python from the docstrings (pdoc); fails on warnings.
+add_custom_target(docs
+  COMMAND bash ${PROJECT_SOURCE_DIR}/docs/api/build.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+  USES_TERMINAL COMMENT "API reference into ${PROJECT_BINARY_DIR}/docs/api")
+add_dependencies(docs sonine_static)

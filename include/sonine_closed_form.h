@@ -14,6 +14,7 @@
 extern "C" {
 #endif
 
+/* The paper's closed forms at one parameter point (sonine_closed_form_eval). */
 typedef struct {
   double nu1, nu2, nu3, nu4;   /* ν1*…ν4*, (B14)–(B19) with α12 read as α0 */
   double D1, lambda1;          /* first Sonine: D*[1] = τ0/(ν1*+γ0*), λ*[1] = 1/(ν1*+γ0*) */

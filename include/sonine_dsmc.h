@@ -46,6 +46,7 @@ enum {
 /* Progress callback: fraction done in [0, 1]; a nonzero return stops the run. */
 typedef int (*sonine_dsmc_progress_fn)(double fraction, void *ctx);
 
+/* Options of a DSMC run (sonine_dsmc_options_default gives the defaults below). */
 typedef struct {
   size_t grains;         /* N per replica (default 100000) */
   size_t intruders;      /* N0 per replica, split evenly over the groups, the remainder of
@@ -70,17 +71,19 @@ typedef struct {
   size_t hist_bins;      /* bins in ξ = v/v_th on [0, hist_max) (default 60) */
   double hist_max;       /* upper edge in units of v_th (default 3.5) */
   sonine_dsmc_progress_fn progress; /* may be NULL */
-  void *progress_ctx;
+  void *progress_ctx;    /* passed to progress */
   double progress_every; /* seconds of wall time between calls (default 0.5) */
 } sonine_dsmc_options;
 
 /* A measured value with its standard error (err); n independent estimates entered it.
  * n == 0: not measured (value and err are NaN), e.g. when the run was stopped early. */
 typedef struct {
-  double value, err;
-  long n;
+  double value;  /* the estimate */
+  double err;    /* its standard error */
+  long n;        /* number of independent estimates that entered it */
 } sonine_dsmc_estimate;
 
+/* Results of a DSMC run (sonine_dsmc_run). */
 typedef struct {
   /* reduced results */
   sonine_dsmc_estimate T_star;      /* T/𝒯 */
@@ -108,15 +111,16 @@ typedef struct {
   /* performance and diagnostics, summed over replicas */
   long long steps;                  /* steps per replica done */
   long long collisions, collisions0;  /* accepted grain–grain, intruder–grain collisions */
-  long long candidates, candidates0;
+  long long candidates, candidates0; /* candidate grain–grain, intruder–grain pairs tested */
   long long raises, raises0;        /* times g_max was raised (all / during measurement below) */
-  long long raises_measured, raises0_measured;
+  long long raises_measured, raises0_measured; /* times g_max was raised during measurement */
   double g_max, g0_max;             /* final largest relative speeds (max over replicas) */
   double wall_s;                    /* wall time of the run */
   double measured_time;             /* mean free times measured per replica */
   int interrupted;                  /* nonzero when the callback stopped the run */
 } sonine_dsmc_result;
 
+/* A prepared simulation (sonine_dsmc_alloc): particles, random streams, FFTW plans. */
 typedef struct sonine_dsmc sonine_dsmc;
 
 /* Fill o with the defaults listed above. */

@@ -40,6 +40,7 @@
 extern "C" {
 #endif
 
+/* Options of the spectrum measurement (sonine_dsmc_spectrum_options_default). */
 typedef struct {
   double window;     /* segment length T_w in mean free times (default 6) */
   double kick;       /* δ/√(T_b/m0) (default 0.05) */
@@ -47,23 +48,24 @@ typedef struct {
   size_t pad;        /* zero padding of the FFT: length pad × (samples per segment) (default 8) */
 } sonine_dsmc_spectrum_options;
 
+/* Results of sonine_dsmc_spectrum_run, released with sonine_dsmc_spectrum_result_free. */
 typedef struct {
   /* series at t*_k = k h*, k < nt */
   size_t nt;
   double h_star;                /* sampling step in units of 1/ν */
-  double *t_star, *C_star, *C_err, *R_star, *R_err;
+  double *t_star, *C_star, *C_err, *R_star, *R_err; /* t*_k, C*(t*_k) and R*(t*_k) with standard errors */
   /* spectra at ω*_j = j Δω*, j < nomega (ω*_0 = 0) */
   size_t nomega;
-  double *omega;
-  sonine_dsmc_estimate *D_re, *D_im, *lambda_re, *lambda_im;
+  double *omega;               /* ω*_j */
+  sonine_dsmc_estimate *D_re, *D_im, *lambda_re, *lambda_im; /* D*(ω*_j), λ*(ω*_j): real, imaginary parts */
   sonine_dsmc_estimate *D_ratio;      /* Re D*(ω)/D*(0) */
   sonine_dsmc_estimate *lambda_ratio; /* Re λ*(ω)/λ*(0) */
   sonine_dsmc_estimate *eps0;         /* Re D* /(τ0 Re λ*) */
-  sonine_dsmc_estimate T_star, T0_over_T;
+  sonine_dsmc_estimate T_star, T0_over_T; /* measured T* and T0/T */
   double nu;                    /* ν of (2.17) at the measured T (simulation units) */
   long segments;                /* segments over all replicas */
   long blocks;                  /* jackknife blocks over all replicas */
-  double wall_s;
+  double wall_s;                /* wall time of the run in seconds */
 } sonine_dsmc_spectrum_result;
 
 /* Defaults (see the field comments). */
@@ -84,6 +86,7 @@ SONINE_API int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsm
                                         const sonine_dsmc_spectrum_options *so,
                                         sonine_dsmc_spectrum_result **out);
 
+/* Release a result of sonine_dsmc_spectrum_run (NULL is allowed). */
 SONINE_API void sonine_dsmc_spectrum_result_free(sonine_dsmc_spectrum_result *r);
 
 /* The estimator above at nomega arbitrary frequencies ω* by direct summation: f_0…f_{nt−1}

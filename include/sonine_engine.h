@@ -69,6 +69,7 @@ enum {
 /* Largest order a plan accepts at all. */
 #define SONINE_ENGINE_N_MAX 128
 
+/* Options of a plan (sonine_engine_options_default gives the defaults below). */
 typedef struct {
   int kernel;          /* SONINE_ENGINE_HARD_SPHERES (default) or SONINE_ENGINE_MAXWELL */
   int method;          /* SONINE_ENGINE_FAST (default), _ANGULAR or _MC */
@@ -93,6 +94,7 @@ typedef struct {
   const double *a;    /* a_0…a_{na−1}; a_0, a_1 are ignored (1 and 0 by definition) */
 } sonine_engine_coeffs;
 
+/* A plan (sonine_engine_alloc): quadrature rules for (d, N, options), read-only once built. */
 typedef struct sonine_engine sonine_engine;
 
 /* Results of one parameter point, caller-owned (sonine_engine_result_alloc).  Arrays are

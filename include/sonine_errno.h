@@ -62,6 +62,7 @@ SONINE_API int sonine_error_at(const char *file, int line, int status, const cha
 #endif
     ;
 
+/* sonine_error_at with the caller's file and line. */
 #define SONINE_ERROR(status, ...) sonine_error_at(__FILE__, __LINE__, (status), __VA_ARGS__)
 
 #ifdef __cplusplus

@@ -25,6 +25,7 @@ enum {
  * re-entrant; a non-finite or non-positive return value is reported as SONINE_ECLOSURE. */
 typedef double (*sonine_closure_fn)(const sonine_params *p, void *ctx);
 
+/* One closure (χ, χ0, R or R0): the default, a value or a callback. */
 typedef struct {
   int kind;           /* SONINE_CLOSURE_DEFAULT, _VALUE or _FUNCTION */
   double value;       /* used when kind == SONINE_CLOSURE_VALUE */
@@ -34,10 +35,11 @@ typedef struct {
 
 /* An optional override of a derived quantity: used only when set != 0. */
 typedef struct {
-  int set;
-  double value;
+  int set;           /* nonzero: use value */
+  double value;      /* the override */
 } sonine_override;
 
+/* The parameters of one point (sonine_params_default fills the paper's default case). */
 struct sonine_params {
   int d;              /* dimension: 2 or 3 */
   double alpha;       /* grain–grain restitution, (0, 1] */
@@ -59,7 +61,10 @@ struct sonine_params {
 
 /* Evaluated closures. */
 typedef struct {
-  double chi, chi0, R, R0;
+  double chi;   /* χ, grain–grain pair correlation at contact */
+  double chi0;  /* χ0, intruder–grain pair correlation at contact */
+  double R;     /* grain drag correction R(φ) */
+  double R0;    /* intruder drag correction R0 */
 } sonine_closure_values;
 
 /* Fill p with the paper's default case: d = 3, φ = 0.1, T_b* = 1, σ0 = σ, m0/m = 0.5,
@@ -102,7 +107,9 @@ SONINE_API int sonine_params_closures_eval(const sonine_params *p, sonine_closur
  * it for every point where the user gave no α0 (p may be NULL: nothing is done). */
 SONINE_API void sonine_params_follow_alpha(sonine_params *p);
 
+/* Largest solid fraction of the default closures in d = 3. */
 #define SONINE_PHI_MAX_3D 0.5
+/* Largest solid fraction of the default closures in d = 2. */
 #define SONINE_PHI_MAX_2D 0.6
 
 #ifdef __cplusplus

@@ -23,6 +23,7 @@
 extern "C" {
 #endif
 
+/* Largest Sonine order P of the reference state. */
 #define SONINE_REFERENCE_PMAX 16
 
 enum {
@@ -30,8 +31,9 @@ enum {
   SONINE_REFERENCE_FULL = 1   /* the complete polynomial moment equations */
 };
 
+/* The reference state to Sonine order P (sonine_reference_solve). */
 typedef struct {
-  int d;
+  int d;                  /* dimension */
   size_t P;               /* Sonine order of both reference distributions */
   int model;              /* SONINE_REFERENCE_PAPER or SONINE_REFERENCE_FULL */
   double T_star;          /* grains' T/𝒯 */
@@ -55,7 +57,7 @@ SONINE_API int sonine_reference_solve(const sonine_params *p, size_t P, int mode
 
 /* Convergence in P: the solutions at P = 2…P_max and a verdict. */
 typedef struct {
-  size_t P_max;
+  size_t P_max;           /* largest order solved */
   sonine_reference order[SONINE_REFERENCE_PMAX + 1]; /* order[P] for 2 ≤ P ≤ P_max */
   double dT_rel;          /* |T*(P_max) − T*(P_max−1)| / T*(P_max) */
   double dtau0;           /* |τ0(P_max) − τ0(P_max−1)| */

@@ -43,6 +43,7 @@
 extern "C" {
 #endif
 
+/* Options of a spectrum plan (sonine_spectrum_options_default gives the defaults below). */
 typedef struct {
   int check;          /* 1 (default): the engine's static checks (condition number, quadrature
                          self-check, tested range) at ω* = 0 cap the valid orders */
@@ -53,13 +54,14 @@ typedef struct {
                          route with the LU route at ω* = 0, for C(t) and R(t) (default 1e-9) */
 } sonine_spectrum_options;
 
+/* A spectrum plan (sonine_spectrum_alloc): the Galerkin blocks of one point, read-only. */
 typedef struct sonine_spectrum sonine_spectrum;
 
 /* Results for nomega frequencies and orders 1…N, caller-owned (sonine_spectrum_result_alloc).
  * Entry (frequency k, order n) is at index k N + (n − 1): frequency and order are the last two
  * axes, order fastest. */
 typedef struct {
-  size_t nomega, N;
+  size_t nomega, N;    /* number of frequencies, largest order */
   size_t n_valid;      /* orders 1…n_valid are valid at every frequency; NaN beyond */
   size_t n_pivoted;    /* frequencies that needed the pivoted fallback */
   double *omega;       /* ω* (nomega values, copied from the call) */

@@ -15,6 +15,7 @@
 extern "C" {
 #endif
 
+/* The steady homogeneous state of grains and intruders (sonine_state_solve). */
 typedef struct {
   /* grains */
   double T_star;      /* T/𝒯 */
@@ -47,8 +48,8 @@ typedef struct {
  *     so above this bound the approximate distribution is negative in its bulk.
  * d = 3: (−0.4, 0.8); d = 2: (−0.5, 1).  The derived c and c0 of sonine_state_solve() must
  * lie inside; a user's override c or c0 only needs (−1, 1) (sonine_params_check). */
-#define SONINE_CUMULANT_MIN(d) (-2.0 / ((d) + 2.0))
-#define SONINE_CUMULANT_MAX(d) (4.0 / ((d) + 2.0))
+#define SONINE_CUMULANT_MIN(d) (-2.0 / ((d) + 2.0)) /* lower bound of c, c0 in dimension d */
+#define SONINE_CUMULANT_MAX(d) (4.0 / ((d) + 2.0))  /* upper bound of c, c0 in dimension d */
 
 /* Solve the steady state for p.  Exceptions: the statuses of sonine_params_check();
  * SONINE_EDOM when a derived cumulant (c from (2.15), c0 from (3.14)) lies outside
@@ -84,17 +85,18 @@ SONINE_API int sonine_state_grain_temperature_cubic(const sonine_params *p, doub
  * chi_ratio = χ0/χ, mu = m/(m+m0) in (0, 1], beta = m0 T/(m T0).
  * Output order: ζ00, ζ01, ζ02, Σ00, Σ01, Σ02. */
 typedef struct {
-  double zeta00, zeta01, zeta02;
-  double Sigma00, Sigma01, Sigma02;
+  double zeta00, zeta01, zeta02;    /* ζ00, ζ01, ζ02 of (A1)–(A3) */
+  double Sigma00, Sigma01, Sigma02; /* Σ00, Σ01, Σ02 of (A4)–(A6) */
 } sonine_intruder_moments;
 
+/* Fill out with the coefficients (A1)–(A6) described above. */
 SONINE_API int sonine_state_intruder_moments_eval(int d, double mu, double beta, double alpha0,
                                  double sigma_ratio_pow, double chi_ratio,
                                  sonine_intruder_moments *out);
 
 /* Former names, kept for source compatibility. */
-#define sonine_grain_temperature_cubic sonine_state_grain_temperature_cubic
-#define sonine_intruder_moments_eval sonine_state_intruder_moments_eval
+#define sonine_grain_temperature_cubic sonine_state_grain_temperature_cubic /* former name */
+#define sonine_intruder_moments_eval sonine_state_intruder_moments_eval     /* former name */
 
 #ifdef __cplusplus
 }

@@ -20,15 +20,17 @@
 extern "C" {
 #endif
 
+/* Options of the (N, P) table. */
 typedef struct {
   int reference_model;      /* SONINE_REFERENCE_PAPER (linearised) or SONINE_REFERENCE_FULL */
   int grains_in_collisions; /* 0: Maxwellian grains inside the collision integrals (the paper);
                                1: the grains' Sonine series a_2…a_P there too */
 } sonine_table_options;
 
+/* The (N, P) table of D*, λ*, ε, ε0 and the best estimate of ε0 − 1 (sonine_table_compute). */
 typedef struct {
-  size_t N_max, P_max;
-  sonine_table_options opt;
+  size_t N_max, P_max;      /* largest transport order N and reference order P */
+  sonine_table_options opt; /* the options it was computed with */
   /* Entry (N, P), 1 ≤ N ≤ N_max, 2 ≤ P ≤ P_max, at index (P − 2) N_max + (N − 1); NaN where
    * the engine refused the order (see n_valid). */
   double *D_star, *lambda_star, *eps, *eps0;

@@ -15,7 +15,8 @@ The extension is linked with libsonine in one of three ways:
     instead; nothing is compiled but the module.
 ``SONINE_USE_PKG_CONFIG=1``
     an installed libsonine found by ``pkg-config sonine`` (``PKG_CONFIG_PATH`` as usual) is
-    linked dynamically, with a run path to its folder unless that is a system folder.
+    linked dynamically, with a run path to its folder unless that is a system folder or
+    ``SONINE_RPATH=0`` (a distribution package built against a staged DESTDIR tree).
 
 In the first two cases the module needs no ``libsonine.so`` at run time.
 ``SONINE_SOURCE_DIR`` names the C sources explicitly.
@@ -190,7 +191,7 @@ def link_options(bundled_build_dir=None):
                      "fails: install libsonine and set PKG_CONFIG_PATH to its pkgconfig folder")
         libdirs = [a[2:] for a in libs if a.startswith("-L")]
         system = ("/usr/lib", "/usr/lib64", "/lib", "/lib64", "/usr/local/lib")
-        rpath = [d for d in libdirs
+        rpath = [] if os.environ.get("SONINE_RPATH") == "0" else [d for d in libdirs
                  if not (os.path.realpath(d) in system
                          or re.match(r"^/(usr/)?lib/[^/]+-linux-gnu[^/]*$", os.path.realpath(d)))]
         return dict(include_dirs=[a[2:] for a in cflags if a.startswith("-I")],
