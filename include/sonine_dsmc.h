@@ -103,9 +103,9 @@ typedef struct {
   double dt;             /* step in mean free times */
   int dt_auto;           /* 1: chosen by the rule, 0: as given */
   double warmup;         /* warm-up in mean free times */
-  int warmup_auto;
+  int warmup_auto;       /* 1: chosen by the rule, 0: as given */
   double relax_time;     /* time the temperatures need to relax to 1e-5, mean free times */
-  double msd_window, vacf_time;
+  double msd_window, vacf_time; /* MSD window and Green–Kubo cut-off, mean free times */
   int bias_ratio;        /* k of the companion replicas, 0: no bias estimate */
   /* rates of the split processes per mean free time 1/ν_b: grains' and intruders' bath
    * (γ, γ0), grains' collisions and the intruders' momentum relaxation by collisions */
