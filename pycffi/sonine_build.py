@@ -72,7 +72,7 @@ def _cdef():
     """The declarations cffi needs: our batch header without its preprocessor lines."""
     body = ""
     for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_md.h", "cdef_spectrum.h", "cdef_closures.h",
-                 "cdef_units.h", "sonine_py_spectrum.h"):
+                 "cdef_units.h", "sonine_py_spectrum.h", "cdef_model.h"):
         with open(os.path.join(SRC, name), encoding="utf-8") as fh:
             body += "".join(line for line in fh
                             if not line.lstrip().startswith(("#include", "#ifndef", "#endif",
@@ -271,7 +271,7 @@ def build_into(dest):
     pkg = os.path.join(dest, "sonine")
     os.makedirs(pkg, exist_ok=True)
     for name in os.listdir(PKG):
-        if name.endswith(".py"):
+        if name.endswith(".py") or name == "py.typed":
             shutil.copy2(os.path.join(PKG, name), os.path.join(pkg, name))
     tmp = os.path.join(dest, "cffi-tmp")
     os.makedirs(tmp, exist_ok=True)
