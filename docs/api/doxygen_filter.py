@@ -72,6 +72,18 @@ def convert(lines):
             out.append(follow.group(1) + " ".join("%s %s; %s" % (base, n, doc) for n in names))
             i = j + 2
             continue
+        # A leading comment over a run of #define lines documents each of them: the second
+        # and later ones get a copy of it as a trailing comment.
+        if not code.strip() and not is_file:
+            k = j + 1
+            while k < len(lines) and lines[k].startswith("#define") and "/*" not in lines[k] \
+                    and not lines[k].rstrip().endswith("\\"):
+                k += 1
+            if k - (j + 1) >= 2:
+                joined = " ".join(b.strip(" *") for b in [rest] + block[1:])
+                doc = " /**< " + escape(joined[:joined.rfind("*/")]).strip() + " */"
+                for r in range(j + 2, k):
+                    lines = lines[:r] + [lines[r] + doc] + lines[r + 1:]
         # A leading comment followed by several declarations (before a blank line): one
         # member group, so that the comment documents each of them.
         if not code.strip() and not is_file:
