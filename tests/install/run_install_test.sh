@@ -64,7 +64,7 @@ soname=$(readelf -d "$so" | sed -n 's/.*Library soname: \[\(.*\)\]/\1/p')
 [ -L "$(dirname "$so")/$soname" ] && [ -L "$(dirname "$so")/libsonine.so" ] || fail "SONAME or development link missing"
 vh=$(find "$prefix" -name sonine_version.h | head -n 1)
 for part in MAJOR MINOR PATCH; do
-  grep -Eq "^#define SONINE_VERSION_$part [0-9]+$" "$vh" || fail "sonine_version.h lacks SONINE_VERSION_$part"
+  grep -Eq "^#define SONINE_VERSION_$part [0-9]+( |$)" "$vh" || fail "sonine_version.h lacks SONINE_VERSION_$part"
 done
 
 step "DESTDIR staging (as a distribution package build does it)"
