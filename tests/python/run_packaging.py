@@ -7,8 +7,8 @@
    environment, and the package's tests (pycffi/tests, copied into a folder outside the
    source tree) run against that installed copy.
 4. The sdist is installed once more with SONINE_USE_PKG_CONFIG=1 against libsonine installed
-   from this build tree (cmake --install --prefix), and the tests run again; the extension
-   must load that libsonine.so.
+   from this build tree (cmake --install --prefix), and the physics and error tests run
+   again; the extension must load that libsonine.so.
 
 Python packages come from a wheelhouse in the work folder, filled from the package index on
 the first run (pip download) and reused offline afterwards; if the index cannot be reached on
@@ -149,9 +149,9 @@ if not any(n.startswith(top + "/tests/test_") for n in names):
 print("%d C source files and headers vendored" % len(want))
 
 
-def run_tests(py, label, extra_env=None):
-    """The package's tests against the copy installed in the venv of py, from a folder that
-    holds nothing but the tests."""
+def run_tests(py, label, extra_env=None, only=None):
+    """The package's tests (or the files named in only) against the copy installed in the
+    venv of py, from a folder that holds nothing but the tests."""
     where = os.path.join(work, "run-" + label)
     shutil.copytree(os.path.join(pycffi, "tests"), os.path.join(where, "tests"),
                     ignore=shutil.ignore_patterns("__pycache__", ".hypothesis"))
@@ -162,7 +162,8 @@ def run_tests(py, label, extra_env=None):
     env["SONINE_SOURCE_DIR"] = where          # no source tree for the tests to find
     env["SONINE_BUILD_DIR"] = build           # the built tools, for the tool comparisons
     env["HYPOTHESIS_STORAGE_DIRECTORY"] = os.path.join(where, ".hypothesis")
-    rc = run([py, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-rs", "tests"],
+    paths = [os.path.join("tests", f) for f in only] if only else ["tests"]
+    rc = run([py, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-rs"] + paths,
              env=env, cwd=where, check=False)
     if rc != 0:
         fail("the package's tests failed for the %s install (pytest exit %d)" % (label, rc))
@@ -193,7 +194,9 @@ if not pcdir:
 py = venv("venv-pkgconfig")
 env = dict(offline, SONINE_USE_PKG_CONFIG="1", PKG_CONFIG_PATH=pcdir[0])
 run([py, "-m", "pip", "install", "-q", "--no-cache-dir", sdist + "[test]"], env=env, cwd=work)
-pkg = run_tests(py, "pkgconfig")
+# The same extension code as above, linked differently: the physics and the error paths
+# show that it calls the right library (the whole suite ran twice already).
+pkg = run_tests(py, "pkgconfig", only=["test_physics.py", "test_errors.py"])
 sos = glob.glob(os.path.join(pkg, "_sonine*.so"))
 deps = subprocess.run(["ldd"] + sos, capture_output=True, text=True).stdout if sos else ""
 if not re.search(r"libsonine\.so\S* => %s/" % re.escape(prefix), deps):
