@@ -97,8 +97,8 @@ def case_selftest_stop():
         if rc != 1 or not text.startswith("stopped 1 after "):
             fail(f"stop np {r}: exit {rc}: {text!r} {err}")
         done = int(text.split()[3])
-        # rank 0 heard of the last rank's SIGINT long before its 2000 steps were over
-        if done >= 2000:
+        # rank 0 heard of the last rank's SIGINT long before its 100000 steps were over
+        if done >= 100000:
             fail(f"stop np {r}: rank 0 ran all its steps ({text!r})")
         print(f"np {r}: {text.strip()}")
 

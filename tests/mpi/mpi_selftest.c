@@ -106,7 +106,10 @@ static int run_stop(void) {
   tool_mpi_catch_signals();
   tool_mpi_monitor mo;
   if (tool_mpi_monitor_start(&mo, &M, 1.0)) return 1;
-  const long steps = 2000; /* a few seconds per rank if nothing stopped it */
+  /* Far more steps than rank 0 can do before the last rank is scheduled, even oversubscribed on a
+   loaded machine (a few minutes per rank if nothing stopped it): the stop must come from the
+   signal, never from running out of steps. */
+  const long steps = 100000;
   long done = 0;
   double total = 0.0;
   for (; done < steps; done++) {
