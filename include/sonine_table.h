@@ -43,6 +43,7 @@ enum {
 /* The default reference order for transport order N: P = N + 1 (at most PMAX). */
 #define SONINE_TABLE_P_DEFAULT(N) ((N) + 1 < SONINE_REFERENCE_PMAX ? (N) + 1 : SONINE_REFERENCE_PMAX)
 
+/* Options of the (N, P) table. */
 typedef struct {
   int reference_model;      /* SONINE_REFERENCE_FULL (default) or SONINE_REFERENCE_PAPER */
   int grains;               /* SONINE_GRAINS_SONINE (default) or SONINE_GRAINS_MAXWELLIAN */
@@ -50,11 +51,13 @@ typedef struct {
                                the other grains choice (shift_reference, shift_grains); 0: not */
 } sonine_table_options;
 
+/* A table's workspace: the engine plans and collision tensor kept across calls. */
 typedef struct sonine_table_work sonine_table_work;
 
+/* The (N, P) table of D*, λ*, ε, ε0 and the best estimate of ε0 − 1 (sonine_table_compute). */
 typedef struct {
-  size_t N_max, P_max;
-  sonine_table_options opt;
+  size_t N_max, P_max;      /* largest transport order N and reference order P */
+  sonine_table_options opt; /* the options it was computed with */
   /* Entry (N, P), 1 ≤ N ≤ N_max, 2 ≤ P ≤ P_max, at index (P − 2) N_max + (N − 1); NaN where
    * the engine refused the order (see n_valid). */
   double *D_star, *lambda_star, *eps, *eps0;
