@@ -17,6 +17,7 @@
 #include "tool_orders.h"
 #include "tool_phys.h"
 #include "tool_progress.h"
+#include "tool_spectrum.h"
 #include "tool_table.h"
 
 #define PROG "sonine-converge"
@@ -29,7 +30,7 @@
 enum { EXIT_NUMERIC = 1, EXIT_USAGE = 2 };
 enum {
   OPT_ORDER = 256, OPT_FORMAT, OPT_ESTIMATOR, OPT_SAMPLES, OPT_REPLICAS, OPT_SEED, OPT_REFERENCE,
-  OPT_REF_ORDER, OPT_GRAINS, OPT_GRAINS_OLD, OPT_TABLE, OPT_PHYS0 = 1000
+  OPT_REF_ORDER, OPT_GRAINS, OPT_GRAINS_OLD, OPT_TABLE, OPT_OMEGA, OPT_PHYS0 = 1000
 };
 
 typedef struct {
@@ -42,6 +43,7 @@ typedef struct {
   int ref_model;           /* --reference: SONINE_REFERENCE_FULL (default) / _PAPER */
   size_t P;                /* --ref-order (0: N + 1, capped) */
   int grains;              /* --grains: SONINE_GRAINS_SONINE (default) / _MAXWELLIAN */
+  tool_sweep omega;        /* --omega: frequencies of the spectra (n = 0: none) */
 } converge_opts;
 
 /* One parameter point and everything computed for it. */
@@ -58,6 +60,10 @@ typedef struct {
   sonine_table *tab;        /* (N, P) table (reference mode) */
   int table_status;         /* SUCCESS, ENOCONV or ELOSS */
   char table_msg[1024];
+  tool_spectrum_plans splans; /* --omega: engine plans of the spectra */
+  sonine_spectrum_result *spec; /* --omega: the spectra on the model's state */
+  int spec_status;          /* SUCCESS or ELOSS (orders above spec->n_valid refused) */
+  char spec_msg[1024];
 } converge_point;
 
 static const char *const QNAME[TOOL_Q_COUNT] = {"D_star", "lambda_star", "eps", "eps0"};
@@ -103,6 +109,14 @@ static void usage(FILE *out) {
           "  --table            print the (N, P) table of ε0 - 1 (P = 2..P) instead of the\n"
           "                     order table (text), add it as \"table\" (JSON) or as rows with\n"
           "                     P < P_max (CSV)\n"
+          "  --omega LIST       reduced frequencies ω* = ω/ν >= 0 (a list or a sweep, as the\n"
+          "                     parameters): the frequency-resolved Einstein relation on the same\n"
+          "                     model and state as the orders, D*(ω), λ*(ω) (transforms of the\n"
+          "                     velocity autocorrelation and of the response to a force impulse,\n"
+          "                     reduced as D*, λ*) and ε0(ω) = Re D*/(τ0 Re λ*) = T_eff(ω)/T0,\n"
+          "                     ε(ω) = T_eff(ω)/T_b at every order: JSON key \"spectrum\", a list\n"
+          "                     of {omega, N, D_re, D_im, lambda_re, lambda_im, eps0, eps}; text\n"
+          "                     (one point): a table at the largest order (docs/spectrum.md)\n"
           "  Every point solves the (N, P) table of the model: the best estimate of ε0 - 1 is\n"
           "  its corner (N, P), the error its tail (truncation in N and P only), and beside it\n"
           "  the shift that switching --reference or --grains would cause.\n\n",
@@ -303,6 +317,17 @@ static void compute_point(const converge_opts *co, tool_engines *te, converge_po
     if (st == SONINE_ELOSS) keep_message(pt->orders_msg, sizeof pt->orders_msg, st);
     else if (st != SONINE_SUCCESS) pt->status = st;
   }
+  if (pt->status == SONINE_SUCCESS && co->omega.n) {
+    /* the spectra on the state and reference the orders rest on (sonine_spectrum.h) */
+    sonine_clear_error();
+    int st = tool_spectrum_compute(&pt->splans, &pt->p, &pt->s,
+                                   &pt->tab->reference->order[pt->tab->P_max], &co->omega,
+                                   &pt->spec);
+    pt->spec_status = st;
+    pt->spec_msg[0] = '\0';
+    if (st == SONINE_ELOSS) keep_message(pt->spec_msg, sizeof pt->spec_msg, st);
+    else if (st != SONINE_SUCCESS) pt->status = st;
+  }
   if (pt->status != SONINE_SUCCESS) keep_message(pt->why, sizeof pt->why, pt->status);
 }
 
@@ -436,6 +461,11 @@ static int record_json(tool_table *t, const converge_opts *co, const converge_po
     bad |= !tool_buf_text(b) || tool_table_set_raw(t, "table", tool_buf_text(b)) != 0;
   }
   bad |= record_best(t, pt->tab) != 0;
+  if (co->omega.n && pt->spec) {
+    tool_buf_clear(b);
+    tool_spectrum_json(b, pt->spec);
+    bad |= !tool_buf_text(b) || tool_table_set_raw(t, "spectrum", tool_buf_text(b)) != 0;
+  }
   if (pt->orders_msg[0] || pt->table_msg[0]) {
     tool_buf_clear(b);
     tool_buf_printf(b, "[");
@@ -453,7 +483,7 @@ static int declare_json(const tool_phys *ph, tool_table *t) {
   static const char *const keys[] = {"orders", "engine", "reference", "table",
                                      "eps0_best.value", "eps0_best.error",
                                      "eps0_best.shift_reference", "eps0_best.shift_grains",
-                                     "notes", "error.status", "error.message"};
+                                     "spectrum", "notes", "error.status", "error.message"};
   for (size_t i = 0; i < COUNT(keys); i++)
     if (tool_table_column(t, keys[i], NULL) != 0) return -1;
   return 0;
@@ -731,7 +761,9 @@ static int write_single_orders(const tool_phys *ph, const converge_opts *co,
   int st = bad ? -1 : tool_table_write(t, out);
   tool_table_free(t);
   if (st) return st;
-  return write_best(co, pt, out);
+  st = write_best(co, pt, out);
+  if (!st && co->omega.n && pt->spec) st = tool_spectrum_text(out, pt->spec);
+  return st;
 }
 
 static int write_single_reference(const tool_phys *ph, const converge_opts *co,
@@ -794,6 +826,7 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
   struct option opts[TOOL_PHYS_COUNT + 14];
   int nopt = tool_phys_long_options(opts, OPT_PHYS0);
   opts[nopt++] = (struct option){"order", required_argument, NULL, OPT_ORDER};
+  opts[nopt++] = (struct option){"omega", required_argument, NULL, OPT_OMEGA};
   opts[nopt++] = (struct option){"format", required_argument, NULL, OPT_FORMAT};
   opts[nopt++] = (struct option){"estimator", required_argument, NULL, OPT_ESTIMATOR};
   opts[nopt++] = (struct option){"samples", required_argument, NULL, OPT_SAMPLES};
@@ -887,6 +920,15 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
     case OPT_TABLE:
       co->show_table = 1;
       break;
+    case OPT_OMEGA:
+      tool_sweep_free(&co->omega);
+      if (tool_sweep_parse(optarg, &co->omega, msg, sizeof msg) != 0 ||
+          tool_spectrum_check_omega(&co->omega, msg, sizeof msg) != 0) {
+        char m2[sizeof msg + 16];
+        snprintf(m2, sizeof m2, "%s%s", strncmp(msg, "--omega", 7) ? "--omega: " : "", msg);
+        return usage_error(m2);
+      }
+      break;
     case 'h':
       usage(stdout);
       return -1;
@@ -913,6 +955,10 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
   }
   if (co->P == 0) co->P = SONINE_TABLE_P_DEFAULT(co->N);
   if (tool_phys_finish(ph, msg, sizeof msg) != 0) return usage_error(msg);
+  if (co->omega.n && (co->fmt == TOOL_FORMAT_CSV || (co->fmt == TOOL_FORMAT_TEXT &&
+                                                     ph->npoints > 1) || co->show_table))
+    return usage_error("--omega: the spectra are printed in JSON (any point or sweep) and in the "
+                       "text output of a single point without --table");
   return 0;
 }
 
@@ -931,6 +977,9 @@ static void report_point(const tool_phys *ph, size_t k, const converge_point *pt
   if (pt->orders_status == SONINE_ELOSS)
     fprintf(stderr, PROG ": %s: orders %zu..%zu refused: %s\n", at, pt->o->n_valid + 1,
             pt->o->N, pt->orders_msg);
+  if (pt->spec_status == SONINE_ELOSS)
+    fprintf(stderr, PROG ": %s: spectrum orders %zu..%zu refused: %s\n", at,
+            pt->spec->n_valid + 1, pt->spec->N, pt->spec_msg);
   if (pt->table_status == SONINE_ELOSS)
     fprintf(stderr, PROG ": %s: reference table: %s\n", at, pt->table_msg);
   else if (pt->table_status == SONINE_ENOCONV)
@@ -947,6 +996,7 @@ int main(int argc, char **argv) {
   int status = parse_options(argc, argv, &ph, &co);
   if (status != 0) {
     tool_phys_free(&ph);
+    tool_sweep_free(&co.omega);
     return status < 0 ? 0 : status;
   }
 
@@ -957,6 +1007,8 @@ int main(int argc, char **argv) {
   memset(&pt, 0, sizeof pt);
   pt.o = tool_orders_alloc(co.N);
   pt.tab = sonine_table_alloc(co.N, co.P);
+  pt.splans.N = co.N;
+  pt.splans.grain_order = co.grains ? co.P : 0;
   tool_buf b;
   tool_buf_init(&b);
   int oom = (!single_text && t == NULL) || te == NULL || pt.o == NULL || !pt.tab;
@@ -970,14 +1022,16 @@ int main(int argc, char **argv) {
   tool_progress_start(&pg, PROG, ph.npoints);
   for (size_t k = 0; k < ph.npoints && !oom; k++) {
     tool_phys_point(&ph, k, &pt.p);
-    pt.orders_status = pt.table_status = SONINE_SUCCESS;
+    pt.orders_status = pt.table_status = pt.spec_status = SONINE_SUCCESS;
     pt.orders_msg[0] = pt.table_msg[0] = '\0';
     compute_point(&co, te, &pt);
     tool_progress_update(&pg, k + 1);
     if (pt.status != SONINE_SUCCESS || pt.orders_status == SONINE_ELOSS ||
+        pt.spec_status == SONINE_ELOSS ||
         pt.table_status != SONINE_SUCCESS)
       failed = 1;
     if (pt.status != SONINE_SUCCESS || pt.orders_status != SONINE_SUCCESS ||
+        pt.spec_status != SONINE_SUCCESS ||
         pt.table_status != SONINE_SUCCESS) {
       tool_progress_end(&pg); /* a message of this point: clear the line first */
       report_point(&ph, k, &pt);
@@ -1002,6 +1056,9 @@ int main(int argc, char **argv) {
   tool_buf_free(&b);
   tool_orders_free(pt.o);
   sonine_table_free(pt.tab);
+  sonine_spectrum_result_free(pt.spec);
+  tool_spectrum_plans_free(&pt.splans);
+  tool_sweep_free(&co.omega);
   tool_engines_free(te);
   tool_table_free(t);
   tool_phys_free(&ph);

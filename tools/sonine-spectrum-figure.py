@@ -58,8 +58,9 @@ sonine = import_sonine()
 
 CASE = dict(d=3, Tb_star=1.0, size_ratio=1.0)  # alpha0 follows alpha
 FULL = dict(order=10, ref_order=11)  # the full model (the default): full reference, grains sonine
-PAPER2 = dict(order=2)
-PAPER10 = dict(order=10)
+PAPER = dict(reference="paper", ref_order=2, grains="maxwellian")  # the paper's state
+PAPER2 = dict(order=2, **PAPER)
+PAPER10 = dict(order=10, **PAPER)
 OMEGA = np.logspace(-2, 3, 301)
 OMEGA_INF = 1e7
 PHIS = (0.1, 0.3, 0.5)

@@ -114,3 +114,24 @@ def test_dsmc_spectrum_short_run():
         sonine.dsmc_spectrum(kick=0.0, time=150, blocks=8)
     with pytest.raises(sonine.ParameterError):
         sonine.dsmc_spectrum(alpha=[0.5, 0.6], time=150, blocks=8)
+
+
+def test_tool_gives_the_same_spectrum(converge_tool):
+    """sonine-converge --omega and sonine.spectrum with the same defaults (the full model,
+    order 10, P = 11) give the same numbers: the same C code on the same doubles, printed to
+    17 digits (rtol 1e-15 allows only for formatting).  Two points and four frequencies."""
+    from conftest import run_tool
+    w = [0.0, 0.5, 3.0, 30.0]
+    pts = run_tool(converge_tool, "--format", "json", "--alpha", "0.3,0.7", "--omega",
+                   ",".join(str(x) for x in w))
+    r = sonine.spectrum(w, alpha=[0.3, 0.7])
+    for i, point in enumerate(pts):
+        for e in point["spectrum"]:
+            k, n = w.index(e["omega"]), e["N"] - 1
+            for key, value in (("D_re", r["D_star"].real), ("D_im", r["D_star"].imag),
+                               ("lambda_re", r["lambda_star"].real),
+                               ("lambda_im", r["lambda_star"].imag), ("eps0", r["eps0"]),
+                               ("eps", r["eps"])):
+                np.testing.assert_allclose(e[key], value[i, k, n], rtol=1e-15, atol=0,
+                                           err_msg="%s at point %d, w %g, N %d"
+                                           % (key, i, e["omega"], n + 1))

@@ -87,10 +87,11 @@ void tool_spectrum_json(tool_buf *b, const sonine_spectrum_result *r) {
 int tool_spectrum_text(FILE *out, const sonine_spectrum_result *r) {
   const size_t N = r->N, n = r->n_valid;
   if (n < 1) return 0;
-  int bad = fprintf(out, "\nFrequency-resolved Einstein relation at order N = %zu (ω* = ω/ν; "
-                    "D*(ω), λ*(ω): transforms of C(t) and R(t) in the units of (4.26);\n"
-                    "ε0(ω) = Re D*/(τ0 Re λ*) = T_eff(ω)/T0, ε(ω) = T_eff(ω)/T_b; Δ: change of "
-                    "ε0 - 1 from order N - 1):\n", n) < 0;
+  int bad = fprintf(out, "\nFrequency-resolved Einstein relation at order N = %zu:\n"
+                    "# ω* = ω/ν; D*(ω), λ*(ω): transforms of C(t) = <v_x(t) v_x(0)> and of the "
+                    "response R(t) to a force impulse, in the units of D*, λ* (4.26)\n"
+                    "# ε0(ω) = Re D*/(τ0 Re λ*) = T_eff(ω)/T0, ε(ω) = T_eff(ω)/T_b; Δ: change of "
+                    "ε0 - 1 from order N - 1\n", n) < 0;
   {
     static const char *const lab[8] = {"ω*", "Re D*", "Im D*", "Re λ*", "Im λ*", "ε0(ω) - 1", "Δ",
                                        "ε(ω)"};
