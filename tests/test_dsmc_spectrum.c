@@ -43,7 +43,7 @@ START_TEST(test_short_run) {
   /* C*(0) = m0 <v²>/(d T) over the VACF subset; τ0 from every group-0 intruder: the same
    * quantity from two samples */
   dsmc_within("C*(0) vs tau0", (sonine_dsmc_estimate){r->C_star[0], hypot(r->C_err[0],
-              r->T0_over_T.err), 1}, r->T0_over_T.value, 0.0);
+              r->T0_over_T.err), 1, NAN, NAN}, r->T0_over_T.value, 0.0);
   /* the FFT route against the direct sum of the same estimator: roundoff of a length-8K FFT */
   double *re = malloc(4 * r->nomega * sizeof *re), *im = re + r->nomega;
   double *lre = im + r->nomega, *lim = lre + r->nomega;
