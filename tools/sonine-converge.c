@@ -16,6 +16,7 @@
 #include "tool_number.h"
 #include "tool_orders.h"
 #include "tool_phys.h"
+#include "tool_mpi.h"
 #include "tool_progress.h"
 #include "tool_table.h"
 
@@ -128,7 +129,9 @@ static void usage(FILE *out) {
         "  --help             this help\n"
         "  --version          version of the tool and of the library\n\n"
         "Units: T* = T/(m σ² γ_St²); D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 as in (4.26).\n"
-        "A progress line is shown on stderr during long sweeps when stderr is a terminal.\n\n"
+        "A progress line is shown on stderr during long sweeps when stderr is a terminal.\n"
+        "Under mpirun (or srun) the points of a sweep are shared out over the ranks as they\n"
+        "finish, and rank 0 prints the same bytes as one process (docs/mpi.md).\n\n"
         "Exit status: 0 success; 1 a point failed numerically or the engine refused some of\n"
         "the requested orders (reported on stderr and, in JSON, as an error object or notes;\n"
         "the other points are still computed); 2 bad option or value (nothing is computed).\n"
@@ -831,26 +834,108 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
 
 /* ---------------------------------------------------------------------------------------- */
 
-static void report_point(const tool_phys *ph, size_t k, const converge_point *pt) {
+static void report_point(FILE *out, const tool_phys *ph, size_t k, const converge_point *pt) {
   char where[512];
   tool_phys_describe(ph, &pt->p, where, sizeof where);
   char at[600];
   snprintf(at, sizeof at, "point %zu of %zu%s%s%s", k + 1, ph->npoints, where[0] ? " (" : "",
            where, where[0] ? ")" : "");
   if (pt->status != SONINE_SUCCESS) {
-    fprintf(stderr, PROG ": %s: %s (%s)\n", at, pt->why, sonine_strerror(pt->status));
+    fprintf(out, PROG ": %s: %s (%s)\n", at, pt->why, sonine_strerror(pt->status));
     return;
   }
   if (pt->orders_status == SONINE_ELOSS)
-    fprintf(stderr, PROG ": %s: orders %zu..%zu refused: %s\n", at, pt->o->n_valid + 1,
+    fprintf(out, PROG ": %s: orders %zu..%zu refused: %s\n", at, pt->o->n_valid + 1,
             pt->o->N, pt->orders_msg);
   if (pt->table_status == SONINE_ELOSS)
-    fprintf(stderr, PROG ": %s: reference table: %s\n", at, pt->table_msg);
+    fprintf(out, PROG ": %s: reference table: %s\n", at, pt->table_msg);
   else if (pt->table_status == SONINE_ENOCONV)
-    fprintf(stderr, PROG ": %s: warning: %s\n", at, pt->table_msg);
+    fprintf(out, PROG ": %s: warning: %s\n", at, pt->table_msg);
 }
 
-int main(int argc, char **argv) {
+/* ---- the points of a sweep over MPI ranks (tool_mpi.h) ----------------------------------- */
+
+/* Whatever computes a point (any rank): its table rows, its messages and whether it failed. */
+typedef struct {
+  const tool_phys *ph;
+  const converge_opts *co;
+  tool_engines *te;
+  converge_point *pt;
+  tool_buf *b;
+  tool_table *t;    /* rank 0: the output */
+  tool_progress *pg;
+  int failed, oom;  /* rank 0 */
+} sweep_ctx;
+
+static int declare_table(const converge_opts *co, const tool_phys *ph, tool_table *t) {
+  if (co->fmt == TOOL_FORMAT_JSON) return declare_json(ph, t);
+  if (co->fmt == TOOL_FORMAT_CSV) return declare_csv(co, ph, t);
+  return declare_sweep_text(co, ph, t);
+}
+
+static int record_point(tool_table *t, const converge_opts *co, const converge_point *pt,
+                        tool_buf *b) {
+  if (co->fmt == TOOL_FORMAT_JSON) return tool_table_row(t) != 0 || record_json(t, co, pt, b) != 0;
+  if (co->fmt == TOOL_FORMAT_CSV) return record_csv(t, co, pt);
+  return record_sweep_text(t, co, pt);
+}
+
+/* Point k as bytes: [failed][messages][rows of a table declared as the output's]. */
+static int sweep_point(size_t k, tool_bytes *out, void *vctx) {
+  sweep_ctx *c = vctx;
+  converge_point *pt = c->pt;
+  tool_phys_point(c->ph, k, &pt->p);
+  pt->orders_status = pt->table_status = SONINE_SUCCESS;
+  pt->orders_msg[0] = pt->table_msg[0] = '\0';
+  compute_point(c->co, c->te, pt);
+  const int failed = pt->status != SONINE_SUCCESS || pt->orders_status == SONINE_ELOSS ||
+                     pt->table_status == SONINE_ELOSS;
+  char *msg = NULL;
+  size_t msglen = 0;
+  FILE *f = open_memstream(&msg, &msglen);
+  if (!f) return 1;
+  if (pt->status != SONINE_SUCCESS || pt->orders_status != SONINE_SUCCESS ||
+      pt->table_status != SONINE_SUCCESS)
+    report_point(f, c->ph, k, pt);
+  fclose(f);
+  tool_table *t = tool_table_alloc(c->co->fmt);
+  void *rows = NULL;
+  size_t rowlen = 0;
+  int bad = !msg || !t || declare_table(c->co, c->ph, t) != 0 ||
+            record_point(t, c->co, pt, c->b) != 0 || tool_table_pack_rows(t, 0, &rows, &rowlen) != 0;
+  tool_bytes_put_u64(out, (uint64_t)failed);
+  tool_bytes_put_str(out, msg ? msg : "");
+  tool_bytes_put(out, rows, rowlen);
+  free(msg);
+  free(rows);
+  tool_table_free(t);
+  return bad || out->oom;
+}
+
+/* On rank 0, in point order: the messages to stderr, the rows into the output. */
+static int sweep_emit(size_t k, const void *bytes, size_t len, void *vctx) {
+  sweep_ctx *c = vctx;
+  (void)k;
+  tool_bytes_reader rd;
+  tool_bytes_reader_init(&rd, bytes, len);
+  uint64_t failed;
+  const char *msg;
+  size_t msglen;
+  if (tool_bytes_get_u64(&rd, &failed) || tool_bytes_get_str(&rd, &msg, &msglen)) return c->oom = 1;
+  if (failed) c->failed = 1;
+  if (msglen) {
+    tool_progress_end(c->pg); /* a message of this point: clear the line first */
+    fwrite(msg, 1, msglen, stderr);
+  }
+  if (tool_table_unpack_rows(c->t, rd.p + rd.pos, rd.len - rd.pos) != 0) return c->oom = 1;
+  return 0;
+}
+
+static void sweep_progress(size_t done, void *vctx) {
+  tool_progress_update(((sweep_ctx *)vctx)->pg, done);
+}
+
+static int converge_main(int argc, char **argv, const tool_mpi *mpi) {
   sonine_set_error_handler_off();
   tool_phys ph;
   tool_phys_init(&ph);
@@ -881,7 +966,15 @@ int main(int argc, char **argv) {
   int failed = 0, werr = 0;
   tool_progress pg;
   tool_progress_start(&pg, PROG, ph.npoints);
-  for (size_t k = 0; k < ph.npoints && !oom; k++) {
+  if (!single_text && !oom) {
+    /* a sweep: the points over the ranks (one process without a launcher), rows in order */
+    sweep_ctx sc = {&ph, &co, te, &pt, &b, t, &pg, 0, 0};
+    if (tool_mpi_sweep(mpi, ph.npoints, sweep_point, sweep_emit, sweep_progress, &sc) != 0)
+      sc.oom = 1; /* only memory stops a sweep: a failed point is a row with its error */
+    failed = sc.failed;
+    oom = sc.oom;
+  }
+  for (size_t k = 0; single_text && k < ph.npoints && !oom; k++) {
     tool_phys_point(&ph, k, &pt.p);
     pt.orders_status = pt.table_status = SONINE_SUCCESS;
     pt.orders_msg[0] = pt.table_msg[0] = '\0';
@@ -893,7 +986,7 @@ int main(int argc, char **argv) {
     if (pt.status != SONINE_SUCCESS || pt.orders_status != SONINE_SUCCESS ||
         pt.table_status != SONINE_SUCCESS) {
       tool_progress_end(&pg); /* a message of this point: clear the line first */
-      report_point(&ph, k, &pt);
+      report_point(stderr, &ph, k, &pt);
     }
     if (single_text) {
       if (pt.status != SONINE_SUCCESS) werr = write_single_failure(&ph, &pt, stdout);
@@ -919,4 +1012,14 @@ int main(int argc, char **argv) {
   tool_table_free(t);
   tool_phys_free(&ph);
   return (failed || werr || oom) ? EXIT_NUMERIC : 0;
+}
+
+int main(int argc, char **argv) {
+  tool_mpi mpi;
+  char msg[256];
+  if (tool_mpi_init(&mpi, &argc, &argv, msg, sizeof msg) != 0) {
+    fprintf(stderr, PROG ": %s\n", msg);
+    return tool_mpi_finish(&mpi, EXIT_NUMERIC);
+  }
+  return tool_mpi_finish(&mpi, converge_main(argc, argv, &mpi));
 }

@@ -25,3 +25,9 @@ foreach(case selftest_sweep selftest_share selftest_stop selftest_serial)
                    ${MPIEXEC_EXECUTABLE} ${case} $<TARGET_FILE:mpi_selftest>)
   set_tests_properties(mpi_${case} PROPERTIES LABELS "mpi;tool" TIMEOUT 180)
 endforeach()
+if(TARGET sonine-converge)
+  add_test(NAME mpi_converge_sweep
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.py
+                   ${MPIEXEC_EXECUTABLE} converge_sweep $<TARGET_FILE:sonine-converge>)
+  set_tests_properties(mpi_converge_sweep PROPERTIES LABELS "mpi;tool" TIMEOUT 300)
+endif()

@@ -28,7 +28,7 @@ ENV.update({
 
 def run(cmd, ranks=None, timeout=150):
     if ranks is not None:
-        cmd = [MPIEXEC, "--oversubscribe", "-np", str(ranks)] + cmd
+        cmd = [MPIEXEC, "--quiet", "--oversubscribe", "-np", str(ranks)] + cmd
     p = subprocess.run(cmd, env=ENV, capture_output=True, timeout=timeout)
     return p.returncode, p.stdout, p.stderr.decode(errors="replace")
 
@@ -38,12 +38,13 @@ def fail(msg):
     sys.exit(1)
 
 
-def same_as_serial(args, ranks=(1, 2, 3), expect_rc=0):
-    """Outputs under each R equal the serial output; returns the serial stderr and R's."""
+def same_as_serial(args, ranks=(1, 2, 3), expect_rc=0, same_stderr=False):
+    """Outputs under each R equal the serial output (and stderr too when same_stderr);
+    returns the serial stderr and R's."""
     rc0, out0, err0 = run(args)
     if rc0 != expect_rc:
         fail(f"serial {args}: exit {rc0}, expected {expect_rc}\n{err0}")
-    if not out0:
+    if not out0 and not err0:
         fail(f"serial {args}: no output")
     errs = {}
     for r in ranks:
@@ -53,6 +54,9 @@ def same_as_serial(args, ranks=(1, 2, 3), expect_rc=0):
         if out != out0:
             fail(f"-np {r} {args}: output differs from one process\n--- serial\n"
                  f"{out0.decode()[:2000]}\n--- np {r}\n{out.decode()[:2000]}")
+        if same_stderr and err != err0:
+            fail(f"-np {r} {args}: stderr differs from one process\n--- serial\n{err0}\n"
+                 f"--- np {r}\n{err}")
         errs[r] = err
         print(f"np {r}: {len(out)} bytes identical to one process")
     return err0, errs
@@ -101,6 +105,26 @@ def case_selftest_stop():
         if done >= 2000:
             fail(f"stop np {r}: rank 0 ran all its steps ({text!r})")
         print(f"np {r}: {text.strip()}")
+
+
+def case_converge_sweep():
+    """sonine-converge sweeps: the same bytes on stdout and stderr and the same exit status as
+    one process, in every format, with a failing point (γ* = 0 at α < 1), the sampled
+    estimator and the reference table."""
+    conv = BINS[0]
+    sweeps = [
+        (["--phi", "0.1:0.5:0.1", "--alpha", "0.3,0.9", "--order", "6"], 0),
+        (["--alpha", "0.5", "--gamma-star", "0.4,0,0.3"], 1),
+        (["--reference", "paper", "--order", "3", "--phi", "0.1,0.2,0.3", "--alpha", "0.3,0.6"], 0),
+    ]
+    for args, rc in sweeps:
+        for fmt in ("text", "csv", "json"):
+            same_as_serial([conv, "--format", fmt] + args, expect_rc=rc, same_stderr=True)
+    same_as_serial([conv, "--format", "json", "--estimator", "mc", "--samples", "1000",
+                    "--phi", "0.1:0.3:0.1", "--order", "3"], same_stderr=True)
+    # one point (the single-point report) and a usage error behave as in one process
+    same_as_serial([conv, "--order", "4"], ranks=(2,), same_stderr=True)
+    same_as_serial([conv, "--order", "0"], ranks=(2,), expect_rc=2, same_stderr=True)
 
 
 globals()["case_" + CASE]()
