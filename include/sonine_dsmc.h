@@ -205,6 +205,35 @@ SONINE_API void sonine_dsmc_free(sonine_dsmc *w);
  * SONINE_ESANITY (a collision count left the 64-bit range). */
 SONINE_API int sonine_dsmc_run(sonine_dsmc *w, sonine_dsmc_result *r);
 
+/* Replicas over processes (MPI ranks, a process pool).  Replica k (and its companion) draws
+ * only from streams 2k, 2k + 1 of the seed, and the reduction visits the replicas in index
+ * order: a front-end that runs replicas k0..k1-1 in each process
+ * (sonine_dsmc_run_replicas), moves their accumulators as bytes to one process
+ * (sonine_dsmc_replicas_pack there, _unpack here, into workspaces allocated with the same
+ * params and options) and reduces there (sonine_dsmc_reduce_replicas) obtains the result of
+ * sonine_dsmc_run bit for bit, whatever the split and the threads.  The bytes are for the
+ * same build on the same kind of machine (numbers by their bits, native order). */
+
+/* Run replicas k0..k1-1 (0 <= k0 <= k1 <= replicas) from fresh initial conditions, the
+ * others untouched; the progress callback sees the fraction of these.  SONINE_EINTR when the
+ * callback stopped them (what they measured is kept). */
+SONINE_API int sonine_dsmc_run_replicas(sonine_dsmc *w, int k0, int k1);
+
+/* The accumulators of replicas k0..k1-1 as bytes: buf NULL sets *len to the size needed;
+ * otherwise buf holds *len bytes and *len becomes the size written. */
+SONINE_API int sonine_dsmc_replicas_pack(const sonine_dsmc *w, int k0, int k1, void *buf,
+                                         size_t *len);
+
+/* Load replicas k0..k1-1 from bytes of sonine_dsmc_replicas_pack (SONINE_EINVAL when the
+ * length does not match this workspace). */
+SONINE_API int sonine_dsmc_replicas_unpack(sonine_dsmc *w, int k0, int k1, const void *buf,
+                                           size_t len);
+
+/* Reduce every replica of w (run here or unpacked) into r, with the bias estimate and the
+ * trust checks: the statuses of sonine_dsmc_run.  stopped: nonzero when any process was
+ * stopped by its callback (then SONINE_EINTR, r holding what was measured). */
+SONINE_API int sonine_dsmc_reduce_replicas(sonine_dsmc *w, int stopped, sonine_dsmc_result *r);
+
 /* Number of points of the VACF series of the last run (lags 0 .. len−1 steps). */
 SONINE_API size_t sonine_dsmc_series_length(const sonine_dsmc *w);
 

@@ -644,30 +644,40 @@ static int trust(const sonine_dsmc *w, const sonine_dsmc_result *r) {
   return SONINE_SUCCESS;
 }
 
-int sonine_dsmc_run(sonine_dsmc *w, sonine_dsmc_result *res) {
-  if (!w) return SONINE_ERROR(SONINE_EINVAL, "workspace pointer w is NULL");
-  if (!res) return SONINE_ERROR(SONINE_EINVAL, "result pointer r is NULL");
-  const double t0 = sonine_dsmc_wtime();
-  const int R = w->R, nrep = w->nsets * R;
+/* Replicas k0..k1-1 of every set from fresh initial conditions (replica k from streams 2k,
+ * 2k + 1 of the seed whatever else runs); SONINE_EINTR when the callback stopped them. */
+int sonine_dsmc_run_range(sonine_dsmc *w, int k0, int k1) {
+  w->t_start = sonine_dsmc_wtime();
+  const int R = w->R, nk = k1 - k0, nrep = w->nsets * nk;
   for (int q = 0; q < w->nsets; q++)
-    for (int k = 0; k < R; k++)
+    for (int k = k0; k < k1; k++)
       sonine_dsmc_replica_reset(&w->rep[q][k], w->o.seed, 2 * (uint64_t)k + (uint64_t)q);
   long long total = 0;
-  for (int q = 0; q < w->nsets; q++) total += (long long)R * (w->set[q].nwarm + w->set[q].nmeas);
-  sonine_dsmc_shared sh = {total, 0, 0, t0, w->o.progress, w->o.progress_ctx, w->o.progress_every};
-  int stopped = 0, overflow = 0;
+  for (int q = 0; q < w->nsets; q++) total += (long long)nk * (w->set[q].nwarm + w->set[q].nmeas);
+  sonine_dsmc_shared sh = {total, 0, 0, w->t_start, w->o.progress, w->o.progress_ctx,
+                           w->o.progress_every};
+  int stopped = 0;
   int nthreads = w->o.threads > 0 ? w->o.threads : R;
   if (nthreads > nrep) nthreads = nrep;
+  if (nthreads < 1) nthreads = 1;
 #ifdef _OPENMP
-#pragma omp parallel for num_threads(nthreads) schedule(static, 1) reduction(| : stopped, overflow)
+#pragma omp parallel for num_threads(nthreads) schedule(static, 1) reduction(| : stopped)
 #endif
   for (int j = 0; j < nrep; j++) {
     /* main replicas first (the longer runs), then the companions */
-    const int st = sonine_dsmc_replica_run(&w->rep[j / R][j % R], &sh);
+    const int st = sonine_dsmc_replica_run(&w->rep[j / nk][k0 + j % nk], &sh);
     stopped |= st == SONINE_EINTR;
-    overflow |= st == SONINE_ESANITY;
   }
   (void)nthreads;
+  return stopped ? SONINE_EINTR : SONINE_SUCCESS;
+}
+
+/* Reduce all replicas (in index order) into res, with the bias and the trust checks. */
+int sonine_dsmc_finish(sonine_dsmc *w, sonine_dsmc_result *res, int stopped) {
+  const int R = w->R;
+  int overflow = 0;
+  for (int q = 0; q < w->nsets; q++)
+    for (int k = 0; k < R; k++) overflow |= w->rep[q][k].overflow != 0;
   w->have_run = 1;
   sonine_dsmc_reduce(&w->set[0], w->rep[0], R, res);
   res->dt_mft = w->o.dt;
@@ -685,7 +695,7 @@ int sonine_dsmc_run(sonine_dsmc *w, sonine_dsmc_result *res) {
                       w->o.bath == SONINE_DSMC_BATH_EXACT ? 2 : 1;
     apply_bias(res, &rc, w->plan.bias_ratio, order);
   }
-  res->wall_s = sonine_dsmc_wtime() - t0;
+  res->wall_s = sonine_dsmc_wtime() - w->t_start;
   res->interrupted = stopped;
   if (stopped) return SONINE_ERROR(SONINE_EINTR, "DSMC run stopped by the progress callback");
   if (overflow)
@@ -693,6 +703,13 @@ int sonine_dsmc_run(sonine_dsmc *w, sonine_dsmc_result *res) {
                         "(g_max = %g, g0_max = %g ran away): the run cannot be trusted",
                         res->g_max, res->g0_max);
   return trust(w, res);
+}
+
+int sonine_dsmc_run(sonine_dsmc *w, sonine_dsmc_result *res) {
+  if (!w) return SONINE_ERROR(SONINE_EINVAL, "workspace pointer w is NULL");
+  if (!res) return SONINE_ERROR(SONINE_EINVAL, "result pointer r is NULL");
+  const int st = sonine_dsmc_run_range(w, 0, w->R);
+  return sonine_dsmc_finish(w, res, st == SONINE_EINTR);
 }
 
 size_t sonine_dsmc_series_length(const sonine_dsmc *w) { return w ? w->set[0].K : 0; }
