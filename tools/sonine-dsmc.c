@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "sonine.h"
+#include "tool_mpi.h"
 #include "tool_number.h"
 #include "tool_phys.h"
 #include "tool_table.h"
@@ -34,12 +35,62 @@ static void on_sigint(int sig) {
   interrupted = 1;
 }
 
+/* The progress line and the stop: under MPI ranks the line shows all ranks' work and a stop
+ * on any rank (SIGINT, SIGTERM) reaches every rank. */
+typedef struct {
+  int tty;
+  tool_mpi_monitor *mo;
+} progress_ctx;
+
 static int progress_cb(double frac, void *ctx) {
-  if (*(const int *)ctx) {
+  const progress_ctx *pc = ctx;
+  const int stop = tool_mpi_monitor_poll(pc->mo, frac, interrupted != 0, &frac);
+  if (pc->tty) {
     fprintf(stderr, "\r" PROG ": %5.1f %%", 100.0 * frac);
     fflush(stderr);
   }
-  return interrupted ? 1 : 0;
+  return stop ? 1 : 0;
+}
+
+/* Under R > 1 ranks: this rank's block of replicas, their accumulators gathered on rank 0 in
+ * rank (= replica) order and reduced there, bit for bit as one process.  Returns the run's
+ * status on rank 0 (r filled), SONINE_SUCCESS on the others (nothing to print), or -1 with a
+ * message when the accumulators could not be gathered. */
+static int run_over_ranks(const tool_mpi *mpi, tool_mpi_monitor *mo, sonine_dsmc *w, int K,
+                          sonine_dsmc_result *r) {
+  size_t k0, k1;
+  tool_mpi_share((size_t)K, mpi->size, mpi->rank, &k0, &k1);
+  int st = sonine_dsmc_run_replicas(w, (int)k0, (int)k1);
+  const int stopped = tool_mpi_monitor_end(mo);
+  tool_bytes mine, all;
+  tool_bytes_init(&mine);
+  tool_bytes_init(&all);
+  size_t len = 0;
+  if (sonine_dsmc_replicas_pack(w, (int)k0, (int)k1, NULL, &len) == 0) {
+    mine.p = malloc(len ? len : 1);
+    mine.cap = len ? len : 1;
+    if (!mine.p || sonine_dsmc_replicas_pack(w, (int)k0, (int)k1, mine.p, &len) != 0) mine.oom = 1;
+    else mine.len = len;
+  } else {
+    mine.oom = 1;
+  }
+  size_t *lens = mpi->rank == 0 ? calloc((size_t)mpi->size, sizeof *lens) : NULL;
+  int bad = tool_mpi_gather(mpi, &mine, &all, lens) != 0 || (mpi->rank == 0 && !lens);
+  if (!bad && mpi->rank == 0) {
+    size_t off = lens[0];
+    for (int q = 1; q < mpi->size && !bad; q++) {
+      size_t a, b;
+      tool_mpi_share((size_t)K, mpi->size, q, &a, &b);
+      bad = sonine_dsmc_replicas_unpack(w, (int)a, (int)b, all.p + off, lens[q]) != 0;
+      off += lens[q];
+    }
+    if (!bad) st = sonine_dsmc_reduce_replicas(w, stopped, r);
+  }
+  free(lens);
+  tool_bytes_free(&mine);
+  tool_bytes_free(&all);
+  if (bad) return -1;
+  return mpi->rank == 0 ? st : SONINE_SUCCESS;
 }
 
 static void usage(FILE *out) {
@@ -330,7 +381,7 @@ static int parse_num(const char *opt, const char *arg, double *out, char *msg, s
   return 0;
 }
 
-int main(int argc, char **argv) {
+static int dsmc_main(int argc, char **argv, const tool_mpi *mpi) {
   sonine_set_error_handler_off();
   struct option opts[TOOL_PHYS_COUNT + 24];
   int nopt = tool_phys_long_options(opts, OPT_PHYS0);
@@ -476,22 +527,58 @@ int main(int argc, char **argv) {
             o.threads > 0 ? o.threads : o.replicas,
             p.size_ratio > 10.0 ? " (a large size_ratio multiplies the intruders' collisions)" : "");
 
-  const int tty = isatty(STDERR_FILENO);
+  tool_mpi_monitor mo;
+  {
+    size_t k0, k1;
+    tool_mpi_share((size_t)o.replicas, mpi->size, mpi->rank, &k0, &k1);
+    if (tool_mpi_monitor_start(&mo, mpi, (double)(k1 - k0)) != 0) {
+      fputs(PROG ": out of memory\n", stderr);
+      return EXIT_NUMERIC;
+    }
+  }
+  progress_ctx pc = {isatty(STDERR_FILENO), &mo};
+  const int tty = pc.tty;
   o.progress = progress_cb;
-  o.progress_ctx = (void *)&tty;
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_sigint;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, NULL);
+  o.progress_ctx = &pc;
+  if (mpi->size > 1) {
+    o.progress_every = 0.1; /* a stop on one rank reaches the others within a few tenths */
+    tool_mpi_catch_signals(); /* a launcher passes Ctrl-C on as SIGTERM */
+  } else {
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+  }
 
   sonine_dsmc *w = sonine_dsmc_alloc(&p, &o);
-  if (!w) {
-    fprintf(stderr, PROG ": %s\n", sonine_last_error());
+  if (tool_mpi_any(mpi, !w)) {
+    /* on any rank: every rank stops (rank 0 says why, or that another rank failed) */
+    if (!w) fprintf(stderr, PROG ": %s\n", sonine_last_error());
+    else fputs(PROG ": another rank could not allocate its workspace\n", stderr);
+    tool_mpi_monitor_end(&mo);
+    sonine_dsmc_free(w);
     return EXIT_NUMERIC;
   }
   sonine_dsmc_result r;
-  const int st = sonine_dsmc_run(w, &r);
+  int st;
+  if (mpi->size > 1) {
+    st = run_over_ranks(mpi, &mo, w, o.replicas, &r);
+    if (st == -1) {
+      if (tty) fprintf(stderr, "\r%*s\r", 20, "");
+      fputs(PROG ": out of memory gathering the replicas on rank 0\n", stderr);
+      sonine_dsmc_free(w);
+      return EXIT_NUMERIC;
+    }
+    if (mpi->rank != 0) {
+      /* rank 0 prints */
+      sonine_dsmc_free(w);
+      return 0;
+    }
+  } else {
+    st = sonine_dsmc_run(w, &r);
+    tool_mpi_monitor_end(&mo);
+  }
   if (tty) fprintf(stderr, "\r%*s\r", 20, "");
   if (st && st != SONINE_EINTR) {
     fprintf(stderr, PROG ": %s\n", sonine_last_error());
@@ -522,4 +609,14 @@ int main(int argc, char **argv) {
   }
   sonine_dsmc_free(w);
   return (st || out) ? EXIT_NUMERIC : 0;
+}
+
+int main(int argc, char **argv) {
+  tool_mpi mpi;
+  char msg[256];
+  if (tool_mpi_init(&mpi, &argc, &argv, msg, sizeof msg) != 0) {
+    fprintf(stderr, PROG ": %s\n", msg);
+    return tool_mpi_finish(&mpi, EXIT_NUMERIC);
+  }
+  return tool_mpi_finish(&mpi, dsmc_main(argc, argv, &mpi));
 }

@@ -31,3 +31,11 @@ if(TARGET sonine-converge)
                    ${MPIEXEC_EXECUTABLE} converge_sweep $<TARGET_FILE:sonine-converge>)
   set_tests_properties(mpi_converge_sweep PROPERTIES LABELS "mpi;tool" TIMEOUT 300)
 endif()
+if(TARGET sonine-dsmc)
+  foreach(case dsmc_replicas dsmc_interrupt)
+    add_test(NAME mpi_${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.py
+                     ${MPIEXEC_EXECUTABLE} ${case} $<TARGET_FILE:sonine-dsmc>)
+    set_tests_properties(mpi_${case} PROPERTIES LABELS "mpi;tool" TIMEOUT 300)
+  endforeach()
+endif()

@@ -3,9 +3,14 @@
 Every case compares the output of R ranks (mpirun -np R, R = 1, 2, 3; 3 is oversubscribed on
 a 2-core machine) with one process started without a launcher, byte for byte: the
 independent route is the serial program, which never initialises MPI."""
+import json
 import os
+import re
+import signal
 import subprocess
 import sys
+import tempfile
+import time
 
 MPIEXEC = sys.argv[1]
 CASE = sys.argv[2]
@@ -125,6 +130,100 @@ def case_converge_sweep():
     # one point (the single-point report) and a usage error behave as in one process
     same_as_serial([conv, "--order", "4"], ranks=(2,), same_stderr=True)
     same_as_serial([conv, "--order", "0"], ranks=(2,), expect_rc=2, same_stderr=True)
+
+
+def mask_wall(text):
+    """The wall time is the one thing that may differ between two runs of one process."""
+    text = re.sub(rb'"wall_s": [^,}]*', b'"wall_s": X', text)
+    lines = text.split(b"\n")
+    if b"perf.wall_s" in lines[0].split(b","):  # CSV: blank that column
+        i = lines[0].split(b",").index(b"perf.wall_s")
+        for j in range(1, len(lines)):
+            cells = lines[j].split(b",")
+            if len(cells) > i:
+                cells[i] = b"X"
+            lines[j] = b",".join(cells)
+        text = b"\n".join(lines)
+    return re.sub(rb'(?m)(times \(\d+ while measuring\)); [0-9.e+-]+ s$', rb'\1; X s', text)
+
+
+def case_dsmc_replicas():
+    """mpirun -np R sonine-dsmc --replicas K: the output of one process (the wall time aside)
+    for R = 1, 2, 3 and 1 or 2 threads per rank, in every format, with the histogram and
+    series files; K = 5 does not divide evenly over 2 or 3 ranks."""
+    dsmc = BINS[0]
+    base = [dsmc, "--grains", "2000", "--intruders", "1500", "--time", "24", "--warmup", "3",
+            "--replicas", "5", "--seed", "9"]
+    with tempfile.TemporaryDirectory() as tmp:
+        def files(tag):
+            return ["--histograms", os.path.join(tmp, f"h{tag}.csv"),
+                    "--series", os.path.join(tmp, f"s{tag}.csv")]
+        rc0, out0, err0 = run(base + ["--format", "json"] + files("serial"))
+        if rc0 != 0:
+            fail(f"serial dsmc: exit {rc0}\n{err0}")
+        ref = {n: open(os.path.join(tmp, f"{n}serial.csv"), "rb").read() for n in "hs"}
+        for r in (1, 2, 3):
+            for threads in ("1", "2"):
+                tag = f"{r}{threads}"
+                rc, out, err = run(base + ["--format", "json", "--threads", threads] + files(tag), r)
+                if rc != 0 or mask_wall(out) != mask_wall(out0):
+                    fail(f"-np {r} --threads {threads}: exit {rc}, output differs\n{err}")
+                for n in "hs":
+                    if open(os.path.join(tmp, f"{n}{tag}.csv"), "rb").read() != ref[n]:
+                        fail(f"-np {r} --threads {threads}: {n} file differs")
+                print(f"np {r} threads {threads}: {len(out)} bytes identical to one process")
+        for fmt in ("text", "csv"):
+            rc0, out0, _ = run(base + ["--format", fmt])
+            rc, out, err = run(base + ["--format", fmt], 3)
+            if rc != rc0 or mask_wall(out) != mask_wall(out0):
+                fail(f"-np 3 --format {fmt}: differs from one process\n{out0}\n{out}\n{err}")
+
+
+def children(pid):
+    """Process ids whose parent is pid (the ranks that mpirun started)."""
+    kids = []
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                with open(f"/proc/{d}/stat") as f:
+                    fields = f.read().rsplit(")", 1)[1].split()
+                if int(fields[1]) == pid:
+                    kids.append(int(d))
+            except (OSError, IndexError, ValueError):
+                pass
+    return sorted(kids)
+
+
+def case_dsmc_interrupt():
+    """SIGINT on one rank (the last one started) or on mpirun (which passes SIGTERM on to the
+    ranks) stops every rank; rank 0 prints what was measured, marked interrupted, exit 1, as
+    one process does on Ctrl-C."""
+    dsmc = BINS[0]
+    args = [dsmc, "--grains", "2000", "--intruders", "1500", "--time", "100000", "--warmup",
+            "1", "--replicas", "3", "--format", "json"]
+    for target in ("rank", "mpirun"):
+        cmd = [MPIEXEC, "--quiet", "--oversubscribe", "-np", "3"] + args
+        p = subprocess.Popen(cmd, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        kids = []
+        t0 = time.time()
+        while len(kids) < 3 and time.time() - t0 < 30:
+            time.sleep(0.2)
+            kids = children(p.pid)
+        time.sleep(2.0)  # every rank in its measurement
+        os.kill(kids[-1] if target == "rank" else p.pid, signal.SIGINT)
+        try:
+            out, err = p.communicate(timeout=60)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            fail(f"SIGINT to {target}: the ranks did not stop")
+        err = err.decode(errors="replace")
+        if p.returncode != 1 or "interrupted; printing what was measured" not in err:
+            fail(f"SIGINT to {target}: exit {p.returncode}\n{err}")
+        row = json.loads(out)[0]
+        if row["interrupted"] != 1 or not row["T_star"]["value"] > 0:
+            fail(f"SIGINT to {target}: {row}")
+        print(f"SIGINT to {target}: exit 1, interrupted, T* = {row['T_star']['value']:.4f} "
+              f"measured over all ranks")
 
 
 globals()["case_" + CASE]()
