@@ -105,10 +105,9 @@ def case_selftest_stop():
         text = out.decode()
         if rc != 1 or not text.startswith("stopped 1 after "):
             fail(f"stop np {r}: exit {rc}: {text!r} {err}")
-        done = int(text.split()[3])
-        # rank 0 heard of the last rank's SIGINT long before its 2000 steps were over
-        if done >= 2000:
-            fail(f"stop np {r}: rank 0 ran all its steps ({text!r})")
+        # every rank heard of the last rank's SIGINT (none ran into its 60 s limit)
+        if not text.rstrip().endswith("timed out 0"):
+            fail(f"stop np {r}: a rank never saw the stop ({text!r})")
         print(f"np {r}: {text.strip()}")
 
 

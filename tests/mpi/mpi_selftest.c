@@ -102,22 +102,36 @@ static int run_share(size_t K) {
   return 0;
 }
 
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 static int run_stop(void) {
   tool_mpi_catch_signals();
   tool_mpi_monitor mo;
   if (tool_mpi_monitor_start(&mo, &M, 1.0)) return 1;
-  const long steps = 2000; /* a few seconds per rank if nothing stopped it */
+  /* every rank works until a stop arrives; the last rank raises SIGINT on itself at its
+   * step 20; a rank that sees no stop within 60 s of wall time gives up (the test fails) */
+  const double t0 = now(), limit = 60.0;
   long done = 0;
   double total = 0.0;
-  for (; done < steps; done++) {
+  int timed_out = 0;
+  for (;; done++) {
     work(3);
     if (done == 20 && M.rank == M.size - 1) raise(SIGINT);
-    if (tool_mpi_monitor_poll(&mo, (double)(done + 1) / steps, 0, &total)) break;
+    const double t = now() - t0;
+    if (t > limit) {
+      timed_out = 1;
+      break;
+    }
+    if (tool_mpi_monitor_poll(&mo, t / limit, 0, &total)) break;
   }
   const int stopped = tool_mpi_monitor_end(&mo);
+  const int any_timeout = tool_mpi_any(&M, timed_out);
   if (M.rank == 0)
-    printf("stopped %d after %ld of %ld steps on rank 0 (all ranks %.3f done)\n", stopped,
-           done, steps, total);
+    printf("stopped %d after %ld steps on rank 0, timed out %d\n", stopped, done, any_timeout);
   return stopped ? 1 : 0;
 }
 
