@@ -72,7 +72,7 @@ def _cdef():
     """The declarations cffi needs: our batch header without its preprocessor lines."""
     body = ""
     for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_md.h", "cdef_spectrum.h", "cdef_closures.h",
-                 "cdef_units.h", "sonine_py_spectrum.h", "cdef_model.h"):
+                 "cdef_units.h", "sonine_py_spectrum.h", "cdef_model.h", "cdef_scale.h"):
         with open(os.path.join(SRC, name), encoding="utf-8") as fh:
             body += "".join(line for line in fh
                             if not line.lstrip().startswith(("#include", "#ifndef", "#endif",
@@ -249,7 +249,8 @@ def make_ffibuilder(relative_sources, opts=None):
         "sonine._sonine",
         '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n'
         '#include "sonine_py_spectrum.h"\n'
-        '#include "sonine_py_units.h"\n',
+        '#include "sonine_py_units.h"\n'
+        '#include "sonine_py_scale.h"\n',
         sources=[os.path.relpath(f, HERE) if relative_sources else f
                  for f in [source] + extra_sources],
         include_dirs=[SRC] + opts.pop("include_dirs", []),

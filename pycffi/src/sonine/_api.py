@@ -131,9 +131,15 @@ def converge(*, order: int = 10, reference: str = "full", ref_order: Optional[in
              mass_ratio: Any = 0.5, size_ratio: Any = 1.0, phi: Any = 0.1,
              Tb_star: Any = 1.0, chi: Any = None, chi0: Any = None, R: Any = None,
              R0: Any = None, gamma_star: Any = None, gamma0_star: Any = None,
-             tau0: Any = None, c0: Any = None, c: Any = None) -> Dict[str, Any]:
+             tau0: Any = None, c0: Any = None, c: Any = None,
+             executor: Any = None) -> Dict[str, Any]:
     """Transport coefficients at Sonine orders 1..order with their best estimate: the
     computation of the tool sonine-converge, with its defaults and the keys of its JSON.
+
+    executor: None (this process) or any concurrent.futures.Executor: each point is then a
+    one-point call in a worker, and the results are assembled in point order into what one
+    call returns (closures by name or value only; a failing point raises as its one-point
+    call does).
 
     Returns a dict:
       params      d, phi, Tb_star, alpha, alpha0, mass_ratio, size_ratio (broadcast shape)
@@ -157,6 +163,13 @@ def converge(*, order: int = 10, reference: str = "full", ref_order: Optional[in
         errors; samples (default 1024), replicas (default 8) and seed (default 1) are for the
         sampled estimators only (as --samples, --replicas, --seed).
     """
+    if executor is not None:
+        from . import _scale
+        return _scale.converge_over(
+            executor, converge, dict(order=order, reference=reference, ref_order=ref_order,
+                                     grains=grains, estimator=estimator, samples=samples,
+                                     replicas=replicas, seed=seed, errors=errors),
+            _params(locals()))
     opts = converge_options(order, reference, ref_order, grains, estimator, samples,
                             replicas, seed)
     points, out = evaluate_converge(_params(locals()), opts, errors)

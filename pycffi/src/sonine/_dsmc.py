@@ -21,6 +21,7 @@ import warnings
 
 import numpy as np
 
+from . import _scale
 from ._core import Points
 from ._errors import CancelledError, NumericalError, error_from_status
 from ._sonine import ffi, lib
@@ -267,7 +268,7 @@ def dsmc(*, progress=None, grains=None, intruders=None, replicas=None, threads=N
          time=None, warmup=None, dt=None, field=None, bath="exact", splitting="strang",
          msd_window=None, vacf_time=None, vacf_intruders=None, sample_every=None, blocks=None,
          bias=True, histograms=False, hist_bins=None, hist_max=None,
-         progress_every=None, **params):
+         progress_every=None, executor=None, **params):
     """Direct simulation Monte Carlo of grains and intruders in the homogeneous steady state.
 
     Parameters: the model's keyword arguments as for sonine.state (scalars or arrays, which
@@ -301,6 +302,14 @@ def dsmc(*, progress=None, grains=None, intruders=None, replicas=None, threads=N
     array parameters, object arrays of such dicts.  A RuntimeWarning says when some bias
     exceeds a third of its standard error (bias_dominates).
 
+    executor: None (this process, OpenMP threads) or any concurrent.futures.Executor (a
+    ProcessPoolExecutor, dask.distributed's Client.get_executor(), mpi4py.futures'
+    MPIPoolExecutor): each replica runs as a task in a worker and the replicas are reduced
+    here in replica order, so that the result is the serial one bit for bit (wall_s aside).
+    Closures must then be given by name or value, not as Python callables; a progress
+    callback sees the replicas as they finish, and stopping it cancels those still queued
+    (CancelledError without a result).
+
     Raises ParameterError for bad input (before any allocation), NumericalError when the
     run cannot be trusted (steady state not reached, field outside the linear regime,
     non-finite statistics).
@@ -325,7 +334,10 @@ def dsmc(*, progress=None, grains=None, intruders=None, replicas=None, threads=N
     for i in range(n):
         run = _Run(callback, i / n, 1.0 / n)
         o.seed = seeds[i]
-        res, extra = _run_point(points, i, o, run, bool(histograms))
+        if executor is None:
+            res, extra = _run_point(points, i, o, run, bool(histograms))
+        else:
+            res, extra = _scale.dsmc_point(points, i, o, run, bool(histograms), executor, kw)
         r = _result(res)
         r.update(extra)
         r["seed"] = seeds[i]

@@ -1,0 +1,85 @@
+/* DSMC replicas spread over processes from Python (sonine_py_scale.h). */
+#include "sonine_py_scale.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sonine.h"
+#include "sonine_py_internal.h"
+
+static void set_error(sonine_py_error *err, size_t i, int st) {
+  err->status = st;
+  err->index = i;
+  err->nfailed = 1;
+  snprintf(err->message, sizeof err->message, "%s",
+           sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(st));
+}
+
+int sonine_py_dsmc_block(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
+                         int k0, int k1, unsigned char **bytes, size_t *len, sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  sonine_clear_error();
+  *bytes = NULL;
+  *len = 0;
+  sonine_params p;
+  sonine_py_point_params(pts, i, &p);
+  int st;
+  sonine_dsmc *w = sonine_dsmc_alloc(&p, o);
+  if (!w) {
+    st = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  } else {
+    st = sonine_dsmc_run_replicas(w, k0, k1);
+    size_t n = 0;
+    if (st == SONINE_SUCCESS || st == SONINE_EINTR) {
+      int ps = sonine_dsmc_replicas_pack(w, k0, k1, NULL, &n);
+      unsigned char *b = ps ? NULL : malloc(n ? n : 1);
+      if (!ps && !b) ps = SONINE_ERROR(SONINE_ENOMEM, "out of memory packing replicas");
+      if (!ps) ps = sonine_dsmc_replicas_pack(w, k0, k1, b, &n);
+      if (ps) {
+        free(b);
+        st = ps;
+      } else {
+        *bytes = b;
+        *len = n;
+      }
+    }
+  }
+  if (st && st != SONINE_EINTR) set_error(err, i, st);
+  sonine_dsmc_free(w);
+  sonine_set_error_handler(previous);
+  return st;
+}
+
+void sonine_py_scale_free(void *p) { free(p); }
+
+int sonine_py_dsmc_gather(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
+                          int nblk, const int *cuts, unsigned char **bytes, const size_t *lens,
+                          int stopped, sonine_dsmc_result *r, sonine_py_error *err,
+                          sonine_dsmc **keep, int *phase) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  sonine_clear_error();
+  sonine_params p;
+  sonine_py_point_params(pts, i, &p);
+  int st = SONINE_SUCCESS;
+  if (keep) *keep = NULL;
+  if (phase) *phase = 0;
+  sonine_dsmc *w = sonine_dsmc_alloc(&p, o);
+  if (!w) {
+    st = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  } else {
+    for (int j = 0; j < nblk && !st; j++)
+      st = sonine_dsmc_replicas_unpack(w, cuts[j], cuts[j + 1], bytes[j], lens[j]);
+    if (phase && !st) *phase = 1;
+    if (!st) st = sonine_dsmc_reduce_replicas(w, stopped, r);
+  }
+  if (st) set_error(err, i, st);
+  if (keep && w && (st == SONINE_SUCCESS || st == SONINE_EINTR))
+    *keep = w;
+  else
+    sonine_dsmc_free(w);
+  sonine_set_error_handler(previous);
+  return st;
+}
