@@ -1,5 +1,6 @@
 /* Galerkin matrix, right-hand sides and the nested solves of every order 1…N. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -299,10 +300,13 @@ static int mask_orders(const sonine_engine_result *rc, sonine_engine_result *r, 
   if (i + 1 > SONINE_ENGINE_N_TESTED)
     return SONINE_ERROR(SONINE_ELOSS, "order %zu is beyond the tested range N <= %d", i + 1,
                         SONINE_ENGINE_N_TESTED);
+  char valid[64];
+  if (i == 0) snprintf(valid, sizeof valid, "no order is valid");
+  else snprintf(valid, sizeof valid, "orders 1..%zu are valid", i);
   return SONINE_ERROR(SONINE_ELOSS,
                       "order %zu loses precision: condition number %.3g (limit %.3g), "
-                      "quadrature self-check %.3g (limit %.3g); orders 1..%zu are valid",
-                      i + 1, r->cond[i], cond_max, r->check[i], check_tol, i);
+                      "quadrature self-check %.3g (limit %.3g); %s",
+                      i + 1, r->cond[i], cond_max, r->check[i], check_tol, valid);
 }
 
 int sonine_engine_nested_solve(const double *K, const double *rhs_D, const double *rhs_lambda,

@@ -221,6 +221,8 @@ int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt
       sonine_clear_error();
     }
   }
+  if (engine_status == SONINE_ELOSS && nv == 0)
+    return SONINE_ERROR(SONINE_ELOSS, "order table: no engine order is reliable at P = %zu (%s)", Pm, loss);
   if (engine_status == SONINE_ELOSS)
     return SONINE_ERROR(SONINE_ELOSS, "order table: the engine is reliable only to N = %zu at P = %zu (%s)",
                         nv, Pm, loss);

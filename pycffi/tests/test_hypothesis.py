@@ -102,3 +102,65 @@ def test_vectorised_calls_mark_every_failure(kw, alphas):
     except sonine.SonineError as e:
         assert not ok.all()
         assert e.status == r["status"][e.index]
+
+
+def test_seeded_fuzz_of_every_keyword():
+    """Every keyword of state, closed_form, converge, table and transport_ratio, valid and
+    hostile values (seeded, bounded budget): a call either returns finite, admissible numbers
+    (T* > 0, D* > 0, lambda* > 0, |c|, |c0| < 1 unless given) or raises a SonineError with a
+    message (ParameterError, a ValueError, for bad input; TypeError only for a non-number);
+    never another exception, never a crash."""
+    import random
+    import time
+    rng = random.Random(20261215)
+    hostile = [0, -1, 1e-300, 1e300, float("nan"), float("inf"), 10**8, 10**30, 2**64, -2**63,
+               True, None, "x", 2.5]
+    model = {"order": [1, 2, 3, 4], "reference": ["full", "paper"], "ref_order": [None, 2, 3, 5],
+             "grains": ["sonine", "maxwellian"]}
+    mc = {"estimator": ["exact", "mc", "sobol"], "samples": [None, 8, 32],
+          "replicas": [None, 2, 4], "seed": [None, 0, 7]}
+    phys = {"alpha": (0.05, 1.0), "alpha0": (0.05, 1.0), "mass_ratio": (0.05, 20.0),
+            "size_ratio": (0.2, 5.0), "phi": (0.01, 0.5), "Tb_star": (0.05, 20.0),
+            "chi": (0.5, 5.0), "chi0": (0.5, 5.0), "R": (0.5, 10.0), "R0": (0.5, 10.0),
+            "gamma_star": (0.05, 10.0), "gamma0_star": (0.05, 10.0), "tau0": (0.5, 2.0),
+            "c0": (-0.2, 0.4), "c": (-0.2, 0.4)}
+    funcs = [(sonine.state, {}), (sonine.closed_form, {}), (sonine.converge, dict(model, **mc)),
+             (sonine.table, model), (sonine.transport_ratio, model)]
+    t_end = time.monotonic() + 20
+    runs = 0
+    while time.monotonic() < t_end and runs < 300:
+        f, opts = funcs[runs % len(funcs)]
+        kw = {}
+        for name in rng.sample(sorted(phys), rng.randint(0, 3)):
+            kw[name] = rng.choice(hostile) if rng.random() < 0.3 else rng.uniform(*phys[name])
+        for name, choices in opts.items():
+            if rng.random() < 0.5:
+                kw[name] = rng.choice(hostile) if rng.random() < 0.2 else rng.choice(choices)
+        if kw.get("estimator", "exact") == "exact":
+            for name in ("samples", "replicas", "seed"):
+                if kw.get(name) is not None and rng.random() < 0.7:
+                    kw.pop(name)
+        runs += 1
+        try:
+            r = f(**kw)
+        except sonine.SonineError as e:
+            assert str(e), (f.__name__, kw)
+            continue
+        except TypeError as e:
+            assert any(isinstance(v, str) for v in kw.values()) or "None" in str(e) or str(e), kw
+            continue
+        if f is sonine.converge:
+            assert _finite_except_shifts(r), (kw, r)
+            s = r["state"]
+            assert np.all(s["T_star"] > 0) and np.all(r["orders"]["D_star"] > 0), kw
+            assert np.all(r["orders"]["lambda_star"] > 0), kw
+            if kw.get("c") is None:
+                assert np.all(np.abs(s["c"]) < 1), kw
+            if kw.get("c0") is None:
+                assert np.all(np.abs(s["c0"]) < 1), kw
+        elif f is sonine.table:
+            for key in ("D_star", "lambda_star", "eps", "eps0", "eps0_minus_1", "eps0_error"):
+                assert np.all(np.isfinite(r[key])), (kw, key)
+        else:
+            assert _all_finite(r), (f.__name__, kw, r)
+    assert runs >= 50

@@ -703,4 +703,111 @@ def case_help_version():
     finish()
 
 
+def case_edge_reproducers():
+    """Issue reproducers at the numeric edges, each now refused or answered honestly:
+    --mass-ratio 1e8 refused every order with "orders 1..0 are valid"; --d 2 named the C
+    fields (R, gamma_star) instead of the options; --tau0 1e-4 --order 2 printed
+    eps0 - 1 = -5.16 with exit 0 (the derived c0 = 898005 is now bad input); the Monte Carlo
+    estimator at --order 40 took 252 s whatever --samples (its cost now scales with the
+    samples: this run must finish well inside the test's timeout)."""
+    rc, out, err = run("--mass-ratio", "1e8")
+    check(rc == 1, f"--mass-ratio 1e8: exit {rc}")
+    check("1..0" not in err and "1..0" not in out, f"--mass-ratio 1e8 message: {err.strip()}")
+    check("no order is valid" in err, f"--mass-ratio 1e8: {err.strip()}")
+    rc, out, err = run("--d", "2")
+    check(rc == 2 and "--R" in err and "--gamma-star" in err and "gamma_star" not in err
+          and "callback" not in err, f"--d 2: exit {rc}: {err.strip()}")
+    rc, out, err = run("--d", "2", "--R", "2", "--size-ratio", "2")
+    check(rc == 2 and "--R0" in err and "--gamma0-star" in err and "--size-ratio" in err,
+          f"--d 2 --size-ratio 2: {err.strip()}")
+    rc, out, err = run("--tau0", "1e-4", "--order", "2")
+    check(rc == 2 and "--tau0" in err and out == "", f"--tau0 1e-4: exit {rc}: {err.strip()}")
+    import time
+    t0 = time.monotonic()
+    rc, out, err = run("--estimator", "mc", "--samples", "2", "--order", "40", "--format", "json")
+    check(rc in (0, 1), f"mc order 40: exit {rc}: {err.strip()[:200]}")
+    print(f"--estimator mc --samples 2 --order 40: {time.monotonic() - t0:.1f} s (252 s before)")
+    finish()
+
+
+def case_fuzz():
+    """A seeded random fuzz over every option of the tool (physical values in and far out of
+    range, sweeps, the model and estimator options, formats): exit 0 must carry only finite,
+    physically admissible numbers (T* > 0, D* > 0, λ* > 0, |c|, |c0| < 1 unless given), any
+    other exit is 1 or 2 with a message on stderr.  Bounded budget: at most 40 s or 1500 runs."""
+    import random
+    import time
+    rng = random.Random(20261215)
+    wild = ["0", "-1", "1e-300", "1e300", "nan", "inf", "1e-8", "1e8", "abc", "0.5:0.2:0.1", ""]
+
+    def val(lo, hi, log=False):
+        if rng.random() < 0.2:
+            return rng.choice(wild)
+        if log:
+            return "%.6g" % math.exp(rng.uniform(math.log(lo), math.log(hi)))
+        return "%.6g" % rng.uniform(lo, hi)
+
+    phys = {"--alpha": (0.05, 1), "--alpha0": (0.05, 1), "--mass-ratio": (0.01, 100, True),
+            "--size-ratio": (0.1, 10, True), "--phi": (0.001, 0.5), "--Tb-star": (0.01, 100, True),
+            "--chi": (0.5, 5), "--chi0": (0.5, 5), "--R": (0.5, 10), "--R0": (0.5, 10),
+            "--gamma-star": (0.01, 10, True), "--gamma0-star": (0.01, 10, True),
+            "--tau0": (0.3, 3), "--c0": (-0.3, 0.5), "--c": (-0.3, 0.5)}
+    other = {"--d": lambda: rng.choice(["2", "3", "3", "3", "4", "2.5"]),
+             "--order": lambda: rng.choice(["1", "2", "4", "6", "0", "41", "x"]),
+             "--reference": lambda: rng.choice(["full", "paper", "linear"]),
+             "--ref-order": lambda: rng.choice(["2", "3", "5", "7", "1", "17"]),
+             "--grains": lambda: rng.choice(["sonine", "maxwellian", "gaussian"]),
+             "--estimator": lambda: rng.choice(["exact", "exact", "mc", "sobol", "bad"]),
+             "--samples": lambda: rng.choice(["2", "16", "64", "1", "1e3"]),
+             "--replicas": lambda: rng.choice(["2", "4", "1", "70000"]),
+             "--seed": lambda: rng.choice(["0", "7", "65535", "65536", "-1"]),
+             "--table": None}
+    t_end = time.monotonic() + 40
+    runs = 0
+    exits = {0: 0, 1: 0, 2: 0}
+    while time.monotonic() < t_end and runs < 1500:
+        args = ["--format", "json", "--order", rng.choice(["2", "3", "4"])]
+        for opt in rng.sample(sorted(phys), rng.randint(0, 4)):
+            spec = phys[opt]
+            v = val(*spec)
+            if rng.random() < 0.1 and v not in wild:
+                v = v + "," + val(*spec)  # a two-point sweep
+            args += [opt, v]
+        for opt in rng.sample(sorted(other), rng.randint(0, 3)):
+            args += [opt] if other[opt] is None else [opt, other[opt]()]
+        p = subprocess.run([BIN, *args], capture_output=True, text=True, timeout=60)
+        runs += 1
+        exits[p.returncode] = exits.get(p.returncode, 0) + 1
+        if p.returncode not in (0, 1, 2):
+            check(False, f"{args}: exit {p.returncode} (a crash?) {p.stderr[-200:]!r}")
+            continue
+        if p.returncode != 0:
+            check(p.stderr.strip() != "", f"{args}: exit {p.returncode} without a message")
+            if p.returncode == 2:
+                check(p.stdout == "", f"{args}: exit 2 but printed {p.stdout[:80]!r}")
+                continue
+        try:
+            data = json.loads(p.stdout, parse_constant=reject_constant)
+        except ValueError as e:
+            check(False, f"{args}: exit {p.returncode}, output not JSON without NaN: {e}")
+            continue
+        given = set(a for a in args if a.startswith("--"))
+        for point in data:
+            if "error" in point:
+                check(p.returncode == 1, f"{args}: an error object with exit 0")
+                continue
+            s = point["state"]
+            ok = s["T_star"] > 0 and s["T0_over_T"] > 0
+            ok &= "--c" in given or abs(s["c"]) < 1
+            ok &= "--c0" in given or abs(s["c0"]) < 1
+            for o in point["orders"]:
+                ok &= o["D_star"] > 0 and o["lambda_star"] > 0
+            ok &= all(math.isfinite(v) for v in point["eps0_best"].values())
+            check(ok, f"{args}: inadmissible numbers with exit {p.returncode}: {s}")
+    print(f"fuzz: {runs} runs, exits {exits}")
+    check(runs >= 50, f"only {runs} runs in the budget")
+    check(exits[0] >= runs // 10 and exits[2] >= runs // 10, f"the fuzz misses a class: {exits}")
+    finish()
+
+
 globals()["case_" + sys.argv[2]]()

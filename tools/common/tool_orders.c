@@ -91,6 +91,10 @@ int tool_engines_solve(tool_engines *te, const sonine_params *p, const sonine_st
       o->v[TOOL_Q_EPS][n - 1] = sonine_table_eps(tab, n, Pm);
       o->v[TOOL_Q_EPS0][n - 1] = sonine_table_eps0(tab, n, Pm);
     }
+    if (o->n_valid == 0)
+      return SONINE_ERROR(SONINE_ELOSS, "orders 1..%zu fail the engine's checks (at order 1: "
+                          "condition number %.3g, self-check %.3g); no order is valid",
+                          N, tab->cond[0], tab->check[0]);
     if (o->n_valid < N)
       return SONINE_ERROR(SONINE_ELOSS, "orders %zu..%zu fail the engine's checks (condition "
                           "number %.3g, self-check %.3g); orders 1..%zu are valid",

@@ -1,8 +1,11 @@
 /* Physical options.  The table below is the single place that ties an option to its field of
  * sonine_params, its help line and the words a library message uses for it. */
 #include "tool_phys.h"
+
+static void cli_names(char *msg, size_t len);
 #include "tool_number.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <string.h>
 
@@ -229,9 +232,42 @@ int tool_phys_finish(tool_phys *ph, char *msg, size_t msglen) {
     else
       snprintf(msg, msglen, "invalid parameters%s%s%s: %s", where[0] ? " (at " : "", where,
                where[0] ? ")" : "", why);
+    cli_names(msg, msglen);
     return -1;
   }
   return 0;
+}
+
+/* The library names its C fields (gamma_star, "supply R (value or callback)"); a tool user
+ * knows the options: rewrite those names in a message in place (word boundaries only). */
+static void cli_names(char *msg, size_t len) {
+  static const struct { const char *from, *to; } MAP[] = {
+    {"gamma0_star", "--gamma0-star"}, {"gamma_star", "--gamma-star"},
+    {"size_ratio", "--size-ratio"}, {"mass_ratio", "--mass-ratio"}, {"Tb_star", "--Tb-star"},
+    {"supply R0 (value or callback)", "supply --R0"}, {"supply R (value or callback)", "supply --R"},
+    {"supply R0", "supply --R0"}, {"supply R ", "supply --R "},
+  };
+  char out[2048];
+  for (size_t m = 0; m < sizeof MAP / sizeof MAP[0]; m++) {
+    const size_t fl = strlen(MAP[m].from);
+    size_t o = 0;
+    const char *p = msg;
+    while (*p && o + 1 < sizeof out) {
+      const int start_ok = p == msg || !(isalnum((unsigned char)p[-1]) || p[-1] == '_' || p[-1] == '-');
+      if (start_ok && strncmp(p, MAP[m].from, fl) == 0 &&
+          !(isalnum((unsigned char)p[fl]) || p[fl] == '_')) {
+        const size_t tl = strlen(MAP[m].to);
+        if (o + tl + 1 >= sizeof out) break;
+        memcpy(out + o, MAP[m].to, tl);
+        o += tl;
+        p += fl;
+        continue;
+      }
+      out[o++] = *p++;
+    }
+    out[o] = '\0';
+    snprintf(msg, len, "%s", out);
+  }
 }
 
 /* The params.* fields: JSON key, text label, option. */
