@@ -16,6 +16,9 @@ foreach(case ${SONINE_TOOL_CASES})
                    $<TARGET_FILE:sonine-converge> ${case})
   set_tests_properties(tool_converge_${case} PROPERTIES LABELS "tool" TIMEOUT 120)
 endforeach()
+# The fuzz test also runs in the sanitizer job of CI (which runs the "c" label): its budget
+# is bounded (40 s or 1500 runs), every run a sanitizer-instrumented tool.
+set_tests_properties(tool_converge_fuzz PROPERTIES LABELS "tool;c")
 else()
   message(STATUS "tests/tool: python3 missing, the sonine-converge script tests are skipped")
 endif()
