@@ -101,11 +101,14 @@ def dsmc_series(sim, key, mass=None):
 
 
 def dsmc_ratio(sim, key, mass):
-    """X(alpha)/X(1) with its error (independent runs: relative errors add in quadrature)."""
+    """X(alpha)/X(1) with its error (independent runs -- sonine.dsmc gives every point its own
+    seed -- so relative errors add in quadrature; the reference point is exactly 1)."""
     a, v, e = dsmc_series(sim, key, mass)
     v1, e1 = v[-1], e[-1]
     ratio = v / v1
-    return a, ratio, ratio * np.hypot(e / v, e1 / v1)
+    err = ratio * np.hypot(e / v, e1 / v1)
+    err[-1] = 0.0
+    return a, ratio, err
 
 
 def points(ax, a, v, e, color, marker, label=None):
