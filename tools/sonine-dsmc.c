@@ -23,7 +23,7 @@ enum { EXIT_NUMERIC = 1, EXIT_USAGE = 2 };
 enum {
   OPT_GRAINS = 256, OPT_INTRUDERS, OPT_TIME, OPT_WARMUP, OPT_DT, OPT_SEED, OPT_THREADS,
   OPT_REPLICAS, OPT_FIELD, OPT_BATH, OPT_SPLITTING, OPT_FORMAT, OPT_HIST, OPT_SERIES,
-  OPT_MSD_WINDOW, OPT_VACF_TIME, OPT_VACF_INTRUDERS, OPT_NO_BIAS,
+  OPT_MSD_WINDOW, OPT_VACF_TIME, OPT_VACF_INTRUDERS, OPT_NO_BIAS, OPT_DRY_RUN,
   OPT_PHYS0 = 1000
 };
 
@@ -100,6 +100,10 @@ static void usage(FILE *out) {
         "                     (null: not measured; bias null: not estimated)\n"
         "  --histograms FILE  speed histograms of both species vs their Sonine forms (text)\n"
         "  --series FILE      VACF and MSD time series (text)\n"
+        "  --dry-run          print the automatic choices and the expected cost as one JSON\n"
+        "                     object {dt, dt_auto, warmup, warmup_auto, relax_time, msd_window,\n"
+        "                     vacf_time, bias_ratio, rate_max, rate_name, steps, candidates,\n"
+        "                     bytes} and stop\n"
         "  --help             this help\n"
         "  --version          version of the tool and of the library\n"
         "\nText output: value +- standard error, then the estimated time-step bias of the\n"
@@ -343,6 +347,7 @@ int main(int argc, char **argv) {
     {"vacf-intruders", OPT_VACF_INTRUDERS},
   };
   opts[nopt++] = (struct option){"no-bias", no_argument, NULL, OPT_NO_BIAS};
+  opts[nopt++] = (struct option){"dry-run", no_argument, NULL, OPT_DRY_RUN};
   opts[nopt++] = (struct option){"version", no_argument, NULL, 'V'};
   for (size_t i = 0; i < sizeof own / sizeof own[0]; i++)
     opts[nopt++] = (struct option){own[i].name, required_argument, NULL, own[i].val};
@@ -358,6 +363,7 @@ int main(int argc, char **argv) {
   char msg[1024];
   int status = 0;
   unsigned long long uv;
+  int dry_run = 0;
   opterr = 0;
   int c;
   while (status == 0 && (c = getopt_long(argc, argv, ":hV", opts, NULL)) != -1) {
@@ -429,6 +435,7 @@ int main(int argc, char **argv) {
       break;
     case OPT_VACF_INTRUDERS: bad = parse_int("vacf-intruders", optarg, 1, INT32_MAX, "[1, 2^31 - 1]", &uv, msg, sizeof msg); o.vacf_intruders = (size_t)uv; break;
     case OPT_NO_BIAS: o.bias = 0; break;
+    case OPT_DRY_RUN: dry_run = 1; break;
     case 'V':
       printf(PROG " (sonine) %s\n", sonine_version());
       tool_phys_free(&ph);
@@ -468,6 +475,19 @@ int main(int argc, char **argv) {
   }
   tool_phys_free(&ph);
   if (status) return status;
+  if (dry_run) {
+    printf("{\"dt\": %.17g, \"dt_auto\": %d, \"warmup\": %.17g, \"warmup_auto\": %d, "
+           "\"relax_time\": %.17g, \"msd_window\": %.17g, \"vacf_time\": %.17g, "
+           "\"bias_ratio\": %d, \"rate_max\": %.17g, \"rate_name\": \"%s\", \"steps\": %lld, "
+           "\"candidates\": %.17g, \"bytes\": %.17g}\n", pl.dt, pl.dt_auto, pl.warmup,
+           pl.warmup_auto, pl.relax_time, pl.msd_window, pl.vacf_time, pl.bias_ratio,
+           pl.rate_max, pl.rate_name, pl.steps, pl.candidates, pl.bytes);
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+      fprintf(stderr, PROG ": cannot write the output: %s\n", strerror(errno));
+      return EXIT_NUMERIC;
+    }
+    return 0;
+  }
   /* about 10^7 candidates per second and core: say so when it will take minutes */
   if (pl.candidates > 3e9)
     fprintf(stderr, PROG ": warning: this run needs about %.2g collision candidates, about %.0f "

@@ -12,4 +12,7 @@ if(Python3_Interpreter_FOUND)
                      $<TARGET_FILE:sonine-dsmc> ${case})
     set_tests_properties(tool_dsmc_${case} PROPERTIES LABELS "tool" TIMEOUT 120)
   endforeach()
+  # the numeric edges and the fuzz test also run with the C tests, so that the sanitizer
+  # build of CI (ctest -L c -LE long) runs them on the instrumented tool
+  set_tests_properties(tool_dsmc_edges tool_dsmc_fuzz PROPERTIES LABELS "tool;c")
 endif()

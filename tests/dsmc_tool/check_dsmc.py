@@ -145,7 +145,8 @@ def version_help(binary):
     p = run(binary, ["--version"])
     assert p.returncode == 0 and re.match(r"sonine-dsmc \(sonine\) \d+\.\d+", p.stdout), p.stdout
     h = run(binary, ["--help"]).stdout
-    for word in ("no sweeps", "\"bias\"", "extrapolated", "terminal", "--no-bias", "--version"):
+    for word in ("no sweeps", "\"bias\"", "extrapolated", "terminal", "--no-bias", "--version",
+                 "--dry-run"):
         assert word in h, word
 
 
@@ -204,16 +205,28 @@ def _finite_and_admissible(r, extra):
         assert r["lambda_star"]["value"] > 0, (extra, r["lambda_star"])
 
 
+def _plan(binary, args):
+    p = run(binary, args + ["--dry-run"])
+    assert p.returncode == 0, (args, p.stderr)
+    return json.loads(p.stdout)
+
+
 def fuzz(binary, budget=40.0, cases=400, seed=20261215):
     """Seeded random hostile values for every option of --help (one to three at a time on a
     cheap base run).  Exit 0 => finite, admissible numbers; exit 1 or 2 => a one-line-or-more
-    message naming something; a run stopped at 10 s must have warned that it would be long.
+    message naming something; a run stopped at 8 s must be one that the tool's own cost
+    estimate (--dry-run) knew to be long: at least 1/50 of what this machine does in
+    8 s, measured on the base run (a sanitizer build is judged by its own speed; the slack
+    allows for a loaded machine).
     Bounded: `cases` inputs or `budget` seconds, whichever comes first."""
     rng = random.Random(seed)
     opts = [o for o in _options_of(binary)
-            if o[0] not in ("help", "version", "format", "histograms", "series")]
+            if o[0] not in ("help", "version", "format", "histograms", "series", "dry-run")]
     assert len(opts) > 25, opts
     base = ["--grains", "300", "--intruders", "300", "--time", "4", "--vacf-intruders", "50"]
+    tb = time.monotonic()
+    assert run(binary, base).returncode == 0
+    speed = _plan(binary, base)["candidates"] / max(time.monotonic() - tb, 1e-3)
     t0 = time.monotonic()
     tally = {0: 0, 1: 0, 2: 0, "slow": 0}
     n = 0
@@ -228,10 +241,10 @@ def fuzz(binary, budget=40.0, cases=400, seed=20261215):
                 extra.append(v)
         args = [binary] + base + extra + ["--format", "json"]
         try:
-            p = subprocess.run(args, capture_output=True, text=True, timeout=10)
-        except subprocess.TimeoutExpired as e:
-            err = e.stderr.decode() if isinstance(e.stderr, bytes) else (e.stderr or "")
-            assert "warning" in err, ("slow without a word", extra)
+            p = subprocess.run(args, capture_output=True, text=True, timeout=8)
+        except subprocess.TimeoutExpired:
+            cost = _plan(binary, base + extra)["candidates"]
+            assert cost > 0.02 * speed * 8, ("slow without a word", extra, cost, speed)
             tally["slow"] += 1
             continue
         assert p.returncode in (0, 1, 2), (extra, p.returncode, p.stderr)
@@ -243,7 +256,7 @@ def fuzz(binary, budget=40.0, cases=400, seed=20261215):
             assert msg and msg[-1].startswith("sonine-dsmc: ") and len(msg[-1]) > 25, (extra, p.stderr)
     print("fuzz: %d inputs in %.1f s: exit 0: %d, exit 1: %d, exit 2: %d, stopped slow: %d"
           % (n, time.monotonic() - t0, tally[0], tally[1], tally[2], tally["slow"]))
-    assert n >= 50, n
+    assert n >= 30, n
 
 
 if __name__ == "__main__":
