@@ -165,6 +165,8 @@ typedef struct {
   double *K0, *Ka, *A;      /* tensor, its contraction with a, linear system */
   double b[SONINE_REFERENCE_PMAX + 1];
   int status, evals;
+  ref_tensor_rules *rules;  /* of order (P, P, P), rebuilt when P changes */
+  double slope;             /* d(balance)/d(ln τ0) of the last solve (NaN: none yet) */
 } intruder_problem;
 
 /* For a trial τ0: b_2…b_P from the moments p ≥ 2 (linear), then the residual of p = 1. */
@@ -173,7 +175,7 @@ static double intruder_balance(double log_tau0, void *vp) {
   const size_t P = ip->P, n1 = P + 1;
   const double tau0 = exp(log_tau0), beta = ip->mass_ratio / tau0, tauB = ip->Tb / (tau0 * ip->T);
   ip->evals++;
-  int st = ref_collision_contracted(ip->d, beta, ip->mu, ip->alpha0, ip->scale, P, P, ip->a, ip->K0);
+  int st = ref_collision_contracted(ip->rules, ip->d, beta, ip->mu, ip->alpha0, ip->scale, P, P, ip->a, ip->K0);
   if (st) { ip->status = st; return NAN; }
   const double *Kall = ip->K0, *K0r = ip->K0 + n1 * n1; /* Σ_r a_r K_pqr and K_pq0 */
   for (size_t p = 0; p <= P; p++)
@@ -224,22 +226,39 @@ static int intruder_solve(intruder_problem *ip, int tau0_fixed, double tau0_in, 
     return ip->status ? SONINE_ERROR(ip->status, "reference state (intruders, P = %zu): moment system failed", ip->P)
                       : SONINE_SUCCESS;
   }
-  /* Secant from the guess (the previous order's τ0 is within ~1e-5 of the root); if it does not
-   * settle quickly, fall back to a bracket: the balance is positive as τ0 → 0 (the bath heats a
-   * cold intruder) and negative as τ0 → ∞ (collisions cool it). */
+  /* Secant from the guess (the previous order's τ0 is within ~1e-5 of the root), its first
+   * step a Newton step with the slope of the previous order's solve when there is one; the
+   * last evaluated point is accepted once the next secant step would move it by less than
+   * 4e-16 (its error is that step), so no evaluation is spent only to confirm convergence.
+   * If it does not settle quickly, fall back to a bracket: the balance is positive as τ0 → 0
+   * (the bath heats a cold intruder) and negative as τ0 → ∞ (collisions cool it). */
   {
-    double x0 = log(tau0_guess), x1 = x0 + 1e-6, f0 = intruder_balance(x0, ip), f1 = intruder_balance(x1, ip);
-    for (int k = 0; k < 12 && isfinite(f0) && isfinite(f1) && f1 != f0 && !ip->status; k++) {
-      const double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
-      x0 = x1; f0 = f1;
-      x1 = x2; f1 = intruder_balance(x1, ip);
-      if (fabs(x1 - x0) < 4e-16 * fmax(1.0, fabs(x1))) {
+    double x0 = log(tau0_guess), f0 = intruder_balance(x0, ip);
+    if (f0 == 0.0 && !ip->status) { /* the guess is the root (elastic: τ0 = 1 exactly) */
+      *iters = 0;
+      *res_out = 0.0;
+      *tau0_out = exp(x0);
+      return SONINE_SUCCESS;
+    }
+    double x1 = (isfinite(ip->slope) && ip->slope != 0.0 && isfinite(f0)) ? x0 - f0 / ip->slope : x0 + 1e-6;
+    if (x1 == x0) x1 = x0 + 1e-9;
+    double f1 = intruder_balance(x1, ip);
+    for (int k = 0; k < 12 && isfinite(f0) && isfinite(f1) && !ip->status; k++) {
+      if (f1 == f0 && !(fabs(x1 - x0) < 1e-12 * fmax(1.0, fabs(x1)))) break;
+      const double x2 = f1 == f0 ? x1 : x1 - f1 * (x1 - x0) / (f1 - f0);
+      /* converged; or at the noise floor of the balance (steps below 1e-12 that no longer
+       * reduce |f|, as at α = 1 where every b_p is roundoff): x1 is as good as any root */
+      if (fabs(x2 - x1) < 4e-16 * fmax(1.0, fabs(x1)) ||
+          (k >= 2 && fabs(x2 - x1) < 1e-12 * fmax(1.0, fabs(x1)) && fabs(f1) >= fabs(f0))) {
+        if (f1 != f0) ip->slope = (f1 - f0) / (x1 - x0);
         *iters = k + 1;
         *res_out = fabs(f1);
         *tau0_out = exp(x1);
         return ip->status ? SONINE_ERROR(ip->status, "reference state (intruders, P = %zu): moment system failed", ip->P)
                           : SONINE_SUCCESS;
       }
+      x0 = x1; f0 = f1;
+      x1 = x2; f1 = intruder_balance(x1, ip);
     }
     ip->status = SONINE_SUCCESS;
   }
@@ -278,10 +297,13 @@ typedef struct {
 static void setup_free(reference_setup *su) {
   free(su->g.K);
   free(su->ip.K0);
+  ref_tensor_rules_free(su->ip.rules);
+  su->ip.rules = NULL;
   su->g.K = su->ip.K0 = NULL;
 }
 
-static int setup_make(const sonine_params *p, size_t Pmax, int model, reference_setup *su) {
+static int setup_make(const sonine_params *p, size_t Pmax, int model, const double *gK,
+                      reference_setup *su) {
   memset(su, 0, sizeof *su);
   int st = sonine_params_check(p);
   if (st) return st;
@@ -302,7 +324,8 @@ static int setup_make(const sonine_params *p, size_t Pmax, int model, reference_
   su->ip = (intruder_problem){.d = d, .P = Pmax, .model = model, .alpha_coef = 0.5 * d - 1.0,
                               .mass_ratio = p->mass_ratio, .mu = 1.0 / (1.0 + p->mass_ratio),
                               .alpha0 = p->alpha0, .scale = cv.chi0 / cv.chi * pow(sbar, d - 1),
-                              .Tb = p->Tb_star, .c0_fixed = p->c0.set, .c0 = p->c0.value};
+                              .Tb = p->Tb_star, .c0_fixed = p->c0.set, .c0 = p->c0.value,
+                              .slope = NAN};
   su->R = cv.R;
   su->R0 = cv.R0;
   su->size_over_mass = p->size_ratio / p->mass_ratio;
@@ -321,6 +344,10 @@ static int setup_make(const sonine_params *p, size_t Pmax, int model, reference_
   if (p->gamma_star.set && p->gamma_star.value == 0.0 && p->alpha < 1.0) {
     setup_free(su);
     return SONINE_ERROR(SONINE_ENOSTEADY, "gamma_star = 0 with alpha = %g < 1: a freely cooling gas has no steady state", p->alpha);
+  }
+  if (gK) {
+    memcpy(su->g.K, gK, n1 * n1 * n1 * sizeof *gK);
+    return SONINE_SUCCESS;
   }
   if ((st = sonine_reference_collision_tensor(d, 1.0, 0.5, p->alpha, 1.0, Pmax, Pmax, Pmax, su->g.K))) setup_free(su);
   return st;
@@ -384,6 +411,11 @@ static int solve_order(reference_setup *su, const sonine_params *prm, size_t P, 
 
   if (!with_intruders) return SONINE_SUCCESS;
   intruder_problem *ip = &su->ip;
+  if (ip->P != P || !ip->rules) {
+    ref_tensor_rules_free(ip->rules);
+    if (!(ip->rules = ref_tensor_rules_alloc(g.d, P, P, P)))
+      return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  }
   ip->P = P;
   ip->a = a;
   ip->T = *T;
@@ -408,9 +440,9 @@ static int solve_order(reference_setup *su, const sonine_params *prm, size_t P, 
 /* all_orders: solve the intruders at every P (for the convergence verdict); otherwise only at
  * P = 2 (a cheap starting guess for τ0) and at P_max, the grains being continued order by order. */
 static int series_fill(const sonine_params *p, size_t Pmax, int model, int all_orders,
-                       sonine_reference_series *out) {
+                       const double *gK, sonine_reference_series *out) {
   reference_setup su;
-  int st = setup_make(p, Pmax, model, &su);
+  int st = setup_make(p, Pmax, model, gK, &su);
   if (st) return st;
   double a[SONINE_REFERENCE_PMAX + 1] = {1.0}, T = p->Tb_star;
   if ((st = grain_start(&su.g, &T))) { setup_free(&su); return st; }
@@ -434,43 +466,93 @@ static double envelope_ratio(const double *x, size_t P) {
   return before > 0.0 ? now / before : 0.0;
 }
 
-int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
-                                  sonine_reference_series *out) {
-  if (!p || !out) return SONINE_ERROR(SONINE_EINVAL, "reference series: NULL argument");
-  int st = series_fill(p, P_max, model, 1, out);
-  if (st) return st;
+/* Coefficients that stop decaying by the envelope test. */
+static int envelope_trips(const sonine_reference *L, size_t P, double *ra, double *rb) {
+  const double floor = 1e-13; /* below this the coefficients are at roundoff of O(1) moments */
+  *ra = envelope_ratio(L->a, P);
+  *rb = envelope_ratio(L->b, P);
+  return (fabs(L->a[P]) > floor && *ra >= 1.0) || (fabs(L->b[P]) > floor && *rb >= 1.0);
+}
+
+/* Largest change of T* (relative) and of T0/T over the last two orders. */
+static double observable_change(const sonine_reference_series *s, size_t P_max) {
+  double m = 0.0;
+  for (size_t P = P_max; P >= 3 && P + 2 > P_max; P--) {
+    const sonine_reference *L = &s->order[P], *M = &s->order[P - 1];
+    m = fmax(m, fabs(L->T_star - M->T_star) / L->T_star);
+    m = fmax(m, fabs(L->tau0 - M->tau0) / L->tau0);
+  }
+  return m;
+}
+
+/* The verdict of a filled series (header).  The envelope of the last coefficients at P_max
+ * decides; where it does not decay, a second look tells a sign change of decaying coefficients
+ * from a true divergence: the envelope at P_max + 2 (solved here, when P_max + 2 ≤ PMAX), else
+ * the change of T* and T0/T over the last two orders.  At the default mixture, α = 0.35, b_p
+ * cross zero near p = 8: the envelope at P = 11 is 1.1, at P = 13 it is 0.56, and T0/T changes
+ * by 2.5e-11 per order; at T/T_b = 0.006 (γ* = 0.001, α = 0.1) the envelope stays ≈ 1 to
+ * P = 16 and T0/T still changes by 1e-7 per order. */
+static int series_verdict(const sonine_params *p, size_t P_max, int model,
+                          sonine_reference_series *out) {
   const sonine_reference *L = &out->order[P_max];
   out->a_last = fabs(L->a[P_max]);
   out->b_last = fabs(L->b[P_max]);
   out->T_over_Tb = L->T_star / p->Tb_star;
   out->decaying = 1;
+  out->lookahead_P = 0;
+  out->observable_change = P_max >= 3 ? observable_change(out, P_max) : 0.0;
   if (P_max >= 3) {
     const sonine_reference *M = &out->order[P_max - 1];
     out->dT_rel = fabs(L->T_star - M->T_star) / L->T_star;
     out->dtau0 = fabs(L->tau0 - M->tau0);
   }
-  if (P_max >= 5) {
-    out->a_ratio = envelope_ratio(L->a, P_max);
-    out->b_ratio = envelope_ratio(L->b, P_max);
-    const double floor = 1e-13; /* below this the coefficients are at roundoff of O(1) moments */
-    if ((out->a_last > floor && out->a_ratio >= 1.0) || (out->b_last > floor && out->b_ratio >= 1.0)) {
-      out->decaying = 0;
-      return SONINE_ERROR(SONINE_ENOCONV,
-                          "reference Sonine series does not converge at P = %zu: the last coefficients grow "
-                          "(envelope ratio over two orders: a %.3g, b %.3g), T/T_b = %.3g "
-                          "(L2 convergence needs T/T_b > 1/2)",
-                          P_max, out->a_ratio, out->b_ratio, out->T_over_Tb);
-    }
+  if (P_max < 5 || !envelope_trips(L, P_max, &out->a_ratio, &out->b_ratio)) return SONINE_SUCCESS;
+  int diverging;
+  if (P_max + 2 <= SONINE_REFERENCE_PMAX) {
+    sonine_reference_series *ahead = malloc(sizeof *ahead);
+    if (!ahead) return SONINE_ERROR(SONINE_ENOMEM, "reference series: out of memory");
+    int st = series_fill(p, P_max + 2, model, 0, NULL, ahead);
+    double ra, rb;
+    diverging = st ? 1 : envelope_trips(&ahead->order[P_max + 2], P_max + 2, &ra, &rb);
+    free(ahead);
+    out->lookahead_P = P_max + 2;
+  } else {
+    diverging = !(out->observable_change < SONINE_REFERENCE_SETTLED);
   }
-  return SONINE_SUCCESS;
+  if (!diverging) return SONINE_SUCCESS;
+  out->decaying = 0;
+  return SONINE_ERROR(SONINE_ENOCONV,
+                      "reference Sonine series does not converge at P = %zu: the last coefficients "
+                      "grow (envelope ratio over two orders: a %.3g, b %.3g%s), T/T_b = %.3g "
+                      "(L2 convergence needs T/T_b > 1/2)",
+                      P_max, out->a_ratio, out->b_ratio,
+                      out->lookahead_P ? ", and still at P + 2" : "", out->T_over_Tb);
 }
 
-int sonine_reference_solve(const sonine_params *p, size_t P, int model, sonine_reference *out) {
+int ref_series_solve_tensor(const sonine_params *p, size_t P_max, int model, const double *gK,
+                            sonine_reference_series *out) {
+  if (!p || !out) return SONINE_ERROR(SONINE_EINVAL, "reference series: NULL argument");
+  int st = series_fill(p, P_max, model, 1, gK, out);
+  if (st) return st;
+  return series_verdict(p, P_max, model, out);
+}
+
+int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
+                                  sonine_reference_series *out) {
+  return ref_series_solve_tensor(p, P_max, model, NULL, out);
+}
+
+int ref_solve_tensor(const sonine_params *p, size_t P, int model, const double *gK,
+                     sonine_reference *out) {
   if (!p || !out) return SONINE_ERROR(SONINE_EINVAL, "reference state: NULL argument");
   sonine_reference_series *s = malloc(sizeof *s);
   if (!s) return SONINE_ERROR(SONINE_ENOMEM, "reference state: out of memory");
-  int st = series_fill(p, P, model, 0, s);
+  int st = series_fill(p, P, model, 0, gK, s);
   if (!st) *out = s->order[P];
   free(s);
   return st;
+}
+
+int sonine_reference_solve(const sonine_params *p, size_t P, int model, sonine_reference *out) {
+  return ref_solve_tensor(p, P, model, NULL, out);
 }
