@@ -61,6 +61,7 @@ enum {
 /* Progress callback: fraction done in [0, 1]; a nonzero return stops the run. */
 typedef int (*sonine_dsmc_progress_fn)(double fraction, void *ctx);
 
+/* Options of a DSMC run (sonine_dsmc_options_default gives the defaults below). */
 typedef struct {
   size_t grains;         /* N per replica (default 100000) */
   size_t intruders;      /* N0 per replica, split evenly over the groups, the remainder of
@@ -91,7 +92,7 @@ typedef struct {
   size_t hist_bins;      /* bins in ξ = v/v_th on [0, hist_max) (default 60) */
   double hist_max;       /* upper edge in units of v_th (default 3.5) */
   sonine_dsmc_progress_fn progress; /* may be NULL */
-  void *progress_ctx;
+  void *progress_ctx;    /* passed to progress */
   double progress_every; /* seconds of wall time between calls (default 0.5) */
   int bias;              /* nonzero: estimate the time-step bias by companion replicas at
                             k·dt (default 1; costs 1/k of the main run) */
@@ -102,9 +103,9 @@ typedef struct {
   double dt;             /* step in mean free times */
   int dt_auto;           /* 1: chosen by the rule, 0: as given */
   double warmup;         /* warm-up in mean free times */
-  int warmup_auto;
+  int warmup_auto;       /* 1: chosen by the rule, 0: as given */
   double relax_time;     /* time the temperatures need to relax to 1e-5, mean free times */
-  double msd_window, vacf_time;
+  double msd_window, vacf_time; /* MSD window and Green–Kubo cut-off, mean free times */
   int bias_ratio;        /* k of the companion replicas, 0: no bias estimate */
   /* rates of the split processes per mean free time 1/ν_b: grains' and intruders' bath
    * (γ, γ0), grains' collisions and the intruders' momentum relaxation by collisions */
@@ -119,13 +120,15 @@ typedef struct {
 /* A measured value with its standard error (err); n independent estimates entered it.
  * n == 0: not measured (value and err are NaN), e.g. when the run was stopped early. */
 typedef struct {
-  double value, err;
-  long n;
+  double value;          /* the estimate */
+  double err;            /* its standard error */
+  long n;                /* number of independent estimates that entered it */
   double bias;           /* estimated time-step bias of value (NaN: not estimated); the
                             extrapolated value is value − bias */
   double bias_err;       /* statistical error of bias */
 } sonine_dsmc_estimate;
 
+/* Results of a DSMC run (sonine_dsmc_run). */
 typedef struct {
   /* reduced results */
   sonine_dsmc_estimate T_star;      /* T/𝒯 */
@@ -153,9 +156,9 @@ typedef struct {
   /* performance and diagnostics, summed over replicas */
   long long steps;                  /* steps per replica done */
   long long collisions, collisions0;  /* accepted grain–grain, intruder–grain collisions */
-  long long candidates, candidates0;
+  long long candidates, candidates0; /* candidate grain–grain, intruder–grain pairs tested */
   long long raises, raises0;        /* times g_max was raised (all / during measurement below) */
-  long long raises_measured, raises0_measured;
+  long long raises_measured, raises0_measured; /* times g_max was raised during measurement */
   double g_max, g0_max;             /* final largest relative speeds (max over replicas) */
   double wall_s;                    /* wall time of the run */
   double measured_time;             /* mean free times measured per replica */
@@ -168,6 +171,7 @@ typedef struct {
                                        halves of the measurement (> 6: no steady state) */
 } sonine_dsmc_result;
 
+/* A prepared simulation (sonine_dsmc_alloc): particles, random streams, FFTW plans. */
 typedef struct sonine_dsmc sonine_dsmc;
 
 /* Fill o with the defaults listed above. */
