@@ -16,7 +16,9 @@
 #include "tool_number.h"
 #include "tool_orders.h"
 #include "tool_phys.h"
+#include "tool_mpi.h"
 #include "tool_progress.h"
+#include "tool_spectrum.h"
 #include "tool_table.h"
 
 #define PROG "sonine-converge"
@@ -29,7 +31,7 @@
 enum { EXIT_NUMERIC = 1, EXIT_USAGE = 2 };
 enum {
   OPT_ORDER = 256, OPT_FORMAT, OPT_ESTIMATOR, OPT_SAMPLES, OPT_REPLICAS, OPT_SEED, OPT_REFERENCE,
-  OPT_REF_ORDER, OPT_GRAINS, OPT_GRAINS_OLD, OPT_TABLE, OPT_PHYS0 = 1000
+  OPT_REF_ORDER, OPT_GRAINS, OPT_GRAINS_OLD, OPT_TABLE, OPT_OMEGA, OPT_PHYS0 = 1000
 };
 
 typedef struct {
@@ -42,6 +44,7 @@ typedef struct {
   int ref_model;           /* --reference: SONINE_REFERENCE_FULL (default) / _PAPER */
   size_t P;                /* --ref-order (0: N + 1, capped) */
   int grains;              /* --grains: SONINE_GRAINS_SONINE (default) / _MAXWELLIAN */
+  tool_sweep omega;        /* --omega: frequencies of the spectra (n = 0: none) */
 } converge_opts;
 
 /* One parameter point and everything computed for it. */
@@ -58,6 +61,10 @@ typedef struct {
   sonine_table *tab;        /* (N, P) table (reference mode) */
   int table_status;         /* SUCCESS, ENOCONV or ELOSS */
   char table_msg[1024];
+  tool_spectrum_plans splans; /* --omega: engine plans of the spectra */
+  sonine_spectrum_result *spec; /* --omega: the spectra on the model's state */
+  int spec_status;          /* SUCCESS or ELOSS (orders above spec->n_valid refused) */
+  char spec_msg[1024];
 } converge_point;
 
 static const char *const QNAME[TOOL_Q_COUNT] = {"D_star", "lambda_star", "eps", "eps0"};
@@ -103,6 +110,14 @@ static void usage(FILE *out) {
           "  --table            print the (N, P) table of ε0 - 1 (P = 2..P) instead of the\n"
           "                     order table (text), add it as \"table\" (JSON) or as rows with\n"
           "                     P < P_max (CSV)\n"
+          "  --omega LIST       reduced frequencies ω* = ω/ν >= 0 (a list or a sweep, as the\n"
+          "                     parameters): the frequency-resolved Einstein relation on the same\n"
+          "                     model and state as the orders, D*(ω), λ*(ω) (transforms of the\n"
+          "                     velocity autocorrelation and of the response to a force impulse,\n"
+          "                     reduced as D*, λ*) and ε0(ω) = Re D*/(τ0 Re λ*) = T_eff(ω)/T0,\n"
+          "                     ε(ω) = T_eff(ω)/T_b at every order: JSON key \"spectrum\", a list\n"
+          "                     of {omega, N, D_re, D_im, lambda_re, lambda_im, eps0, eps}; text\n"
+          "                     (one point): a table at the largest order (docs/spectrum.md)\n"
           "  Every point solves the (N, P) table of the model: the best estimate of ε0 - 1 is\n"
           "  its corner (N, P), the error its tail (truncation in N and P only), and beside it\n"
           "  the shift that switching --reference or --grains would cause.\n\n",
@@ -139,7 +154,9 @@ static void usage(FILE *out) {
         "  --help             this help\n"
         "  --version          version of the tool and of the library\n\n"
         "Units: T* = T/(m σ² γ_St²); D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 as in (4.26).\n"
-        "A progress line is shown on stderr during long sweeps when stderr is a terminal.\n\n"
+        "A progress line is shown on stderr during long sweeps when stderr is a terminal.\n"
+        "Under mpirun (or srun) the points of a sweep are shared out over the ranks as they\n"
+        "finish, and rank 0 prints the same bytes as one process (docs/mpi.md).\n\n"
         "Exit status: 0 success; 1 a point failed numerically, the engine refused some of\n"
         "the requested orders, or the reference series does not converge (reported on\n"
         "stderr and, in JSON, as an error object or notes; the other points are still\n"
@@ -303,6 +320,17 @@ static void compute_point(const converge_opts *co, tool_engines *te, converge_po
     if (st == SONINE_ELOSS) keep_message(pt->orders_msg, sizeof pt->orders_msg, st);
     else if (st != SONINE_SUCCESS) pt->status = st;
   }
+  if (pt->status == SONINE_SUCCESS && co->omega.n) {
+    /* the spectra on the state and reference the orders rest on (sonine_spectrum.h) */
+    sonine_clear_error();
+    int st = tool_spectrum_compute(&pt->splans, &pt->p, &pt->s,
+                                   &pt->tab->reference->order[pt->tab->P_max], &co->omega,
+                                   &pt->spec);
+    pt->spec_status = st;
+    pt->spec_msg[0] = '\0';
+    if (st == SONINE_ELOSS) keep_message(pt->spec_msg, sizeof pt->spec_msg, st);
+    else if (st != SONINE_SUCCESS) pt->status = st;
+  }
   if (pt->status != SONINE_SUCCESS) keep_message(pt->why, sizeof pt->why, pt->status);
 }
 
@@ -436,6 +464,11 @@ static int record_json(tool_table *t, const converge_opts *co, const converge_po
     bad |= !tool_buf_text(b) || tool_table_set_raw(t, "table", tool_buf_text(b)) != 0;
   }
   bad |= record_best(t, pt->tab) != 0;
+  if (co->omega.n && pt->spec) {
+    tool_buf_clear(b);
+    tool_spectrum_json(b, pt->spec);
+    bad |= !tool_buf_text(b) || tool_table_set_raw(t, "spectrum", tool_buf_text(b)) != 0;
+  }
   if (pt->orders_msg[0] || pt->table_msg[0]) {
     tool_buf_clear(b);
     tool_buf_printf(b, "[");
@@ -453,7 +486,7 @@ static int declare_json(const tool_phys *ph, tool_table *t) {
   static const char *const keys[] = {"orders", "engine", "reference", "table",
                                      "eps0_best.value", "eps0_best.error",
                                      "eps0_best.shift_reference", "eps0_best.shift_grains",
-                                     "notes", "error.status", "error.message"};
+                                     "spectrum", "notes", "error.status", "error.message"};
   for (size_t i = 0; i < COUNT(keys); i++)
     if (tool_table_column(t, keys[i], NULL) != 0) return -1;
   return 0;
@@ -731,7 +764,9 @@ static int write_single_orders(const tool_phys *ph, const converge_opts *co,
   int st = bad ? -1 : tool_table_write(t, out);
   tool_table_free(t);
   if (st) return st;
-  return write_best(co, pt, out);
+  st = write_best(co, pt, out);
+  if (!st && co->omega.n && pt->spec) st = tool_spectrum_text(out, pt->spec);
+  return st;
 }
 
 static int write_single_reference(const tool_phys *ph, const converge_opts *co,
@@ -794,6 +829,7 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
   struct option opts[TOOL_PHYS_COUNT + 14];
   int nopt = tool_phys_long_options(opts, OPT_PHYS0);
   opts[nopt++] = (struct option){"order", required_argument, NULL, OPT_ORDER};
+  opts[nopt++] = (struct option){"omega", required_argument, NULL, OPT_OMEGA};
   opts[nopt++] = (struct option){"format", required_argument, NULL, OPT_FORMAT};
   opts[nopt++] = (struct option){"estimator", required_argument, NULL, OPT_ESTIMATOR};
   opts[nopt++] = (struct option){"samples", required_argument, NULL, OPT_SAMPLES};
@@ -887,6 +923,15 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
     case OPT_TABLE:
       co->show_table = 1;
       break;
+    case OPT_OMEGA:
+      tool_sweep_free(&co->omega);
+      if (tool_sweep_parse(optarg, &co->omega, msg, sizeof msg) != 0 ||
+          tool_spectrum_check_omega(&co->omega, msg, sizeof msg) != 0) {
+        char m2[sizeof msg + 16];
+        snprintf(m2, sizeof m2, "%s%s", strncmp(msg, "--omega", 7) ? "--omega: " : "", msg);
+        return usage_error(m2);
+      }
+      break;
     case 'h':
       usage(stdout);
       return -1;
@@ -913,31 +958,120 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
   }
   if (co->P == 0) co->P = SONINE_TABLE_P_DEFAULT(co->N);
   if (tool_phys_finish(ph, msg, sizeof msg) != 0) return usage_error(msg);
+  if (co->omega.n && (co->fmt == TOOL_FORMAT_CSV || (co->fmt == TOOL_FORMAT_TEXT &&
+                                                     ph->npoints > 1) || co->show_table))
+    return usage_error("--omega: the spectra are printed in JSON (any point or sweep) and in the "
+                       "text output of a single point without --table");
   return 0;
 }
 
 /* ---------------------------------------------------------------------------------------- */
 
-static void report_point(const tool_phys *ph, size_t k, const converge_point *pt) {
+static void report_point(FILE *out, const tool_phys *ph, size_t k, const converge_point *pt) {
   char where[512];
   tool_phys_describe(ph, &pt->p, where, sizeof where);
   char at[600];
   snprintf(at, sizeof at, "point %zu of %zu%s%s%s", k + 1, ph->npoints, where[0] ? " (" : "",
            where, where[0] ? ")" : "");
   if (pt->status != SONINE_SUCCESS) {
-    fprintf(stderr, PROG ": %s: %s (%s)\n", at, pt->why, sonine_strerror(pt->status));
+    fprintf(out, PROG ": %s: %s (%s)\n", at, pt->why, sonine_strerror(pt->status));
     return;
   }
   if (pt->orders_status == SONINE_ELOSS)
-    fprintf(stderr, PROG ": %s: orders %zu..%zu refused: %s\n", at, pt->o->n_valid + 1,
+    fprintf(out, PROG ": %s: orders %zu..%zu refused: %s\n", at, pt->o->n_valid + 1,
             pt->o->N, pt->orders_msg);
+  if (pt->spec_status == SONINE_ELOSS)
+    fprintf(stderr, PROG ": %s: spectrum orders %zu..%zu refused: %s\n", at,
+            pt->spec->n_valid + 1, pt->spec->N, pt->spec_msg);
   if (pt->table_status == SONINE_ELOSS)
-    fprintf(stderr, PROG ": %s: reference table: %s\n", at, pt->table_msg);
+    fprintf(out, PROG ": %s: reference table: %s\n", at, pt->table_msg);
   else if (pt->table_status == SONINE_ENOCONV)
-    fprintf(stderr, PROG ": %s: warning: %s\n", at, pt->table_msg);
+    fprintf(out, PROG ": %s: warning: %s\n", at, pt->table_msg);
 }
 
-int main(int argc, char **argv) {
+/* ---- the points of a sweep over MPI ranks (tool_mpi.h) ----------------------------------- */
+
+/* Whatever computes a point (any rank): its table rows, its messages and whether it failed. */
+typedef struct {
+  const tool_phys *ph;
+  const converge_opts *co;
+  tool_engines *te;
+  converge_point *pt;
+  tool_buf *b;
+  tool_table *t;    /* rank 0: the output */
+  tool_progress *pg;
+  int failed, oom;  /* rank 0 */
+} sweep_ctx;
+
+static int declare_table(const converge_opts *co, const tool_phys *ph, tool_table *t) {
+  if (co->fmt == TOOL_FORMAT_JSON) return declare_json(ph, t);
+  if (co->fmt == TOOL_FORMAT_CSV) return declare_csv(co, ph, t);
+  return declare_sweep_text(co, ph, t);
+}
+
+static int record_point(tool_table *t, const converge_opts *co, const converge_point *pt,
+                        tool_buf *b) {
+  if (co->fmt == TOOL_FORMAT_JSON) return tool_table_row(t) != 0 || record_json(t, co, pt, b) != 0;
+  if (co->fmt == TOOL_FORMAT_CSV) return record_csv(t, co, pt);
+  return record_sweep_text(t, co, pt);
+}
+
+/* Point k as bytes: [failed][messages][rows of a table declared as the output's]. */
+static int sweep_point(size_t k, tool_bytes *out, void *vctx) {
+  sweep_ctx *c = vctx;
+  converge_point *pt = c->pt;
+  tool_phys_point(c->ph, k, &pt->p);
+  pt->orders_status = pt->table_status = SONINE_SUCCESS;
+  pt->orders_msg[0] = pt->table_msg[0] = '\0';
+  compute_point(c->co, c->te, pt);
+  const int failed = pt->status != SONINE_SUCCESS || pt->orders_status == SONINE_ELOSS ||
+                     pt->table_status != SONINE_SUCCESS; /* as the one-point loop below */
+  char *msg = NULL;
+  size_t msglen = 0;
+  FILE *f = open_memstream(&msg, &msglen);
+  if (!f) return 1;
+  if (pt->status != SONINE_SUCCESS || pt->orders_status != SONINE_SUCCESS ||
+      pt->table_status != SONINE_SUCCESS)
+    report_point(f, c->ph, k, pt);
+  fclose(f);
+  tool_table *t = tool_table_alloc(c->co->fmt);
+  void *rows = NULL;
+  size_t rowlen = 0;
+  int bad = !msg || !t || declare_table(c->co, c->ph, t) != 0 ||
+            record_point(t, c->co, pt, c->b) != 0 || tool_table_pack_rows(t, 0, &rows, &rowlen) != 0;
+  tool_bytes_put_u64(out, (uint64_t)failed);
+  tool_bytes_put_str(out, msg ? msg : "");
+  tool_bytes_put(out, rows, rowlen);
+  free(msg);
+  free(rows);
+  tool_table_free(t);
+  return bad || out->oom;
+}
+
+/* On rank 0, in point order: the messages to stderr, the rows into the output. */
+static int sweep_emit(size_t k, const void *bytes, size_t len, void *vctx) {
+  sweep_ctx *c = vctx;
+  (void)k;
+  tool_bytes_reader rd;
+  tool_bytes_reader_init(&rd, bytes, len);
+  uint64_t failed;
+  const char *msg;
+  size_t msglen;
+  if (tool_bytes_get_u64(&rd, &failed) || tool_bytes_get_str(&rd, &msg, &msglen)) return c->oom = 1;
+  if (failed) c->failed = 1;
+  if (msglen) {
+    tool_progress_end(c->pg); /* a message of this point: clear the line first */
+    fwrite(msg, 1, msglen, stderr);
+  }
+  if (tool_table_unpack_rows(c->t, rd.p + rd.pos, rd.len - rd.pos) != 0) return c->oom = 1;
+  return 0;
+}
+
+static void sweep_progress(size_t done, void *vctx) {
+  tool_progress_update(((sweep_ctx *)vctx)->pg, done);
+}
+
+static int converge_main(int argc, char **argv, const tool_mpi *mpi) {
   sonine_set_error_handler_off();
   tool_phys ph;
   tool_phys_init(&ph);
@@ -947,6 +1081,7 @@ int main(int argc, char **argv) {
   int status = parse_options(argc, argv, &ph, &co);
   if (status != 0) {
     tool_phys_free(&ph);
+    tool_sweep_free(&co.omega);
     return status < 0 ? 0 : status;
   }
 
@@ -957,6 +1092,8 @@ int main(int argc, char **argv) {
   memset(&pt, 0, sizeof pt);
   pt.o = tool_orders_alloc(co.N);
   pt.tab = sonine_table_alloc(co.N, co.P);
+  pt.splans.N = co.N;
+  pt.splans.grain_order = co.grains ? co.P : 0;
   tool_buf b;
   tool_buf_init(&b);
   int oom = (!single_text && t == NULL) || te == NULL || pt.o == NULL || !pt.tab;
@@ -968,19 +1105,29 @@ int main(int argc, char **argv) {
   int failed = 0, werr = 0;
   tool_progress pg;
   tool_progress_start(&pg, PROG, ph.npoints);
-  for (size_t k = 0; k < ph.npoints && !oom; k++) {
+  if (!single_text && !oom) {
+    /* a sweep: the points over the ranks (one process without a launcher), rows in order */
+    sweep_ctx sc = {&ph, &co, te, &pt, &b, t, &pg, 0, 0};
+    if (tool_mpi_sweep(mpi, ph.npoints, sweep_point, sweep_emit, sweep_progress, &sc) != 0)
+      sc.oom = 1; /* only memory stops a sweep: a failed point is a row with its error */
+    failed = sc.failed;
+    oom = sc.oom;
+  }
+  for (size_t k = 0; single_text && k < ph.npoints && !oom; k++) {
     tool_phys_point(&ph, k, &pt.p);
-    pt.orders_status = pt.table_status = SONINE_SUCCESS;
+    pt.orders_status = pt.table_status = pt.spec_status = SONINE_SUCCESS;
     pt.orders_msg[0] = pt.table_msg[0] = '\0';
     compute_point(&co, te, &pt);
     tool_progress_update(&pg, k + 1);
     if (pt.status != SONINE_SUCCESS || pt.orders_status == SONINE_ELOSS ||
+        pt.spec_status == SONINE_ELOSS ||
         pt.table_status != SONINE_SUCCESS)
       failed = 1;
     if (pt.status != SONINE_SUCCESS || pt.orders_status != SONINE_SUCCESS ||
+        pt.spec_status != SONINE_SUCCESS ||
         pt.table_status != SONINE_SUCCESS) {
       tool_progress_end(&pg); /* a message of this point: clear the line first */
-      report_point(&ph, k, &pt);
+      report_point(stderr, &ph, k, &pt);
     }
     if (single_text) {
       if (pt.status != SONINE_SUCCESS) werr = write_single_failure(&ph, &pt, stdout);
@@ -1002,8 +1149,21 @@ int main(int argc, char **argv) {
   tool_buf_free(&b);
   tool_orders_free(pt.o);
   sonine_table_free(pt.tab);
+  sonine_spectrum_result_free(pt.spec);
+  tool_spectrum_plans_free(&pt.splans);
+  tool_sweep_free(&co.omega);
   tool_engines_free(te);
   tool_table_free(t);
   tool_phys_free(&ph);
   return (failed || werr || oom) ? EXIT_NUMERIC : 0;
+}
+
+int main(int argc, char **argv) {
+  tool_mpi mpi;
+  char msg[256];
+  if (tool_mpi_init(&mpi, &argc, &argv, msg, sizeof msg) != 0) {
+    fprintf(stderr, PROG ": %s\n", msg);
+    return tool_mpi_finish(&mpi, EXIT_NUMERIC);
+  }
+  return tool_mpi_finish(&mpi, converge_main(argc, argv, &mpi));
 }
