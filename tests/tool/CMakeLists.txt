@@ -9,13 +9,16 @@ if(TARGET sonine-converge AND Python3_Interpreter_FOUND)
 set(SONINE_TOOL_CASES usage_errors numeric_failure json_keys sweep_count alpha0_follows
     csv_json_agree elastic_identity equal_intruders c0_zero text_table help_version
     engine_closed_form engine_elastic engine_c0_zero orders_keys mc_estimator reference_corner
-    reference_error_bar reference_enoconv refused_orders progress_line)
+    reference_error_bar reference_enoconv refused_orders progress_line edge_reproducers fuzz)
 foreach(case ${SONINE_TOOL_CASES})
   add_test(NAME tool_converge_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_converge.py
                    $<TARGET_FILE:sonine-converge> ${case})
   set_tests_properties(tool_converge_${case} PROPERTIES LABELS "tool" TIMEOUT 120)
 endforeach()
+# The fuzz test also runs in the sanitizer job of CI (which runs the "c" label): its budget
+# is bounded (40 s or 1500 runs), every run a sanitizer-instrumented tool.
+set_tests_properties(tool_converge_fuzz PROPERTIES LABELS "tool;c")
 else()
   message(STATUS "tests/tool: python3 missing, the sonine-converge script tests are skipped")
 endif()
