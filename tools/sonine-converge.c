@@ -826,7 +826,7 @@ static int parse_size(const char *arg, const char *name, long lo, long hi, size_
 }
 
 static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co) {
-  struct option opts[TOOL_PHYS_COUNT + 14];
+  struct option opts[TOOL_PHYS_COUNT + 15]; /* the physical options, the 14 below, the terminator */
   int nopt = tool_phys_long_options(opts, OPT_PHYS0);
   opts[nopt++] = (struct option){"order", required_argument, NULL, OPT_ORDER};
   opts[nopt++] = (struct option){"omega", required_argument, NULL, OPT_OMEGA};
