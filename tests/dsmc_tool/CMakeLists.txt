@@ -15,4 +15,6 @@ if(Python3_Interpreter_FOUND)
   # the numeric edges and the fuzz test also run with the C tests, so that the sanitizer
   # build of CI (ctest -L c -LE long) runs them on the instrumented tool
   set_tests_properties(tool_dsmc_edges tool_dsmc_fuzz PROPERTIES LABELS "tool;c")
+  # the edges run far slower in the sanitizer build: a hang guard, not a timing check
+  set_tests_properties(tool_dsmc_edges PROPERTIES TIMEOUT 900)
 endif()

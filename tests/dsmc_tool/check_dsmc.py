@@ -17,7 +17,9 @@ KEYS = ["T_star", "c", "T0_over_T", "c0", "D_star", "D_star_gk", "lambda_star",
 
 
 def run(binary, args):
-    return subprocess.run([binary] + args, capture_output=True, text=True, timeout=100)
+    # A guard against a hang, not a timing check: the slowest case (the automatic small step at
+    # T_b* = 1e-6) takes about 100 s in the Debug build under ASan and UBSan.
+    return subprocess.run([binary] + args, capture_output=True, text=True, timeout=500)
 
 
 def usage_errors(binary):
