@@ -31,3 +31,14 @@ foreach(dir ${SONINE_TEST_SUBDIRS})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The benchmark programs are not timed here (performance is measured by running them, see
+# README "Performance"); these runs with one repetition only make sure that each still runs to
+# the end with the current defaults and exits 0 (a benchmark that no longer runs is caught at
+# the next change, not at the next measurement).
+foreach(bench sonine-bench sonine-bench-reference sonine-bench-spectrum)
+  add_test(NAME ${bench}_runs COMMAND ${bench} 1)
+  set_tests_properties(${bench}_runs PROPERTIES LABELS "tool;bench")
+endforeach()
+add_test(NAME sonine-bench-dsmc_runs COMMAND sonine-bench-dsmc --reps 1 --time 10)
+set_tests_properties(sonine-bench-dsmc_runs PROPERTIES LABELS "tool;bench")

@@ -59,7 +59,7 @@ int main(int argc, char **argv) {
   o.intruders = 30000;
   o.replicas = 1;
   o.threads = 1;
-  o.time = 40.0;
+  o.time = 100.0; /* the workspace is only stepped by hand here; 100 leaves room for the VACF segments its checks ask for */
   sonine_dsmc *w = sonine_dsmc_alloc(&p, &o);
   if (!w) return 1;
   sonine_dsmc_replica *r = &w->rep[0][0];

@@ -42,7 +42,7 @@ KEY = ("tag", "phi", "alpha", "mass_ratio", "x0", "particles", "contact_time",
 
 
 def theory(**p):
-    r = sonine.converge(order=10, reference=11, **p)
+    r = sonine.converge(order=10, ref_order=11, **p)
     st, o = r["state"], r["orders"]
     return dict(th_T_star=float(st["T_star"]), th_c=float(st["c"]),
                 th_T0_over_T=float(st["T0_over_T"]), th_c0=float(st["c0"]),
