@@ -7,6 +7,8 @@
 
 #include "sonine_api.h"
 
+#include <stddef.h>
+
 #include "sonine_params.h"
 #include "sonine_state.h"
 
@@ -37,8 +39,8 @@ SONINE_API int sonine_closed_form_eval(const sonine_params *p, const sonine_stat
  * every other parameter (overrides included); each order is normalised by the same order's
  * elastic value.  Since ν ∝ χ√T at fixed n, D ∝ D* √T* and λ ∝ λ* / √T*.  order: 1 or 2
  * (SONINE_EINVAL otherwise). */
-SONINE_API int sonine_transport_elastic_ratio(const sonine_params *p, int order, double *D_ratio,
-                                   double *lambda_ratio);
+SONINE_API int sonine_transport_elastic_ratio(const sonine_params *p, size_t order,
+                                              double *D_ratio, double *lambda_ratio);
 
 /* The inelastic Maxwell model's exact D* and λ* (App. C, corrected): D* = τ0/(ν1*+γ0*),
  * λ* = 1/(ν1*+γ0*) with ν1* of (C7) reduced by ν and multiplied by the Enskog factor χ0/χ

@@ -49,12 +49,44 @@ typedef struct {
   int iterations;         /* Newton (grains) + secant (intruders) iterations */
 } sonine_reference;
 
-/* Solve the reference state of p at order P (2 ≤ P ≤ SONINE_REFERENCE_PMAX).  Overrides of p
+/* Below this change of T*, T0/T per order the observables of the series count as settled
+ * (the default of sonine_reference_options.settled). */
+#define SONINE_REFERENCE_SETTLED 1e-10
+
+/* Below this |a_P|, |b_P| the last coefficients are at the roundoff of O(1) moments and the
+ * envelope test does not look at them (the default of sonine_reference_options.roundoff). */
+#define SONINE_REFERENCE_ROUNDOFF 1e-13
+
+/* Options of sonine_reference_solve and sonine_reference_series_solve
+ * (sonine_reference_options_default gives the defaults below). */
+typedef struct {
+  int model;         /* SONINE_REFERENCE_FULL (default) or SONINE_REFERENCE_PAPER */
+  size_t P;          /* Sonine order (sonine_reference_solve) or largest order P_max of the
+                        series, 2 ≤ P ≤ SONINE_REFERENCE_PMAX; default 11 (= N + 1 for the
+                        default transport order N = 10) */
+  double settled;    /* series verdict: a change of T*, T0/T per order below this counts as
+                        settled (default SONINE_REFERENCE_SETTLED; finite, > 0) */
+  double roundoff;   /* series verdict: |a_P|, |b_P| below this are roundoff (default
+                        SONINE_REFERENCE_ROUNDOFF; finite, ≥ 0) */
+  int lookahead;     /* series verdict: 1 (default) look at P_max + 2 where the envelope at
+                        P_max does not decay; 0 judge by the change of T*, T0/T only */
+} sonine_reference_options;
+
+/* The default options (full model, P = 11, the thresholds above, look-ahead on). */
+SONINE_API void sonine_reference_options_default(sonine_reference_options *opt);
+
+/* Solve the reference state of p at order opt->P (2 ≤ P ≤ SONINE_REFERENCE_PMAX) with model
+ * opt->model; opt NULL: the defaults.  Overrides of p
  * apply: gamma_star, gamma0_star, tau0 (then b_p solve the p ≥ 2 moments at that τ0), c and c0
  * (then a_2, b_2 are held at those values and the p = 2 moment is dropped).
- * Exceptions: statuses of sonine_params_check; SONINE_EMAXITER (Newton failed), SONINE_ENOROOT
- * (τ0 not bracketed), SONINE_ESING (singular moment system), SONINE_ENOSTEADY (α < 1, γ* = 0). */
-SONINE_API int sonine_reference_solve(const sonine_params *p, size_t P, int model, sonine_reference *out);
+ * Exceptions: statuses of sonine_params_check; SONINE_EDOM (P out of range, or a threshold of
+ * opt out of its range), SONINE_EINVAL (model or lookahead not one of its values, NULL p or
+ * out); SONINE_EMAXITER (Newton failed), SONINE_ENOROOT (τ0 not bracketed), SONINE_ESING
+ * (singular moment system), SONINE_ENOSTEADY (α < 1, γ* = 0), SONINE_ELOSS (a non-finite
+ * coefficient), SONINE_ESANITY (another non-finite number): a success never carries a NaN or
+ * an infinity. */
+SONINE_API int sonine_reference_solve(const sonine_params *p, const sonine_reference_options *opt,
+                                      sonine_reference *out);
 
 /* Convergence in P: the solutions at P = 2…P_max and a verdict. */
 typedef struct {
@@ -73,16 +105,15 @@ typedef struct {
   double observable_change; /* max of |ΔT*|/T* and |Δ(T0/T)|/(T0/T) over the last two orders */
 } sonine_reference_series;
 
-/* Below this change of T*, T0/T per order the observables of the series count as settled. */
-#define SONINE_REFERENCE_SETTLED 1e-10
-
-/* Solve P = 2…P_max and judge convergence.  Returns SONINE_ENOCONV (with every order filled
- * in) when the last coefficients stop decaying: envelope ratio ≥ 1 with |x_P| above roundoff
- * at P_max, and the second look fails too — the envelope at P_max + 2 when P_max + 2 ≤
- * SONINE_REFERENCE_PMAX (a sign change of decaying coefficients passes there), else the change
- * of T* and T0/T over the last two orders being below SONINE_REFERENCE_SETTLED. */
-SONINE_API int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
-                                  sonine_reference_series *out);
+/* Solve P = 2…P_max (P_max = opt->P; opt NULL: the defaults) and judge convergence.  Returns
+ * SONINE_ENOCONV (with every order filled in) when the last coefficients stop decaying:
+ * envelope ratio ≥ 1 with |x_P| above opt->roundoff at P_max, and the second look fails too —
+ * the envelope at P_max + 2 when opt->lookahead and P_max + 2 ≤ SONINE_REFERENCE_PMAX (a sign
+ * change of decaying coefficients passes there), else the change of T* and T0/T over the last
+ * two orders being below opt->settled.  Other exceptions: those of sonine_reference_solve. */
+SONINE_API int sonine_reference_series_solve(const sonine_params *p,
+                                             const sonine_reference_options *opt,
+                                             sonine_reference_series *out);
 
 /* The state s of the same parameters (sonine_state_solve: closures, μ) with the variables of
  * the reference state ref: T*, γ*, T0/T, T0*, γ0*, β, and c = a_2, c0 = b_2 — the state the

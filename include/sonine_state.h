@@ -61,7 +61,9 @@ typedef struct {
  * SONINE_ENOSTEADY when α < 1 with γ* = 0 (a freely cooling gas has no steady state);
  * SONINE_ENOROOT / SONINE_EMAXITER when a root cannot be bracketed or refined;
  * SONINE_ESING when (3.14) is singular (Σ01 = γ0*), also when (3.15) changes sign only across
- * that pole.  Roots are refined to a relative 1e-15 in T* and in τ0. */
+ * that pole; SONINE_ESANITY when any number of the state (the grains', the intruders', the
+ * closures) is not finite: a success never carries a NaN or an infinity.  Roots are refined
+ * to a relative 1e-15 in T* and in τ0. */
 SONINE_API int sonine_state_solve(const sonine_params *p, sonine_state *s);
 
 /* Consistency of a solved state with the parameters of a later call: SONINE_SUCCESS when s

@@ -15,6 +15,7 @@
 
 #include "check_run.h"
 #include "sonine.h"
+#include "test_params.h"
 
 #define EXPECT_FAIL(call, status, needle)                                              \
   do {                                                                                 \
@@ -61,7 +62,7 @@ static void check_equal_intruders(const sonine_params *p, const char *what) {
   for (int model = SONINE_REFERENCE_PAPER; model <= SONINE_REFERENCE_FULL; model++) {
     sonine_reference ref;
     const size_t P = 6;
-    ck_assert_msg(sonine_reference_solve(p, P, model, &ref) == SONINE_SUCCESS, "%s: %s", what,
+    ck_assert_msg(sonine_reference_solve(p, SONINE_TEST_REF(model, P), &ref) == SONINE_SUCCESS, "%s: %s", what,
                   sonine_last_error());
     ck_assert_msg(fabs(ref.tau0 - 1.0) < REF_TOL, "%s, model %d: T0/T = %.17g", what, model,
                   ref.tau0);
@@ -290,7 +291,7 @@ START_TEST(test_state_consistency) {
   EXPECT_FAIL(sonine_engine_solve(e, &p, &z, r), SONINE_EINVAL, "not filled by sonine_state_solve");
   /* the reference route passes through the same check */
   sonine_reference ref;
-  ck_assert_int_eq(sonine_reference_solve(&p, 3, SONINE_REFERENCE_FULL, &ref), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 3), &ref), SONINE_SUCCESS);
   q = p;
   q.phi = 0.2;
   EXPECT_FAIL(sonine_engine_solve_reference(e, &q, &s, &ref, r), SONINE_EINVAL, "phi = 0.1");

@@ -19,7 +19,7 @@ START_TEST(test_paper_model_p2) {
   sonine_state s;
   ck_assert_int_eq(sonine_state_solve(&p, &s), SONINE_SUCCESS);
   sonine_reference ref;
-  ck_assert_int_eq(sonine_reference_solve(&p, 2, SONINE_REFERENCE_PAPER, &ref), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_PAPER, 2), &ref), SONINE_SUCCESS);
   sonine_engine *e = sonine_engine_alloc(3, 8, NULL);
   sonine_engine_result *r0 = sonine_engine_result_alloc(8), *r1 = sonine_engine_result_alloc(8);
   ck_assert_int_eq(sonine_engine_solve(e, &p, &s, r0), SONINE_SUCCESS);
@@ -55,7 +55,7 @@ START_TEST(test_joint_convergence) {
          "collision block), eps0[N=12]-1 (grains to a_10)\n");
   for (size_t P = 2; P <= 10; P++) {
     sonine_reference ref;
-    ck_assert_int_eq(sonine_reference_solve(&p, P, SONINE_REFERENCE_FULL, &ref), SONINE_SUCCESS);
+    ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, P), &ref), SONINE_SUCCESS);
     ck_assert_int_eq(sonine_engine_solve_reference(e, &p, &s, &ref, r), SONINE_SUCCESS);
     ck_assert_int_eq(sonine_engine_solve_reference(eg, &p, &s, &ref, rg), SONINE_SUCCESS);
     printf("  %2zu %+.4e %+.8e %+.8e\n", P, P >= 3 ? ref.b[3] : 0.0, r->eps0[N - 1] - 1,
@@ -87,7 +87,7 @@ START_TEST(test_elastic_reference) {
   sonine_state s;
   ck_assert_int_eq(sonine_state_solve(&p, &s), SONINE_SUCCESS);
   sonine_reference ref;
-  ck_assert_int_eq(sonine_reference_solve(&p, 6, SONINE_REFERENCE_FULL, &ref), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 6), &ref), SONINE_SUCCESS);
   sonine_engine_options o;
   sonine_engine_options_default(&o);
   o.grain_order = 6;

@@ -7,6 +7,7 @@
 
 #include "check_run.h"
 #include "sonine.h"
+#include "test_params.h"
 
 START_TEST(test_huge_closure_in_engine) {
   sonine_set_error_handler_off();
@@ -44,7 +45,7 @@ START_TEST(test_extreme_reference_states) {
       p.gamma_star.value = p.gamma0_star.value = gam[i];
       p.mass_ratio = masses[k];
       sonine_reference r;
-      const int st = sonine_reference_solve(&p, 8, SONINE_REFERENCE_FULL, &r);
+      const int st = sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 8), &r);
       ck_assert_msg(st == SONINE_SUCCESS || st == SONINE_ENOROOT || st == SONINE_EMAXITER ||
                         st == SONINE_ESING || st == SONINE_ELOSS,
                     "gamma* = %g, m0/m = %g: status %d", gam[i], masses[k], st);

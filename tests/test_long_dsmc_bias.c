@@ -10,6 +10,7 @@
 
 #include "check_run.h"
 #include "dsmc_check.h"
+#include "test_params.h"
 
 static void agree(const char *what, sonine_dsmc_estimate e, double theory, int *fails) {
   ck_assert_msg(e.n > 0 && isfinite(e.bias), "%s: no estimate or no bias", what);
@@ -34,7 +35,7 @@ START_TEST(test_default_case_four_seeds) {
   sonine_engine_result_free(er);
   sonine_engine_free(e);
   sonine_reference ref;
-  ck_assert_int_eq(sonine_reference_solve(&p, 10, SONINE_REFERENCE_FULL, &ref), 0);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 10), &ref), 0);
   /* ε0 = D* / (τ0 λ*) with the τ0 of the state the engine used (the engine own ε0) */
   const double eps0 = D / (s.tau0 * L);
   int fails = 0;

@@ -7,6 +7,7 @@
 
 #include "check_run.h"
 #include "dsmc_check.h"
+#include "test_params.h"
 
 /* Tolerance: 4 standard errors of the run (dsmc_within) plus the time-step error at
  * Δt = 0.025, O(Δt²): a quarter of what docs/dsmc.md measures at Δt = 0.05, i.e. 3e-5 in T*
@@ -21,7 +22,7 @@ START_TEST(test_reference_vs_dsmc) {
     p.mass_ratio = masses[i];
     p.alpha = p.alpha0 = 0.3; /* strong inelasticity: c ≈ 8e-3, c0 ≈ 9e-3 / 6e-3 */
     sonine_reference r;
-    ck_assert_int_eq(sonine_reference_solve(&p, 10, SONINE_REFERENCE_FULL, &r), 0);
+    ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 10), &r), 0);
     sonine_dsmc_options o;
     sonine_dsmc_options_default(&o);
     o.time = 400;

@@ -96,7 +96,7 @@ START_TEST(test_paper_model_at_P2_is_the_state_solver) {
           sonine_state s;
           sonine_reference r;
           ck_assert_int_eq(sonine_state_solve(&p, &s), 0);
-          ck_assert_int_eq(sonine_reference_solve(&p, 2, SONINE_REFERENCE_PAPER, &r), 0);
+          ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_PAPER, 2), &r), 0);
           rel_close(r.T_star, s.T_star, TOL_EXACT, "T*");
           rel_close(r.tau0, s.tau0, TOL_EXACT, "T0/T");
           /* c and c0 are differences of O(1) moments, so compare on the scale of 1 */
@@ -117,7 +117,7 @@ START_TEST(test_mechanically_equal_intruders) {
     p.alpha = p.alpha0 = 0.4;
     if (d == 2) p.R0.value = p.R.value;
     sonine_reference_series s;
-    ck_assert_int_eq(sonine_reference_series_solve(&p, 8, SONINE_REFERENCE_FULL, &s), 0);
+    ck_assert_int_eq(sonine_reference_series_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 8), &s), 0);
     for (size_t P = 2; P <= 8; P++) {
       /* τ0 is a root to 1e-15 in ln τ0; b solves the same linear system as a's Newton limit */
       ck_assert_msg(fabs(s.order[P].tau0 - 1.0) < 1e-13, "P = %zu: tau0 - 1 = %g", P, s.order[P].tau0 - 1);
@@ -137,7 +137,7 @@ START_TEST(test_elastic_is_maxwellian) {
   p.Tb_star = 2.5;
   p.mass_ratio = 3.0;
   sonine_reference r;
-  ck_assert_int_eq(sonine_reference_solve(&p, 8, SONINE_REFERENCE_FULL, &r), 0);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 8), &r), 0);
   rel_close(r.T_star, 2.5, 1e-13, "T* = Tb*");
   rel_close(r.tau0, 1.0, 1e-13, "T0 = T");
   for (size_t q = 2; q <= 8; q++) ck_assert(fabs(r.a[q]) < 1e-14 && fabs(r.b[q]) < 1e-14);
@@ -156,7 +156,7 @@ START_TEST(test_white_noise_limit) {
     p.gamma_star.value = p.gamma0_star.value = 1e-9;
     p.Tb_star = 1e9;
     sonine_reference r;
-    ck_assert_int_eq(sonine_reference_solve(&p, 2, SONINE_REFERENCE_PAPER, &r), 0);
+    ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_PAPER, 2), &r), 0);
     const double al = p.alpha;
     const double vne = 16 * (1 - al) * (1 - 2 * al * al) / (73 + 56 * d - 3 * al * (35 + 8 * d) + 30 * (1 - al) * al * al);
     rel_close(r.a[2], vne, 1e-7, "a2 (van Noije-Ernst)");
@@ -169,7 +169,7 @@ START_TEST(test_default_case_converges) {
   sonine_params p;
   sonine_params_default(&p);
   sonine_reference_series s;
-  ck_assert_int_eq(sonine_reference_series_solve(&p, 10, SONINE_REFERENCE_FULL, &s), 0);
+  ck_assert_int_eq(sonine_reference_series_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 10), &s), 0);
   ck_assert_int_eq(s.decaying, 1);
   /* measured: |a_10| ≈ 4e-7, |b_10| ≈ 5e-6, T changes by 2e-13 from P = 9 */
   ck_assert(s.a_last < 1e-5 && s.b_last < 1e-4);
@@ -177,7 +177,7 @@ START_TEST(test_default_case_converges) {
   for (size_t P = 2; P <= 10; P++) ck_assert(s.order[P].residual < 1e-12);
   /* d = 2 (user drag closures) to the same order: also converging, residuals at roundoff */
   default_d2(&p);
-  ck_assert_int_eq(sonine_reference_series_solve(&p, 10, SONINE_REFERENCE_FULL, &s), 0);
+  ck_assert_int_eq(sonine_reference_series_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 10), &s), 0);
   ck_assert_int_eq(s.decaying, 1);
   ck_assert(s.dT_rel < 1e-10 && s.dtau0 < 1e-8);
   for (size_t P = 2; P <= 10; P++) ck_assert(s.order[P].residual < 1e-12);
@@ -195,9 +195,61 @@ START_TEST(test_divergence_is_reported) {
   p.gamma_star.value = p.gamma0_star.value = 0.001;
   sonine_set_error_handler_off();
   sonine_reference_series *s = malloc(sizeof *s);
-  ck_assert_int_eq(sonine_reference_series_solve(&p, 12, SONINE_REFERENCE_FULL, s), SONINE_ENOCONV);
+  ck_assert_int_eq(sonine_reference_series_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 12), s), SONINE_ENOCONV);
   ck_assert_int_eq(s->decaying, 0);
   ck_assert_ptr_nonnull(strstr(sonine_last_error(), "does not converge"));
+  free(s);
+}
+END_TEST
+
+/* The options reach the verdict.  At the default mixture, α = 0.35, P = 11, the envelope of
+ * b at P = 11 is 1.1 (b_p cross zero near p = 8) and decays at P = 13 (0.56), while T0/T
+ * changes by 2.5e-11 per order: the default (look-ahead) passes at P + 2; without look-ahead
+ * the change of the observables decides, below the default settled = 1e-10 but above 1e-12;
+ * a roundoff floor above every coefficient switches the envelope test off (so even the
+ * divergent series of test_divergence_is_reported passes). */
+START_TEST(test_options_reach_the_verdict) {
+  sonine_set_error_handler_off();
+  sonine_reference_options o;
+  sonine_reference_options_default(&o);
+  ck_assert_int_eq(o.model, SONINE_REFERENCE_FULL);
+  ck_assert_uint_eq(o.P, 11);
+  ck_assert(o.settled == SONINE_REFERENCE_SETTLED && o.roundoff == SONINE_REFERENCE_ROUNDOFF);
+  ck_assert_int_eq(o.lookahead, 1);
+  sonine_params p;
+  sonine_params_default(&p);
+  p.alpha = p.alpha0 = 0.35;
+  sonine_reference_series *s = malloc(2 * sizeof *s);
+  ck_assert_int_eq(sonine_reference_series_solve(&p, &o, s), SONINE_SUCCESS);
+  ck_assert_uint_eq(s->lookahead_P, 13);
+  /* NULL options are the defaults: the same numbers to the bit */
+  ck_assert_int_eq(sonine_reference_series_solve(&p, NULL, s + 1), SONINE_SUCCESS);
+  ck_assert(s[1].order[11].tau0 == s->order[11].tau0 && s[1].order[11].b[11] == s->order[11].b[11]);
+  o.lookahead = 0;
+  ck_assert_int_eq(sonine_reference_series_solve(&p, &o, s), SONINE_SUCCESS);
+  ck_assert_uint_eq(s->lookahead_P, 0);
+  ck_assert(s->observable_change < SONINE_REFERENCE_SETTLED && s->observable_change > 1e-12);
+  o.settled = 1e-12;
+  ck_assert_int_eq(sonine_reference_series_solve(&p, &o, s), SONINE_ENOCONV);
+  ck_assert_int_eq(s->decaying, 0);
+  sonine_reference_options_default(&o);
+  o.roundoff = 1.0;
+  ck_assert_int_eq(sonine_reference_series_solve(&p, &o, s), SONINE_SUCCESS);
+  ck_assert_uint_eq(s->lookahead_P, 0);
+  p.alpha = p.alpha0 = 0.1;
+  p.gamma_star.set = p.gamma0_star.set = 1;
+  p.gamma_star.value = p.gamma0_star.value = 0.001;
+  o.P = 12;
+  ck_assert_int_eq(sonine_reference_series_solve(&p, &o, s), SONINE_SUCCESS);
+  o.roundoff = SONINE_REFERENCE_ROUNDOFF;
+  ck_assert_int_eq(sonine_reference_series_solve(&p, &o, s), SONINE_ENOCONV);
+  /* the order and model of sonine_reference_solve come from the options too */
+  sonine_reference r;
+  sonine_params_default(&p);
+  o.P = 3;
+  o.model = SONINE_REFERENCE_PAPER;
+  ck_assert_int_eq(sonine_reference_solve(&p, &o, &r), SONINE_SUCCESS);
+  ck_assert(r.P == 3 && r.model == SONINE_REFERENCE_PAPER);
   free(s);
 }
 END_TEST
@@ -207,17 +259,38 @@ START_TEST(test_bad_input) {
   sonine_params_default(&p);
   sonine_reference r;
   sonine_set_error_handler_off();
-  ck_assert_int_eq(sonine_reference_solve(&p, 1, SONINE_REFERENCE_FULL, &r), SONINE_EDOM);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 1), &r), SONINE_EDOM);
   ck_assert_ptr_nonnull(strstr(sonine_last_error(), "P = 1"));
-  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_REFERENCE_PMAX + 1, SONINE_REFERENCE_FULL, &r), SONINE_EDOM);
-  ck_assert_int_eq(sonine_reference_solve(&p, 4, 7, &r), SONINE_EINVAL);
-  ck_assert_int_eq(sonine_reference_solve(NULL, 4, SONINE_REFERENCE_FULL, &r), SONINE_EINVAL);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, SONINE_REFERENCE_PMAX + 1), &r), SONINE_EDOM);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(7, 4), &r), SONINE_EINVAL);
+  ck_assert_int_eq(sonine_reference_solve(NULL, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 4), &r), SONINE_EINVAL);
+  sonine_reference_options o;
+  sonine_reference_options_default(&o);
+  const double bad_settled[] = {0.0, -1.0, NAN, INFINITY}, bad_roundoff[] = {-1e-13, NAN, INFINITY};
+  for (int k = 0; k < 4; k++) {
+    o.settled = bad_settled[k];
+    ck_assert_int_eq(sonine_reference_solve(&p, &o, &r), SONINE_EDOM);
+    ck_assert_ptr_nonnull(strstr(sonine_last_error(), "settled"));
+  }
+  o.settled = SONINE_REFERENCE_SETTLED;
+  for (int k = 0; k < 3; k++) {
+    o.roundoff = bad_roundoff[k];
+    ck_assert_int_eq(sonine_reference_series_solve(&p, &o, NULL), SONINE_EINVAL);
+    sonine_reference_series *s = malloc(sizeof *s);
+    ck_assert_int_eq(sonine_reference_series_solve(&p, &o, s), SONINE_EDOM);
+    ck_assert_ptr_nonnull(strstr(sonine_last_error(), "roundoff"));
+    free(s);
+  }
+  o.roundoff = SONINE_REFERENCE_ROUNDOFF;
+  o.lookahead = 2;
+  ck_assert_int_eq(sonine_reference_solve(&p, &o, &r), SONINE_EINVAL);
+  ck_assert_ptr_nonnull(strstr(sonine_last_error(), "lookahead"));
   p.alpha = 1.5;
-  ck_assert_int_eq(sonine_reference_solve(&p, 4, SONINE_REFERENCE_FULL, &r), SONINE_EDOM);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 4), &r), SONINE_EDOM);
   sonine_params_default(&p);
   p.gamma_star.set = 1;
   p.gamma_star.value = 0.0;
-  ck_assert_int_eq(sonine_reference_solve(&p, 4, SONINE_REFERENCE_FULL, &r), SONINE_ENOSTEADY);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 4), &r), SONINE_ENOSTEADY);
   double K[8];
   ck_assert_int_eq(sonine_reference_collision_tensor(4, 1.0, 0.5, 0.5, 1.0, 1, 1, 1, K), SONINE_EDIM);
   ck_assert_int_eq(sonine_reference_collision_tensor(3, -1.0, 0.5, 0.5, 1.0, 1, 1, 1, K), SONINE_EDOM);
@@ -236,6 +309,7 @@ int main(void) {
   tcase_add_test(tc, test_white_noise_limit);
   tcase_add_test(tc, test_default_case_converges);
   tcase_add_test(tc, test_divergence_is_reported);
+  tcase_add_test(tc, test_options_reach_the_verdict);
   tcase_add_test(tc, test_bad_input);
   suite_add_tcase(s, tc);
   return sonine_check_run(s);

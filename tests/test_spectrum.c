@@ -52,7 +52,7 @@ START_TEST(test_static_limit) {
         eo.grain_order = grains ? 8 : 0;
         sonine_engine *e = sonine_engine_alloc(d, N, &eo);
         sonine_reference ref;
-        if (full) ck_assert_int_eq(sonine_reference_solve(&p, 8, SONINE_REFERENCE_FULL, &ref), 0);
+        if (full) ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 8), &ref), 0);
         sonine_state s;
         sonine_spectrum *sp = make(e, &p, &s, full ? &ref : NULL);
         sonine_engine_result *er = sonine_engine_result_alloc(N);
@@ -131,7 +131,7 @@ START_TEST(test_large_omega) {
   sonine_params_default(&p);
   sonine_engine *e = sonine_engine_alloc(3, N, NULL);
   sonine_reference ref;
-  ck_assert_int_eq(sonine_reference_solve(&p, 10, SONINE_REFERENCE_FULL, &ref), 0);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 10), &ref), 0);
   for (int maxw = 0; maxw <= 1; maxw++) {
     sonine_params q = p;
     if (maxw) {
@@ -339,7 +339,7 @@ START_TEST(test_time_route) {
   p.phi = 0.5;
   sonine_engine *e = sonine_engine_alloc(3, N, NULL);
   sonine_reference ref;
-  ck_assert_int_eq(sonine_reference_solve(&p, 9, SONINE_REFERENCE_FULL, &ref), 0);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 9), &ref), 0);
   sonine_state s;
   sonine_spectrum *sp = make(e, &p, &s, &ref);
   double K[N * N], rD[N], rL[N];
@@ -396,7 +396,7 @@ START_TEST(test_pivoted_agrees) {
   p.phi = 0.5;
   sonine_engine *e = sonine_engine_alloc(3, N, NULL);
   sonine_reference ref;
-  ck_assert_int_eq(sonine_reference_solve(&p, 12, SONINE_REFERENCE_FULL, &ref), 0);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 12), &ref), 0);
   sonine_state s;
   sonine_spectrum *sp = make(e, &p, &s, &ref);
   sonine_spectrum_options o;
@@ -440,7 +440,7 @@ static void convergence(int full, double *e0_out) {
   sonine_params_default(&p);
   sonine_engine *e = sonine_engine_alloc(3, N, NULL);
   sonine_reference ref;
-  ck_assert_int_eq(sonine_reference_solve(&p, 16, SONINE_REFERENCE_FULL, &ref), 0);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 16), &ref), 0);
   sonine_state s;
   sonine_spectrum *sp = make(e, &p, &s, full ? &ref : NULL);
   const double w[] = {0.0, 0.1, 1.0, 3.0, 10.0, 30.0, 100.0, 1000.0};
@@ -501,7 +501,7 @@ START_TEST(test_bad_input) {
   ck_assert_ptr_null(sonine_spectrum_alloc(e, &p, &s, NULL, &o));
   ck_assert(strstr(sonine_last_error(), "growth_max") != NULL);
   sonine_reference ref;
-  ck_assert_int_eq(sonine_reference_solve(&p, 4, SONINE_REFERENCE_FULL, &ref), 0);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 4), &ref), 0);
   ref.d = 2;
   ck_assert_ptr_null(sonine_spectrum_alloc(e, &p, &s, &ref, NULL));
   sonine_spectrum *sp = sonine_spectrum_alloc(e, &p, &s, NULL, NULL);

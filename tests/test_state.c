@@ -355,6 +355,75 @@ START_TEST(test_heavier_intruder_temperature_ordering) {
 }
 END_TEST
 
+/* A success never carries a non-finite number: closures and overrides at the edges of the
+ * doubles (by value and by callback) either fail with a status and a message, or give a
+ * state and closed forms whose every number is finite.  R0 = 1e300 with R = 1e-300 makes
+ * γ0* = γ* (σ0/m0)(R0/R) overflow, so at least that case must be refused. */
+static double closure_cb(const sonine_params *p, void *ctx) {
+  (void)p;
+  return *(const double *)ctx;
+}
+
+static int all_finite(const sonine_state *s, const sonine_closed_form *cf) {
+  const double v[] = {s->T_star, s->c, s->gamma_star, s->zeta_star, s->delta, s->tau0,
+                      s->T0_star, s->c0, s->gamma0_star, s->zeta0_star, s->beta, s->mu,
+                      s->closures.chi, s->closures.chi0, s->closures.R, s->closures.R0,
+                      cf->nu1, cf->nu2, cf->nu3, cf->nu4, cf->D1, cf->lambda1, cf->D2,
+                      cf->lambda2, cf->eps_1, cf->eps0_1, cf->eps_2, cf->eps0_2};
+  for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+    if (!isfinite(v[i])) return 0;
+  return 1;
+}
+
+START_TEST(test_success_is_finite) {
+  const double edge[] = {1e-300, 1e-30, 1e30, 1e300, DBL_MAX};
+  const size_t ne = sizeof edge / sizeof edge[0];
+  int refused = 0, overflow_refused = 0;
+  for (int by_cb = 0; by_cb < 2; by_cb++)
+    for (size_t i = 0; i < ne; i++)
+      for (size_t j = 0; j < ne; j++) {
+        sonine_params p;
+        sonine_params_default(&p);
+        double vi = edge[i], vj = edge[j];
+        if (by_cb) {
+          p.R = (sonine_closure){.kind = SONINE_CLOSURE_FUNCTION, .fn = closure_cb, .ctx = &vi};
+          p.R0 = (sonine_closure){.kind = SONINE_CLOSURE_FUNCTION, .fn = closure_cb, .ctx = &vj};
+        } else {
+          sonine_test_set_drag(&p, vi, vj);
+        }
+        sonine_state st;
+        sonine_closed_form cf;
+        sonine_clear_error();
+        int rc = sonine_state_solve(&p, &st);
+        if (!rc) rc = sonine_closed_form_eval(&p, &st, &cf);
+        if (rc) {
+          refused++;
+          ck_assert_msg(sonine_last_error()[0] != '\0', "R = %g, R0 = %g: status %d without a message",
+                        vi, vj, rc);
+          if (vi == 1e-300 && vj == 1e300) overflow_refused = 1;
+        } else {
+          ck_assert_msg(all_finite(&st, &cf), "R = %g, R0 = %g (%s): success with a non-finite number",
+                        vi, vj, by_cb ? "callback" : "value");
+        }
+      }
+  ck_assert(overflow_refused);
+  ck_assert_int_gt(refused, 0);
+  /* χ by callback at the edges, the same guarantee */
+  for (size_t i = 0; i < ne; i++) {
+    sonine_params p;
+    sonine_params_default(&p);
+    double v = edge[i];
+    p.chi = (sonine_closure){.kind = SONINE_CLOSURE_FUNCTION, .fn = closure_cb, .ctx = &v};
+    sonine_state st;
+    sonine_closed_form cf;
+    int rc = sonine_state_solve(&p, &st);
+    if (!rc) rc = sonine_closed_form_eval(&p, &st, &cf);
+    if (!rc) ck_assert_msg(all_finite(&st, &cf), "chi = %g: success with a non-finite number", v);
+    else ck_assert(sonine_last_error()[0] != '\0');
+  }
+}
+END_TEST
+
 int main(void) {
   Suite *s = suite_create("state");
   TCase *tc = tcase_create("core");
@@ -370,6 +439,7 @@ int main(void) {
   tcase_add_test(tc, test_singular_c0);
   tcase_add_test(tc, test_bad_arguments);
   tcase_add_test(tc, test_heavier_intruder_temperature_ordering);
+  tcase_add_test(tc, test_success_is_finite);
   suite_add_tcase(s, tc);
   return sonine_check_run(s);
 }

@@ -9,6 +9,7 @@
 
 #include "check_run.h"
 #include "sonine.h"
+#include "test_params.h"
 
 START_TEST(test_corner_2_2_is_the_paper) {
   /* At N = 2 with the paper's linearised reference at P = 2 the table must be (4.27), (4.29),
@@ -127,7 +128,7 @@ START_TEST(test_default_is_the_full_model) {
 
   sonine_reference ref;
   sonine_state s;
-  ck_assert_int_eq(sonine_reference_solve(&p, 11, SONINE_REFERENCE_FULL, &ref), 0);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 11), &ref), 0);
   ck_assert_int_eq(sonine_state_solve(&p, &s), 0);
   sonine_engine_options eo;
   sonine_engine_options_default(&eo);
@@ -141,7 +142,7 @@ START_TEST(test_default_is_the_full_model) {
 
   /* shifts: the paper's linearised reference and Maxwellian grains, each alone, by hand */
   sonine_reference lin;
-  ck_assert_int_eq(sonine_reference_solve(&p, 11, SONINE_REFERENCE_PAPER, &lin), 0);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_PAPER, 11), &lin), 0);
   ck_assert_int_eq(sonine_engine_solve_reference(e, &p, &s, &lin, r), 0);
   ck_assert_double_eq_tol(t->shift_reference, r->eps0[9] - 1.0 - t->eps0_minus_1, 5e-15);
   sonine_engine *em = sonine_engine_alloc(3, 10, NULL);
@@ -195,7 +196,7 @@ START_TEST(test_verdict_alpha_03_04) {
       sonine_params_default(&p);
       p.alpha = p.alpha0 = 0.3 + 0.01 * k;
       for (size_t P = 5; P <= SONINE_REFERENCE_PMAX; P++) {
-        const int st = sonine_reference_series_solve(&p, P, m, s);
+        const int st = sonine_reference_series_solve(&p, SONINE_TEST_REF(m, P), s);
         ck_assert_msg(st == 0, "model %d alpha %.2f P %zu: %s", m, p.alpha, P, sonine_last_error());
       }
     }
@@ -223,7 +224,7 @@ START_TEST(test_verdict_true_divergence) {
   p.gamma_star.value = p.gamma0_star.value = 0.001;
   sonine_reference_series *s = malloc(sizeof *s);
   for (size_t P = 12; P <= SONINE_REFERENCE_PMAX; P++) {
-    ck_assert_int_eq(sonine_reference_series_solve(&p, P, SONINE_REFERENCE_FULL, s), SONINE_ENOCONV);
+    ck_assert_int_eq(sonine_reference_series_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, P), s), SONINE_ENOCONV);
     ck_assert_int_eq(s->decaying, 0);
     ck_assert(s->observable_change > SONINE_REFERENCE_SETTLED);
   }

@@ -19,6 +19,9 @@ int main(void) {
   sonine_reference r;
   sonine_reference_series *s = malloc(sizeof *s);
   if (!s) return 1;
+  sonine_reference_options ro;
+  sonine_reference_options_default(&ro);
+  ro.P = 10;
   for (int i = 0; i < REPEATS; i++) {
     const double t0 = tool_bench_now();
     if (sonine_reference_collision_tensor(3, 0.5, 2.0 / 3.0, 0.5, 1.0, 10, 10, 10, K)) return 1;
@@ -27,13 +30,13 @@ int main(void) {
   tool_bench_report("collision tensor, P = Q = R = 10", t, REPEATS);
   for (int i = 0; i < REPEATS; i++) {
     const double t0 = tool_bench_now();
-    if (sonine_reference_solve(&p, 10, SONINE_REFERENCE_FULL, &r)) return 1;
+    if (sonine_reference_solve(&p, &ro, &r)) return 1;
     t[i] = tool_bench_now() - t0;
   }
   tool_bench_report("full reference state, P = 10 (target 100 ms)", t, REPEATS);
   for (int i = 0; i < REPEATS; i++) {
     const double t0 = tool_bench_now();
-    if (sonine_reference_series_solve(&p, 10, SONINE_REFERENCE_FULL, s)) return 1;
+    if (sonine_reference_series_solve(&p, &ro, s)) return 1;
     t[i] = tool_bench_now() - t0;
   }
   tool_bench_report("convergence series, P = 2..10", t, REPEATS);

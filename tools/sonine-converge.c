@@ -271,19 +271,6 @@ static void value_text(char *buf, size_t len, double v, const double *err, int d
 /* ---------------------------------------------------------------------------------------- */
 /* Computation */
 
-static int check_finite_point(const converge_point *pt) {
-  const sonine_state *s = &pt->s;
-  const sonine_closed_form *cf = &pt->cf;
-  const double all[] = {s->T_star, s->c, s->tau0, s->c0, s->gamma_star, s->gamma0_star,
-                        s->closures.chi, s->closures.chi0, s->closures.R, s->closures.R0,
-                        cf->nu1, cf->nu2, cf->nu3, cf->nu4, cf->D1, cf->D2, cf->lambda1,
-                        cf->lambda2, cf->eps_1, cf->eps0_1, cf->eps_2, cf->eps0_2};
-  for (size_t i = 0; i < COUNT(all); i++)
-    if (!isfinite(all[i]))
-      return SONINE_ERROR(SONINE_ESANITY, "the library returned a non-finite result (field %zu)", i);
-  return SONINE_SUCCESS;
-}
-
 static void keep_message(char *dst, size_t len, int status) {
   const char *why = sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(status);
   snprintf(dst, len, "%s", why);
@@ -295,7 +282,6 @@ static void compute_point(const converge_opts *co, tool_engines *te, converge_po
   sonine_clear_error();
   pt->status = sonine_state_solve(&pt->p, &pt->s);
   if (pt->status == SONINE_SUCCESS) pt->status = sonine_closed_form_eval(&pt->p, &pt->s, &pt->cf);
-  if (pt->status == SONINE_SUCCESS) pt->status = check_finite_point(pt);
   if (pt->status == SONINE_SUCCESS) {
     sonine_table_options to;
     sonine_table_options_default(&to);

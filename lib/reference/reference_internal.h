@@ -21,9 +21,9 @@ int ref_collision_contracted(const ref_tensor_rules *rules, int d, double beta, 
  * sonine_reference_collision_tensor(d, 1, 1/2, α, 1, P, P, P) precomputed by the caller (it
  * depends on d, α and P only; NULL: computed here).  Used by the table to reuse it. */
 #include "sonine_reference.h"
-int ref_series_solve_tensor(const sonine_params *p, size_t P_max, int model, const double *gK,
-                            sonine_reference_series *out);
-int ref_solve_tensor(const sonine_params *p, size_t P, int model, const double *gK,
+int ref_series_solve_tensor(const sonine_params *p, const sonine_reference_options *opt,
+                            const double *gK, sonine_reference_series *out);
+int ref_solve_tensor(const sonine_params *p, const sonine_reference_options *opt, const double *gK,
                      sonine_reference *out);
 
 #endif

@@ -434,6 +434,15 @@ static int solve_order(reference_setup *su, const sonine_params *prm, size_t P, 
   for (size_t q = 0; q <= P; q++)
     if (!isfinite(out->a[q]) || !isfinite(out->b[q]))
       return SONINE_ERROR(SONINE_ELOSS, "reference state (P = %zu): non-finite coefficients", P);
+  /* a success never carries a non-finite number */
+  const struct { const char *name; double v; } f[] = {
+      {"T_star", out->T_star}, {"gamma_star", out->gamma_star}, {"tau0", out->tau0},
+      {"T0_star", out->T0_star}, {"gamma0_star", out->gamma0_star}, {"beta", out->beta},
+      {"residual", out->residual}};
+  for (size_t k = 0; k < sizeof f / sizeof f[0]; k++)
+    if (!isfinite(f[k].v))
+      return SONINE_ERROR(SONINE_ESANITY, "reference state (P = %zu): %s = %g is not finite", P,
+                          f[k].name, f[k].v);
   return SONINE_SUCCESS;
 }
 
@@ -467,8 +476,7 @@ static double envelope_ratio(const double *x, size_t P) {
 }
 
 /* Coefficients that stop decaying by the envelope test. */
-static int envelope_trips(const sonine_reference *L, size_t P, double *ra, double *rb) {
-  const double floor = 1e-13; /* below this the coefficients are at roundoff of O(1) moments */
+static int envelope_trips(const sonine_reference *L, size_t P, double floor, double *ra, double *rb) {
   *ra = envelope_ratio(L->a, P);
   *rb = envelope_ratio(L->b, P);
   return (fabs(L->a[P]) > floor && *ra >= 1.0) || (fabs(L->b[P]) > floor && *rb >= 1.0);
@@ -492,8 +500,9 @@ static double observable_change(const sonine_reference_series *s, size_t P_max) 
  * cross zero near p = 8: the envelope at P = 11 is 1.1, at P = 13 it is 0.56, and T0/T changes
  * by 2.5e-11 per order; at T/T_b = 0.006 (γ* = 0.001, α = 0.1) the envelope stays ≈ 1 to
  * P = 16 and T0/T still changes by 1e-7 per order. */
-static int series_verdict(const sonine_params *p, size_t P_max, int model,
+static int series_verdict(const sonine_params *p, const sonine_reference_options *opt,
                           sonine_reference_series *out) {
+  const size_t P_max = opt->P;
   const sonine_reference *L = &out->order[P_max];
   out->a_last = fabs(L->a[P_max]);
   out->b_last = fabs(L->b[P_max]);
@@ -506,18 +515,19 @@ static int series_verdict(const sonine_params *p, size_t P_max, int model,
     out->dT_rel = fabs(L->T_star - M->T_star) / L->T_star;
     out->dtau0 = fabs(L->tau0 - M->tau0);
   }
-  if (P_max < 5 || !envelope_trips(L, P_max, &out->a_ratio, &out->b_ratio)) return SONINE_SUCCESS;
+  if (P_max < 5 || !envelope_trips(L, P_max, opt->roundoff, &out->a_ratio, &out->b_ratio))
+    return SONINE_SUCCESS;
   int diverging;
-  if (P_max + 2 <= SONINE_REFERENCE_PMAX) {
+  if (opt->lookahead && P_max + 2 <= SONINE_REFERENCE_PMAX) {
     sonine_reference_series *ahead = malloc(sizeof *ahead);
     if (!ahead) return SONINE_ERROR(SONINE_ENOMEM, "reference series: out of memory");
-    int st = series_fill(p, P_max + 2, model, 0, NULL, ahead);
+    int st = series_fill(p, P_max + 2, opt->model, 0, NULL, ahead);
     double ra, rb;
-    diverging = st ? 1 : envelope_trips(&ahead->order[P_max + 2], P_max + 2, &ra, &rb);
+    diverging = st ? 1 : envelope_trips(&ahead->order[P_max + 2], P_max + 2, opt->roundoff, &ra, &rb);
     free(ahead);
     out->lookahead_P = P_max + 2;
   } else {
-    diverging = !(out->observable_change < SONINE_REFERENCE_SETTLED);
+    diverging = !(out->observable_change < opt->settled);
   }
   if (!diverging) return SONINE_SUCCESS;
   out->decaying = 0;
@@ -529,30 +539,60 @@ static int series_verdict(const sonine_params *p, size_t P_max, int model,
                       out->lookahead_P ? ", and still at P + 2" : "", out->T_over_Tb);
 }
 
-int ref_series_solve_tensor(const sonine_params *p, size_t P_max, int model, const double *gK,
-                            sonine_reference_series *out) {
+void sonine_reference_options_default(sonine_reference_options *opt) {
+  if (!opt) return;
+  *opt = (sonine_reference_options){.model = SONINE_REFERENCE_FULL, .P = 11,
+                                    .settled = SONINE_REFERENCE_SETTLED,
+                                    .roundoff = SONINE_REFERENCE_ROUNDOFF, .lookahead = 1};
+}
+
+/* The options to use (the defaults for NULL) after checking the ones the solver does not
+ * check itself (P and model are checked with the parameters in setup_make). */
+static int options_get(const sonine_reference_options *in, sonine_reference_options *o) {
+  if (!in) {
+    sonine_reference_options_default(o);
+    return SONINE_SUCCESS;
+  }
+  *o = *in;
+  if (!(isfinite(o->settled) && o->settled > 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "reference settled = %g is outside its valid range (0, inf)", o->settled);
+  if (!(isfinite(o->roundoff) && o->roundoff >= 0.0))
+    return SONINE_ERROR(SONINE_EDOM, "reference roundoff = %g is outside its valid range [0, inf)", o->roundoff);
+  if (o->lookahead != 0 && o->lookahead != 1)
+    return SONINE_ERROR(SONINE_EINVAL, "reference lookahead = %d is neither 0 nor 1", o->lookahead);
+  return SONINE_SUCCESS;
+}
+
+int ref_series_solve_tensor(const sonine_params *p, const sonine_reference_options *opt,
+                            const double *gK, sonine_reference_series *out) {
   if (!p || !out) return SONINE_ERROR(SONINE_EINVAL, "reference series: NULL argument");
-  int st = series_fill(p, P_max, model, 1, gK, out);
+  sonine_reference_options o;
+  int st = options_get(opt, &o);
   if (st) return st;
-  return series_verdict(p, P_max, model, out);
+  if ((st = series_fill(p, o.P, o.model, 1, gK, out))) return st;
+  return series_verdict(p, &o, out);
 }
 
-int sonine_reference_series_solve(const sonine_params *p, size_t P_max, int model,
+int sonine_reference_series_solve(const sonine_params *p, const sonine_reference_options *opt,
                                   sonine_reference_series *out) {
-  return ref_series_solve_tensor(p, P_max, model, NULL, out);
+  return ref_series_solve_tensor(p, opt, NULL, out);
 }
 
-int ref_solve_tensor(const sonine_params *p, size_t P, int model, const double *gK,
+int ref_solve_tensor(const sonine_params *p, const sonine_reference_options *opt, const double *gK,
                      sonine_reference *out) {
   if (!p || !out) return SONINE_ERROR(SONINE_EINVAL, "reference state: NULL argument");
+  sonine_reference_options o;
+  int st = options_get(opt, &o);
+  if (st) return st;
   sonine_reference_series *s = malloc(sizeof *s);
   if (!s) return SONINE_ERROR(SONINE_ENOMEM, "reference state: out of memory");
-  int st = series_fill(p, P, model, 0, gK, s);
-  if (!st) *out = s->order[P];
+  st = series_fill(p, o.P, o.model, 0, gK, s);
+  if (!st) *out = s->order[o.P];
   free(s);
   return st;
 }
 
-int sonine_reference_solve(const sonine_params *p, size_t P, int model, sonine_reference *out) {
-  return ref_solve_tensor(p, P, model, NULL, out);
+int sonine_reference_solve(const sonine_params *p, const sonine_reference_options *opt,
+                           sonine_reference *out) {
+  return ref_solve_tensor(p, opt, NULL, out);
 }

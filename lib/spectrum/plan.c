@@ -55,19 +55,7 @@ sonine_spectrum *sonine_spectrum_alloc(const sonine_engine *e, const sonine_para
       SONINE_ERROR(SONINE_EINVAL, "reference d = %d differs from the plan's d = %d", ref->d, d);
       return NULL;
     }
-    if (ref->P < 2 || ref->P > SONINE_REFERENCE_PMAX) {
-      SONINE_ERROR(SONINE_EINVAL, "reference P = %zu is outside its valid range [2, %d]", ref->P,
-                   SONINE_REFERENCE_PMAX);
-      return NULL;
-    }
-    t.T_star = ref->T_star;
-    t.gamma_star = ref->gamma_star;
-    t.tau0 = ref->tau0;
-    t.T0_star = ref->T0_star;
-    t.gamma0_star = ref->gamma0_star;
-    t.beta = ref->beta;
-    t.c = ref->a[2];
-    t.c0 = ref->b[2];
+    if (sonine_reference_state(ref, s, &t)) return NULL; /* also checks ref->P */
     co.nb = ref->P + 1;
     co.b = ref->b;
     co.a = ref->a;

@@ -68,6 +68,23 @@ static int cumulant_check(const sonine_params *p, const sonine_state *s, int int
                       SONINE_G(p->size_ratio), SONINE_G(p->phi), SONINE_G(p->Tb_star));
 }
 
+/* Every number of a solved state is finite (the guarantee of sonine_state_solve: a success
+ * never carries a NaN or an infinity, whatever a closure callback or an override did). */
+static int state_finite(const sonine_state *r) {
+  const struct { const char *name; double v; } f[] = {
+      {"T_star", r->T_star}, {"c", r->c}, {"gamma_star", r->gamma_star},
+      {"zeta_star", r->zeta_star}, {"delta", r->delta}, {"tau0", r->tau0},
+      {"T0_star", r->T0_star}, {"c0", r->c0}, {"gamma0_star", r->gamma0_star},
+      {"zeta0_star", r->zeta0_star}, {"beta", r->beta}, {"mu", r->mu},
+      {"chi", r->closures.chi}, {"chi0", r->closures.chi0}, {"R", r->closures.R},
+      {"R0", r->closures.R0}};
+  for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
+    if (!isfinite(f[i].v))
+      return SONINE_ERROR(SONINE_ESANITY, "state: %s = %s is not finite", f[i].name,
+                          SONINE_G(f[i].v));
+  return SONINE_SUCCESS;
+}
+
 int sonine_state_solve(const sonine_params *p, sonine_state *s) {
   if (!s) return SONINE_ERROR(SONINE_EINVAL, "output pointer s is NULL");
   int st = sonine_params_check(p);
@@ -79,6 +96,7 @@ int sonine_state_solve(const sonine_params *p, sonine_state *s) {
   if (!p->c.set && (st = cumulant_check(p, &r, 0))) return st;
   if ((st = sonine_internal_intruder_solve(p, &r.closures, &r))) return st;
   if (!p->c0.set && (st = cumulant_check(p, &r, 1))) return st;
+  if ((st = state_finite(&r))) return st;
   r.params = *p;
   *s = r;
   return SONINE_SUCCESS;

@@ -162,7 +162,11 @@ int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt
   if (st) return st;
   const double *gK = table_grain_tensor(t, p->d, p->alpha, &st);
   if (st) return st;
-  st = ref_series_solve_tensor(p, Pm, o.reference_model, gK, t->reference);
+  sonine_reference_options ro;
+  sonine_reference_options_default(&ro);
+  ro.model = o.reference_model;
+  ro.P = Pm;
+  st = ref_series_solve_tensor(p, &ro, gK, t->reference);
   if (st && st != SONINE_ENOCONV) return st;
   t->reference_status = st;
   /* keep the series' own reason (which coefficients stopped decaying) for the final report */
@@ -213,9 +217,10 @@ int sonine_table_compute(const sonine_params *p, const sonine_table_options *opt
     if (o.shifts) {
       const double best = row[nv - 1];
       sonine_reference alt;
-      const int other = o.reference_model == SONINE_REFERENCE_FULL ? SONINE_REFERENCE_PAPER
-                                                                   : SONINE_REFERENCE_FULL;
-      if (!ref_solve_tensor(p, Pm, other, gK, &alt))
+      sonine_reference_options other = ro;
+      other.model = o.reference_model == SONINE_REFERENCE_FULL ? SONINE_REFERENCE_PAPER
+                                                               : SONINE_REFERENCE_FULL;
+      if (!ref_solve_tensor(p, &other, gK, &alt))
         t->shift_reference = corner_eps0(t, p, &base, &alt, o.grains, nv) - best;
       t->shift_grains = corner_eps0(t, p, &base, &t->reference->order[Pm], !o.grains, nv) - best;
       sonine_clear_error();

@@ -5,7 +5,7 @@
 #include "sonine_closed_form.h"
 #include "sonine_errno.h"
 
-static int transport_at(const sonine_params *p, int order, double *D, double *lambda,
+static int transport_at(const sonine_params *p, size_t order, double *D, double *lambda,
                         double *T) {
   sonine_state s;
   sonine_closed_form cf;
@@ -18,12 +18,12 @@ static int transport_at(const sonine_params *p, int order, double *D, double *la
   return SONINE_SUCCESS;
 }
 
-int sonine_transport_elastic_ratio(const sonine_params *p, int order, double *D_ratio,
+int sonine_transport_elastic_ratio(const sonine_params *p, size_t order, double *D_ratio,
                                    double *lambda_ratio) {
   if (!D_ratio || !lambda_ratio)
     return SONINE_ERROR(SONINE_EINVAL, "output pointer D_ratio or lambda_ratio is NULL");
   if (order != 1 && order != 2)
-    return SONINE_ERROR(SONINE_EINVAL, "order = %d is outside its valid range {1, 2}", order);
+    return SONINE_ERROR(SONINE_EINVAL, "order = %zu is outside its valid range {1, 2}", order);
   int st = sonine_params_check(p);
   if (st) return st;
   double D, L, T, D1, L1, T1;

@@ -134,9 +134,13 @@ static int eval_point(const sonine_params *p, size_t i, size_t n, sonine_py_out 
   sonine_reference ref = {0};
   int st = sonine_state_solve(p, &s);
   if (st) return st;
-  if (out->ref_P > 0 &&
-      (st = sonine_reference_solve(p, (size_t)out->ref_P, out->ref_model, &ref)))
-    return st;
+  if (out->ref_P > 0) {
+    sonine_reference_options ro;
+    sonine_reference_options_default(&ro);
+    ro.model = out->ref_model;
+    ro.P = (size_t)out->ref_P;
+    if ((st = sonine_reference_solve(p, &ro, &ref))) return st;
+  }
   if (out->state) {
     double v[SONINE_PY_NSTATE] = {s.T_star, s.c, s.tau0, s.c0, s.gamma_star,
                                   s.gamma0_star, s.closures.chi, s.closures.chi0,

@@ -27,9 +27,13 @@ static int spectrum_point(const sonine_params *p, size_t i, size_t n,
   sonine_reference ref;
   int st = sonine_state_solve(p, &s);
   if (st) return st;
-  if (out->ref_P > 0 &&
-      (st = sonine_reference_solve(p, (size_t)out->ref_P, out->ref_model, &ref)))
-    return st;
+  if (out->ref_P > 0) {
+    sonine_reference_options ro;
+    sonine_reference_options_default(&ro);
+    ro.model = out->ref_model;
+    ro.P = (size_t)out->ref_P;
+    if ((st = sonine_reference_solve(p, &ro, &ref))) return st;
+  }
   sonine_spectrum *sp = sonine_spectrum_alloc(plans[k], p, &s, out->ref_P > 0 ? &ref : NULL, NULL);
   if (!sp) return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
   st = sonine_spectrum_eval(sp, out->nomega, out->omega, r);

@@ -3,6 +3,7 @@
 #include <check.h>
 #include <math.h>
 #include <stdlib.h>
+#include "test_params.h"
 
 void spectrum_theory_ratios(const sonine_params *p, size_t N, const sonine_dsmc_spectrum_result *r,
                             double *D_ratio, double *lambda_ratio) {
@@ -10,7 +11,7 @@ void spectrum_theory_ratios(const sonine_params *p, size_t N, const sonine_dsmc_
   ck_assert_int_eq(sonine_state_solve(p, &s), SONINE_SUCCESS);
   const size_t P = N + 1 < 2 ? 2 : N + 1;
   sonine_reference ref;
-  ck_assert_int_eq(sonine_reference_solve(p, P, SONINE_REFERENCE_FULL, &ref), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_reference_solve(p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, P), &ref), SONINE_SUCCESS);
   sonine_engine_options eo;
   sonine_engine_options_default(&eo);
   eo.grain_order = P;

@@ -10,3 +10,10 @@ void sonine_test_set_drag(sonine_params *p, double R, double R0) {
 }
 
 double sonine_test_rel(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
+
+const sonine_reference_options *sonine_test_ref_opt(sonine_reference_options *o, int model, size_t P) {
+  sonine_reference_options_default(o);
+  o->model = model;
+  o->P = P;
+  return o;
+}
