@@ -2,7 +2,6 @@
  * parameter point or a sweep: closed forms (orders 1, 2), the arbitrary-order engine's
  * convergence table in N, and optionally the (N, P) table over the reference-state order. */
 #define _POSIX_C_SOURCE 200809L
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,6 +13,7 @@
 #include "sonine_table.h"
 #include "tool_buf.h"
 #include "tool_number.h"
+#include "tool_opts.h"
 #include "tool_orders.h"
 #include "tool_phys.h"
 #include "tool_mpi.h"
@@ -28,10 +28,10 @@
 #define CONVERGE_SAMPLES_DEFAULT 1024
 #define CONVERGE_REPLICAS_DEFAULT 8
 
-enum { EXIT_NUMERIC = 1, EXIT_USAGE = 2 };
+enum { EXIT_NUMERIC = TOOL_EXIT_NUMERIC, EXIT_USAGE = TOOL_EXIT_USAGE };
 enum {
-  OPT_ORDER = 256, OPT_FORMAT, OPT_ESTIMATOR, OPT_SAMPLES, OPT_REPLICAS, OPT_SEED, OPT_REFERENCE,
-  OPT_REF_ORDER, OPT_GRAINS, OPT_GRAINS_OLD, OPT_TABLE, OPT_OMEGA, OPT_PHYS0 = 1000
+  OPT_ORDER = 256, OPT_ESTIMATOR, OPT_SAMPLES, OPT_REPLICAS, OPT_SEED, OPT_REFERENCE,
+  OPT_REF_ORDER, OPT_GRAINS, OPT_GRAINS_OLD, OPT_TABLE, OPT_OMEGA
 };
 
 typedef struct {
@@ -150,10 +150,10 @@ static void usage(FILE *out) {
         "                       ε0), with --table also table[{N, P, D_star, lambda_star, eps,\n"
         "                       eps0}]; \"state\" is the model's (c = a_2, c0 = b_2), \"closed_form\"\n"
         "                       the paper's on paper_state; a failed point has params and\n"
-        "                       error{status, message} instead\n"
-        "  --help             this help\n"
-        "  --version          version of the tool and of the library\n\n"
-        "Units: T* = T/(m σ² γ_St²); D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 as in (4.26).\n"
+        "                       error{status, message} instead\n",
+        out);
+  tool_opts_help_common(out);
+  fputs("\nUnits: T* = T/(m σ² γ_St²); D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 as in (4.26).\n"
         "A progress line is shown on stderr during long sweeps when stderr is a terminal.\n"
         "Under mpirun (or srun) the points of a sweep are shared out over the ranks as they\n"
         "finish, and rank 0 prints the same bytes as one process (docs/mpi.md).\n\n"
@@ -813,144 +813,99 @@ static int write_single_failure(const tool_phys *ph, const converge_point *pt, F
 /* ---------------------------------------------------------------------------------------- */
 /* Options */
 
-static int parse_size(const char *arg, const char *name, long lo, long hi, size_t *out,
-                      char *msg, size_t len) {
-  long v;
-  if (tool_parse_long(arg, &v) != 0 || v < lo || v > hi) {
-    snprintf(msg, len, "--%s: '%s' is not valid (valid: an integer %ld <= %s <= %ld)", name, arg,
-             lo, name, hi);
-    return -1;
-  }
-  *out = (size_t)v;
-  return 0;
-}
-
 static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co) {
-  struct option opts[TOOL_PHYS_COUNT + 15]; /* the physical options, the 14 below, the terminator */
-  int nopt = tool_phys_long_options(opts, OPT_PHYS0);
-  opts[nopt++] = (struct option){"order", required_argument, NULL, OPT_ORDER};
-  opts[nopt++] = (struct option){"omega", required_argument, NULL, OPT_OMEGA};
-  opts[nopt++] = (struct option){"format", required_argument, NULL, OPT_FORMAT};
-  opts[nopt++] = (struct option){"estimator", required_argument, NULL, OPT_ESTIMATOR};
-  opts[nopt++] = (struct option){"samples", required_argument, NULL, OPT_SAMPLES};
-  opts[nopt++] = (struct option){"replicas", required_argument, NULL, OPT_REPLICAS};
-  opts[nopt++] = (struct option){"seed", required_argument, NULL, OPT_SEED};
-  opts[nopt++] = (struct option){"reference", required_argument, NULL, OPT_REFERENCE};
-  opts[nopt++] = (struct option){"ref-order", required_argument, NULL, OPT_REF_ORDER};
-  opts[nopt++] = (struct option){"grains", required_argument, NULL, OPT_GRAINS};
-  opts[nopt++] = (struct option){"grains-in-collisions", no_argument, NULL, OPT_GRAINS_OLD};
-  opts[nopt++] = (struct option){"table", no_argument, NULL, OPT_TABLE};
-  opts[nopt++] = (struct option){"help", no_argument, NULL, 'h'};
-  opts[nopt++] = (struct option){"version", no_argument, NULL, 'V'};
-  opts[nopt] = (struct option){NULL, 0, NULL, 0};
+  tool_opts op;
+  tool_opts_init(&op, PROG, usage);
+  tool_opts_add_phys(&op, ph);
+  tool_opts_add(&op, "order", required_argument, OPT_ORDER);
+  tool_opts_add(&op, "omega", required_argument, OPT_OMEGA);
+  tool_opts_add_format(&op, &co->fmt);
+  tool_opts_add(&op, "estimator", required_argument, OPT_ESTIMATOR);
+  tool_opts_add(&op, "samples", required_argument, OPT_SAMPLES);
+  tool_opts_add(&op, "replicas", required_argument, OPT_REPLICAS);
+  tool_opts_add(&op, "seed", required_argument, OPT_SEED);
+  tool_opts_add(&op, "reference", required_argument, OPT_REFERENCE);
+  tool_opts_add(&op, "ref-order", required_argument, OPT_REF_ORDER);
+  tool_opts_add(&op, "grains", required_argument, OPT_GRAINS);
+  tool_opts_add(&op, "grains-in-collisions", no_argument, OPT_GRAINS_OLD);
+  tool_opts_add(&op, "table", no_argument, OPT_TABLE);
 
+  static const char *const EST_WORDS[] = {"exact", "mc", "sobol"};
+  static const int EST_VALS[] = {TOOL_EST_EXACT, TOOL_EST_MC, TOOL_EST_SOBOL};
+  static const char *const REF_WORDS[] = {"paper", "full"};
+  static const int REF_VALS[] = {SONINE_REFERENCE_PAPER, SONINE_REFERENCE_FULL};
+  static const char *const GRAIN_WORDS[] = {"sonine", "maxwellian"};
+  static const int GRAIN_VALS[] = {SONINE_GRAINS_SONINE, SONINE_GRAINS_MAXWELLIAN};
   char msg[1024];
-  opterr = 0; /* messages are printed here, in one format */
   int c;
-  while ((c = getopt_long(argc, argv, ":hV", opts, NULL)) != -1) {
-    if (c >= OPT_PHYS0 && c < OPT_PHYS0 + TOOL_PHYS_COUNT) {
-      if (tool_phys_parse(ph, c - OPT_PHYS0, optarg, msg, sizeof msg) != 0) return usage_error(msg);
-      continue;
-    }
-    size_t v;
+  while ((c = tool_opts_next(&op, argc, argv)) >= 0) {
+    unsigned long long v = 0;
+    int bad = 0;
     switch (c) {
     case OPT_ORDER:
-      if (parse_size(optarg, "order", 1, SONINE_ENGINE_N_TESTED, &co->N, msg, sizeof msg) != 0) {
+      if (tool_opts_uint("order", optarg, 1, SONINE_ENGINE_N_TESTED, NULL, &v, msg, sizeof msg)) {
         snprintf(msg, sizeof msg, "--order: '%s' is not a Sonine order (valid: 1 <= N <= %d, the "
                  "engine's tested range)", optarg, SONINE_ENGINE_N_TESTED);
-        return usage_error(msg);
+        bad = 1;
       }
-      break;
-    case OPT_FORMAT:
-      if (tool_format_parse(optarg, &co->fmt) != 0) {
-        snprintf(msg, sizeof msg, "--format: '%s' is not a format (valid: text, csv, json)", optarg);
-        return usage_error(msg);
-      }
+      co->N = (size_t)v;
       break;
     case OPT_ESTIMATOR:
-      if (strcmp(optarg, "exact") == 0) co->est.estimator = TOOL_EST_EXACT;
-      else if (strcmp(optarg, "mc") == 0) co->est.estimator = TOOL_EST_MC;
-      else if (strcmp(optarg, "sobol") == 0) co->est.estimator = TOOL_EST_SOBOL;
-      else {
-        snprintf(msg, sizeof msg, "--estimator: '%s' is not an estimator (valid: exact, mc, sobol)",
-                 optarg);
-        return usage_error(msg);
-      }
+      bad = tool_opts_choice("estimator", optarg, "an estimator", EST_WORDS, EST_VALS, 3,
+                             &co->est.estimator, msg, sizeof msg);
       break;
     case OPT_SAMPLES:
-      if (parse_size(optarg, "samples", 2, TOOL_ORDERS_SAMPLES_MAX, &co->est.samples, msg, sizeof msg))
-        return usage_error(msg);
+      bad = tool_opts_uint("samples", optarg, 2, TOOL_ORDERS_SAMPLES_MAX, NULL, &v, msg, sizeof msg);
+      co->est.samples = (size_t)v;
       co->mc_option_given = 1, co->mc_option = "--samples";
       break;
     case OPT_REPLICAS:
-      if (parse_size(optarg, "replicas", 2, TOOL_ORDERS_REPLICAS_MAX, &co->est.replicas, msg,
-                     sizeof msg))
-        return usage_error(msg);
+      bad = tool_opts_uint("replicas", optarg, 2, TOOL_ORDERS_REPLICAS_MAX, NULL, &v, msg, sizeof msg);
+      co->est.replicas = (size_t)v;
       co->mc_option_given = 1, co->mc_option = "--replicas";
       break;
     case OPT_SEED:
-      if (parse_size(optarg, "seed", 0, (long)TOOL_ORDERS_SEED_MAX, &v, msg, sizeof msg))
-        return usage_error(msg);
+      bad = tool_opts_uint("seed", optarg, 0, TOOL_ORDERS_SEED_MAX, NULL, &v, msg, sizeof msg);
       co->est.seed = (unsigned long)v;
       co->mc_option_given = 1, co->mc_option = "--seed";
       break;
     case OPT_REFERENCE:
-      if (strcmp(optarg, "paper") == 0) co->ref_model = SONINE_REFERENCE_PAPER;
-      else if (strcmp(optarg, "full") == 0) co->ref_model = SONINE_REFERENCE_FULL;
-      else {
-        snprintf(msg, sizeof msg, "--reference: '%s' is not a reference model (valid: paper, full)",
-                 optarg);
-        return usage_error(msg);
-      }
+      bad = tool_opts_choice("reference", optarg, "a reference model", REF_WORDS, REF_VALS, 2,
+                             &co->ref_model, msg, sizeof msg);
       break;
     case OPT_REF_ORDER:
-      if (parse_size(optarg, "ref-order", 2, SONINE_REFERENCE_PMAX, &co->P, msg, sizeof msg))
-        return usage_error(msg);
+      bad = tool_opts_uint("ref-order", optarg, 2, SONINE_REFERENCE_PMAX, NULL, &v, msg, sizeof msg);
+      co->P = (size_t)v;
       break;
     case OPT_GRAINS:
-      if (strcmp(optarg, "sonine") == 0) co->grains = SONINE_GRAINS_SONINE;
-      else if (strcmp(optarg, "maxwellian") == 0) co->grains = SONINE_GRAINS_MAXWELLIAN;
-      else {
-        snprintf(msg, sizeof msg, "--grains: '%s' is not a choice of grains in the collision "
-                 "integrals (valid: sonine, maxwellian)", optarg);
-        return usage_error(msg);
-      }
+      bad = tool_opts_choice("grains", optarg, "a choice of grains in the collision integrals",
+                             GRAIN_WORDS, GRAIN_VALS, 2, &co->grains, msg, sizeof msg);
       break;
     case OPT_GRAINS_OLD:
-      return usage_error("--grains-in-collisions: the grains' Sonine series in the collision "
-                         "integrals is now the default (--grains sonine; the paper's choice is "
-                         "--grains maxwellian)");
+      snprintf(msg, sizeof msg, "--grains-in-collisions: the grains' Sonine series in the "
+               "collision integrals is now the default (--grains sonine; the paper's choice is "
+               "--grains maxwellian)");
+      bad = 1;
+      break;
     case OPT_TABLE:
       co->show_table = 1;
       break;
     case OPT_OMEGA:
       tool_sweep_free(&co->omega);
-      if (tool_sweep_parse(optarg, &co->omega, msg, sizeof msg) != 0 ||
-          tool_spectrum_check_omega(&co->omega, msg, sizeof msg) != 0) {
-        char m2[sizeof msg + 16];
-        snprintf(m2, sizeof m2, "%s%s", strncmp(msg, "--omega", 7) ? "--omega: " : "", msg);
-        return usage_error(m2);
+      {
+        char why[900];
+        if (tool_sweep_parse(optarg, &co->omega, why, sizeof why) != 0 ||
+            tool_spectrum_check_omega(&co->omega, why, sizeof why) != 0) {
+          snprintf(msg, sizeof msg, "%s%s", strncmp(why, "--omega", 7) ? "--omega: " : "", why);
+          bad = 1;
+        }
       }
       break;
-    case 'h':
-      usage(stdout);
-      return -1;
-    case 'V':
-      printf(PROG " (sonine) %s\n", sonine_version());
-      return -1;
-    case ':':
-      snprintf(msg, sizeof msg, "option '%s' needs a value", argv[optind - 1]);
-      return usage_error(msg);
-    default:
-      snprintf(msg, sizeof msg, "unknown option '%s' (see --help)", argv[optind - 1]);
-      return usage_error(msg);
     }
+    if (bad) tool_opts_error(&op, "%s", msg);
   }
-  if (optind < argc) {
-    snprintf(msg, sizeof msg, "unexpected argument '%s' (all input is given by options)",
-             argv[optind]);
-    return usage_error(msg);
-  }
+  tool_opts_free(&op);
+  if (op.status != TOOL_OPTS_OK) return op.status == 0 ? -1 : op.status;
   if (co->mc_option_given && co->est.estimator == TOOL_EST_EXACT) {
     snprintf(msg, sizeof msg, "%s: only the sampled estimators use it (give --estimator mc or sobol)",
              co->mc_option);

@@ -2,7 +2,6 @@
  * intruders (Enskog–Lorentz equation) for one parameter point: T*, c, T0/T, c0, D*, λ*, ε, ε0
  * with their statistical errors, beside nothing else (compare with sonine-converge). */
 #include <errno.h>
-#include <getopt.h>
 #include <inttypes.h>
 #include <limits.h>
 #include <math.h>
@@ -15,17 +14,17 @@
 #include "sonine.h"
 #include "tool_mpi.h"
 #include "tool_number.h"
+#include "tool_opts.h"
 #include "tool_phys.h"
 #include "tool_table.h"
 
 #define PROG "sonine-dsmc"
 
-enum { EXIT_NUMERIC = 1, EXIT_USAGE = 2 };
+enum { EXIT_NUMERIC = TOOL_EXIT_NUMERIC, EXIT_USAGE = TOOL_EXIT_USAGE };
 enum {
   OPT_GRAINS = 256, OPT_INTRUDERS, OPT_TIME, OPT_WARMUP, OPT_DT, OPT_SEED, OPT_THREADS,
-  OPT_REPLICAS, OPT_FIELD, OPT_BATH, OPT_SPLITTING, OPT_FORMAT, OPT_HIST, OPT_SERIES,
-  OPT_MSD_WINDOW, OPT_VACF_TIME, OPT_VACF_INTRUDERS, OPT_NO_BIAS, OPT_DRY_RUN,
-  OPT_PHYS0 = 1000
+  OPT_REPLICAS, OPT_FIELD, OPT_BATH, OPT_SPLITTING, OPT_HIST, OPT_SERIES,
+  OPT_MSD_WINDOW, OPT_VACF_TIME, OPT_VACF_INTRUDERS, OPT_NO_BIAS, OPT_DRY_RUN
 };
 
 static volatile sig_atomic_t interrupted = 0;
@@ -155,9 +154,9 @@ static void usage(FILE *out) {
         "                     object {dt, dt_auto, warmup, warmup_auto, relax_time, msd_window,\n"
         "                     vacf_time, bias_ratio, rate_max, rate_name, steps, candidates,\n"
         "                     bytes} and stop\n"
-        "  --help             this help\n"
-        "  --version          version of the tool and of the library\n"
-        "\nText output: value +- standard error, then the estimated time-step bias of the\n"
+        ,out);
+  tool_opts_help_common(out);
+  fputs("\nText output: value +- standard error, then the estimated time-step bias of the\n"
         "value +- its error (value - bias is the extrapolated value).  A warning on stderr\n"
         "(and a line in the output) says when a bias exceeds a third of its standard error,\n"
         "or when the run will be long.  A progress line is shown on stderr only when it is a\n"
@@ -351,166 +350,122 @@ static int write_series(const char *path, const sonine_dsmc *w, const sonine_dsm
   return bad ? -1 : 0;
 }
 
-/* A decimal integer in [lo, hi]; the message names the option and the range. */
-static int parse_int(const char *opt, const char *arg, unsigned long long lo,
-                     unsigned long long hi, const char *range, unsigned long long *out,
-                     char *msg, size_t len) {
-  const char *q = arg;
-  while (*q == ' ') q++;
-  char *end = NULL;
-  errno = 0;
-  const unsigned long long v = *q == '-' || *q == '+' ? 0 : strtoull(q, &end, 10);
-  if (*q == '-' || *q == '+' || end == q || errno == ERANGE || (end && *end)) {
-    if (*q == '-' && q[1] >= '0' && q[1] <= '9')
-      snprintf(msg, len, "--%s: %s is outside its valid range %s", opt, arg, range);
-    else if (errno == ERANGE)
-      snprintf(msg, len, "--%s: %s is outside its valid range %s", opt, arg, range);
-    else
-      snprintf(msg, len, "--%s: '%s' is not an integer (valid: %s)", opt, arg, range);
-    return -1;
-  }
-  if (v < lo || v > hi) {
-    snprintf(msg, len, "--%s: %s is outside its valid range %s", opt, arg, range);
-    return -1;
-  }
-  *out = v;
-  return 0;
-}
-
-static int parse_num(const char *opt, const char *arg, double *out, char *msg, size_t len) {
-  if (tool_parse_double(arg, out) != 0) {
-    snprintf(msg, len, "--%s: '%s' is not a finite number", opt, arg);
-    return -1;
-  }
-  return 0;
-}
-
 static int dsmc_main(int argc, char **argv, const tool_mpi *mpi) {
   sonine_set_error_handler_off();
-  struct option opts[TOOL_PHYS_COUNT + 24];
-  int nopt = tool_phys_long_options(opts, OPT_PHYS0);
-  static const struct { const char *name; int val; } own[] = {
-    {"grains", OPT_GRAINS}, {"intruders", OPT_INTRUDERS}, {"time", OPT_TIME},
-    {"warmup", OPT_WARMUP}, {"dt", OPT_DT}, {"seed", OPT_SEED}, {"threads", OPT_THREADS},
-    {"replicas", OPT_REPLICAS}, {"field", OPT_FIELD}, {"bath", OPT_BATH},
-    {"splitting", OPT_SPLITTING}, {"format", OPT_FORMAT}, {"histograms", OPT_HIST},
-    {"series", OPT_SERIES}, {"msd-window", OPT_MSD_WINDOW}, {"vacf-time", OPT_VACF_TIME},
-    {"vacf-intruders", OPT_VACF_INTRUDERS},
-  };
-  opts[nopt++] = (struct option){"no-bias", no_argument, NULL, OPT_NO_BIAS};
-  opts[nopt++] = (struct option){"dry-run", no_argument, NULL, OPT_DRY_RUN};
-  opts[nopt++] = (struct option){"version", no_argument, NULL, 'V'};
-  for (size_t i = 0; i < sizeof own / sizeof own[0]; i++)
-    opts[nopt++] = (struct option){own[i].name, required_argument, NULL, own[i].val};
-  opts[nopt++] = (struct option){"help", no_argument, NULL, 'h'};
-  opts[nopt] = (struct option){NULL, 0, NULL, 0};
-
   tool_phys ph;
   tool_phys_init(&ph);
   sonine_dsmc_options o;
   sonine_dsmc_options_default(&o);
   tool_format fmt = TOOL_FORMAT_TEXT;
   const char *hist_path = NULL, *series_path = NULL;
-  char msg[1024];
-  int status = 0;
-  unsigned long long uv;
   int dry_run = 0;
-  opterr = 0;
+
+  tool_opts op;
+  tool_opts_init(&op, PROG, usage);
+  tool_opts_add_phys(&op, &ph);
+  tool_opts_add(&op, "no-bias", no_argument, OPT_NO_BIAS);
+  tool_opts_add(&op, "dry-run", no_argument, OPT_DRY_RUN);
+  static const struct { const char *name; int val; } own[] = {
+    {"grains", OPT_GRAINS}, {"intruders", OPT_INTRUDERS}, {"time", OPT_TIME},
+    {"warmup", OPT_WARMUP}, {"dt", OPT_DT}, {"seed", OPT_SEED}, {"threads", OPT_THREADS},
+    {"replicas", OPT_REPLICAS}, {"field", OPT_FIELD}, {"bath", OPT_BATH},
+    {"splitting", OPT_SPLITTING}, {"histograms", OPT_HIST},
+    {"series", OPT_SERIES}, {"msd-window", OPT_MSD_WINDOW}, {"vacf-time", OPT_VACF_TIME},
+    {"vacf-intruders", OPT_VACF_INTRUDERS},
+  };
+  for (size_t i = 0; i < sizeof own / sizeof own[0]; i++)
+    tool_opts_add(&op, own[i].name, required_argument, own[i].val);
+  tool_opts_add_format(&op, &fmt);
+
+  static const char *const BATH_WORDS[] = {"exact", "paper"};
+  static const int BATH_VALS[] = {SONINE_DSMC_BATH_EXACT, SONINE_DSMC_BATH_PAPER};
+  static const char *const SPLIT_WORDS[] = {"strang", "sequential"};
+  static const int SPLIT_VALS[] = {SONINE_DSMC_SPLIT_STRANG, SONINE_DSMC_SPLIT_SEQUENTIAL};
+  char msg[1024];
   int c;
-  while (status == 0 && (c = getopt_long(argc, argv, ":hV", opts, NULL)) != -1) {
-    if (c >= OPT_PHYS0 && c < OPT_PHYS0 + TOOL_PHYS_COUNT) {
-      if (tool_phys_parse(&ph, c - OPT_PHYS0, optarg, msg, sizeof msg) != 0)
-        status = usage_error(msg);
-      continue;
-    }
+  while ((c = tool_opts_next(&op, argc, argv)) >= 0) {
+    unsigned long long uv = 0;
+    int iv = 0;
     int bad = 0;
     switch (c) {
-    case 'h':
-      usage(stdout);
-      tool_phys_free(&ph);
-      if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, PROG ": cannot write the help: %s\n", strerror(errno));
-        return EXIT_NUMERIC;
-      }
-      return 0;
-    case OPT_GRAINS: bad = parse_int("grains", optarg, 2, INT32_MAX, "[2, 2^31 - 1]", &uv, msg, sizeof msg); o.grains = (size_t)uv; break;
-    case OPT_INTRUDERS: bad = parse_int("intruders", optarg, 1, INT32_MAX, "[1, 2^31 - 1] (at least 3 with a field)", &uv, msg, sizeof msg); o.intruders = (size_t)uv; break;
-    case OPT_SEED: bad = parse_int("seed", optarg, 0, UINT64_MAX, "[0, 2^64 - 1]", &uv, msg, sizeof msg); o.seed = (uint64_t)uv; break;
-    case OPT_THREADS: bad = parse_int("threads", optarg, 0, 4096, "[0, 4096]", &uv, msg, sizeof msg); o.threads = (int)uv; break;
-    case OPT_REPLICAS: bad = parse_int("replicas", optarg, 1, 4096, "[1, 4096]", &uv, msg, sizeof msg); o.replicas = (int)uv; break;
-    case OPT_TIME: bad = parse_num("time", optarg, &o.time, msg, sizeof msg); break;
+    case OPT_GRAINS:
+      bad = tool_opts_uint("grains", optarg, 2, INT32_MAX, "[2, 2^31 - 1]", &uv, msg, sizeof msg);
+      o.grains = (size_t)uv;
+      break;
+    case OPT_INTRUDERS:
+      bad = tool_opts_uint("intruders", optarg, 1, INT32_MAX,
+                           "[1, 2^31 - 1] (at least 3 with a field)", &uv, msg, sizeof msg);
+      o.intruders = (size_t)uv;
+      break;
+    case OPT_SEED:
+      bad = tool_opts_uint("seed", optarg, 0, UINT64_MAX, "[0, 2^64 - 1]", &uv, msg, sizeof msg);
+      o.seed = (uint64_t)uv;
+      break;
+    case OPT_THREADS:
+      bad = tool_opts_uint("threads", optarg, 0, 4096, NULL, &uv, msg, sizeof msg);
+      o.threads = (int)uv;
+      break;
+    case OPT_REPLICAS:
+      bad = tool_opts_uint("replicas", optarg, 1, 4096, NULL, &uv, msg, sizeof msg);
+      o.replicas = (int)uv;
+      break;
+    case OPT_TIME: bad = tool_opts_num("time", optarg, &o.time, msg, sizeof msg); break;
     case OPT_WARMUP:
-      bad = parse_num("warmup", optarg, &o.warmup, msg, sizeof msg);
+      bad = tool_opts_num("warmup", optarg, &o.warmup, msg, sizeof msg);
       if (!bad && o.warmup < 0.0) {
         snprintf(msg, sizeof msg, "--warmup: %s is outside its valid range [0, inf) mean free times", optarg);
         bad = 1;
       }
       break;
     case OPT_DT:
-      bad = parse_num("dt", optarg, &o.dt, msg, sizeof msg);
+      bad = tool_opts_num("dt", optarg, &o.dt, msg, sizeof msg);
       if (!bad && !(o.dt > 0.0)) {
         snprintf(msg, sizeof msg, "--dt: %s is outside its valid range (0, 1] mean free times", optarg);
         bad = 1;
       }
       break;
-    case OPT_FIELD: bad = parse_num("field", optarg, &o.field, msg, sizeof msg); break;
+    case OPT_FIELD: bad = tool_opts_num("field", optarg, &o.field, msg, sizeof msg); break;
     case OPT_BATH:
-      if (!strcmp(optarg, "exact")) o.bath = SONINE_DSMC_BATH_EXACT;
-      else if (!strcmp(optarg, "paper")) o.bath = SONINE_DSMC_BATH_PAPER;
-      else { snprintf(msg, sizeof msg, "--bath: '%s' is not a bath rule (valid: exact, paper)", optarg); bad = 1; }
+      bad = tool_opts_choice("bath", optarg, "a bath rule", BATH_WORDS, BATH_VALS, 2, &iv, msg,
+                             sizeof msg);
+      if (!bad) o.bath = iv;
       break;
     case OPT_SPLITTING:
-      if (!strcmp(optarg, "strang")) o.splitting = SONINE_DSMC_SPLIT_STRANG;
-      else if (!strcmp(optarg, "sequential")) o.splitting = SONINE_DSMC_SPLIT_SEQUENTIAL;
-      else { snprintf(msg, sizeof msg, "--splitting: '%s' is not a splitting (valid: strang, sequential)", optarg); bad = 1; }
-      break;
-    case OPT_FORMAT:
-      if (tool_format_parse(optarg, &fmt) != 0) {
-        snprintf(msg, sizeof msg, "--format: '%s' is not a format (valid: text, csv, json)", optarg);
-        bad = 1;
-      }
+      bad = tool_opts_choice("splitting", optarg, "a splitting", SPLIT_WORDS, SPLIT_VALS, 2, &iv,
+                             msg, sizeof msg);
+      if (!bad) o.splitting = iv;
       break;
     case OPT_MSD_WINDOW:
-      bad = parse_num("msd-window", optarg, &o.msd_window, msg, sizeof msg);
+      bad = tool_opts_num("msd-window", optarg, &o.msd_window, msg, sizeof msg);
       if (!bad && !(o.msd_window > 0.0)) {
         snprintf(msg, sizeof msg, "--msd-window: %s is outside its valid range [4 dt, time]", optarg);
         bad = 1;
       }
       break;
     case OPT_VACF_TIME:
-      bad = parse_num("vacf-time", optarg, &o.vacf_time, msg, sizeof msg);
+      bad = tool_opts_num("vacf-time", optarg, &o.vacf_time, msg, sizeof msg);
       if (!bad && !(o.vacf_time > 0.0)) {
         snprintf(msg, sizeof msg, "--vacf-time: %s is outside its valid range [dt, time/2]", optarg);
         bad = 1;
       }
       break;
-    case OPT_VACF_INTRUDERS: bad = parse_int("vacf-intruders", optarg, 1, INT32_MAX, "[1, 2^31 - 1]", &uv, msg, sizeof msg); o.vacf_intruders = (size_t)uv; break;
+    case OPT_VACF_INTRUDERS:
+      bad = tool_opts_uint("vacf-intruders", optarg, 1, INT32_MAX, "[1, 2^31 - 1]", &uv, msg,
+                           sizeof msg);
+      o.vacf_intruders = (size_t)uv;
+      break;
     case OPT_NO_BIAS: o.bias = 0; break;
     case OPT_DRY_RUN: dry_run = 1; break;
-    case 'V':
-      printf(PROG " (sonine) %s\n", sonine_version());
-      tool_phys_free(&ph);
-      if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, PROG ": cannot write the version: %s\n", strerror(errno));
-        return EXIT_NUMERIC;
-      }
-      return 0;
     case OPT_HIST: hist_path = optarg; o.histograms = 1; break;
     case OPT_SERIES: series_path = optarg; break;
-    case ':':
-      snprintf(msg, sizeof msg, "option '%s' needs a value (see --help)", argv[optind - 1]);
-      bad = 1;
-      break;
-    default:
-      snprintf(msg, sizeof msg, "unknown option '%s' (see --help)", argv[optind - 1]);
-      bad = 1;
-      break;
     }
-    if (bad) status = usage_error(msg);
+    if (bad) tool_opts_error(&op, "%s", msg);
   }
-  if (status == 0 && optind < argc) {
-    snprintf(msg, sizeof msg, "unexpected argument '%s' (see --help)", argv[optind]);
-    status = usage_error(msg);
+  tool_opts_free(&op);
+  int status = op.status == TOOL_OPTS_OK ? 0 : op.status;
+  if (op.status == 0) { /* --help or --version */
+    tool_phys_free(&ph);
+    return 0;
   }
   sonine_params p;
   if (status == 0 && tool_phys_finish(&ph, msg, sizeof msg) != 0) status = usage_error(msg);
@@ -540,12 +495,13 @@ static int dsmc_main(int argc, char **argv, const tool_mpi *mpi) {
     return 0;
   }
   /* about 10^7 candidates per second and core: say so when it will take minutes */
-  if (pl.candidates > 3e9)
+  if (pl.candidates > 3e9) {
+    const int cores = o.threads > 0 ? o.threads : o.replicas;
     fprintf(stderr, PROG ": warning: this run needs about %.2g collision candidates, about %.0f "
-            "minutes on %d cores%s\n", pl.candidates,
-            pl.candidates / 1e7 / 60.0 / (o.threads > 0 ? o.threads : o.replicas),
-            o.threads > 0 ? o.threads : o.replicas,
+            "minutes on %d core%s%s\n", pl.candidates, pl.candidates / 1e7 / 60.0 / cores, cores,
+            cores == 1 ? "" : "s",
             p.size_ratio > 10.0 ? " (a large size_ratio multiplies the intruders' collisions)" : "");
+  }
 
   tool_mpi_monitor mo;
   {

@@ -165,17 +165,20 @@ def utf8_columns(binary):
 
 
 def cost_warning(binary):
-    """A run that will take hours says so before it starts (then it is stopped here)."""
-    proc = subprocess.Popen([binary] + SMALL + ["--mass-ratio", "1e8"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        ready, _, _ = select.select([proc.stderr], [], [], 60)
-        assert ready, "no warning within 60 s"
-        line = proc.stderr.readline()
-        assert "warning" in line and "minutes" in line, line
-    finally:
-        proc.kill()
-        proc.wait()
+    """A run that will take hours says so before it starts (then it is stopped here), with
+    the number of cores in words ("1 core", "2 cores")."""
+    for threads, cores in (("1", "on 1 core"), ("2", "on 2 cores")):
+        proc = subprocess.Popen([binary] + SMALL + ["--mass-ratio", "1e8", "--threads", threads],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            ready, _, _ = select.select([proc.stderr], [], [], 60)
+            assert ready, "no warning within 60 s"
+            line = proc.stderr.readline()
+            assert "warning" in line and "minutes" in line, line
+            assert cores + " " in line or cores + "\n" in line, line
+        finally:
+            proc.kill()
+            proc.wait()
 
 
 def _options_of(binary):

@@ -9,6 +9,7 @@
 
 #include "tool_buf.h"
 #include "tool_number.h"
+#include "tool_opts.h"
 #include "tool_orders.h"
 #include "tool_sweep.h"
 #include "tool_table.h"
@@ -199,6 +200,142 @@ START_TEST(test_format_parse) {
 }
 END_TEST
 
+static int usage_calls;
+static void quiet_usage(FILE *out) {
+  (void)out;
+  usage_calls++;
+}
+
+/* Run tool_opts_next over argv; the vals returned go to vals[], the final status is returned. */
+static int parse_all(tool_opts *op, char **argv, int *vals, const char **args, int *nvals) {
+  int argc = 0;
+  while (argv[argc]) argc++;
+  optind = 0; /* glibc: restart the scan */
+  int c;
+  *nvals = 0;
+  while ((c = tool_opts_next(op, argc, argv)) >= 0) {
+    vals[*nvals] = c;
+    args[(*nvals)++] = optarg;
+  }
+  return c;
+}
+
+/* The table sizes itself: 60 own options beyond the initial room, every one found by name,
+ * the physical ones parsed into tool_phys and --format into the format. */
+START_TEST(test_opts_many_options) {
+  enum { NOWN = 60 };
+  static char names[NOWN][16];
+  tool_phys ph;
+  tool_phys_init(&ph);
+  tool_format fmt = TOOL_FORMAT_TEXT;
+  tool_opts op;
+  tool_opts_init(&op, "test", quiet_usage);
+  tool_opts_add_phys(&op, &ph);
+  for (int i = 0; i < NOWN; i++) {
+    snprintf(names[i], sizeof names[i], "opt%d", i);
+    tool_opts_add(&op, names[i], i % 2 ? no_argument : required_argument, 256 + i);
+  }
+  tool_opts_add_format(&op, &fmt);
+  ck_assert_int_eq(op.oom, 0);
+  ck_assert_ptr_null(op.opts[op.n].name); /* the terminator */
+  char *argv[2 * NOWN + 8];
+  char vals_text[NOWN][16];
+  int k = 0;
+  argv[k++] = "test";
+  argv[k++] = "--alpha";
+  argv[k++] = "0.3,0.4";
+  for (int i = NOWN - 1; i >= 0; i--) {
+    static char opt[NOWN][20];
+    snprintf(opt[i], sizeof opt[i], "--%s", names[i]);
+    argv[k++] = opt[i];
+    if (i % 2 == 0) {
+      snprintf(vals_text[i], sizeof vals_text[i], "v%d", i);
+      argv[k++] = vals_text[i];
+    }
+  }
+  argv[k++] = "--format";
+  argv[k++] = "json";
+  argv[k] = NULL;
+  int vals[NOWN];
+  const char *args[NOWN];
+  int n;
+  ck_assert_int_eq(parse_all(&op, argv, vals, args, &n), TOOL_OPTS_DONE);
+  ck_assert_int_eq(op.status, TOOL_OPTS_OK);
+  ck_assert_int_eq(n, NOWN);
+  for (int j = 0; j < NOWN; j++) {
+    const int i = NOWN - 1 - j;
+    ck_assert_int_eq(vals[j], 256 + i);
+    if (i % 2 == 0) ck_assert_str_eq(args[j], vals_text[i]);
+  }
+  ck_assert_int_eq(fmt, TOOL_FORMAT_JSON);
+  ck_assert_uint_eq(ph.sweep[TOOL_PHYS_ALPHA].n, 2);
+  tool_opts_free(&op);
+  tool_phys_free(&ph);
+}
+END_TEST
+
+/* Every way parsing stops, with its exit status. */
+START_TEST(test_opts_stops) {
+  struct {
+    char *argv[4];
+    int status;
+  } cases[] = {
+    {{"t", "--help", NULL}, 0},        {{"t", "--version", NULL}, 0},
+    {{"t", "--nope", NULL}, 2},        {{"t", "--seed", NULL}, 2},
+    {{"t", "stray", NULL}, 2},         {{"t", "--format", "xml", NULL}, 2},
+    {{"t", "--alpha", "2x", NULL}, 2},
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    tool_phys ph;
+    tool_phys_init(&ph);
+    tool_format fmt;
+    tool_opts op;
+    tool_opts_init(&op, "t", quiet_usage);
+    tool_opts_add_phys(&op, &ph);
+    tool_opts_add_format(&op, &fmt);
+    tool_opts_add(&op, "seed", required_argument, 300);
+    int vals[4], n;
+    const char *args[4];
+    usage_calls = 0;
+    ck_assert_int_eq(parse_all(&op, cases[i].argv, vals, args, &n), TOOL_OPTS_STOP);
+    ck_assert_int_eq(op.status, cases[i].status);
+    ck_assert_int_eq(n, 0);
+    ck_assert_int_eq(usage_calls, i == 0);
+    tool_opts_free(&op);
+    tool_phys_free(&ph);
+  }
+}
+END_TEST
+
+START_TEST(test_opts_values) {
+  char msg[256];
+  unsigned long long v = 7;
+  ck_assert_int_eq(tool_opts_uint("n", "12", 2, 12, NULL, &v, msg, sizeof msg), 0);
+  ck_assert_uint_eq(v, 12);
+  ck_assert_int_ne(tool_opts_uint("n", "13", 2, 12, NULL, &v, msg, sizeof msg), 0);
+  ck_assert_str_eq(msg, "--n: 13 is outside its valid range [2, 12]");
+  ck_assert_int_ne(tool_opts_uint("n", "-1", 0, 12, "[0, 12]", &v, msg, sizeof msg), 0);
+  ck_assert_str_eq(msg, "--n: -1 is outside its valid range [0, 12]");
+  ck_assert_int_ne(tool_opts_uint("n", "1.5", 0, 12, NULL, &v, msg, sizeof msg), 0);
+  ck_assert_str_eq(msg, "--n: '1.5' is not an integer (valid: [0, 12])");
+  ck_assert_int_ne(tool_opts_uint("n", "", 0, 12, NULL, &v, msg, sizeof msg), 0);
+  ck_assert_int_ne(tool_opts_uint("n", "99999999999999999999999", 0, ~0ULL, "[0, 2^64 - 1]", &v,
+                                  msg, sizeof msg), 0);
+  ck_assert_str_eq(msg, "--n: 99999999999999999999999 is outside its valid range [0, 2^64 - 1]");
+  ck_assert_uint_eq(v, 12); /* untouched by the failures */
+  double x;
+  ck_assert_int_ne(tool_opts_num("t", "nan", &x, msg, sizeof msg), 0);
+  ck_assert_str_eq(msg, "--t: 'nan' is not a finite number");
+  static const char *const words[] = {"exact", "mc", "sobol"};
+  static const int codes[] = {4, 5, 6};
+  int c = 0;
+  ck_assert_int_eq(tool_opts_choice("e", "mc", "an estimator", words, codes, 3, &c, msg, sizeof msg), 0);
+  ck_assert_int_eq(c, 5);
+  ck_assert_int_ne(tool_opts_choice("e", "x", "an estimator", words, codes, 3, &c, msg, sizeof msg), 0);
+  ck_assert_str_eq(msg, "--e: 'x' is not an estimator (valid: exact, mc, sobol)");
+}
+END_TEST
+
 int main(void) {
   Suite *s = suite_create("tool_common");
   TCase *tc = tcase_create("core");
@@ -212,6 +349,9 @@ int main(void) {
   tcase_add_test(tc, test_format_parse);
   tcase_add_test(tc, test_table_raw_and_digits);
   tcase_add_test(tc, test_buf_json);
+  tcase_add_test(tc, test_opts_many_options);
+  tcase_add_test(tc, test_opts_stops);
+  tcase_add_test(tc, test_opts_values);
   suite_add_tcase(s, tc);
   SRunner *sr = srunner_create(s);
   srunner_run_all(sr, CK_NORMAL);
