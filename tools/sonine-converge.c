@@ -67,8 +67,6 @@ typedef struct {
   char spec_msg[1024];
 } converge_point;
 
-static const char *const QNAME[TOOL_Q_COUNT] = {"D_star", "lambda_star", "eps", "eps0"};
-
 static void usage(FILE *out) {
   fputs("Usage: " PROG " [OPTION]...\n"
         "Steady homogeneous state of grains and intruders in a granular suspension, and the\n"
@@ -169,86 +167,7 @@ static int usage_error(const char *msg) {
   return EXIT_USAGE;
 }
 
-/* ---------------------------------------------------------------------------------------- */
-/* Columns shared by every format */
-
-/* JSON key, text label (NULL: not in the text table unless the option varies), option whose
- * variation labels it (-1: none). */
-static const struct {
-  const char *key, *label, *sym;
-  int opt;
-} STATE_COLUMNS[] = {
-  {"state.T_star", "T*", "T*", -1},
-  {"state.c", "c", "c", -1},
-  {"state.T0_over_T", "T0/T", "T0/T", -1},
-  {"state.c0", "c0", "c0", -1},
-  {"state.gamma_star", "γ*", "γ*", TOOL_PHYS_GAMMA_STAR},
-  {"state.gamma0_star", "γ0*", "γ0*", TOOL_PHYS_GAMMA0_STAR},
-  {"state.chi", "χ", "χ", TOOL_PHYS_CHI},
-  {"state.chi0", "χ0", "χ0", TOOL_PHYS_CHI0},
-  {"state.R", "R", "R", TOOL_PHYS_R},
-  {"state.R0", "R0", "R0", TOOL_PHYS_R0},
-};
-
-/* The paper's state (2.15)-(3.15), on which the closed forms rest. */
-static const char *const PAPER_STATE_KEYS[] = {
-  "paper_state.T_star", "paper_state.c", "paper_state.T0_over_T", "paper_state.c0",
-  "paper_state.gamma_star", "paper_state.gamma0_star",
-};
-
-static const char *const CLOSED_FORM_KEYS[] = {
-  "closed_form.nu1", "closed_form.nu2", "closed_form.nu3", "closed_form.nu4",
-  "closed_form.D1", "closed_form.D2", "closed_form.lambda1", "closed_form.lambda2",
-  "closed_form.eps_2", "closed_form.eps0_2",
-};
-
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
-
-static void state_values(const sonine_state *s, double v[COUNT(STATE_COLUMNS)]) {
-  const double x[] = {s->T_star, s->c, s->tau0, s->c0, s->gamma_star, s->gamma0_star,
-                      s->closures.chi, s->closures.chi0, s->closures.R, s->closures.R0};
-  memcpy(v, x, sizeof x);
-}
-
-/* params, state and closed_form columns; text labels only on what varies (sweeps) unless
- * state_labels is set. */
-static int declare_point_columns(const tool_phys *ph, int state_labels, tool_table *t) {
-  if (tool_phys_columns(ph, t) != 0) return -1;
-  for (size_t i = 0; i < COUNT(STATE_COLUMNS); i++) {
-    int opt = STATE_COLUMNS[i].opt;
-    const char *label =
-        state_labels && (opt < 0 || tool_phys_varies(ph, opt)) ? STATE_COLUMNS[i].label : NULL;
-    if (tool_table_column(t, STATE_COLUMNS[i].key, label) != 0) return -1;
-  }
-  for (size_t i = 0; i < COUNT(PAPER_STATE_KEYS); i++)
-    if (tool_table_column(t, PAPER_STATE_KEYS[i], NULL) != 0) return -1;
-  for (size_t i = 0; i < COUNT(CLOSED_FORM_KEYS); i++)
-    if (tool_table_column(t, CLOSED_FORM_KEYS[i], NULL) != 0) return -1;
-  return 0;
-}
-
-static int record_point_fields(tool_table *t, const converge_point *pt) {
-  int bad = tool_phys_record(&pt->p, t) != 0;
-  if (pt->status != SONINE_SUCCESS) {
-    bad |= tool_table_set_int(t, "error.status", pt->status) != 0;
-    bad |= tool_table_set_str(t, "error.message", pt->why) != 0;
-    return bad ? -1 : 0;
-  }
-  double state[COUNT(STATE_COLUMNS)];
-  state_values(&pt->rs, state);
-  const sonine_closed_form *cf = &pt->cf;
-  const double closed[] = {cf->nu1, cf->nu2, cf->nu3, cf->nu4, cf->D1,
-                           cf->D2, cf->lambda1, cf->lambda2, cf->eps_2, cf->eps0_2};
-  for (size_t i = 0; i < COUNT(STATE_COLUMNS); i++)
-    bad |= tool_table_set_num(t, STATE_COLUMNS[i].key, state[i]) != 0;
-  const sonine_state *ps = &pt->s;
-  const double paper[] = {ps->T_star, ps->c, ps->tau0, ps->c0, ps->gamma_star, ps->gamma0_star};
-  for (size_t i = 0; i < COUNT(PAPER_STATE_KEYS); i++)
-    bad |= tool_table_set_num(t, PAPER_STATE_KEYS[i], paper[i]) != 0;
-  for (size_t i = 0; i < COUNT(CLOSED_FORM_KEYS); i++)
-    bad |= tool_table_set_num(t, CLOSED_FORM_KEYS[i], closed[i]) != 0;
-  return bad ? -1 : 0;
-}
 
 static const char *estimator_name(int est) {
   return est == TOOL_EST_MC ? "mc" : est == TOOL_EST_SOBOL ? "sobol" : "exact";
@@ -352,25 +271,7 @@ static void reference_verdict(const sonine_table *tab, char *buf, size_t len) {
 }
 
 /* ---------------------------------------------------------------------------------------- */
-/* JSON: one row per point; lists built as raw JSON */
-
-static void json_orders(tool_buf *b, const tool_orders *o) {
-  tool_buf_printf(b, "[");
-  for (size_t n = 0; n < o->n_valid; n++) {
-    tool_buf_printf(b, "%s{\"N\": %zu", n ? ", " : "", n + 1);
-    for (int q = 0; q < TOOL_Q_COUNT; q++) {
-      tool_buf_printf(b, ", \"%s\": ", QNAME[q]);
-      tool_buf_json_num(b, o->v[q][n]);
-    }
-    if (o->has_err)
-      for (int q = 0; q < TOOL_Q_COUNT; q++) {
-        tool_buf_printf(b, ", \"%s_stderr\": ", QNAME[q]);
-        tool_buf_json_num(b, o->err[q][n]);
-      }
-    tool_buf_printf(b, "}");
-  }
-  tool_buf_printf(b, "]");
-}
+/* JSON objects nested in a point's object */
 
 static void json_engine(tool_buf *b, const converge_opts *co, const tool_orders *o) {
   tool_buf_printf(b, "{\"estimator\": \"%s\", \"N\": %zu, \"n_valid\": %zu, \"cond\": ",
@@ -412,188 +313,368 @@ static void json_reference(tool_buf *b, const converge_opts *co, const sonine_ta
   tool_buf_printf(b, ", \"consistent\": %s}", tab->consistent ? "true" : "false");
 }
 
-static void json_table(tool_buf *b, const sonine_table *tab) {
-  int first = 1;
-  tool_buf_printf(b, "[");
-  for (size_t P = 2; P <= tab->P_max; P++)
-    for (size_t N = 1; N <= tab->n_valid[P - 2] && N <= tab->N_max; N++) {
-      const double v[] = {sonine_table_D_star(tab, N, P), sonine_table_lambda_star(tab, N, P),
-                          sonine_table_eps(tab, N, P), sonine_table_eps0(tab, N, P)};
-      tool_buf_printf(b, "%s{\"N\": %zu, \"P\": %zu", first ? "" : ", ", N, P);
-      for (int q = 0; q < TOOL_Q_COUNT; q++) {
-        tool_buf_printf(b, ", \"%s\": ", QNAME[q]);
-        tool_buf_json_num(b, v[q]);
-      }
-      tool_buf_printf(b, "}");
-      first = 0;
+/* ---------------------------------------------------------------------------------------- */
+/* The row schema: every output field once (tool_table.h).  Its views: */
+enum {
+  V_JSON = TOOL_IN_JSON,       /* JSON, one object per point */
+  V_CSV = TOOL_IN_CSV,         /* CSV, one row per (point, N) and (point, N, P < P_max) */
+  V_SWEEP = TOOL_IN_TEXT,      /* text of a sweep, one row per point */
+  V_ORDERS = TOOL_IN_USER,     /* text of one point, one row per order N */
+  V_JORDERS = TOOL_IN_USER << 1, /* JSON "orders" list, one object per N */
+  V_JTABLE = TOOL_IN_USER << 2,  /* JSON "table" list, one object per (N, P) */
+  V_ROW = V_CSV | V_ORDERS | V_JORDERS, /* per-order fields */
+};
+/* Conditions of columns (tool_column.need, .label_need). */
+enum { C_SAMPLED = 1, C_N_ABOVE_1, C_VARIES0 = 100 /* + TOOL_PHYS_*: the option varies */ };
+
+/* What a getter reads: a point, and for rows per order its N (and P for rows per (N, P)). */
+typedef struct {
+  const converge_opts *co;
+  const converge_point *pt;
+  size_t n, P;
+  int per;   /* PER_POINT, PER_ORDER (N at P_max, from the engine orders) or PER_CELL ((N, P)) */
+} row_ref;
+enum { PER_POINT, PER_ORDER, PER_CELL };
+
+typedef struct {
+  const converge_opts *co;
+  const tool_phys *ph;
+} schema_ctx;
+
+static int schema_test(int cond, const void *vctx) {
+  const schema_ctx *c = vctx;
+  if (cond == C_SAMPLED) return c->co->est.estimator != TOOL_EST_EXACT;
+  if (cond == C_N_ABOVE_1) return c->co->N > 1;
+  if (cond >= C_VARIES0) return c->ph && tool_phys_varies(c->ph, cond - C_VARIES0);
+  return 1;
+}
+
+/* One object of a JSON list nested in a point's object: the columns of view for row r. */
+static void json_row(tool_buf *b, unsigned view, const row_ref *r);
+
+#define ROW(r) const row_ref *r = vrow
+#define OK(r) ((r)->pt->status == SONINE_SUCCESS)
+
+static void set_num(tool_value *v, double x) { v->type = TOOL_VAL_NUM, v->num = x; }
+static void set_int(tool_value *v, long x) { v->type = TOOL_VAL_INT, v->integer = x; }
+static void set_str(tool_value *v, const char *s) { v->type = TOOL_VAL_STR, v->str = s; }
+static void set_finite(tool_value *v, double x) {
+  if (isfinite(x)) set_num(v, x);
+}
+
+static void g_state(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  if (!OK(r)) return;
+  const sonine_state *s = &r->pt->rs;
+  const double x[] = {s->T_star, s->c, s->tau0, s->c0, s->gamma_star, s->gamma0_star,
+                      s->closures.chi, s->closures.chi0, s->closures.R, s->closures.R0};
+  set_num(v, x[c->arg]);
+}
+
+static void g_paper(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  if (!OK(r)) return;
+  const sonine_state *s = &r->pt->s;
+  const double x[] = {s->T_star, s->c, s->tau0, s->c0, s->gamma_star, s->gamma0_star};
+  set_num(v, x[c->arg]);
+}
+
+static void g_closed(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  if (!OK(r)) return;
+  const sonine_closed_form *cf = &r->pt->cf;
+  const double x[] = {cf->nu1, cf->nu2, cf->nu3, cf->nu4, cf->D1,
+                      cf->D2, cf->lambda1, cf->lambda2, cf->eps_2, cf->eps0_2};
+  set_num(v, x[c->arg]);
+}
+
+static void g_N(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  (void)c;
+  if (OK(r) && r->per != PER_POINT) set_int(v, (long)r->n);
+}
+
+static void g_P(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  (void)c;
+  if (OK(r) && r->per != PER_POINT) set_int(v, (long)r->P);
+}
+
+/* Quantity q at the row's order: engine orders (PER_ORDER) or the (N, P) table (PER_CELL);
+ * 0 where the order was refused. */
+static int row_quantity(const row_ref *r, int q, double *x) {
+  const converge_point *pt = r->pt;
+  if (!OK(r)) return 0;
+  if (r->per == PER_ORDER) {
+    if (r->n < 1 || r->n > pt->o->n_valid) return 0;
+    *x = pt->o->v[q][r->n - 1];
+    return 1;
+  }
+  if (r->per == PER_CELL) {
+    const sonine_table *tab = pt->tab;
+    if (r->n < 1 || r->n > tab->n_valid[r->P - 2]) return 0;
+    *x = q == TOOL_Q_D ? sonine_table_D_star(tab, r->n, r->P)
+         : q == TOOL_Q_LAMBDA ? sonine_table_lambda_star(tab, r->n, r->P)
+         : q == TOOL_Q_EPS ? sonine_table_eps(tab, r->n, r->P) : sonine_table_eps0(tab, r->n, r->P);
+    return 1;
+  }
+  return 0;
+}
+
+static void g_q(const tool_column *c, const void *vrow, tool_value *v) {
+  double x;
+  if (row_quantity(vrow, c->arg, &x)) set_num(v, x);
+}
+
+static void g_qerr(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  if (OK(r) && r->per == PER_ORDER && r->pt->o->has_err && r->n <= r->pt->o->n_valid)
+    set_num(v, r->pt->o->err[c->arg][r->n - 1]);
+}
+
+static void g_engine_check(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  if (OK(r) && r->per == PER_ORDER && r->n <= r->pt->o->n_valid)
+    set_num(v, (c->arg ? r->pt->o->check : r->pt->o->cond)[r->n - 1]);
+}
+
+static void g_note(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  (void)c;
+  if (!OK(r)) return;
+  if (r->per == PER_ORDER && r->n > r->pt->o->n_valid) set_str(v, r->pt->orders_msg);
+  if (r->per == PER_CELL && r->n > r->pt->tab->n_valid[r->P - 2])
+    set_str(v, r->pt->table_msg[0] ? r->pt->table_msg : "order refused");
+}
+
+/* The best estimate and the shifts of the named approximations (unset where not available):
+ * arg 0 ε0, 1 its error, 2 the shift of --reference, 3 of --grains, 4 ε0 - 1. */
+static void g_best(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  if (!OK(r)) return;
+  const sonine_table *tab = r->pt->tab;
+  switch (c->arg) {
+  case 0: set_finite(v, 1.0 + tab->eps0_minus_1); break;
+  case 1: if (isfinite(tab->eps0_minus_1)) set_num(v, tab->eps0_error); break;
+  case 2: set_finite(v, tab->shift_reference); break;
+  case 3: set_finite(v, tab->shift_grains); break;
+  default: if (isfinite(tab->eps0_minus_1)) set_num(v, tab->eps0_minus_1); break;
+  }
+}
+
+/* JSON lists and objects nested in a point's object. */
+static void g_json(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  if (!OK(r)) return;
+  const converge_point *pt = r->pt;
+  const converge_opts *co = r->co;
+  tool_buf *b = v->text;
+  switch (c->arg) {
+  case 0: /* orders */
+    tool_buf_printf(b, "[");
+    for (size_t n = 1; n <= pt->o->n_valid; n++) {
+      const row_ref rn = {co, pt, n, pt->tab->P_max, PER_ORDER};
+      tool_buf_printf(b, "%s", n > 1 ? ", " : "");
+      json_row(b, V_JORDERS, &rn);
     }
-  tool_buf_printf(b, "]");
-}
-
-/* The best estimate and the shifts of the named approximations (null where not available). */
-static int record_best(tool_table *t, const sonine_table *tab) {
-  int bad = 0;
-  if (isfinite(tab->eps0_minus_1)) {
-    bad |= tool_table_set_num(t, "eps0_best.value", 1.0 + tab->eps0_minus_1) != 0;
-    bad |= tool_table_set_num(t, "eps0_best.error", tab->eps0_error) != 0;
+    tool_buf_printf(b, "]");
+    break;
+  case 1: json_engine(b, co, pt->o); break;
+  case 2: json_reference(b, co, pt->tab); break;
+  case 3: { /* the (N, P) table */
+    if (!co->show_table) return;
+    const sonine_table *tab = pt->tab;
+    int first = 1;
+    tool_buf_printf(b, "[");
+    for (size_t P = 2; P <= tab->P_max; P++)
+      for (size_t N = 1; N <= tab->n_valid[P - 2] && N <= tab->N_max; N++) {
+        const row_ref rc = {co, pt, N, P, PER_CELL};
+        tool_buf_printf(b, "%s", first ? "" : ", ");
+        json_row(b, V_JTABLE, &rc);
+        first = 0;
+      }
+    tool_buf_printf(b, "]");
+    break;
   }
-  if (isfinite(tab->shift_reference))
-    bad |= tool_table_set_num(t, "eps0_best.shift_reference", tab->shift_reference) != 0;
-  if (isfinite(tab->shift_grains))
-    bad |= tool_table_set_num(t, "eps0_best.shift_grains", tab->shift_grains) != 0;
-  return bad ? -1 : 0;
-}
-
-static int record_json(tool_table *t, const converge_opts *co, const converge_point *pt,
-                       tool_buf *b) {
-  if (record_point_fields(t, pt) != 0) return -1;
-  if (pt->status != SONINE_SUCCESS) return 0;
-  int bad = 0;
-  tool_buf_clear(b);
-  json_orders(b, pt->o);
-  bad |= !tool_buf_text(b) || tool_table_set_raw(t, "orders", tool_buf_text(b)) != 0;
-  tool_buf_clear(b);
-  json_engine(b, co, pt->o);
-  bad |= !tool_buf_text(b) || tool_table_set_raw(t, "engine", tool_buf_text(b)) != 0;
-  tool_buf_clear(b);
-  json_reference(b, co, pt->tab);
-  bad |= !tool_buf_text(b) || tool_table_set_raw(t, "reference", tool_buf_text(b)) != 0;
-  if (co->show_table) {
-    tool_buf_clear(b);
-    json_table(b, pt->tab);
-    bad |= !tool_buf_text(b) || tool_table_set_raw(t, "table", tool_buf_text(b)) != 0;
-  }
-  bad |= record_best(t, pt->tab) != 0;
-  if (co->omega.n && pt->spec) {
-    tool_buf_clear(b);
+  case 4: /* spectrum */
+    if (!co->omega.n || !pt->spec) return;
     tool_spectrum_json(b, pt->spec);
-    bad |= !tool_buf_text(b) || tool_table_set_raw(t, "spectrum", tool_buf_text(b)) != 0;
-  }
-  if (pt->orders_msg[0] || pt->table_msg[0]) {
-    tool_buf_clear(b);
+    break;
+  default: /* notes */
+    if (!pt->orders_msg[0] && !pt->table_msg[0]) return;
     tool_buf_printf(b, "[");
     if (pt->orders_msg[0]) tool_buf_json_str(b, pt->orders_msg);
     if (pt->orders_msg[0] && pt->table_msg[0]) tool_buf_printf(b, ", ");
     if (pt->table_msg[0]) tool_buf_json_str(b, pt->table_msg);
     tool_buf_printf(b, "]");
-    bad |= !tool_buf_text(b) || tool_table_set_raw(t, "notes", tool_buf_text(b)) != 0;
+    break;
   }
-  return bad ? -1 : 0;
+  v->type = TOOL_VAL_RAW;
+  v->str = tool_buf_text(b);
 }
 
-static int declare_json(const tool_phys *ph, tool_table *t) {
-  if (declare_point_columns(ph, 0, t) != 0) return -1;
-  static const char *const keys[] = {"orders", "engine", "reference", "table",
-                                     "eps0_best.value", "eps0_best.error",
-                                     "eps0_best.shift_reference", "eps0_best.shift_grains",
-                                     "spectrum", "notes", "error.status", "error.message"};
-  for (size_t i = 0; i < COUNT(keys); i++)
-    if (tool_table_column(t, keys[i], NULL) != 0) return -1;
-  return 0;
+/* Text columns: quantity arg at the sweep's order N (PER_POINT) or at the row's order, as a
+ * number or "value ± stderr" (the column's digits); ε0 as ε0 - 1. */
+static void g_text_value(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  if (!OK(r)) return;
+  const tool_orders *o = r->pt->o;
+  const size_t n = r->per == PER_POINT ? r->co->N : r->n;
+  if (n < 1 || n > o->n_valid) return;
+  const double x = o->v[c->arg][n - 1] - (c->arg == TOOL_Q_EPS0 ? 1.0 : 0.0);
+  if (!o->has_err) {
+    set_num(v, x);
+    return;
+  }
+  char buf[128];
+  value_text(buf, sizeof buf, x, &o->err[c->arg][n - 1], c->digits);
+  tool_buf_printf(v->text, "%s", buf);
+  set_str(v, tool_buf_text(v->text));
+}
+
+/* Change of quantity arg from order n - 1 to n. */
+static void g_text_delta(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  if (!OK(r)) return;
+  const tool_orders *o = r->pt->o;
+  const size_t n = r->per == PER_POINT ? r->co->N : r->n;
+  if (n > 1 && n <= o->n_valid) set_num(v, o->v[c->arg][n - 1] - o->v[c->arg][n - 2]);
+}
+
+static void g_text_reference(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  (void)c;
+  if (OK(r))
+    set_str(v, r->pt->tab->reference_status == SONINE_SUCCESS ? "converging" : "ENOCONV");
+}
+
+static void g_text_note(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  (void)c;
+  if (!OK(r)) return;
+  if (r->pt->table_status == SONINE_ELOSS) {
+    set_str(v, "table orders refused");
+  } else if (r->pt->o->n_valid < r->co->N) {
+    tool_buf_printf(v->text, "orders > %zu refused", r->pt->o->n_valid);
+    set_str(v, tool_buf_text(v->text));
+  }
+}
+
+static void g_error(const tool_column *c, const void *vrow, tool_value *v) {
+  ROW(r);
+  if (OK(r)) return;
+  if (c->arg) set_str(v, r->pt->why);
+  else set_int(v, r->pt->status);
+}
+
+#define V_POINT (V_JSON | V_CSV | V_SWEEP)
+#define STATE(key, label, vary, i, unit) \
+  {"state." key, label, unit, 0, V_POINT, 0, vary, g_state, i}
+#define PAPER(key, i, unit) {"paper_state." key, NULL, unit, 0, V_JSON | V_CSV, 0, 0, g_paper, i}
+#define CLOSED(key, i, unit) {"closed_form." key, NULL, unit, 0, V_JSON | V_CSV, 0, 0, g_closed, i}
+
+/* One line per output field.  The order of the lines is the order of the keys in JSON, of the
+ * columns in CSV and in the text tables. */
+static const tool_column CONVERGE_COLUMNS[] = {
+  STATE("T_star", "T*", 0, 0, "grains' temperature T* = T/(m σ² γ_St²) of the model's reference state"),
+  STATE("c", "c", 0, 1, "grains' fourth cumulant c = a_2 of the model"),
+  STATE("T0_over_T", "T0/T", 0, 2, "intruders' temperature over the grains' of the model"),
+  STATE("c0", "c0", 0, 3, "intruders' fourth cumulant c0 = b_2 of the model"),
+  STATE("gamma_star", "γ*", C_VARIES0 + TOOL_PHYS_GAMMA_STAR, 4, "grains' drag γ* = γ/ν"),
+  STATE("gamma0_star", "γ0*", C_VARIES0 + TOOL_PHYS_GAMMA0_STAR, 5, "intruders' drag γ0* = γ0/ν"),
+  STATE("chi", "χ", C_VARIES0 + TOOL_PHYS_CHI, 6, "grain-grain pair correlation at contact"),
+  STATE("chi0", "χ0", C_VARIES0 + TOOL_PHYS_CHI0, 7, "intruder-grain pair correlation at contact"),
+  STATE("R", "R", C_VARIES0 + TOOL_PHYS_R, 8, "grains' drag coefficient R of (2.19)"),
+  STATE("R0", "R0", C_VARIES0 + TOOL_PHYS_R0, 9, "intruders' drag coefficient R0 of (3.17)"),
+  PAPER("T_star", 0, "T* of the paper's state (2.15)-(3.15)"),
+  PAPER("c", 1, "c of the paper's state"),
+  PAPER("T0_over_T", 2, "T0/T of the paper's state"),
+  PAPER("c0", 3, "c0 of the paper's state"),
+  PAPER("gamma_star", 4, "γ* of the paper's state"),
+  PAPER("gamma0_star", 5, "γ0* of the paper's state"),
+  CLOSED("nu1", 0, "collision frequency ν_1* of (4.24) on the paper's state"),
+  CLOSED("nu2", 1, "ν_2* of (4.24)"),
+  CLOSED("nu3", 2, "ν_3* of (B.5)"),
+  CLOSED("nu4", 3, "ν_4* of (B.5)"),
+  CLOSED("D1", 4, "D* at the first Sonine order (4.27)"),
+  CLOSED("D2", 5, "D* at the second Sonine order (B.9)"),
+  CLOSED("lambda1", 6, "λ* at the first Sonine order (4.28)"),
+  CLOSED("lambda2", 7, "λ* at the second Sonine order (B.10)"),
+  CLOSED("eps_2", 8, "ε = D/(T_b λ) at the second order"),
+  CLOSED("eps0_2", 9, "ε0 = D/(T0 λ) at the second order"),
+  {"N", "N", "Sonine order of D and λ", 0, V_ROW | V_JTABLE, 0, 0, g_N, 0},
+  {"P", NULL, "Sonine order of the reference state", 0, V_CSV | V_JTABLE, 0, 0, g_P, 0},
+  {"D_star", NULL, "D* = m0 ν D/(T n0) (4.26)", 0, V_CSV | V_JORDERS | V_JTABLE, 0, 0, g_q, TOOL_Q_D},
+  {"lambda_star", NULL, "λ* = m0 ν λ/n0 (4.26)", 0, V_CSV | V_JORDERS | V_JTABLE, 0, 0, g_q, TOOL_Q_LAMBDA},
+  {"eps", NULL, "ε = D/(T_b λ)", 0, V_CSV | V_JORDERS | V_JTABLE, 0, 0, g_q, TOOL_Q_EPS},
+  {"eps0", NULL, "ε0 = D/(T0 λ)", 0, V_CSV | V_JORDERS | V_JTABLE, 0, 0, g_q, TOOL_Q_EPS0},
+  {"D_star_stderr", NULL, "mc/sobol: standard error of D*", 0, V_CSV | V_JORDERS, C_SAMPLED, 0, g_qerr, TOOL_Q_D},
+  {"lambda_star_stderr", NULL, "mc/sobol: standard error of λ*", 0, V_CSV | V_JORDERS, C_SAMPLED, 0, g_qerr, TOOL_Q_LAMBDA},
+  {"eps_stderr", NULL, "mc/sobol: standard error of ε", 0, V_CSV | V_JORDERS, C_SAMPLED, 0, g_qerr, TOOL_Q_EPS},
+  {"eps0_stderr", NULL, "mc/sobol: standard error of ε0", 0, V_CSV | V_JORDERS, C_SAMPLED, 0, g_qerr, TOOL_Q_EPS0},
+  {"cond", NULL, "condition number of the engine's matrix K_N", 0, V_CSV, 0, 0, g_engine_check, 0},
+  {"check", NULL, "the engine's quadrature self-check (relative)", 0, V_CSV, 0, 0, g_engine_check, 1},
+  {"orders", NULL, "list, one object per order N", 0, V_JSON, 0, 0, g_json, 0},
+  {"engine", NULL, "the engine: estimator, N, n_valid, cond[], check[] per order", 0, V_JSON, 0, 0, g_json, 1},
+  {"reference", NULL, "the reference state at P and the verdict on its series", 0, V_JSON, 0, 0, g_json, 2},
+  {"table", NULL, "--table: list, one object per (N, P)", 0, V_JSON, 0, 0, g_json, 3},
+  {"eps0_best.value", NULL, "best estimate of ε0: the corner (N, P) of the table", 0, V_JSON | V_CSV, 0, 0, g_best, 0},
+  {"eps0_best.error", NULL, "its error: truncation in N and P", 0, V_JSON | V_CSV, 0, 0, g_best, 1},
+  {"eps0_best.shift_reference", NULL, "change of ε0 with the other --reference", 0, V_JSON | V_CSV, 0, 0, g_best, 2},
+  {"eps0_best.shift_grains", NULL, "change of ε0 with the other --grains", 0, V_JSON | V_CSV, 0, 0, g_best, 3},
+  {"spectrum", NULL, "--omega: list of {omega, N, D_re, D_im, lambda_re, lambda_im, eps0, eps}", 0, V_JSON, 0, 0, g_json, 4},
+  {"notes", NULL, "messages on refused orders and the reference series", 0, V_JSON, 0, 0, g_json, 5},
+  {"note", NULL, "why the row has no values", 0, V_CSV, 0, 0, g_note, 0},
+  /* text tables: the order-N values of a sweep, the orders of one point */
+  {"text.v0", "D*[{N}]", "D* at order N", 8, V_SWEEP, 0, 0, g_text_value, TOOL_Q_D},
+  {"text.d0", "ΔD*", "change of D* from order N - 1", 3, V_SWEEP, 0, C_N_ABOVE_1, g_text_delta, TOOL_Q_D},
+  {"text.v1", "λ*[{N}]", "λ* at order N", 8, V_SWEEP, 0, 0, g_text_value, TOOL_Q_LAMBDA},
+  {"text.d1", "Δλ*", "change of λ*", 3, V_SWEEP, 0, C_N_ABOVE_1, g_text_delta, TOOL_Q_LAMBDA},
+  {"text.v2", "ε[{N}]", "ε at order N", 8, V_SWEEP, 0, 0, g_text_value, TOOL_Q_EPS},
+  {"text.d2", "Δε", "change of ε", 3, V_SWEEP, 0, C_N_ABOVE_1, g_text_delta, TOOL_Q_EPS},
+  {"text.v3", "ε0[{N}]-1", "ε0 - 1 at order N", 8, V_SWEEP, 0, 0, g_text_value, TOOL_Q_EPS0},
+  {"text.d3", "Δε0", "change of ε0", 3, V_SWEEP, 0, C_N_ABOVE_1, g_text_delta, TOOL_Q_EPS0},
+  {"text.D", "D*", "D* at order N", 10, V_ORDERS, 0, 0, g_text_value, TOOL_Q_D},
+  {"text.dD", "ΔD*", "change from order N - 1", 3, V_ORDERS, 0, 0, g_text_delta, TOOL_Q_D},
+  {"text.L", "λ*", "λ* at order N", 10, V_ORDERS, 0, 0, g_text_value, TOOL_Q_LAMBDA},
+  {"text.dL", "Δλ*", "change from order N - 1", 3, V_ORDERS, 0, 0, g_text_delta, TOOL_Q_LAMBDA},
+  {"text.E", "ε", "ε at order N", 10, V_ORDERS, 0, 0, g_text_value, TOOL_Q_EPS},
+  {"text.dE", "Δε", "change from order N - 1", 3, V_ORDERS, 0, 0, g_text_delta, TOOL_Q_EPS},
+  {"text.E0", "ε0-1", "ε0 - 1 at order N", 10, V_ORDERS, 0, 0, g_text_value, TOOL_Q_EPS0},
+  {"text.dE0", "Δε0", "change from order N - 1", 3, V_ORDERS, 0, 0, g_text_delta, TOOL_Q_EPS0},
+  {"text.best", "ε0-1(best)", "best estimate of ε0 - 1", 8, V_SWEEP, 0, 0, g_best, 4},
+  {"text.best_err", "±", "its error", 2, V_SWEEP, 0, 0, g_best, 1},
+  {"text.shift_ref", "shift-ref", "change of ε0 with the other --reference", 2, V_SWEEP, 0, 0, g_best, 2},
+  {"text.shift_grains", "shift-grains", "change of ε0 with the other --grains", 2, V_SWEEP, 0, 0, g_best, 3},
+  {"text.ref", "reference", "verdict on the reference series", 0, V_SWEEP, 0, 0, g_text_reference, 0},
+  {"text.note", "note", "refused orders", 0, V_SWEEP, 0, 0, g_text_note, 0},
+  {"error.status", NULL, "a failed point: its status (sonine_errno.h)", 0, V_JSON | V_CSV, 0, 0, g_error, 0},
+  {"error.message", "error", "a failed point: the library's message", 0, V_POINT, 0, 0, g_error, 1},
+};
+
+static void json_row(tool_buf *b, unsigned view, const row_ref *r) {
+  const schema_ctx sc = {r->co, NULL};
+  tool_columns_json_object(b, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS), view, schema_test, &sc, r);
 }
 
 /* ---------------------------------------------------------------------------------------- */
-/* CSV: one row per (point, N) and, with a reference table, one per (point, N, P) */
+/* The outputs of a sweep (and of one point in JSON or CSV) */
 
-static int declare_csv(const converge_opts *co, const tool_phys *ph, tool_table *t) {
-  if (declare_point_columns(ph, 0, t) != 0) return -1;
-  int bad = tool_table_column(t, "N", NULL) != 0;
-  bad |= tool_table_column(t, "P", NULL) != 0;
-  for (int q = 0; q < TOOL_Q_COUNT; q++) bad |= tool_table_column(t, QNAME[q], NULL) != 0;
-  if (co->est.estimator != TOOL_EST_EXACT)
-    for (int q = 0; q < TOOL_Q_COUNT; q++) {
-      char key[64];
-      snprintf(key, sizeof key, "%s_stderr", QNAME[q]);
-      bad |= tool_table_column(t, key, NULL) != 0;
-    }
-  bad |= tool_table_column(t, "cond", NULL) != 0 || tool_table_column(t, "check", NULL) != 0;
-  bad |= tool_table_column(t, "eps0_best.value", NULL) != 0 ||
-         tool_table_column(t, "eps0_best.error", NULL) != 0 ||
-         tool_table_column(t, "eps0_best.shift_reference", NULL) != 0 ||
-         tool_table_column(t, "eps0_best.shift_grains", NULL) != 0;
-  bad |= tool_table_column(t, "note", NULL) != 0 || tool_table_column(t, "error.status", NULL) != 0 ||
-         tool_table_column(t, "error.message", NULL) != 0;
-  return bad ? -1 : 0;
+static unsigned format_view(tool_format fmt) {
+  return fmt == TOOL_FORMAT_JSON ? V_JSON : fmt == TOOL_FORMAT_CSV ? V_CSV : V_SWEEP;
 }
 
-static int record_csv(tool_table *t, const converge_opts *co, const converge_point *pt) {
-  int bad = 0;
-  if (pt->status != SONINE_SUCCESS)
-    return tool_table_row(t) != 0 || record_point_fields(t, pt) != 0 ? -1 : 0;
-  const tool_orders *o = pt->o;
-  for (size_t n = 1; n <= co->N; n++) {
-    bad |= tool_table_row(t) != 0 || record_point_fields(t, pt) != 0;
-    bad |= tool_table_set_int(t, "N", (long)n) != 0;
-    bad |= tool_table_set_int(t, "P", (long)pt->tab->P_max) != 0 || record_best(t, pt->tab) != 0;
-    if (n > o->n_valid) {
-      bad |= tool_table_set_str(t, "note", pt->orders_msg) != 0;
-      continue;
-    }
-    for (int q = 0; q < TOOL_Q_COUNT; q++) {
-      bad |= tool_table_set_num(t, QNAME[q], o->v[q][n - 1]) != 0;
-      if (o->has_err) {
-        char key[64];
-        snprintf(key, sizeof key, "%s_stderr", QNAME[q]);
-        bad |= tool_table_set_num(t, key, o->err[q][n - 1]) != 0;
-      }
-    }
-    bad |= tool_table_set_num(t, "cond", o->cond[n - 1]) != 0;
-    bad |= tool_table_set_num(t, "check", o->check[n - 1]) != 0;
-  }
-  if (!co->show_table) return bad ? -1 : 0;
-  const sonine_table *tab = pt->tab;
-  for (size_t P = 2; P <= tab->P_max; P++)
-    for (size_t n = 1; n <= tab->N_max; n++) {
-      bad |= tool_table_row(t) != 0 || record_point_fields(t, pt) != 0;
-      bad |= tool_table_set_int(t, "N", (long)n) != 0 || tool_table_set_int(t, "P", (long)P) != 0;
-      bad |= record_best(t, tab) != 0;
-      if (n > tab->n_valid[P - 2]) {
-        bad |= tool_table_set_str(t, "note", pt->table_msg[0] ? pt->table_msg : "order refused") != 0;
-        continue;
-      }
-      const double v[] = {sonine_table_D_star(tab, n, P), sonine_table_lambda_star(tab, n, P),
-                          sonine_table_eps(tab, n, P), sonine_table_eps0(tab, n, P)};
-      for (int q = 0; q < TOOL_Q_COUNT; q++) bad |= tool_table_set_num(t, QNAME[q], v[q]) != 0;
-    }
-  return bad ? -1 : 0;
-}
-
-/* ---------------------------------------------------------------------------------------- */
-/* Text, a sweep: one row per point */
-
-static const char *const SWEEP_SYM[TOOL_Q_COUNT] = {"D*", "λ*", "ε", "ε0"};
-
-static int declare_sweep_text(const converge_opts *co, const tool_phys *ph, tool_table *t) {
-  if (declare_point_columns(ph, 1, t) != 0) return -1;
-  int bad = 0;
-  for (int q = 0; q < TOOL_Q_COUNT; q++) {
-    char key[64], label[64];
-    snprintf(key, sizeof key, "text.v%d", q);
-    snprintf(label, sizeof label, q == TOOL_Q_EPS0 ? "%s[%zu]-1" : "%s[%zu]", SWEEP_SYM[q], co->N);
-    bad |= tool_table_text_column(t, key, label) != 0 || tool_table_digits(t, key, 8) != 0;
-    snprintf(key, sizeof key, "text.d%d", q);
-    snprintf(label, sizeof label, "Δ%s", SWEEP_SYM[q]);
-    bad |= tool_table_text_column(t, key, co->N > 1 ? label : NULL) != 0 ||
-           tool_table_digits(t, key, 3) != 0;
-  }
-  {
-    bad |= tool_table_text_column(t, "text.best", "ε0-1(best)") != 0 ||
-           tool_table_digits(t, "text.best", 8) != 0;
-    bad |= tool_table_text_column(t, "text.best_err", "±") != 0 ||
-           tool_table_digits(t, "text.best_err", 2) != 0;
-    bad |= tool_table_text_column(t, "text.shift_ref", "shift-ref") != 0 ||
-           tool_table_digits(t, "text.shift_ref", 2) != 0;
-    bad |= tool_table_text_column(t, "text.shift_grains", "shift-grains") != 0 ||
-           tool_table_digits(t, "text.shift_grains", 2) != 0;
-    bad |= tool_table_text_column(t, "text.ref", "reference") != 0;
-  }
-  bad |= tool_table_text_column(t, "text.note", "note") != 0;
-  bad |= tool_table_column(t, "error.status", NULL) != 0;
-  bad |= tool_table_column(t, "error.message", "error") != 0;
-  bad |= tool_table_note(t, "T* = T/(m σ² γ_St²); D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 (4.26); "
-                            "ε = D/(T_b λ), ε0 = D/(T0 λ); [%zu]: Sonine order %zu%s%s",
-                         co->N, co->N, co->N > 1 ? "; Δ: change from order N - 1" : "",
-                         co->est.estimator != TOOL_EST_EXACT ? "; ±: standard error" : "") != 0;
+static int declare_table(const converge_opts *co, const tool_phys *ph, tool_table *t) {
+  const schema_ctx sc = {co, ph};
+  if (tool_phys_columns(ph, t) != 0 ||
+      tool_table_schema(t, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS), format_view(co->fmt),
+                        schema_test, &sc, (long)co->N) != 0)
+    return -1;
+  if (co->fmt != TOOL_FORMAT_TEXT) return 0;
+  int bad = tool_table_note(t, "T* = T/(m σ² γ_St²); D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 (4.26); "
+                               "ε = D/(T_b λ), ε0 = D/(T0 λ); [%zu]: Sonine order %zu%s%s",
+                            co->N, co->N, co->N > 1 ? "; Δ: change from order N - 1" : "",
+                            co->est.estimator != TOOL_EST_EXACT ? "; ±: standard error" : "") != 0;
   bad |= tool_table_note(t, "model: %s reference state to P = %zu, %s grains in the collisions; "
                             "[%zu]: at P = %zu", model_name(co->ref_model), co->P,
                          co->grains ? "Sonine-corrected" : "Maxwellian", co->N, co->P) != 0;
@@ -605,47 +686,30 @@ static int declare_sweep_text(const converge_opts *co, const tool_phys *ph, tool
   return bad ? -1 : 0;
 }
 
-static int record_sweep_text(tool_table *t, const converge_opts *co, const converge_point *pt) {
-  if (tool_table_row(t) != 0 || record_point_fields(t, pt) != 0) return -1;
-  if (pt->status != SONINE_SUCCESS) return 0;
-  const tool_orders *o = pt->o;
-  const size_t N = co->N;
+/* The rows of one point: one (JSON, text) or one per N and per (N, P < P_max) (CSV). */
+static int record_point(tool_table *t, const tool_phys *ph, const converge_opts *co,
+                        const converge_point *pt) {
+  const schema_ctx sc = {co, ph};
+  const unsigned view = format_view(co->fmt);
+  const size_t P = pt->tab->P_max;
   int bad = 0;
-  char key[64], buf[128];
-  if (o->n_valid >= N) {
-    for (int q = 0; q < TOOL_Q_COUNT; q++) {
-      const double shift = q == TOOL_Q_EPS0 ? 1.0 : 0.0;
-      snprintf(key, sizeof key, "text.v%d", q);
-      if (o->has_err) {
-        value_text(buf, sizeof buf, o->v[q][N - 1] - shift, &o->err[q][N - 1], 8);
-        bad |= tool_table_set_str(t, key, buf) != 0;
-      } else {
-        bad |= tool_table_set_num(t, key, o->v[q][N - 1] - shift) != 0;
-      }
-      if (N > 1) {
-        snprintf(key, sizeof key, "text.d%d", q);
-        bad |= tool_table_set_num(t, key, o->v[q][N - 1] - o->v[q][N - 2]) != 0;
-      }
-    }
-  } else {
-    snprintf(buf, sizeof buf, "orders > %zu refused", o->n_valid);
-    bad |= tool_table_set_str(t, "text.note", buf) != 0;
+#define FILL(r) (tool_table_row(t) != 0 || tool_phys_record(&pt->p, t) != 0 || \
+                 tool_table_fill(t, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS), view, \
+                                 schema_test, &sc, &(r)) != 0)
+  if (co->fmt != TOOL_FORMAT_CSV || pt->status != SONINE_SUCCESS) {
+    const row_ref r = {co, pt, 0, P, PER_POINT};
+    return FILL(r) ? -1 : 0;
   }
-  {
-    const sonine_table *tab = pt->tab;
-    if (isfinite(tab->eps0_minus_1)) {
-      bad |= tool_table_set_num(t, "text.best", tab->eps0_minus_1) != 0;
-      bad |= tool_table_set_num(t, "text.best_err", tab->eps0_error) != 0;
-    }
-    if (isfinite(tab->shift_reference))
-      bad |= tool_table_set_num(t, "text.shift_ref", tab->shift_reference) != 0;
-    if (isfinite(tab->shift_grains))
-      bad |= tool_table_set_num(t, "text.shift_grains", tab->shift_grains) != 0;
-    bad |= tool_table_set_str(t, "text.ref", tab->reference_status == SONINE_SUCCESS
-                                                 ? "converging" : "ENOCONV") != 0;
-    if (pt->table_status == SONINE_ELOSS)
-      bad |= tool_table_set_str(t, "text.note", "table orders refused") != 0;
+  for (size_t n = 1; n <= co->N && !bad; n++) {
+    const row_ref r = {co, pt, n, P, PER_ORDER};
+    bad = FILL(r);
   }
+  for (size_t p = 2; co->show_table && p <= P && !bad; p++)
+    for (size_t n = 1; n <= pt->tab->N_max && !bad; n++) {
+      const row_ref r = {co, pt, n, p, PER_CELL};
+      bad = FILL(r);
+    }
+#undef FILL
   return bad ? -1 : 0;
 }
 
@@ -731,35 +795,16 @@ static int write_best(const converge_opts *co, const converge_point *pt, FILE *o
 
 static int write_single_orders(const tool_phys *ph, const converge_opts *co,
                                const converge_point *pt, FILE *out) {
+  const schema_ctx sc = {co, ph};
   tool_table *t = tool_table_alloc(TOOL_FORMAT_TEXT);
-  int bad = t == NULL || tool_phys_columns(ph, t) != 0 || header_notes(t, co, pt) != 0;
-  static const char *const sym[TOOL_Q_COUNT] = {"D*", "λ*", "ε", "ε0-1"};
-  static const char *const dsym[TOOL_Q_COUNT] = {"ΔD*", "Δλ*", "Δε", "Δε0"};
-  char key[64];
-  bad = bad || tool_table_column(t, "N", "N") != 0;
-  for (int q = 0; q < TOOL_Q_COUNT && !bad; q++) {
-    snprintf(key, sizeof key, "v%d", q);
-    bad |= tool_table_column(t, key, sym[q]) != 0 || tool_table_digits(t, key, 10) != 0;
-    snprintf(key, sizeof key, "d%d", q);
-    bad |= tool_table_column(t, key, dsym[q]) != 0 || tool_table_digits(t, key, 3) != 0;
-  }
-  const tool_orders *o = pt->o;
+  int bad = t == NULL || tool_phys_columns(ph, t) != 0 || header_notes(t, co, pt) != 0 ||
+            tool_table_schema(t, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS), V_ORDERS,
+                              schema_test, &sc, (long)co->N) != 0;
   bad = bad || tool_table_note(t, "orders N = 1..%zu at P = %zu:", co->N, co->P) != 0;
-  for (size_t n = 1; n <= o->n_valid && !bad; n++) {
-    bad |= tool_table_row(t) != 0 || tool_table_set_int(t, "N", (long)n) != 0;
-    for (int q = 0; q < TOOL_Q_COUNT; q++) {
-      const double shift = q == TOOL_Q_EPS0 ? 1.0 : 0.0;
-      snprintf(key, sizeof key, "v%d", q);
-      if (o->has_err) {
-        char buf[128];
-        value_text(buf, sizeof buf, o->v[q][n - 1] - shift, &o->err[q][n - 1], 10);
-        bad |= tool_table_set_str(t, key, buf) != 0;
-      } else {
-        bad |= tool_table_set_num(t, key, o->v[q][n - 1] - shift) != 0;
-      }
-      snprintf(key, sizeof key, "d%d", q);
-      if (n > 1) bad |= tool_table_set_num(t, key, o->v[q][n - 1] - o->v[q][n - 2]) != 0;
-    }
+  for (size_t n = 1; n <= pt->o->n_valid && !bad; n++) {
+    const row_ref r = {co, pt, n, pt->tab->P_max, PER_ORDER};
+    bad = tool_table_row(t) != 0 || tool_table_fill(t, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS),
+                                                    V_ORDERS, schema_test, &sc, &r) != 0;
   }
   int st = bad ? -1 : tool_table_write(t, out);
   tool_table_free(t);
@@ -958,19 +1003,6 @@ typedef struct {
   int failed, oom;  /* rank 0 */
 } sweep_ctx;
 
-static int declare_table(const converge_opts *co, const tool_phys *ph, tool_table *t) {
-  if (co->fmt == TOOL_FORMAT_JSON) return declare_json(ph, t);
-  if (co->fmt == TOOL_FORMAT_CSV) return declare_csv(co, ph, t);
-  return declare_sweep_text(co, ph, t);
-}
-
-static int record_point(tool_table *t, const converge_opts *co, const converge_point *pt,
-                        tool_buf *b) {
-  if (co->fmt == TOOL_FORMAT_JSON) return tool_table_row(t) != 0 || record_json(t, co, pt, b) != 0;
-  if (co->fmt == TOOL_FORMAT_CSV) return record_csv(t, co, pt);
-  return record_sweep_text(t, co, pt);
-}
-
 /* Point k as bytes: [failed][messages][rows of a table declared as the output's]. */
 static int sweep_point(size_t k, tool_bytes *out, void *vctx) {
   sweep_ctx *c = vctx;
@@ -993,7 +1025,7 @@ static int sweep_point(size_t k, tool_bytes *out, void *vctx) {
   void *rows = NULL;
   size_t rowlen = 0;
   int bad = !msg || !t || declare_table(c->co, c->ph, t) != 0 ||
-            record_point(t, c->co, pt, c->b) != 0 || tool_table_pack_rows(t, 0, &rows, &rowlen) != 0;
+            record_point(t, c->ph, c->co, pt) != 0 || tool_table_pack_rows(t, 0, &rows, &rowlen) != 0;
   tool_bytes_put_u64(out, (uint64_t)failed);
   tool_bytes_put_str(out, msg ? msg : "");
   tool_bytes_put(out, rows, rowlen);
@@ -1052,11 +1084,7 @@ static int converge_main(int argc, char **argv, const tool_mpi *mpi) {
   tool_buf b;
   tool_buf_init(&b);
   int oom = (!single_text && t == NULL) || te == NULL || pt.o == NULL || !pt.tab;
-  if (!oom && t) {
-    if (co.fmt == TOOL_FORMAT_JSON) oom = declare_json(&ph, t) != 0;
-    else if (co.fmt == TOOL_FORMAT_CSV) oom = declare_csv(&co, &ph, t) != 0;
-    else oom = declare_sweep_text(&co, &ph, t) != 0;
-  }
+  if (!oom && t) oom = declare_table(&co, &ph, t) != 0;
   int failed = 0, werr = 0;
   tool_progress pg;
   tool_progress_start(&pg, PROG, ph.npoints);
@@ -1084,18 +1112,10 @@ static int converge_main(int argc, char **argv, const tool_mpi *mpi) {
       tool_progress_end(&pg); /* a message of this point: clear the line first */
       report_point(stderr, &ph, k, &pt);
     }
-    if (single_text) {
-      if (pt.status != SONINE_SUCCESS) werr = write_single_failure(&ph, &pt, stdout);
-      else if (co.show_table) werr = write_single_reference(&ph, &co, &pt, stdout);
-      else werr = write_single_orders(&ph, &co, &pt, stdout);
-      if (werr == 0 && (fflush(stdout) != 0 || ferror(stdout))) werr = -1;
-    } else if (co.fmt == TOOL_FORMAT_JSON) {
-      oom = tool_table_row(t) != 0 || record_json(t, &co, &pt, &b) != 0;
-    } else if (co.fmt == TOOL_FORMAT_CSV) {
-      oom = record_csv(t, &co, &pt) != 0;
-    } else {
-      oom = record_sweep_text(t, &co, &pt) != 0;
-    }
+    if (pt.status != SONINE_SUCCESS) werr = write_single_failure(&ph, &pt, stdout);
+    else if (co.show_table) werr = write_single_reference(&ph, &co, &pt, stdout);
+    else werr = write_single_orders(&ph, &co, &pt, stdout);
+    if (werr == 0 && (fflush(stdout) != 0 || ferror(stdout))) werr = -1;
   }
   tool_progress_end(&pg);
   if (!oom && t) werr = tool_table_write(t, stdout);

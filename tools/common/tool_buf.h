@@ -5,7 +5,7 @@
 
 #include <stddef.h>
 
-typedef struct {
+typedef struct tool_buf_s {
   char *s;    /* NUL-terminated text ("" after init) */
   size_t len; /* characters in s */
   size_t cap;

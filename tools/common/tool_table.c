@@ -2,6 +2,8 @@
  * cell and a CSV header needs every column before the first line. */
 #include "tool_table.h"
 
+#include "tool_buf.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -538,4 +540,109 @@ int tool_table_unpack_rows(tool_table *t, const void *bytes, size_t len) {
     }
   }
   return u.pos == u.len ? 0 : -1;
+}
+
+/* ---- row schemas ---------------------------------------------------------------------------- */
+
+static int column_in(const tool_column *c, unsigned view, tool_column_test test, const void *ctx) {
+  return (c->in & view) && (!c->need || (test && test(c->need, ctx)));
+}
+
+int tool_table_schema(tool_table *t, const tool_column *cols, size_t n, unsigned view,
+                      tool_column_test test, const void *ctx, long number) {
+  for (size_t i = 0; i < n; i++) {
+    const tool_column *c = &cols[i];
+    if (!column_in(c, view, test, ctx)) continue;
+    char label[256];
+    const char *lab = NULL;
+    if (c->label && (!c->label_need || (test && test(c->label_need, ctx)))) {
+      const char *at = strstr(c->label, "{N}");
+      if (at) {
+        snprintf(label, sizeof label, "%.*s%ld%s", (int)(at - c->label), c->label, number, at + 3);
+        lab = label;
+      } else {
+        lab = c->label;
+      }
+    }
+    const int text_only = !(c->in & (TOOL_IN_JSON | TOOL_IN_CSV));
+    if (declare(t, c->key, lab, text_only) != 0) return -1;
+    if (c->digits && tool_table_digits(t, c->key, c->digits) != 0) return -1;
+  }
+  return 0;
+}
+
+/* The value of column c for row, with the scratch buffer text. */
+static void column_value(const tool_column *c, const void *row, tool_buf *text, tool_value *v) {
+  memset(v, 0, sizeof *v);
+  tool_buf_clear(text);
+  v->text = text;
+  c->get(c, row, v);
+}
+
+int tool_table_fill(tool_table *t, const tool_column *cols, size_t n, unsigned view,
+                    tool_column_test test, const void *ctx, const void *row) {
+  tool_buf text;
+  tool_buf_init(&text);
+  int bad = 0;
+  for (size_t i = 0; i < n && !bad; i++) {
+    const tool_column *c = &cols[i];
+    if (!column_in(c, view, test, ctx)) continue;
+    tool_value v;
+    column_value(c, row, &text, &v);
+    switch (v.type) {
+    case TOOL_VAL_NUM: bad = tool_table_set_num(t, c->key, v.num) != 0; break;
+    case TOOL_VAL_INT: bad = tool_table_set_int(t, c->key, v.integer) != 0; break;
+    case TOOL_VAL_STR: bad = !v.str || tool_table_set_str(t, c->key, v.str) != 0; break;
+    case TOOL_VAL_RAW: bad = !v.str || tool_table_set_raw(t, c->key, v.str) != 0; break;
+    default: break;
+    }
+    bad |= text.oom;
+  }
+  tool_buf_free(&text);
+  return bad ? -1 : 0;
+}
+
+void tool_columns_json_object(tool_buf *b, const tool_column *cols, size_t n, unsigned view,
+                              tool_column_test test, const void *ctx, const void *row) {
+  tool_buf text;
+  tool_buf_init(&text);
+  int first = 1;
+  tool_buf_printf(b, "{");
+  for (size_t i = 0; i < n; i++) {
+    const tool_column *c = &cols[i];
+    if (!column_in(c, view, test, ctx)) continue;
+    tool_value v;
+    column_value(c, row, &text, &v);
+    if (v.type == TOOL_VAL_NONE) continue;
+    tool_buf_printf(b, "%s", first ? "" : ", ");
+    tool_buf_json_str(b, c->key);
+    tool_buf_printf(b, ": ");
+    switch (v.type) {
+    case TOOL_VAL_NUM: tool_buf_json_num(b, v.num); break;
+    case TOOL_VAL_INT: tool_buf_printf(b, "%ld", v.integer); break;
+    case TOOL_VAL_STR: tool_buf_json_str(b, v.str ? v.str : ""); break;
+    default: tool_buf_printf(b, "%s", v.str ? v.str : "null"); break;
+    }
+    first = 0;
+  }
+  tool_buf_printf(b, "}");
+  if (text.oom) b->oom = 1;
+  tool_buf_free(&text);
+}
+
+void tool_columns_help(FILE *out, const tool_column *cols, size_t n, unsigned view,
+                       const char *indent) {
+  for (size_t i = 0; i < n; i++) {
+    const tool_column *c = &cols[i];
+    if (!(c->in & view) || !c->unit) continue;
+    fprintf(out, "%s%s", indent, c->key);
+    if (c->label) {
+      fputs(" (", out);
+      const char *at = strstr(c->label, "{N}");
+      if (at) fprintf(out, "%.*sN%s", (int)(at - c->label), c->label, at + 3);
+      else fputs(c->label, out);
+      fputc(')', out);
+    }
+    fprintf(out, ": %s\n", c->unit);
+  }
 }

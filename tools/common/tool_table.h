@@ -72,4 +72,66 @@ int tool_table_pack_rows(const tool_table *t, size_t from, void **bytes, size_t 
  * 0, or -1 out of memory or malformed bytes. */
 int tool_table_unpack_rows(tool_table *t, const void *bytes, size_t len);
 
+/* ---- row schemas: one line per output field, rendered in every format ---------------------
+ *
+ * A schema is an array of tool_column.  Each column names its field once: the key (JSON
+ * nesting and CSV header), the text label, what the quantity is (for help texts), the digits
+ * of the text table and the getter that reads it from the caller's row.  A column belongs to
+ * the views in its `in` mask (TOOL_IN_JSON, _CSV, _TEXT; tools add their own bits from
+ * TOOL_IN_USER on, e.g. a second text table or a JSON list nested in a field).  need and
+ * label_need are conditions tested by the caller's predicate when the columns are declared
+ * (0: always): without need the column is not declared, without label_need it gets no label
+ * (a text table then leaves it out). */
+
+struct tool_buf_s;
+
+enum { TOOL_VAL_NONE = 0, TOOL_VAL_NUM, TOOL_VAL_INT, TOOL_VAL_STR, TOOL_VAL_RAW };
+
+/* What a getter returns: type TOOL_VAL_NONE leaves the field unset in this row.  A string
+ * (TOOL_VAL_STR) or raw JSON text (TOOL_VAL_RAW) may be written into text, a scratch buffer
+ * that is empty when the getter is called, and str pointed at it. */
+typedef struct {
+  int type;
+  double num;
+  long integer;
+  const char *str;
+  struct tool_buf_s *text;
+} tool_value;
+
+enum { TOOL_IN_JSON = 1, TOOL_IN_CSV = 2, TOOL_IN_TEXT = 4, TOOL_IN_USER = 8 };
+
+typedef struct tool_column tool_column;
+struct tool_column {
+  const char *key;   /* "group.name" (a key without a dot is top-level) */
+  const char *label; /* text header, NULL: none; "{N}" is replaced by the declaration's number */
+  const char *unit;  /* what the value is and its unit (help texts) */
+  int digits;        /* significant digits in a text table (0: 6) */
+  unsigned in;       /* views that show the column */
+  int need, label_need; /* conditions (0: always), see above */
+  void (*get)(const tool_column *col, const void *row, tool_value *v);
+  int arg;           /* for the getter (an index, a quantity) */
+};
+
+/* Predicate on a condition of the columns; ctx is the caller's. */
+typedef int (*tool_column_test)(int cond, const void *ctx);
+
+/* Declare the columns of the view (columns whose `in` has no TOOL_IN_JSON or TOOL_IN_CSV bit
+ * are text-only).  test may be NULL when no column has conditions.  0, or -1 out of memory. */
+int tool_table_schema(tool_table *t, const tool_column *cols, size_t n, unsigned view,
+                      tool_column_test test, const void *ctx, long number);
+
+/* Set the fields of the current row from the getters of the view's columns. */
+int tool_table_fill(tool_table *t, const tool_column *cols, size_t n, unsigned view,
+                    tool_column_test test, const void *ctx, const void *row);
+
+/* Append to b one JSON object {"key": value, ...} of the fields the view's columns set for
+ * row (keys are written whole); for lists nested in a field. */
+void tool_columns_json_object(struct tool_buf_s *b, const tool_column *cols, size_t n,
+                              unsigned view, tool_column_test test, const void *ctx,
+                              const void *row);
+
+/* Print the view's columns for a help text: "  key  label: unit" lines, wrapped to width. */
+void tool_columns_help(FILE *out, const tool_column *cols, size_t n, unsigned view,
+                       const char *indent);
+
 #endif
