@@ -27,8 +27,9 @@ typedef struct {
 
 /* ν1*…ν4* of (B14)–(B19) for Maxwellian grains.  sigma_ratio_pow = (σ̄/σ)^{d−1},
  * chi_ratio = χ0/χ, tau0 = T0/T (enters through ϖ = μ0(1 − 1/τ0)). Output nu[0..3]. */
-SONINE_API int sonine_collision_frequencies(int d, double mu, double beta, double alpha0, double tau0,
-                                 double sigma_ratio_pow, double chi_ratio, double nu[4]);
+SONINE_API int sonine_closed_form_frequencies(int d, double mu, double beta, double alpha0,
+                                              double tau0, double sigma_ratio_pow,
+                                              double chi_ratio, double nu[4]);
 
 /* All closed-form transport quantities at the solved state s of p. */
 SONINE_API int sonine_closed_form_eval(const sonine_params *p, const sonine_state *s,
@@ -39,7 +40,7 @@ SONINE_API int sonine_closed_form_eval(const sonine_params *p, const sonine_stat
  * every other parameter (overrides included); each order is normalised by the same order's
  * elastic value.  Since ν ∝ χ√T at fixed n, D ∝ D* √T* and λ ∝ λ* / √T*.  order: 1 or 2
  * (SONINE_EINVAL otherwise). */
-SONINE_API int sonine_transport_elastic_ratio(const sonine_params *p, size_t order,
+SONINE_API int sonine_closed_form_elastic_ratio(const sonine_params *p, size_t order,
                                               double *D_ratio, double *lambda_ratio);
 
 /* The inelastic Maxwell model's exact D* and λ* (App. C, corrected): D* = τ0/(ν1*+γ0*),
@@ -47,8 +48,13 @@ SONINE_API int sonine_transport_elastic_ratio(const sonine_params *p, size_t ord
  * (the IMM of App. C is dilute; χ0/χ keeps it comparable with the hard-sphere reduction, and
  * makes it coincide with the first Sonine result); ε0 = 1 exactly.  τ0, β, γ0* are taken
  * from the hard-sphere state s. */
-SONINE_API int sonine_imm_transport(const sonine_params *p, const sonine_state *s, double *D_star,
-                         double *lambda_star);
+SONINE_API int sonine_closed_form_imm(const sonine_params *p, const sonine_state *s,
+                                      double *D_star, double *lambda_star);
+
+/* Former names, kept for source compatibility. */
+#define sonine_collision_frequencies sonine_closed_form_frequencies /* former name */
+#define sonine_transport_elastic_ratio sonine_closed_form_elastic_ratio /* former name */
+#define sonine_imm_transport sonine_closed_form_imm /* former name */
 
 #ifdef __cplusplus
 }

@@ -103,7 +103,7 @@ SONINE_API int sonine_table_compute(const sonine_params *p, const sonine_table_o
  * at p and at the elastic twin (α = α0 = 1, every other parameter kept: m, m0, σ, σ0, n, n0,
  * η_g and T_b), D ∝ D* √T*, λ ∝ λ* ÷ √T* with the model's T*.  t is the workspace (its contents
  * are those of the elastic point afterwards).  On the paper's model at N ≤ 2 this equals
- * sonine_transport_elastic_ratio.  Exceptions: those of sonine_table_compute (SONINE_ENOCONV,
+ * sonine_closed_form_elastic_ratio.  Exceptions: those of sonine_table_compute (SONINE_ENOCONV,
  * SONINE_ELOSS included: a ratio needs both corners). */
 SONINE_API int sonine_table_elastic_ratio(const sonine_params *p, const sonine_table_options *opt,
                                           sonine_table *t, double *D_ratio, double *lambda_ratio);

@@ -349,7 +349,7 @@ START_TEST(test_library_collision_frequencies) {
           for (int is = 0; is < LEN(size_ratios); is++) {
             double P = pow(0.5 * (1.0 + size_ratios[is]), d - 1), nu[4];
             ck_assert_int_eq(
-                sonine_collision_frequencies(d, mu, beta, a0, tau0, P, chi_ratio, nu),
+                sonine_closed_form_frequencies(d, mu, beta, a0, tau0, P, chi_ratio, nu),
                 SONINE_SUCCESS);
             char where[128];
             snprintf(where, sizeof where, "d=%d m0/m=%g s0/s=%g alpha0=%g tau0=%g", d, mr,

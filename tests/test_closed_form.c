@@ -123,7 +123,7 @@ START_TEST(test_quadrature_of_collision_integrals) {
                               -2.0 / (d * (d + 2)) * M / (tau0 * tau0),
                               -2.0 / (d * (d + 2)) * M / (tau0 * tau0 * tau0)};
       double nf[4];
-      ck_assert_int_eq(sonine_collision_frequencies(d, 1 / (1 + M), M / tau0, al0, tau0, 1, 1, nf),
+      ck_assert_int_eq(sonine_closed_form_frequencies(d, 1 / (1 + M), M / tau0, al0, tau0, 1, 1, nf),
                        SONINE_SUCCESS);
       for (int w = 0; w < 4; w++) {
         q.which = w;
@@ -262,7 +262,7 @@ START_TEST(test_elastic_limit) {
           ck_assert_double_eq_tol(cf.eps_2, 1.0, 1e-13);
           ck_assert_double_eq_tol(cf.eps0_2, 1.0, 1e-13);
           double rD, rL;
-          ck_assert_int_eq(sonine_transport_elastic_ratio(&p, 2, &rD, &rL), SONINE_SUCCESS);
+          ck_assert_int_eq(sonine_closed_form_elastic_ratio(&p, 2, &rD, &rL), SONINE_SUCCESS);
           ck_assert(rD == 1.0 && rL == 1.0); /* the same computation twice */
         }
 }
@@ -284,15 +284,15 @@ START_TEST(test_frequency_anchors) {
   /* Lorentz limit m0/m → 0: 13/12; the deviation is O(m0/m) (≈ 0.11 m0/m), so 1e-6 at
    * m0/m = 1e-6 */
   double nu[4];
-  ck_assert_int_eq(sonine_collision_frequencies(3, 1 / (1 + 1e-6), 1e-6, 1.0, 1.0, 1.0, 1.0, nu),
+  ck_assert_int_eq(sonine_closed_form_frequencies(3, 1 / (1 + 1e-6), 1e-6, 1.0, 1.0, 1.0, 1.0, nu),
                    SONINE_SUCCESS);
   ck_assert_double_eq_tol(nu[0] * nu[3] / (nu[0] * nu[3] - nu[1] * nu[2]), 13.0 / 12.0, 1e-6);
   /* Rayleigh limit m0/m → ∞: 1; the deviation is O(m/m0)² (3e-10 at 1e4), so 1e-8 */
-  ck_assert_int_eq(sonine_collision_frequencies(3, 1 / (1 + 1e4), 1e4, 1.0, 1.0, 1.0, 1.0, nu),
+  ck_assert_int_eq(sonine_closed_form_frequencies(3, 1 / (1 + 1e4), 1e4, 1.0, 1.0, 1.0, 1.0, nu),
                    SONINE_SUCCESS);
   ck_assert_double_eq_tol(nu[0] * nu[3] / (nu[0] * nu[3] - nu[1] * nu[2]), 1.0, 1e-8);
   /* ν1* of (B14) by hand at m0 = m, β = 1, α0 = 1: (√2/3)(1/2)(2)√2 = 2/3 */
-  ck_assert_int_eq(sonine_collision_frequencies(3, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0, nu), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_closed_form_frequencies(3, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0, nu), SONINE_SUCCESS);
   ck_assert_double_eq_tol(nu[0], 2.0 / 3.0, 1e-15);
 }
 END_TEST
@@ -305,7 +305,7 @@ START_TEST(test_imm) {
     sonine_closed_form cf;
     solve_all(&p, &s, &cf);
     double D, L;
-    ck_assert_int_eq(sonine_imm_transport(&p, &s, &D, &L), SONINE_SUCCESS);
+    ck_assert_int_eq(sonine_closed_form_imm(&p, &s, &D, &L), SONINE_SUCCESS);
     /* D* = τ0/(ν1*+γ0*), λ* = 1/(ν1*+γ0*): ε0 = 1 up to the two roundings */
     ck_assert_double_eq_tol(D / (s.tau0 * L), 1.0, 4 * DBL_EPSILON);
     ck_assert_double_eq_tol(D / L, s.tau0, 4 * DBL_EPSILON * s.tau0);
@@ -324,7 +324,7 @@ START_TEST(test_elastic_ratio_dimensional) {
       sonine_params p;
       mixture(i, &p);
       double rD, rL;
-      ck_assert_int_eq(sonine_transport_elastic_ratio(&p, order, &rD, &rL), SONINE_SUCCESS);
+      ck_assert_int_eq(sonine_closed_form_elastic_ratio(&p, order, &rD, &rL), SONINE_SUCCESS);
       double D[2], L[2];
       for (int e = 0; e < 2; e++) {
         sonine_params q = p;
@@ -348,8 +348,8 @@ START_TEST(test_elastic_ratio_dimensional) {
   sonine_params p;
   sonine_params_default(&p);
   double a, b;
-  ck_assert_int_eq(sonine_transport_elastic_ratio(&p, 3, &a, &b), SONINE_EINVAL);
-  ck_assert_int_eq(sonine_transport_elastic_ratio(&p, 1, NULL, &b), SONINE_EINVAL);
+  ck_assert_int_eq(sonine_closed_form_elastic_ratio(&p, 3, &a, &b), SONINE_EINVAL);
+  ck_assert_int_eq(sonine_closed_form_elastic_ratio(&p, 1, NULL, &b), SONINE_EINVAL);
 }
 END_TEST
 
@@ -367,7 +367,7 @@ START_TEST(test_paper_figures_qualitative) {
       p.mass_ratio = mr[m];
       p.alpha = p.alpha0 = 0.05 * k;
       double rD, rL;
-      ck_assert_int_eq(sonine_transport_elastic_ratio(&p, 2, &rD, &rL), SONINE_SUCCESS);
+      ck_assert_int_eq(sonine_closed_form_elastic_ratio(&p, 2, &rD, &rL), SONINE_SUCCESS);
       ck_assert_double_gt(rL, prevL);
       prevL = rL;
       if (k < 19) { if (rD < lastD) Ddown = 1; else Dup = 1; }
@@ -388,7 +388,7 @@ START_TEST(test_paper_figures_qualitative) {
     sonine_params_default(&p);
     p.mass_ratio = mr[m];
     p.alpha = p.alpha0 = 0.3;
-    ck_assert_int_eq(sonine_transport_elastic_ratio(&p, 2, &rD[m], &rL[m]), SONINE_SUCCESS);
+    ck_assert_int_eq(sonine_closed_form_elastic_ratio(&p, 2, &rD[m], &rL[m]), SONINE_SUCCESS);
   }
   ck_assert_double_gt(fabs(rL[1] - rL[0]), fabs(rD[1] - rD[0]));
 }
@@ -401,8 +401,8 @@ START_TEST(test_default_case_numbers) {
   sonine_closed_form cf;
   solve_all(&p, &s, &cf);
   double rD1, rL1, rD2, rL2;
-  ck_assert_int_eq(sonine_transport_elastic_ratio(&p, 1, &rD1, &rL1), SONINE_SUCCESS);
-  ck_assert_int_eq(sonine_transport_elastic_ratio(&p, 2, &rD2, &rL2), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_closed_form_elastic_ratio(&p, 1, &rD1, &rL1), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_closed_form_elastic_ratio(&p, 2, &rD2, &rL2), SONINE_SUCCESS);
   fprintf(stderr,
           "default case (d=3, phi=0.1, Tb*=1, m0/m=0.5, s0/s=1, alpha=alpha0=0.5):\n"
           "  T* = %.12f  c = %.6e  gamma* = %.8f  zeta* = %.8f  delta = %.8f\n"
@@ -430,12 +430,12 @@ START_TEST(test_bad_arguments) {
   ck_assert_int_eq(sonine_closed_form_eval(&p, NULL, &cf), SONINE_EINVAL);
   ck_assert_int_eq(sonine_closed_form_eval(&p, &s, NULL), SONINE_EINVAL);
   ck_assert_int_eq(sonine_closed_form_eval(NULL, &s, &cf), SONINE_EINVAL);
-  ck_assert_int_eq(sonine_imm_transport(&p, &s, &D, &L), SONINE_EINVAL);
-  ck_assert_int_eq(sonine_imm_transport(&p, &s, NULL, &L), SONINE_EINVAL);
-  ck_assert_int_eq(sonine_collision_frequencies(3, 0.5, 1, 0.5, 1, 1, 1, NULL), SONINE_EINVAL);
-  ck_assert_int_eq(sonine_collision_frequencies(5, 0.5, 1, 0.5, 1, 1, 1, nu), SONINE_EDIM);
-  ck_assert_int_eq(sonine_collision_frequencies(3, 0.5, 1, 0.5, 0, 1, 1, nu), SONINE_EDOM);
-  ck_assert_int_eq(sonine_collision_frequencies(3, 0.5, INFINITY, 0.5, 1, 1, 1, nu),
+  ck_assert_int_eq(sonine_closed_form_imm(&p, &s, &D, &L), SONINE_EINVAL);
+  ck_assert_int_eq(sonine_closed_form_imm(&p, &s, NULL, &L), SONINE_EINVAL);
+  ck_assert_int_eq(sonine_closed_form_frequencies(3, 0.5, 1, 0.5, 1, 1, 1, NULL), SONINE_EINVAL);
+  ck_assert_int_eq(sonine_closed_form_frequencies(5, 0.5, 1, 0.5, 1, 1, 1, nu), SONINE_EDIM);
+  ck_assert_int_eq(sonine_closed_form_frequencies(3, 0.5, 1, 0.5, 0, 1, 1, nu), SONINE_EDOM);
+  ck_assert_int_eq(sonine_closed_form_frequencies(3, 0.5, INFINITY, 0.5, 1, 1, 1, nu),
                    SONINE_ENONFINITE);
 }
 END_TEST

@@ -276,7 +276,7 @@ START_TEST(test_imm) {
     sonine_state s;
     ck_assert_int_eq(sonine_state_solve(&p, &s), SONINE_SUCCESS);
     double D, L;
-    ck_assert_int_eq(sonine_imm_transport(&p, &s, &D, &L), SONINE_SUCCESS);
+    ck_assert_int_eq(sonine_closed_form_imm(&p, &s, &D, &L), SONINE_SUCCESS);
     const double b[5] = {1.0, 0.0, s.c0, -0.03, 0.01};
     sonine_engine_coeffs co = {5, b, 0, NULL};
     ck_assert_int_eq(sonine_engine_solve_coeffs(e, &p, &s, &co, r), SONINE_SUCCESS);

@@ -32,7 +32,7 @@ int sonine_closed_form_eval(const sonine_params *p, const sonine_state *s,
 
   double nu[4];
   const double spow = sonine_internal_sigma_ratio_pow(p->d, p->size_ratio);
-  st = sonine_collision_frequencies(p->d, s->mu, s->beta, p->alpha0, s->tau0, spow,
+  st = sonine_closed_form_frequencies(p->d, s->mu, s->beta, p->alpha0, s->tau0, spow,
                                     s->closures.chi0 / s->closures.chi, nu);
   if (st) return st;
 

@@ -6,7 +6,7 @@
 #include "sonine_errno.h"
 #include "core/mixture_args.h"
 
-int sonine_collision_frequencies(int d, double mu, double beta, double alpha0, double tau0,
+int sonine_closed_form_frequencies(int d, double mu, double beta, double alpha0, double tau0,
                                  double sigma_ratio_pow, double chi_ratio, double nu[4]) {
   if (!nu) return SONINE_ERROR(SONINE_EINVAL, "output pointer nu is NULL");
   int st = sonine_internal_check_mixture("collision-frequency", d, mu, beta, alpha0,

@@ -18,7 +18,7 @@ static int transport_at(const sonine_params *p, size_t order, double *D, double 
   return SONINE_SUCCESS;
 }
 
-int sonine_transport_elastic_ratio(const sonine_params *p, size_t order, double *D_ratio,
+int sonine_closed_form_elastic_ratio(const sonine_params *p, size_t order, double *D_ratio,
                                    double *lambda_ratio) {
   if (!D_ratio || !lambda_ratio)
     return SONINE_ERROR(SONINE_EINVAL, "output pointer D_ratio or lambda_ratio is NULL");

@@ -8,7 +8,7 @@
 #include "state/state_internal.h"
 #include "transport/transport_internal.h"
 
-int sonine_imm_transport(const sonine_params *p, const sonine_state *s, double *D_star,
+int sonine_closed_form_imm(const sonine_params *p, const sonine_state *s, double *D_star,
                          double *lambda_star) {
   if (!D_star || !lambda_star)
     return SONINE_ERROR(SONINE_EINVAL, "output pointer D_star or lambda_star is NULL");

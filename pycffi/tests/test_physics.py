@@ -47,7 +47,7 @@ def test_einstein_ratio_with_zero_c0():
 
 def test_transport_ratio_routes_agree():
     """On the paper's model at N = 2 the ratio comes from the closed forms
-    (sonine_transport_elastic_ratio); any other model or order from the library's
+    (sonine_closed_form_elastic_ratio); any other model or order from the library's
     sonine_table_elastic_ratio.  Rebuilt here from two converge calls (D ~ D* sqrt(T*)) it
     must agree with both routes (observed ~4e-16; 1e-13 covers the 2x2 solves' rounding)."""
     alpha = np.linspace(0.2, 1.0, 5)

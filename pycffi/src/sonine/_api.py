@@ -107,7 +107,7 @@ def transport_ratio(*, order: int = 10, reference: str = "full",
     elastic value.  The library's sonine_table_elastic_ratio (the corner of the (N, P) table
     of the model, D ~ D* sqrt(T*), lambda ~ lambda*/sqrt(T*)); on the paper's model
     (reference="paper", ref_order=2, grains="maxwellian") at order 1 or 2 the closed forms
-    (sonine_transport_elastic_ratio), which are the same numbers.
+    (sonine_closed_form_elastic_ratio), which are the same numbers.
     Returns a dict with D_ratio, lambda_ratio.
     """
     opts = converge_options(order, reference, ref_order, grains)
