@@ -107,7 +107,8 @@ SONINE_API void sonine_spectrum_result_free(sonine_spectrum_result *r);
 /* D*, λ*, ε0, ε at the nomega reduced frequencies omega (finite, any sign) for every order
  * 1…N.  Exceptions: SONINE_EINVAL (NULL, size mismatch), SONINE_ENONFINITE (an ω* not
  * finite), SONINE_ELOSS (some order failed the static checks or is singular at some
- * frequency: r is filled for orders 1…n_valid and NaN beyond). */
+ * frequency: r is filled for orders 1…n_valid and NaN beyond).  A success carries only finite
+ * numbers. */
 SONINE_API int sonine_spectrum_eval(const sonine_spectrum *sp, size_t nomega, const double *omega,
                                     sonine_spectrum_result *r);
 

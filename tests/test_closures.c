@@ -17,15 +17,6 @@
 #include "sonine.h"
 #include "test_params.h"
 
-#define EXPECT_FAIL(call, status, needle)                                              \
-  do {                                                                                 \
-    sonine_clear_error();                                                              \
-    int st_ = (call);                                                                  \
-    ck_assert_int_eq(st_, (status));                                                   \
-    ck_assert_msg(strstr(sonine_last_error(), (needle)) != NULL,                       \
-                  "message \"%s\" does not name \"%s\"", sonine_last_error(), (needle)); \
-  } while (0)
-
 static void setup(void) { sonine_set_error_handler_off(); }
 
 static double const_closure(const sonine_params *p, void *ctx) {
@@ -277,7 +268,7 @@ START_TEST(test_state_consistency) {
   sonine_closed_form cf;
   EXPECT_FAIL(sonine_closed_form_eval(&q, &s, &cf), SONINE_EINVAL, "alpha = 0.35");
   double D, L;
-  EXPECT_FAIL(sonine_imm_transport(&q, &s, &D, &L), SONINE_EINVAL, "alpha = 0.35");
+  EXPECT_FAIL(sonine_closed_form_imm(&q, &s, &D, &L), SONINE_EINVAL, "alpha = 0.35");
   q = p;
   q.tau0 = (sonine_override){1, 1.0};
   EXPECT_FAIL(sonine_engine_solve(e, &q, &s, r), SONINE_EINVAL, "tau0");

@@ -20,14 +20,9 @@ START_TEST(test_elastic_transport_vs_engine) {
     p.mass_ratio = masses[i];
     sonine_state s;
     ck_assert_int_eq(sonine_state_solve(&p, &s), 0);
-    sonine_engine *e = sonine_engine_alloc(3, 12, NULL);
-    sonine_engine_result *er = sonine_engine_result_alloc(12);
-    ck_assert_int_eq(sonine_engine_solve(e, &p, &s, er), 0);
-    const double D = er->D_star[11], L = er->lambda_star[11];
     /* converged: the last order changes D* by far less than the DSMC error */
-    ck_assert(fabs(er->D_star[11] - er->D_star[10]) < 1e-8 * D);
-    sonine_engine_result_free(er);
-    sonine_engine_free(e);
+    double D, L;
+    dsmc_engine_converged(&p, &s, 12, &D, &L);
 
     sonine_dsmc_options o;
     dsmc_short_options(&o, 12.0, 77 + i);

@@ -27,13 +27,8 @@ START_TEST(test_default_case_four_seeds) {
   sonine_params_default(&p);
   sonine_state s;
   ck_assert_int_eq(sonine_state_solve(&p, &s), 0);
-  sonine_engine *e = sonine_engine_alloc(3, 10, NULL);
-  sonine_engine_result *er = sonine_engine_result_alloc(10);
-  ck_assert_int_eq(sonine_engine_solve(e, &p, &s, er), 0);
-  const double D = er->D_star[9], L = er->lambda_star[9];
-  ck_assert(fabs(er->D_star[9] - er->D_star[8]) < 1e-8 * D);
-  sonine_engine_result_free(er);
-  sonine_engine_free(e);
+  double D, L;
+  dsmc_engine_converged(&p, &s, 10, &D, &L);
   sonine_reference ref;
   ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 10), &ref), 0);
   /* ε0 = D* / (τ0 λ*) with the τ0 of the state the engine used (the engine own ε0) */

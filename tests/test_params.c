@@ -8,15 +8,7 @@
 
 #include "check_run.h"
 #include "sonine.h"
-
-#define EXPECT_FAIL(call, status, needle)                                              \
-  do {                                                                                 \
-    sonine_clear_error();                                                              \
-    int st_ = (call);                                                                  \
-    ck_assert_int_eq(st_, (status));                                                   \
-    ck_assert_msg(strstr(sonine_last_error(), (needle)) != NULL,                       \
-                  "message \"%s\" does not name \"%s\"", sonine_last_error(), (needle)); \
-  } while (0)
+#include "test_params.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
 

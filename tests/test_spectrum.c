@@ -44,9 +44,7 @@ START_TEST(test_static_limit) {
     for (int grains = 0; grains <= 1; grains++)
       for (int full = 0; full <= 1; full++) {
         sonine_params p;
-        sonine_params_default(&p);
-        p.d = d;
-        if (d == 2) sonine_test_set_drag(&p, 1.8, 2.1);
+        sonine_test_params_in(&p, d);
         sonine_engine_options eo;
         sonine_engine_options_default(&eo);
         eo.grain_order = grains ? 8 : 0;
@@ -88,9 +86,7 @@ START_TEST(test_maxwellian_intruder) {
   const size_t N = 16;
   for (int d = 2; d <= 3; d++) {
     sonine_params p;
-    sonine_params_default(&p);
-    p.d = d;
-    if (d == 2) sonine_test_set_drag(&p, 1.8, 2.1);
+    sonine_test_params_in(&p, d);
     p.alpha = 0.4;
     p.alpha0 = 0.3;
     p.mass_ratio = 3.0;
@@ -153,7 +149,7 @@ START_TEST(test_large_omega) {
     for (size_t k = 0; k < N; k++) mD += K[k] * KrD[k] / sa;
     if (maxw) {
       double nu[4];
-      ck_assert_int_eq(sonine_collision_frequencies(3, s.mu, s.beta, q.alpha0, s.tau0, 1.0,
+      ck_assert_int_eq(sonine_closed_form_frequencies(3, s.mu, s.beta, q.alpha0, s.tau0, 1.0,
                                                     s.closures.chi0 / s.closures.chi, nu), 0);
       /* closed form vs Gauss quadrature: roundoff of both, 1e-12 */
       ck_assert_msg(fabs(kD / (s.gamma0_star + nu[0]) - 1) < 1e-12, "kappa_D %.15g vs %.15g", kD,
@@ -220,7 +216,7 @@ END_TEST
 
 /* Inelastic Maxwell model (App. C): row 0 of K is (K00, 0, …), so e_0ᵀ(K − iω)^{−1} =
  * e_0ᵀ/(K00 − iω) and D*(ω) = τ0/(K00 − iω) with K00 = ν1* + γ0* = τ0/D*_IMM of (C6)
- * (sonine_imm_transport, closed form), at every order and for any b_p (here b2 = c0 ≠ 0):
+ * (sonine_closed_form_imm, closed form), at every order and for any b_p (here b2 = c0 ≠ 0):
  * the spectrum is one Lorentzian and ε0(ω) = 1 although f0 is not Maxwellian.  Closed form
  * vs quadrature and roundoff: 1e-12. */
 START_TEST(test_imm_lorentzian) {
@@ -230,9 +226,7 @@ START_TEST(test_imm_lorentzian) {
   o.kernel = SONINE_ENGINE_MAXWELL;
   for (int d = 2; d <= 3; d++) {
     sonine_params p;
-    sonine_params_default(&p);
-    p.d = d;
-    if (d == 2) sonine_test_set_drag(&p, 1.8, 2.1);
+    sonine_test_params_in(&p, d);
     p.alpha = 0.6;
     p.alpha0 = 0.4;
     p.mass_ratio = 2.5;
@@ -241,7 +235,7 @@ START_TEST(test_imm_lorentzian) {
     sonine_spectrum *sp = make(e, &p, &s, NULL);
     ck_assert(fabs(s.c0) > 1e-3);
     double D, L;
-    ck_assert_int_eq(sonine_imm_transport(&p, &s, &D, &L), SONINE_SUCCESS);
+    ck_assert_int_eq(sonine_closed_form_imm(&p, &s, &D, &L), SONINE_SUCCESS);
     const double K00 = s.tau0 / D;
     sonine_spectrum_result *r = sonine_spectrum_result_alloc(NOM, N);
     ck_assert_int_eq(sonine_spectrum_eval(sp, NOM, OMEGAS, r), SONINE_SUCCESS);
@@ -270,16 +264,14 @@ START_TEST(test_rayleigh) {
   const size_t N = 10;
   for (int d = 2; d <= 3; d++) {
     sonine_params p;
-    sonine_params_default(&p);
-    p.d = d;
-    if (d == 2) sonine_test_set_drag(&p, 1.8, 2.1);
+    sonine_test_params_in(&p, d);
     p.mass_ratio = 1e4;
     sonine_engine *e = sonine_engine_alloc(d, N, NULL);
     sonine_state s;
     sonine_spectrum *sp = make(e, &p, &s, NULL);
     double nu[4];
     const double spow = pow(0.5 * (1 + p.size_ratio), d - 1);
-    ck_assert_int_eq(sonine_collision_frequencies(d, s.mu, s.beta, p.alpha0, s.tau0, spow,
+    ck_assert_int_eq(sonine_closed_form_frequencies(d, s.mu, s.beta, p.alpha0, s.tau0, spow,
                                                   s.closures.chi0 / s.closures.chi, nu), 0);
     const double G = s.gamma0_star + nu[0];
     sonine_spectrum_result *r = sonine_spectrum_result_alloc(NOM, N);

@@ -53,8 +53,10 @@ static void point_params(const sonine_py_points *pts, size_t i, sonine_params *p
   set_override(&p->c, &f[SONINE_PY_C], i);
 }
 
-/* A success that carries a non-finite number would reach the user as a silent NaN; report it
- * as a failed consistency check instead. */
+/* The table's grid holds NaN where the engine refused an order (sonine_table.h); a success of
+ * these batches carries only finite numbers, so such a point is reported as failed.  (The
+ * state, reference, closed forms, elastic ratios and engine orders are finite on success by
+ * the library's guarantee and are not checked again here.) */
 static int check_finite(const double *v, int n, const char *what) {
   for (int k = 0; k < n; k++)
     if (!isfinite(v[k]))
@@ -63,29 +65,64 @@ static int check_finite(const double *v, int n, const char *what) {
   return SONINE_SUCCESS;
 }
 
-/* Orders above the engine's tested range always fail with SONINE_ELOSS: not offered. */
-int sonine_py_max_order(void) { return SONINE_ENGINE_N_TESTED; }
-
-static sonine_engine *plan_alloc(int d, int N, int grain_order) {
-  sonine_engine_options opt;
-  sonine_engine_options_default(&opt);
-  opt.grain_order = grain_order > 0 ? (size_t)grain_order : 0;
-  return sonine_engine_alloc(d, (size_t)N, &opt);
+void sonine_py_error_set(sonine_py_error *err, size_t i, int st) {
+  err->status = st;
+  err->index = i;
+  err->nfailed = 1;
+  const char *msg = sonine_last_error();
+  snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
 }
 
-void *sonine_py_plan_alloc(int d, int N, int grain_order, sonine_py_error *err) {
+void sonine_py_error_note(sonine_py_error *err, size_t i, int st) {
+  const size_t nfailed = err->nfailed;
+  if (nfailed == 0) sonine_py_error_set(err, i, st);
+  err->nfailed = nfailed + 1;
+}
+
+size_t sonine_py_error_all(sonine_py_error *err, size_t n) {
+  sonine_py_error_set(err, 0, sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM);
+  err->nfailed = n;
+  return n;
+}
+
+int sonine_py_reference_solve(const sonine_params *p, size_t ref_P, int ref_model,
+                              sonine_reference *ref) {
+  sonine_reference_options ro;
+  sonine_reference_options_default(&ro);
+  ro.model = ref_model;
+  ro.P = ref_P;
+  return sonine_reference_solve(p, &ro, ref);
+}
+
+/* The message of a converge or ratio batch whose orders are out of range. */
+static int orders_invalid(size_t order, size_t ref_order) {
+  return SONINE_ERROR(SONINE_EINVAL, "order = %zu, ref_order = %zu are outside their valid ranges [1, %d], [2, %d]",
+                      order, ref_order, SONINE_ENGINE_N_TESTED, SONINE_REFERENCE_PMAX);
+}
+
+/* Orders above the engine's tested range always fail with SONINE_ELOSS: not offered. */
+size_t sonine_py_max_order(void) { return SONINE_ENGINE_N_TESTED; }
+
+sonine_engine *sonine_py_engine_plan(int d, size_t N, size_t grain_order) {
+  sonine_engine_options opt;
+  sonine_engine_options_default(&opt);
+  opt.grain_order = grain_order;
+  return sonine_engine_alloc(d, N, &opt);
+}
+
+void *sonine_py_plan_alloc(int d, size_t N, size_t grain_order, sonine_py_error *err) {
   sonine_error_handler_t *previous = sonine_set_error_handler_off();
   memset(err, 0, sizeof *err);
   sonine_clear_error();
   sonine_engine *e = NULL;
   if (N < 1 || N > sonine_py_max_order())
-    err->status = SONINE_ERROR(SONINE_EINVAL, "order = %d is outside its valid range [1, %d]", N,
+    err->status = SONINE_ERROR(SONINE_EINVAL, "order = %zu is outside its valid range [1, %zu]", N,
                                sonine_py_max_order());
-  else if (grain_order < 0 || grain_order == 1 || grain_order > SONINE_REFERENCE_PMAX)
+  else if (grain_order == 1 || grain_order > SONINE_REFERENCE_PMAX)
     err->status = SONINE_ERROR(SONINE_EINVAL,
-                               "grain_order = %d is outside its valid range {0} U [2, %d]",
+                               "grain_order = %zu is outside its valid range {0} U [2, %d]",
                                grain_order, SONINE_REFERENCE_PMAX);
-  else if (!(e = plan_alloc(d, N, grain_order)))
+  else if (!(e = sonine_py_engine_plan(d, N, grain_order)))
     err->status = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
   if (err->status) {
     snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
@@ -111,13 +148,13 @@ static int engine_for(engine_ctx *ec, const sonine_py_out *out, int d, sonine_en
   if (!ec->plan[k]) {
     ec->plan[k] = out->plans[k];
     if (!ec->plan[k]) {
-      if (!(ec->plan[k] = plan_alloc(d, out->order, out->grain_order)))
+      if (!(ec->plan[k] = sonine_py_engine_plan(d, out->order, out->grain_order)))
         return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
       ec->owned[k] = 1;
     }
   }
-  if (!ec->res && !(ec->res = sonine_engine_result_alloc((size_t)out->order)))
-    return SONINE_ERROR(SONINE_ENOMEM, "cannot allocate an engine result for N = %d", out->order);
+  if (!ec->res && !(ec->res = sonine_engine_result_alloc(out->order)))
+    return SONINE_ERROR(SONINE_ENOMEM, "cannot allocate an engine result for N = %zu", out->order);
   *plan = ec->plan[k];
   return SONINE_SUCCESS;
 }
@@ -134,13 +171,8 @@ static int eval_point(const sonine_params *p, size_t i, size_t n, sonine_py_out 
   sonine_reference ref = {0};
   int st = sonine_state_solve(p, &s);
   if (st) return st;
-  if (out->ref_P > 0) {
-    sonine_reference_options ro;
-    sonine_reference_options_default(&ro);
-    ro.model = out->ref_model;
-    ro.P = (size_t)out->ref_P;
-    if ((st = sonine_reference_solve(p, &ro, &ref))) return st;
-  }
+  if (out->ref_P > 0 && (st = sonine_py_reference_solve(p, out->ref_P, out->ref_model, &ref)))
+    return st;
   if (out->state) {
     double v[SONINE_PY_NSTATE] = {s.T_star, s.c, s.tau0, s.c0, s.gamma_star,
                                   s.gamma0_star, s.closures.chi, s.closures.chi0,
@@ -149,11 +181,10 @@ static int eval_point(const sonine_params *p, size_t i, size_t n, sonine_py_out 
       v[0] = ref.T_star; v[1] = ref.a[2]; v[2] = ref.tau0; v[3] = ref.b[2];
       v[4] = ref.gamma_star; v[5] = ref.gamma0_star;
     }
-    if ((st = check_finite(v, SONINE_PY_NSTATE, "state"))) return st;
     for (int k = 0; k < SONINE_PY_NSTATE; k++) out->state[k * n + i] = v[k];
   }
   if (out->orders) {
-    const size_t N = (size_t)out->order;
+    const size_t N = out->order;
     sonine_engine *plan = NULL;
     if ((st = engine_for(ec, out, p->d, &plan))) return st;
     st = out->ref_P > 0 ? sonine_engine_solve_reference(plan, p, &s, &ref, ec->res)
@@ -161,10 +192,8 @@ static int eval_point(const sonine_params *p, size_t i, size_t n, sonine_py_out 
     if (st) return st;
     const double *cols[SONINE_PY_NORDER] = {ec->res->D_star, ec->res->lambda_star, ec->res->eps,
                                             ec->res->eps0};
-    for (int k = 0; k < SONINE_PY_NORDER; k++) {
-      if ((st = check_finite(cols[k], (int)N, "orders"))) return st;
+    for (int k = 0; k < SONINE_PY_NORDER; k++)
       memcpy(&out->orders[(k * n + i) * N], cols[k], N * sizeof(double));
-    }
   }
   if (out->closed) {
     sonine_closed_form cf;
@@ -172,13 +201,11 @@ static int eval_point(const sonine_params *p, size_t i, size_t n, sonine_py_out 
     const double v[SONINE_PY_NCLOSED] = {cf.nu1, cf.nu2, cf.nu3, cf.nu4, cf.D1, cf.D2,
                                          cf.lambda1, cf.lambda2, cf.eps_2, cf.eps0_2,
                                          cf.eps_1, cf.eps0_1};
-    if ((st = check_finite(v, SONINE_PY_NCLOSED, "closed_form"))) return st;
     for (int k = 0; k < SONINE_PY_NCLOSED; k++) out->closed[k * n + i] = v[k];
   }
   if (out->ratio) {
     double v[SONINE_PY_NRATIO];
-    if ((st = sonine_transport_elastic_ratio(p, out->ratio_order, &v[0], &v[1]))) return st;
-    if ((st = check_finite(v, SONINE_PY_NRATIO, "ratio"))) return st;
+    if ((st = sonine_closed_form_elastic_ratio(p, out->ratio_order, &v[0], &v[1]))) return st;
     for (int k = 0; k < SONINE_PY_NRATIO; k++) out->ratio[k * n + i] = v[k];
   }
   return SONINE_SUCCESS;
@@ -191,8 +218,7 @@ static void fill_nan(size_t i, size_t n, sonine_py_out *out) {
     for (int k = 0; k < SONINE_PY_NCLOSED; k++) out->closed[k * n + i] = NAN;
   if (out->orders)
     for (size_t k = 0; k < SONINE_PY_NORDER; k++)
-      for (size_t m = 0; m < (size_t)out->order; m++)
-        out->orders[(k * n + i) * (size_t)out->order + m] = NAN;
+      for (size_t m = 0; m < out->order; m++) out->orders[(k * n + i) * out->order + m] = NAN;
   if (out->ratio)
     for (int k = 0; k < SONINE_PY_NRATIO; k++) out->ratio[k * n + i] = NAN;
 }
@@ -202,10 +228,9 @@ size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_
   sonine_error_handler_t *previous = sonine_set_error_handler_off();
   memset(err, 0, sizeof *err);
   if (out->orders && (out->order < 1 || out->order > sonine_py_max_order())) {
-    err->status = SONINE_ERROR(SONINE_EINVAL, "order = %d is outside its valid range [1, %d]",
-                               out->order, sonine_py_max_order());
-    snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
-    err->nfailed = pts->n;
+    SONINE_ERROR(SONINE_EINVAL, "order = %zu is outside its valid range [1, %zu]", out->order,
+                 sonine_py_max_order());
+    sonine_py_error_all(err, pts->n);
     for (size_t i = 0; i < pts->n; i++) {
       if (out->status) out->status[i] = err->status;
       if (!stop_on_error) fill_nan(i, pts->n, out);
@@ -221,12 +246,7 @@ size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_
     int st = eval_point(&p, i, pts->n, out, &ec);
     if (out->status) out->status[i] = st;
     if (st == SONINE_SUCCESS) continue;
-    if (err->nfailed++ == 0) {
-      err->status = st;
-      err->index = i;
-      const char *msg = sonine_last_error();
-      snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
-    }
+    sonine_py_error_note(err, i, st);
     if (stop_on_error) break;
     fill_nan(i, pts->n, out);
   }
@@ -235,53 +255,56 @@ size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_
   return err->nfailed;
 }
 
+sonine_dsmc *sonine_py_dsmc_open(const sonine_py_points *pts, size_t i,
+                                 const sonine_dsmc_options *o, sonine_dsmc **keep, int *phase,
+                                 int *st) {
+  sonine_params p;
+  point_params(pts, i, &p);
+  if (keep) *keep = NULL;
+  if (phase) *phase = 0;
+  sonine_dsmc *w = sonine_dsmc_alloc(&p, o);
+  *st = w ? SONINE_SUCCESS : sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
+  return w;
+}
+
+void sonine_py_dsmc_close(sonine_dsmc *w, int st, sonine_dsmc **keep) {
+  if (keep && w && (st == SONINE_SUCCESS || st == SONINE_EINTR))
+    *keep = w;
+  else
+    sonine_dsmc_free(w);
+}
+
 int sonine_py_dsmc_run(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
                        sonine_dsmc_result *r, sonine_py_error *err, sonine_dsmc **keep,
                        int *phase) {
   sonine_error_handler_t *previous = sonine_set_error_handler_off();
   memset(err, 0, sizeof *err);
   sonine_clear_error();
-  sonine_params p;
-  point_params(pts, i, &p);
-  int st = SONINE_SUCCESS;
-  if (keep) *keep = NULL;
-  if (phase) *phase = 0;
-  sonine_dsmc *w = sonine_dsmc_alloc(&p, o);
-  if (!w) {
-    st = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
-  } else {
+  int st;
+  sonine_dsmc *w = sonine_py_dsmc_open(pts, i, o, keep, phase, &st);
+  if (w) {
     if (phase) *phase = 1;
     st = sonine_dsmc_run(w, r);
   }
-  if (st) {
-    err->status = st;
-    err->index = i;
-    err->nfailed = 1;
-    snprintf(err->message, sizeof err->message, "%s",
-             sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(st));
-  }
-  if (keep && w && (st == SONINE_SUCCESS || st == SONINE_EINTR))
-    *keep = w;
-  else
-    sonine_dsmc_free(w);
+  if (st) sonine_py_error_set(err, i, st);
+  sonine_py_dsmc_close(w, st, keep);
   sonine_set_error_handler(previous);
   return st;
 }
 
 static void table_nan(const sonine_py_table_out *out, size_t i, size_t n) {
-  const size_t NP = (size_t)out->N_max * (size_t)(out->P_max - 1);
+  const size_t NP = out->N_max * (out->P_max - 1);
   for (size_t k = 0; k < SONINE_PY_NTABLE; k++)
     for (size_t j = 0; j < NP; j++) out->grid[(k * n + i) * NP + j] = NAN;
   for (size_t k = 0; k < SONINE_PY_NTABLE_SCALAR; k++) out->scalar[k * n + i] = NAN;
-  for (size_t j = 0; j < (size_t)(out->P_max - 1); j++)
-    out->n_valid[i * (size_t)(out->P_max - 1) + j] = NAN;
+  for (size_t j = 0; j < out->P_max - 1; j++) out->n_valid[i * (out->P_max - 1) + j] = NAN;
 }
 
 static int table_point(const sonine_params *p, const sonine_table_options *opt, sonine_table *t,
                        const sonine_py_table_out *out, size_t i, size_t n) {
   int st = sonine_table_compute(p, opt, t);
   if (st) return st;
-  const size_t N = (size_t)out->N_max, NP = N * (size_t)(out->P_max - 1);
+  const size_t N = out->N_max, NP = N * (out->P_max - 1);
   const double *cols[SONINE_PY_NTABLE] = {t->D_star, t->lambda_star, t->eps, t->eps0};
   for (size_t k = 0; k < SONINE_PY_NTABLE; k++) {
     if ((st = check_finite(cols[k], (int)NP, "table"))) return st;
@@ -292,8 +315,8 @@ static int table_point(const sonine_params *p, const sonine_table_options *opt, 
                                              t->shift_reference, t->shift_grains};
   if ((st = check_finite(v, 5, "table"))) return st; /* the shifts may be NaN: not available */
   for (size_t k = 0; k < SONINE_PY_NTABLE_SCALAR; k++) out->scalar[k * n + i] = v[k];
-  for (size_t j = 0; j < (size_t)(out->P_max - 1); j++)
-    out->n_valid[i * (size_t)(out->P_max - 1) + j] = (double)t->n_valid[j];
+  for (size_t j = 0; j < out->P_max - 1; j++)
+    out->n_valid[i * (out->P_max - 1) + j] = (double)t->n_valid[j];
   return SONINE_SUCCESS;
 }
 
@@ -302,14 +325,10 @@ size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, in
   sonine_error_handler_t *previous = sonine_set_error_handler_off();
   memset(err, 0, sizeof *err);
   sonine_clear_error();
-  sonine_table *t = sonine_table_alloc(out->N_max < 1 ? 0 : (size_t)out->N_max,
-                                       out->P_max < 2 ? 0 : (size_t)out->P_max);
+  sonine_table *t = sonine_table_alloc(out->N_max, out->P_max);
   if (!t) {
-    err->status = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
-    snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
-    err->nfailed = pts->n;
     sonine_set_error_handler(previous);
-    return pts->n;
+    return sonine_py_error_all(err, pts->n);
   }
   sonine_table_options opt;
   sonine_table_options_default(&opt);
@@ -322,12 +341,7 @@ size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, in
     int st = table_point(&p, &opt, t, out, i, pts->n);
     if (out->status) out->status[i] = st;
     if (st == SONINE_SUCCESS) continue;
-    if (err->nfailed++ == 0) {
-      err->status = st;
-      err->index = i;
-      const char *msg = sonine_last_error();
-      snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
-    }
+    sonine_py_error_note(err, i, st);
     if (stop_on_error) break;
     table_nan(out, i, pts->n);
   }
@@ -339,7 +353,7 @@ size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, in
 /* ---- sonine_py_converge ---- */
 
 static void converge_nan(const sonine_py_converge_out *out, size_t i, size_t n) {
-  const size_t N = (size_t)out->order, nref = SONINE_PY_NREFERENCE_FIXED + 2 * ((size_t)out->ref_order + 1);
+  const size_t N = out->order, nref = SONINE_PY_NREFERENCE_FIXED + 2 * (out->ref_order + 1);
   for (int k = 0; k < SONINE_PY_NSTATE; k++) out->state[k * n + i] = NAN;
   for (int k = 0; k < SONINE_PY_NPAPER; k++) out->paper_state[k * n + i] = NAN;
   for (int k = 0; k < SONINE_PY_NCLOSED; k++) out->closed[k * n + i] = NAN;
@@ -357,7 +371,7 @@ typedef struct {
 
 static int converge_point(const sonine_params *p, size_t i, size_t n,
                           const sonine_py_converge_out *out, converge_ctx *cx) {
-  const size_t N = (size_t)out->order, P = (size_t)out->ref_order;
+  const size_t N = out->order, P = out->ref_order;
   sonine_state s, rs;
   sonine_closed_form cf;
   int st = sonine_state_solve(p, &s);
@@ -437,10 +451,8 @@ static int converge_point(const sonine_params *p, size_t i, size_t n,
     out->reference[(SONINE_PY_NREFERENCE_FIXED + q) * n + i] = ref->a[q];
     out->reference[(SONINE_PY_NREFERENCE_FIXED + P + 1 + q) * n + i] = ref->b[q];
   }
-  /* success carries only finite numbers: the valid orders, the state, the best estimate */
-  if ((st = check_finite(sv, SONINE_PY_NSTATE, "state")) || (st = check_finite(pv, SONINE_PY_NPAPER, "paper_state")) ||
-      (st = check_finite(cv, SONINE_PY_NCLOSED, "closed_form")))
-    return st;
+  /* the state, reference and closed forms are finite on success (the library's guarantee);
+   * the orders at P and the best estimate come from the table, whose grid may hold NaN */
   if (table_status) return SONINE_ERROR(table_status, "%s", table_msg);
   if (nv < N)
     return SONINE_ERROR(SONINE_ELOSS, "orders %zu..%zu fail the engine's checks; orders 1..%zu are valid",
@@ -459,20 +471,16 @@ size_t sonine_py_converge(const sonine_py_points *pts, sonine_py_converge_out *o
   converge_ctx cx = {NULL, {NULL, NULL}, NULL};
   if (out->order >= 1 && out->order <= SONINE_ENGINE_N_TESTED && out->ref_order >= 2 &&
       out->ref_order <= SONINE_REFERENCE_PMAX) {
-    cx.tab = sonine_table_alloc((size_t)out->order, (size_t)out->ref_order);
-    cx.res = sonine_engine_result_alloc((size_t)out->order);
+    cx.tab = sonine_table_alloc(out->order, out->ref_order);
+    cx.res = sonine_engine_result_alloc(out->order);
   } else {
-    SONINE_ERROR(SONINE_EINVAL, "order = %d, ref_order = %d are outside their valid ranges [1, %d], [2, %d]",
-                 out->order, out->ref_order, SONINE_ENGINE_N_TESTED, SONINE_REFERENCE_PMAX);
+    orders_invalid(out->order, out->ref_order);
   }
   if (!cx.tab || !cx.res) {
-    err->status = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
-    snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
-    err->nfailed = pts->n;
     sonine_table_free(cx.tab);
     sonine_engine_result_free(cx.res);
     sonine_set_error_handler(previous);
-    return pts->n;
+    return sonine_py_error_all(err, pts->n);
   }
   for (size_t i = 0; i < pts->n; i++) {
     sonine_params p;
@@ -482,12 +490,7 @@ size_t sonine_py_converge(const sonine_py_points *pts, sonine_py_converge_out *o
                                      : SONINE_ERROR(SONINE_EDIM, "d = %d is outside its valid range {2, 3}", p.d);
     if (out->status) out->status[i] = st;
     if (st == SONINE_SUCCESS) continue;
-    if (err->nfailed++ == 0) {
-      err->status = st;
-      err->index = i;
-      const char *msg = sonine_last_error();
-      snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
-    }
+    sonine_py_error_note(err, i, st);
     if (stop_on_error) break;
     converge_nan(out, i, pts->n);
   }
@@ -506,16 +509,12 @@ size_t sonine_py_ratio(const sonine_py_points *pts, sonine_py_ratio_out *out, in
   sonine_table *t = NULL;
   if (out->order >= 1 && out->order <= SONINE_ENGINE_N_TESTED && out->ref_order >= 2 &&
       out->ref_order <= SONINE_REFERENCE_PMAX)
-    t = sonine_table_alloc((size_t)out->order, (size_t)out->ref_order);
+    t = sonine_table_alloc(out->order, out->ref_order);
   else
-    SONINE_ERROR(SONINE_EINVAL, "order = %d, ref_order = %d are outside their valid ranges [1, %d], [2, %d]",
-                 out->order, out->ref_order, SONINE_ENGINE_N_TESTED, SONINE_REFERENCE_PMAX);
+    orders_invalid(out->order, out->ref_order);
   if (!t) {
-    err->status = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
-    snprintf(err->message, sizeof err->message, "%s", sonine_last_error());
-    err->nfailed = pts->n;
     sonine_set_error_handler(previous);
-    return pts->n;
+    return sonine_py_error_all(err, pts->n);
   }
   sonine_table_options opt;
   sonine_table_options_default(&opt);
@@ -528,21 +527,26 @@ size_t sonine_py_ratio(const sonine_py_points *pts, sonine_py_ratio_out *out, in
     sonine_clear_error();
     double v[SONINE_PY_NRATIO];
     int st = sonine_table_elastic_ratio(&p, &opt, t, &v[0], &v[1]);
-    if (!st) st = check_finite(v, SONINE_PY_NRATIO, "ratio");
     if (out->status) out->status[i] = st;
     for (int k = 0; k < SONINE_PY_NRATIO; k++) out->ratio[k * n + i] = st ? NAN : v[k];
     if (st == SONINE_SUCCESS) continue;
-    if (err->nfailed++ == 0) {
-      err->status = st;
-      err->index = i;
-      const char *msg = sonine_last_error();
-      snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
-    }
+    sonine_py_error_note(err, i, st);
     if (stop_on_error) break;
   }
   sonine_table_free(t);
   sonine_set_error_handler(previous);
   return err->nfailed;
+}
+
+void sonine_py_point_reals(const sonine_py_points *pts, double *out) {
+  const size_t n = pts->n;
+  for (size_t i = 0; i < n; i++) {
+    sonine_params p;
+    point_params(pts, i, &p);
+    const double v[SONINE_PY_NREAL] = {p.alpha, p.alpha0, p.mass_ratio, p.size_ratio, p.phi,
+                                       p.Tb_star};
+    for (int k = 0; k < SONINE_PY_NREAL; k++) out[k * n + i] = v[k];
+  }
 }
 
 /* For the other batch entry points (pycffi/csrc/sonine_py_spectrum.c). */

@@ -41,15 +41,15 @@ typedef struct {
   double *state;   /* T_star c T0_over_T c0 gamma_star gamma0_star chi chi0 R R0 */
   double *closed;  /* nu1 nu2 nu3 nu4 D1 D2 lambda1 lambda2 eps_2 eps0_2 eps_1 eps0_1 */
   double *orders;  /* D_star lambda_star eps eps0, orders 1..order (arbitrary-order engine) */
-  int order;       /* highest Sonine order for .orders */
+  size_t order;    /* highest Sonine order for .orders */
   void *plans[2];  /* engine plans for d = 2, 3 at .order (from sonine_py_plan_alloc), or NULL:
                       then the call builds (and frees) its own */
-  int grain_order; /* plans built here: grains' Sonine order in the collision block (0: none) */
-  int ref_P;       /* 0: the paper's reference state (b2 = c0); P >= 2: the reference state to
+  size_t grain_order; /* plans built here: grains' Sonine order in the collision block (0: none) */
+  size_t ref_P;    /* 0: the paper's reference state (b2 = c0); P >= 2: the reference state to
                       order P (sonine_reference_solve), which .state then reports */
   int ref_model;   /* SONINE_REFERENCE_PAPER or SONINE_REFERENCE_FULL */
   double *ratio;   /* D(α)/D(1), λ(α)/λ(1) at Sonine order .ratio_order */
-  int ratio_order;
+  size_t ratio_order;
   int *status;     /* per point status (may be NULL) */
 } sonine_py_out;
 
@@ -67,12 +67,18 @@ typedef struct {
 size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_on_error,
                       sonine_py_error *err);
 
+/* The real parameters of every point of pts as the entry points read them (sonine_params
+ * with the point's fields; alpha0 follows alpha where not given, sonine_params_follow_alpha):
+ * out[k * n + i] for k = SONINE_PY_ALPHA … SONINE_PY_TB_STAR (SONINE_PY_NREAL values). */
+enum { SONINE_PY_NREAL = 6 };
+void sonine_py_point_reals(const sonine_py_points *pts, double *out);
+
 /* Highest Sonine order that sonine_py_eval can give in .orders. */
-int sonine_py_max_order(void);
+size_t sonine_py_max_order(void);
 
 /* An engine plan (quadrature rules) for dimension d and orders 1..N, reusable across calls
  * and threads; NULL with the message in *err on failure. */
-void *sonine_py_plan_alloc(int d, int N, int grain_order, sonine_py_error *err);
+void *sonine_py_plan_alloc(int d, size_t N, size_t grain_order, sonine_py_error *err);
 void sonine_py_plan_free(void *plan);
 
 /* Outputs of sonine_py_table (column layout as above; grid entries of point i at
@@ -80,7 +86,7 @@ void sonine_py_plan_free(void *plan);
 enum { SONINE_PY_NTABLE = 4, SONINE_PY_NTABLE_SCALAR = 7 };
 
 typedef struct {
-  int N_max, P_max;
+  size_t N_max, P_max;
   int reference_model;       /* SONINE_REFERENCE_PAPER or SONINE_REFERENCE_FULL */
   int grains;                /* SONINE_GRAINS_MAXWELLIAN or SONINE_GRAINS_SONINE */
   double *grid;              /* D_star lambda_star eps eps0 on the (P, N) grid */
@@ -105,7 +111,7 @@ size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, in
 enum { SONINE_PY_NPAPER = 6, SONINE_PY_NBEST = 4, SONINE_PY_NREFERENCE_FIXED = 6 };
 
 typedef struct {
-  int order, ref_order;
+  size_t order, ref_order;
   int reference_model, grains;
   int estimator;             /* 0 exact, 1 Monte Carlo (PRNG), 2 Sobol */
   size_t samples, replicas;
@@ -129,7 +135,7 @@ size_t sonine_py_converge(const sonine_py_points *pts, sonine_py_converge_out *o
 /* D(α)/D(1), λ(α)/λ(1) at every point by sonine_table_elastic_ratio (order, ref_order and the
  * model options as in sonine_py_converge_out); ratio as in sonine_py_out. */
 typedef struct {
-  int order, ref_order;
+  size_t order, ref_order;
   int reference_model, grains;
   double *ratio;
   int *status;

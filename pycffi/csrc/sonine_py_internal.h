@@ -4,10 +4,37 @@
 
 #include <stddef.h>
 
+#include "sonine_dsmc.h"
+#include "sonine_engine.h"
 #include "sonine_params.h"
 #include "sonine_py.h"
+#include "sonine_reference.h"
 
 /* The parameters of point i of pts, as sonine_py_eval reads them (sonine_py.c). */
 void sonine_py_point_params(const sonine_py_points *pts, size_t i, sonine_params *p);
+
+/* Errors of the entry points (the calling thread's message, or the status's text).
+ * _set: a one-point call failed with st at point i; _note: point i of a batch failed (the
+ * first failure is kept, every one counted); _all: a batch that cannot start, every one of
+ * its n points failed with the last status (returns n). */
+void sonine_py_error_set(sonine_py_error *err, size_t i, int st);
+void sonine_py_error_note(sonine_py_error *err, size_t i, int st);
+size_t sonine_py_error_all(sonine_py_error *err, size_t n);
+
+/* The DSMC workspace of point i of pts under o (NULL and *st set on failure), with *keep and
+ * *phase (each may be NULL) reset; _close keeps it in *keep after a success or an interrupt
+ * when keep is given, and frees it otherwise. */
+sonine_dsmc *sonine_py_dsmc_open(const sonine_py_points *pts, size_t i,
+                                 const sonine_dsmc_options *o, sonine_dsmc **keep, int *phase,
+                                 int *st);
+void sonine_py_dsmc_close(sonine_dsmc *w, int st, sonine_dsmc **keep);
+
+/* An engine plan for dimension d, orders 1..N and the grains' Sonine order (0: Maxwellian). */
+sonine_engine *sonine_py_engine_plan(int d, size_t N, size_t grain_order);
+
+/* The reference state of p to order ref_P under ref_model (sonine_reference_solve with the
+ * default options otherwise). */
+int sonine_py_reference_solve(const sonine_params *p, size_t ref_P, int ref_model,
+                              sonine_reference *ref);
 
 #endif

@@ -8,14 +8,6 @@
 #include "sonine.h"
 #include "sonine_py_internal.h"
 
-static void set_error(sonine_py_error *err, size_t i, int st) {
-  err->status = st;
-  err->index = i;
-  err->nfailed = 1;
-  snprintf(err->message, sizeof err->message, "%s",
-           sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(st));
-}
-
 int sonine_py_dsmc_block(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
                          int k0, int k1, unsigned char **bytes, size_t *len, sonine_py_error *err) {
   sonine_error_handler_t *previous = sonine_set_error_handler_off();
@@ -23,13 +15,9 @@ int sonine_py_dsmc_block(const sonine_py_points *pts, size_t i, const sonine_dsm
   sonine_clear_error();
   *bytes = NULL;
   *len = 0;
-  sonine_params p;
-  sonine_py_point_params(pts, i, &p);
   int st;
-  sonine_dsmc *w = sonine_dsmc_alloc(&p, o);
-  if (!w) {
-    st = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
-  } else {
+  sonine_dsmc *w = sonine_py_dsmc_open(pts, i, o, NULL, NULL, &st);
+  if (w) {
     st = sonine_dsmc_run_replicas(w, k0, k1);
     size_t n = 0;
     if (st == SONINE_SUCCESS || st == SONINE_EINTR) {
@@ -46,8 +34,8 @@ int sonine_py_dsmc_block(const sonine_py_points *pts, size_t i, const sonine_dsm
       }
     }
   }
-  if (st && st != SONINE_EINTR) set_error(err, i, st);
-  sonine_dsmc_free(w);
+  if (st && st != SONINE_EINTR) sonine_py_error_set(err, i, st);
+  sonine_py_dsmc_close(w, st, NULL);
   sonine_set_error_handler(previous);
   return st;
 }
@@ -61,25 +49,16 @@ int sonine_py_dsmc_gather(const sonine_py_points *pts, size_t i, const sonine_ds
   sonine_error_handler_t *previous = sonine_set_error_handler_off();
   memset(err, 0, sizeof *err);
   sonine_clear_error();
-  sonine_params p;
-  sonine_py_point_params(pts, i, &p);
-  int st = SONINE_SUCCESS;
-  if (keep) *keep = NULL;
-  if (phase) *phase = 0;
-  sonine_dsmc *w = sonine_dsmc_alloc(&p, o);
-  if (!w) {
-    st = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
-  } else {
+  int st;
+  sonine_dsmc *w = sonine_py_dsmc_open(pts, i, o, keep, phase, &st);
+  if (w) {
     for (int j = 0; j < nblk && !st; j++)
       st = sonine_dsmc_replicas_unpack(w, cuts[j], cuts[j + 1], bytes[j], lens[j]);
     if (phase && !st) *phase = 1;
     if (!st) st = sonine_dsmc_reduce_replicas(w, stopped, r);
   }
-  if (st) set_error(err, i, st);
-  if (keep && w && (st == SONINE_SUCCESS || st == SONINE_EINTR))
-    *keep = w;
-  else
-    sonine_dsmc_free(w);
+  if (st) sonine_py_error_set(err, i, st);
+  sonine_py_dsmc_close(w, st, keep);
   sonine_set_error_handler(previous);
   return st;
 }

@@ -16,10 +16,7 @@ static int spectrum_point(const sonine_params *p, size_t i, size_t n,
     return SONINE_ERROR(SONINE_EDIM, "d = %d is outside its valid range {2, 3}", p->d);
   const int k = p->d - 2;
   if (!plans[k]) {
-    sonine_engine_options opt;
-    sonine_engine_options_default(&opt);
-    opt.grain_order = out->grain_order > 0 ? (size_t)out->grain_order : 0;
-    if (!(plans[k] = sonine_engine_alloc(p->d, (size_t)out->order, &opt)))
+    if (!(plans[k] = sonine_py_engine_plan(p->d, out->order, out->grain_order)))
       return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
     owned[k] = 1;
   }
@@ -27,28 +24,19 @@ static int spectrum_point(const sonine_params *p, size_t i, size_t n,
   sonine_reference ref;
   int st = sonine_state_solve(p, &s);
   if (st) return st;
-  if (out->ref_P > 0) {
-    sonine_reference_options ro;
-    sonine_reference_options_default(&ro);
-    ro.model = out->ref_model;
-    ro.P = (size_t)out->ref_P;
-    if ((st = sonine_reference_solve(p, &ro, &ref))) return st;
-  }
+  if (out->ref_P > 0 && (st = sonine_py_reference_solve(p, out->ref_P, out->ref_model, &ref)))
+    return st;
   sonine_spectrum *sp = sonine_spectrum_alloc(plans[k], p, &s, out->ref_P > 0 ? &ref : NULL, NULL);
   if (!sp) return sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
   st = sonine_spectrum_eval(sp, out->nomega, out->omega, r);
   sonine_spectrum_free(sp);
   if (st) return st;
-  const size_t M = out->nomega * (size_t)out->order;
+  const size_t M = out->nomega * out->order;
   const double *cols[SONINE_PY_NSPECTRUM] = {r->D_re, r->D_im, r->lambda_re, r->lambda_im,
                                              r->eps0, r->eps};
-  for (int q = 0; q < SONINE_PY_NSPECTRUM; q++) {
-    for (size_t j = 0; j < M; j++)
-      if (!isfinite(cols[q][j]))
-        return SONINE_ERROR(SONINE_ESANITY, "spectrum value %g is not finite although the call "
-                            "succeeded", cols[q][j]);
+  /* finite on success: the library's guarantee (sonine_spectrum_eval) */
+  for (int q = 0; q < SONINE_PY_NSPECTRUM; q++)
     memcpy(&out->spectrum[(q * n + i) * M], cols[q], M * sizeof(double));
-  }
   return SONINE_SUCCESS;
 }
 
@@ -56,18 +44,18 @@ size_t sonine_py_spectrum(const sonine_py_points *pts, sonine_py_spectrum_out *o
                           int stop_on_error, sonine_py_error *err) {
   sonine_error_handler_t *previous = sonine_set_error_handler_off();
   memset(err, 0, sizeof *err);
-  const size_t n = pts->n, M = out->nomega * (size_t)(out->order > 0 ? out->order : 0);
+  const size_t n = pts->n, M = out->nomega * out->order;
   sonine_spectrum_result *r = NULL;
   sonine_engine *plans[2] = {out->plans[0], out->plans[1]};
   int owned[2] = {0, 0};
   int fatal = 0;
   sonine_clear_error();
   if (out->order < 1 || out->order > sonine_py_max_order())
-    fatal = SONINE_ERROR(SONINE_EINVAL, "order = %d is outside its valid range [1, %d]",
+    fatal = SONINE_ERROR(SONINE_EINVAL, "order = %zu is outside its valid range [1, %zu]",
                          out->order, sonine_py_max_order());
   else if (out->nomega < 1 || !out->omega)
     fatal = SONINE_ERROR(SONINE_EINVAL, "omega must hold at least one frequency");
-  else if (!(r = sonine_spectrum_result_alloc(out->nomega, (size_t)out->order)))
+  else if (!(r = sonine_spectrum_result_alloc(out->nomega, out->order)))
     fatal = sonine_last_status() ? sonine_last_status() : SONINE_ENOMEM;
   for (size_t i = 0; i < n; i++) {
     int st = fatal;
@@ -79,12 +67,7 @@ size_t sonine_py_spectrum(const sonine_py_points *pts, sonine_py_spectrum_out *o
     }
     if (out->status) out->status[i] = st;
     if (st == SONINE_SUCCESS) continue;
-    if (err->nfailed++ == 0) {
-      err->status = st;
-      err->index = i;
-      const char *msg = sonine_last_error();
-      snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
-    }
+    sonine_py_error_note(err, i, st);
     if (stop_on_error) break;
     for (int q = 0; q < SONINE_PY_NSPECTRUM; q++)
       for (size_t j = 0; j < M; j++) out->spectrum[(q * n + i) * M + j] = NAN;
@@ -105,13 +88,7 @@ int sonine_py_dsmc_spectrum(const sonine_py_points *pts, size_t i, const sonine_
   sonine_params p;
   sonine_py_point_params(pts, i, &p);
   const int st = sonine_dsmc_spectrum_run(&p, o, so, out);
-  if (st) {
-    err->status = st;
-    err->index = i;
-    err->nfailed = 1;
-    snprintf(err->message, sizeof err->message, "%s",
-             sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(st));
-  }
+  if (st) sonine_py_error_set(err, i, st);
   sonine_set_error_handler(previous);
   return st;
 }

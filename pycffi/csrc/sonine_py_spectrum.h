@@ -12,10 +12,10 @@
 enum { SONINE_PY_NSPECTRUM = 6 };
 
 typedef struct {
-  int order;          /* orders 1..order */
+  size_t order;       /* orders 1..order */
   void *plans[2];     /* engine plans for d = 2, 3 at .order (sonine_py_plan_alloc), or NULL */
-  int grain_order;    /* plans built here: grains' Sonine order in the collision block */
-  int ref_P;          /* 0: the paper's reference state; P >= 2: the reference state to order P */
+  size_t grain_order; /* plans built here: grains' Sonine order in the collision block */
+  size_t ref_P;       /* 0: the paper's reference state; P >= 2: the reference state to order P */
   int ref_model;      /* SONINE_REFERENCE_PAPER or SONINE_REFERENCE_FULL */
   size_t nomega;
   const double *omega; /* reduced frequencies ω* */

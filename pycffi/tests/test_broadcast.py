@@ -31,6 +31,20 @@ def test_shapes_of_a_two_axis_sweep():
     assert np.all(r["params"]["alpha0"] == r["params"]["alpha"])
 
 
+def test_reported_alpha0_is_the_one_computed_with():
+    # params report the alpha0 the library used (sonine_params_follow_alpha where not given):
+    # giving that alpha0 explicitly must reproduce every number to the bit, and a given
+    # alpha0 is reported as given.
+    r = sonine.converge(alpha=ALPHA[::20], mass_ratio=MASS, order=2)
+    a0 = r["params"]["alpha0"]
+    assert a0.shape == (3, 5) and np.all(a0 == r["params"]["alpha"])
+    s = sonine.converge(alpha=ALPHA[::20], alpha0=a0, mass_ratio=MASS, order=2)
+    for key in r["state"]:
+        assert np.array_equal(r["state"][key], s["state"][key]), key
+    g = sonine.converge(alpha=ALPHA[::20], alpha0=0.7, mass_ratio=MASS, order=2)
+    assert np.all(g["params"]["alpha0"] == 0.7) and g["params"]["alpha0"].shape == (3, 5)
+
+
 def test_elements_equal_scalar_calls():
     r = sonine.converge(alpha=ALPHA, mass_ratio=MASS)
     for i, m in enumerate([0.5, 1.0, 2.0]):

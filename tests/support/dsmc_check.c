@@ -52,3 +52,17 @@ void dsmc_vs_theory(const sonine_params *p, const sonine_dsmc_result *r, double 
   dsmc_within("eps vs eps[2]", r->eps, cf.eps_2, rel_tr * cf.eps_2);
   dsmc_within("eps0 vs eps0[2]", r->eps0, cf.eps0_2, rel_tr);
 }
+
+void dsmc_engine_converged(const sonine_params *p, const sonine_state *s, size_t N, double *D,
+                           double *L) {
+  sonine_engine *e = sonine_engine_alloc(3, N, NULL);
+  sonine_engine_result *er = sonine_engine_result_alloc(N);
+  ck_assert_ptr_nonnull(e);
+  ck_assert_ptr_nonnull(er);
+  ck_assert_int_eq(sonine_engine_solve(e, p, s, er), 0);
+  *D = er->D_star[N - 1];
+  *L = er->lambda_star[N - 1];
+  ck_assert(fabs(er->D_star[N - 1] - er->D_star[N - 2]) < 1e-8 * *D);
+  sonine_engine_result_free(er);
+  sonine_engine_free(e);
+}

@@ -18,6 +18,11 @@ void dsmc_run_ok(const sonine_params *p, const sonine_dsmc_options *o, sonine_ds
 /* |e − expect| ≤ DSMC_Z_TOL e.err + extra, with a message naming what. */
 void dsmc_within(const char *what, sonine_dsmc_estimate e, double expect, double extra);
 
+/* The engine's D*[N], λ*[N] (d = 3) on the paper's state s of p, failing the test unless the
+ * last order moves D* by less than 1e-8 of it (converged far below any DSMC error). */
+void dsmc_engine_converged(const sonine_params *p, const sonine_state *s, size_t N, double *D,
+                           double *L);
+
 /* Compare a run with sonine_state_solve and sonine_closed_form_eval; rel_T, rel_tau, abs_c:
  * allowances for the theory's truncation; rel_tr for D* and λ* vs the second Sonine forms. */
 void dsmc_vs_theory(const sonine_params *p, const sonine_dsmc_result *r, double rel_T,

@@ -17,3 +17,9 @@ const sonine_reference_options *sonine_test_ref_opt(sonine_reference_options *o,
   o->P = P;
   return o;
 }
+
+void sonine_test_params_in(sonine_params *p, int d) {
+  sonine_params_default(p);
+  p->d = d;
+  if (d == 2) sonine_test_set_drag(p, 1.8, 2.1);
+}

@@ -2,12 +2,29 @@
 #ifndef SONINE_TEST_PARAMS_H
 #define SONINE_TEST_PARAMS_H
 
+#include <check.h>
+#include <string.h>
+
+#include "sonine_errno.h"
 #include "sonine_params.h"
 #include "sonine_reference.h"
+
+/* call must return status with a message that contains needle. */
+#define EXPECT_FAIL(call, status, needle)                                              \
+  do {                                                                                 \
+    sonine_clear_error();                                                              \
+    int st_ = (call);                                                                  \
+    ck_assert_int_eq(st_, (status));                                                   \
+    ck_assert_msg(strstr(sonine_last_error(), (needle)) != NULL,                       \
+                  "message \"%s\" does not name \"%s\"", sonine_last_error(), (needle)); \
+  } while (0)
 
 /* Plain-value drag closures R, R0: d = 2 has no default drag law, so every d = 2 test gives
  * its own (the values only need to be positive and unequal). */
 void sonine_test_set_drag(sonine_params *p, double R, double R0);
+
+/* The default parameters in dimension d; d = 2 with the drag closures R = 1.8, R0 = 2.1. */
+void sonine_test_params_in(sonine_params *p, int d);
 
 /* |a − b| / |b| (b = 0 treated as the smallest positive double). */
 double sonine_test_rel(double a, double b);

@@ -83,6 +83,7 @@ class Points:
         values = dict(DEFAULTS)
         values.update(kwargs)
         self.given = {}
+        self._reals = None  # the real parameters as the library reads them (full())
         self.closures = {}  # closures given as Python callables (sonine._closures)
         self.given["d"] = _as_dimension(values["d"])
         for name in FIELDS:
@@ -119,12 +120,21 @@ class Points:
         return out
 
     def full(self, name):
-        """Parameter `name` broadcast to the full shape (alpha0 defaults to alpha)."""
-        if name == "alpha0" and "alpha0" not in self.given:
-            name = "alpha"
-        arr = self.given[name]
-        arr = np.broadcast_to(arr, self.shape).copy()
-        return arr.astype(int) if name == "d" else arr
+        """Parameter `name` broadcast to the full shape, as the library reads it (alpha0
+        follows alpha where not given: sonine_params_follow_alpha, by sonine_py_point_reals)."""
+        if name == "d":
+            return np.broadcast_to(self.given["d"], self.shape).astype(int)
+        k = FIELDS.index(name)
+        if k >= lib.SONINE_PY_NREAL:
+            raise KeyError(name)
+        if self._reals is None:
+            reals = np.empty((lib.SONINE_PY_NREAL, self.size))
+            if self.size:
+                keep = []
+                pts = self.c_points(0, self.size, keep)
+                lib.sonine_py_point_reals(pts, ffi.from_buffer("double[]", reals))
+            self._reals = reals
+        return self._reals[k].reshape(self.shape).copy()
 
     def c_points(self, lo, hi, keep):
         pts = ffi.new("sonine_py_points *")
