@@ -67,6 +67,9 @@ typedef struct {
   char spec_msg[1024];
 } converge_point;
 
+static void help_json_shape(FILE *out);
+static void help_fields(FILE *out);
+
 static void usage(FILE *out) {
   fputs("Usage: " PROG " [OPTION]...\n"
         "Steady homogeneous state of grains and intruders in a granular suspension, and the\n"
@@ -133,24 +136,13 @@ static void usage(FILE *out) {
         "                       values and their change from order N - 1, the best ε0 - 1, its\n"
         "                       error and the two shifts;\n"
         "                     csv: one row per (point, N), and with --table also one per\n"
-        "                       (point, N, P < P_max); params, state and closed_form repeated;\n"
-        "                     json: a list, one object per point with keys params{d, phi,\n"
-        "                       Tb_star, alpha, alpha0, mass_ratio, size_ratio}, state{T_star,\n"
-        "                       c, T0_over_T, c0, gamma_star, gamma0_star, chi, chi0, R, R0},\n"
-        "                       paper_state{T_star, c, T0_over_T, c0, gamma_star,\n"
-        "                       gamma0_star}, closed_form{nu1, nu2, nu3, nu4, D1, D2, lambda1, lambda2,\n"
-        "                       eps_2, eps0_2}, orders[{N, D_star, lambda_star, eps, eps0}]\n"
-        "                       (mc/sobol: also D_star_stderr, lambda_star_stderr, eps_stderr,\n"
-        "                       eps0_stderr), engine{estimator, N, n_valid, cond[], check[]},\n"
-        "                       notes[] when orders were refused, reference{model, order,\n"
-        "                       grains, a[], b[], T_star, T0_over_T, converging, verdict, ...},\n"
-        "                       eps0_best{value, error, shift_reference, shift_grains} (value:\n"
-        "                       ε0), with --table also table[{N, P, D_star, lambda_star, eps,\n"
-        "                       eps0}]; \"state\" is the model's (c = a_2, c0 = b_2), \"closed_form\"\n"
-        "                       the paper's on paper_state; a failed point has params and\n"
-        "                       error{status, message} instead\n",
+        "                       (point, N, P < P_max); params, state, paper_state and\n"
+        "                       closed_form repeated (the columns: Fields below);\n"
+        "                     json: a list, one object per point, its keys in this order:\n",
         out);
+  help_json_shape(out);
   tool_opts_help_common(out);
+  help_fields(out);
   fputs("\nUnits: T* = T/(m σ² γ_St²); D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 as in (4.26).\n"
         "A progress line is shown on stderr during long sweeps when stderr is a terminal.\n"
         "Under mpirun (or srun) the points of a sweep are shared out over the ranks as they\n"
@@ -272,6 +264,12 @@ static void reference_verdict(const sonine_table *tab, char *buf, size_t len) {
 
 /* ---------------------------------------------------------------------------------------- */
 /* JSON objects nested in a point's object */
+
+/* The keys json_engine and json_reference write, for the help. */
+#define ENGINE_SHAPE "{estimator, N, n_valid, cond[], check[]; mc/sobol also samples, replicas, seed}"
+#define REFERENCE_SHAPE                                                                        \
+  "{model, order, grains, a[], b[], T_star, T0_over_T, converging, verdict, dT_rel, "          \
+  "dT0_over_T, a_last, b_last, a_ratio, b_ratio, T_over_Tb, consistent}"
 
 static void json_engine(tool_buf *b, const converge_opts *co, const tool_orders *o) {
   tool_buf_printf(b, "{\"estimator\": \"%s\", \"N\": %zu, \"n_valid\": %zu, \"cond\": ",
@@ -615,25 +613,25 @@ static const tool_column CONVERGE_COLUMNS[] = {
   {"cond", NULL, "condition number of the engine's matrix K_N", 0, V_CSV, 0, 0, g_engine_check, 0},
   {"check", NULL, "the engine's quadrature self-check (relative)", 0, V_CSV, 0, 0, g_engine_check, 1},
   {"orders", NULL, "list, one object per order N", 0, V_JSON, 0, 0, g_json, 0},
-  {"engine", NULL, "the engine: estimator, N, n_valid, cond[], check[] per order", 0, V_JSON, 0, 0, g_json, 1},
+  {"engine", NULL, "the engine: estimator, N, orders accepted (n_valid), cond and check per order", 0, V_JSON, 0, 0, g_json, 1},
   {"reference", NULL, "the reference state at P and the verdict on its series", 0, V_JSON, 0, 0, g_json, 2},
-  {"table", NULL, "--table: list, one object per (N, P)", 0, V_JSON, 0, 0, g_json, 3},
+  {"table", NULL, "list, one object per (N, P) of the table (--table)", 0, V_JSON, 0, 0, g_json, 3},
   {"eps0_best.value", NULL, "best estimate of ε0: the corner (N, P) of the table", 0, V_JSON | V_CSV, 0, 0, g_best, 0},
   {"eps0_best.error", NULL, "its error: truncation in N and P", 0, V_JSON | V_CSV, 0, 0, g_best, 1},
   {"eps0_best.shift_reference", NULL, "change of ε0 with the other --reference", 0, V_JSON | V_CSV, 0, 0, g_best, 2},
   {"eps0_best.shift_grains", NULL, "change of ε0 with the other --grains", 0, V_JSON | V_CSV, 0, 0, g_best, 3},
-  {"spectrum", NULL, "--omega: list of {omega, N, D_re, D_im, lambda_re, lambda_im, eps0, eps}", 0, V_JSON, 0, 0, g_json, 4},
-  {"notes", NULL, "messages on refused orders and the reference series", 0, V_JSON, 0, 0, g_json, 5},
-  {"note", NULL, "why the row has no values", 0, V_CSV, 0, 0, g_note, 0},
+  {"spectrum", NULL, "the frequency-resolved D*(ω), λ*(ω), ε0(ω), ε(ω) at every order (--omega)", 0, V_JSON, 0, 0, g_json, 4},
+  {"notes", NULL, "messages on refused orders and on a reference series that does not converge", 0, V_JSON, 0, 0, g_json, 5},
+  {"note", NULL, "why the row has no values (the order was refused)", 0, V_CSV, 0, 0, g_note, 0},
   /* text tables: the order-N values of a sweep, the orders of one point */
   {"text.v0", "D*[{N}]", "D* at order N", 8, V_SWEEP, 0, 0, g_text_value, TOOL_Q_D},
-  {"text.d0", "ΔD*", "change of D* from order N - 1", 3, V_SWEEP, 0, C_N_ABOVE_1, g_text_delta, TOOL_Q_D},
+  {"text.d0", "ΔD*", "change of D* from order N - 1 to N", 3, V_SWEEP, 0, C_N_ABOVE_1, g_text_delta, TOOL_Q_D},
   {"text.v1", "λ*[{N}]", "λ* at order N", 8, V_SWEEP, 0, 0, g_text_value, TOOL_Q_LAMBDA},
-  {"text.d1", "Δλ*", "change of λ*", 3, V_SWEEP, 0, C_N_ABOVE_1, g_text_delta, TOOL_Q_LAMBDA},
+  {"text.d1", "Δλ*", "change of λ* from order N - 1 to N", 3, V_SWEEP, 0, C_N_ABOVE_1, g_text_delta, TOOL_Q_LAMBDA},
   {"text.v2", "ε[{N}]", "ε at order N", 8, V_SWEEP, 0, 0, g_text_value, TOOL_Q_EPS},
-  {"text.d2", "Δε", "change of ε", 3, V_SWEEP, 0, C_N_ABOVE_1, g_text_delta, TOOL_Q_EPS},
+  {"text.d2", "Δε", "change of ε from order N - 1 to N", 3, V_SWEEP, 0, C_N_ABOVE_1, g_text_delta, TOOL_Q_EPS},
   {"text.v3", "ε0[{N}]-1", "ε0 - 1 at order N", 8, V_SWEEP, 0, 0, g_text_value, TOOL_Q_EPS0},
-  {"text.d3", "Δε0", "change of ε0", 3, V_SWEEP, 0, C_N_ABOVE_1, g_text_delta, TOOL_Q_EPS0},
+  {"text.d3", "Δε0", "change of ε0 from order N - 1 to N", 3, V_SWEEP, 0, C_N_ABOVE_1, g_text_delta, TOOL_Q_EPS0},
   {"text.D", "D*", "D* at order N", 10, V_ORDERS, 0, 0, g_text_value, TOOL_Q_D},
   {"text.dD", "ΔD*", "change from order N - 1", 3, V_ORDERS, 0, 0, g_text_delta, TOOL_Q_D},
   {"text.L", "λ*", "λ* at order N", 10, V_ORDERS, 0, 0, g_text_value, TOOL_Q_LAMBDA},
@@ -642,12 +640,12 @@ static const tool_column CONVERGE_COLUMNS[] = {
   {"text.dE", "Δε", "change from order N - 1", 3, V_ORDERS, 0, 0, g_text_delta, TOOL_Q_EPS},
   {"text.E0", "ε0-1", "ε0 - 1 at order N", 10, V_ORDERS, 0, 0, g_text_value, TOOL_Q_EPS0},
   {"text.dE0", "Δε0", "change from order N - 1", 3, V_ORDERS, 0, 0, g_text_delta, TOOL_Q_EPS0},
-  {"text.best", "ε0-1(best)", "best estimate of ε0 - 1", 8, V_SWEEP, 0, 0, g_best, 4},
-  {"text.best_err", "±", "its error", 2, V_SWEEP, 0, 0, g_best, 1},
+  {"text.best", "ε0-1(best)", "best estimate of ε0 - 1 (the corner of the (N, P) table)", 8, V_SWEEP, 0, 0, g_best, 4},
+  {"text.best_err", "±", "its error (truncation in N and P)", 2, V_SWEEP, 0, 0, g_best, 1},
   {"text.shift_ref", "shift-ref", "change of ε0 with the other --reference", 2, V_SWEEP, 0, 0, g_best, 2},
   {"text.shift_grains", "shift-grains", "change of ε0 with the other --grains", 2, V_SWEEP, 0, 0, g_best, 3},
   {"text.ref", "reference", "verdict on the reference series", 0, V_SWEEP, 0, 0, g_text_reference, 0},
-  {"text.note", "note", "refused orders", 0, V_SWEEP, 0, 0, g_text_note, 0},
+  {"text.note", "note", "orders the engine refused", 0, V_SWEEP, 0, 0, g_text_note, 0},
   {"error.status", NULL, "a failed point: its status (sonine_errno.h)", 0, V_JSON | V_CSV, 0, 0, g_error, 0},
   {"error.message", "error", "a failed point: the library's message", 0, V_POINT, 0, 0, g_error, 1},
 };
@@ -655,6 +653,72 @@ static const tool_column CONVERGE_COLUMNS[] = {
 static void json_row(tool_buf *b, unsigned view, const row_ref *r) {
   const schema_ctx sc = {r->co, NULL};
   tool_columns_json_object(b, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS), view, schema_test, &sc, r);
+}
+
+/* The JSON shape of a point as printed, from the schema. */
+static void help_json_shape(FILE *out) {
+  tool_buf b;
+  tool_buf_init(&b);
+  tool_buf_printf(&b, "params{");
+  for (size_t i = 0; tool_phys_param_key(i); i++)
+    tool_buf_printf(&b, "%s%s", i ? ", " : "", tool_phys_param_key(i) + strlen("params."));
+  tool_buf_printf(&b, "}");
+  for (size_t i = 0; i < COUNT(CONVERGE_COLUMNS); i++) {
+    const tool_column *c = &CONVERGE_COLUMNS[i];
+    if (!(c->in & V_JSON)) continue;
+    const char *dot = strchr(c->key, '.');
+    if (dot) {
+      const size_t gl = (size_t)(dot - c->key);
+      char group[64];
+      snprintf(group, sizeof group, "%.*s", (int)gl, c->key);
+      if (i > 0 && strncmp(CONVERGE_COLUMNS[i - 1].key, c->key, gl + 1) == 0)
+        continue; /* the group is printed at its first key */
+      const int err = strcmp(group, "error") == 0;
+      tool_buf_printf(&b, ", %s%s{", err ? "a failed point: params and " : "", group);
+      tool_columns_keys(&b, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS), V_JSON, group);
+      tool_buf_printf(&b, "}%s", err ? " only" : "");
+      continue;
+    }
+    tool_buf_printf(&b, ", %s", c->key);
+    switch (c->arg) {
+    case 0:
+      tool_buf_printf(&b, "[{");
+      tool_columns_keys(&b, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS), V_JORDERS, NULL);
+      tool_buf_printf(&b, "}] (the stderr keys with mc/sobol)");
+      break;
+    case 1: tool_buf_printf(&b, "%s", ENGINE_SHAPE); break;
+    case 2: tool_buf_printf(&b, "%s", REFERENCE_SHAPE); break;
+    case 3:
+      tool_buf_printf(&b, "[{");
+      tool_columns_keys(&b, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS), V_JTABLE, NULL);
+      tool_buf_printf(&b, "}] (with --table)");
+      break;
+    case 4:
+      tool_buf_printf(&b, "[{omega, N, D_re, D_im, lambda_re, lambda_im, eps0, eps}] (with "
+                          "--omega)");
+      break;
+    default:
+      tool_buf_printf(&b, "[messages] (orders refused, a reference that does not converge)");
+      break;
+    }
+  }
+  tool_buf_printf(&b, "; \"state\" is the model's (c = a_2, c0 = b_2), \"closed_form\" the "
+                      "paper's on paper_state; eps0_best.value is ε0 itself");
+  fputs("                       ", out);
+  if (tool_buf_text(&b)) tool_wrap(out, tool_buf_text(&b), 23, 23, 92);
+  tool_buf_free(&b);
+}
+
+/* Every field explained, from the schema. */
+static void help_fields(FILE *out) {
+  fputs("\nFields (JSON keys; CSV columns are the same keys joined by '.'; text labels in\n"
+        "parentheses; params are the physical parameters above):\n",
+        out);
+  tool_columns_help(out, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS), V_JSON | V_CSV, 2, 92);
+  fputs("Columns of the text table of a sweep (besides the params and state that vary, and\n"
+        "T*, c, T0/T, c0 always):\n",
+        out);
+  tool_columns_help(out, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS), V_SWEEP, 2, 92);
 }
 
 /* ---------------------------------------------------------------------------------------- */
@@ -686,7 +750,8 @@ static int declare_table(const converge_opts *co, const tool_phys *ph, tool_tabl
   return bad ? -1 : 0;
 }
 
-/* The rows of one point: one (JSON, text) or one per N and per (N, P < P_max) (CSV). */
+/* The rows of one point: one (JSON, text) or one per N at P_max and, with --table, one per
+ * (N, P < P_max) (CSV). */
 static int record_point(tool_table *t, const tool_phys *ph, const converge_opts *co,
                         const converge_point *pt) {
   const schema_ctx sc = {co, ph};
@@ -704,7 +769,7 @@ static int record_point(tool_table *t, const tool_phys *ph, const converge_opts 
     const row_ref r = {co, pt, n, P, PER_ORDER};
     bad = FILL(r);
   }
-  for (size_t p = 2; co->show_table && p <= P && !bad; p++)
+  for (size_t p = 2; co->show_table && p < P && !bad; p++) /* P_max: the rows above */
     for (size_t n = 1; n <= pt->tab->N_max && !bad; n++) {
       const row_ref r = {co, pt, n, p, PER_CELL};
       bad = FILL(r);

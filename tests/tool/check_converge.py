@@ -278,6 +278,85 @@ def case_csv_json_agree():
     finish()
 
 
+def case_csv_table_rows():
+    """With --table, CSV holds each (point, N, P) once: the rows per N at P_max (engine
+    orders, with cond and check) and one row per (N, P < P_max) whose numbers are those of the
+    JSON table (printed by another path, bit for bit by %.17g)."""
+    args = ["--order", "4", "--table", "--alpha", "0.4,0.7"]
+    data = run_json(*args)
+    rc, out, err = run("--format", "csv", *args)
+    check(rc == 0, f"csv exit {rc}")
+    rows = list(csv.DictReader(io.StringIO(out)))
+    pmax = data[0]["reference"]["order"]
+    keys = [(r["alpha"] if "alpha" in r else r["params.alpha"], int(r["N"]), int(r["P"]))
+            for r in rows]
+    check(len(keys) == len(set(keys)), f"CSV repeats (point, N, P) rows: {len(keys)} rows")
+    check(len(rows) == 2 * (4 + 4 * (pmax - 2)), f"{len(rows)} CSV rows, P_max {pmax}")
+    for k, point in enumerate(data):
+        table = {(e["N"], e["P"]): e for e in point["table"]}
+        mine = [r for r in rows if float(r["params.alpha"]) == point["params"]["alpha"]]
+        for r in mine:
+            n, p = int(r["N"]), int(r["P"])
+            if p == pmax:
+                check(r["cond"] != "", f"point {k}: row N = {n} at P_max lacks cond")
+                continue
+            e = table[(n, p)]
+            for q in ("D_star", "lambda_star", "eps", "eps0"):
+                check(float(r[q]) == e[q], f"point {k} (N, P) = ({n}, {p}): {q}")
+    finish()
+
+
+def _help_shape(text):
+    """The JSON shape in --help: {key: [nested keys] or None} in the printed order."""
+    start = text.index("its keys in this order:")
+    part = " ".join(text[start:text.index("  --help ")].split())
+    shape = {}
+    i = 0
+    import re
+    for m in re.finditer(r"([A-Za-z_0-9]+)([\[{])", part):
+        if m.start() < i:
+            continue
+        depth, j = 0, m.end() - 1
+        while True:  # the matching bracket
+            depth += part[j] in "[{"
+            depth -= part[j] in "]}"
+            j += 1
+            if depth == 0:
+                break
+        inner = part[m.end():j - 1]
+        words = re.findall(r"[A-Za-z_][A-Za-z_0-9]*", inner)
+        shape[m.group(1)] = [w for w in words if w not in ("mc", "sobol", "also", "messages")]
+        i = j
+    return shape
+
+
+def case_help_json_shape():
+    """--help lists the JSON keys in the order the tool prints them, with every nested key,
+    checked against real outputs: a point with --table, --omega and the sampled estimator,
+    a point with refused orders (notes) and a failed point."""
+    rc, out, err = run("--help")
+    shape = _help_shape(out)
+    names = list(shape)
+    objs = run_json("--order", "3", "--table", "--estimator", "mc", "--samples", "64")
+    objs += run_json("--order", "3", "--omega", "0,1")
+    objs += run_json("--tau0", "0.02", "--c0", "0", "--order", "6", *PAPER, expect=1)
+    objs += run_json("--alpha", "0.5", "--gamma-star", "0", expect=1)
+    for o in objs:
+        keys = list(o)
+        check(all(k in shape for k in keys), f"help lacks {[k for k in keys if k not in shape]}")
+        pos = [names.index(k) for k in keys if k in shape]
+        check(pos == sorted(pos), f"help order {names} differs from the output's {keys}")
+        for k, v in o.items():
+            if isinstance(v, dict):
+                check(list(v) == [w for w in shape[k] if w in v] and set(v) <= set(shape[k]),
+                      f"{k}: help {shape.get(k)} output {list(v)}")
+            elif isinstance(v, list) and v and isinstance(v[0], dict):
+                check(set(v[0]) <= set(shape[k]), f"{k}[]: help {shape.get(k)} output {list(v[0])}")
+    # the optional keys are all documented with their conditions
+    check({"table", "spectrum", "notes", "error"} <= set(shape), f"help shape {names}")
+    finish()
+
+
 def case_elastic_identity():
     """Elastic grains and intruders (α = α0 = 1; α0 follows α): collisions conserve energy, so
     the only energy balance left in (2.19) and (3.15) is bath drag against bath noise, whose

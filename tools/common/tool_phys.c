@@ -321,6 +321,10 @@ int tool_phys_columns(const tool_phys *ph, tool_table *t) {
   return 0;
 }
 
+const char *tool_phys_param_key(size_t i) {
+  return i < NPARAM_COLUMNS ? PARAM_COLUMNS[i].key : NULL;
+}
+
 int tool_phys_record(const sonine_params *p, tool_table *t) {
   for (size_t c = 0; c < NPARAM_COLUMNS; c++) {
     int status = PARAM_COLUMNS[c].opt == TOOL_PHYS_D

@@ -75,6 +75,9 @@ int tool_phys_varies(const tool_phys *ph, int i);
  * text labels on those that vary, and add a text note with the values held fixed. */
 int tool_phys_columns(const tool_phys *ph, tool_table *t);
 
+/* Key of the i-th params.* column ("params.d", ...), NULL past the last. */
+const char *tool_phys_param_key(size_t i);
+
 /* Set the params.* fields of the current row from p. */
 int tool_phys_record(const sonine_params *p, tool_table *t);
 

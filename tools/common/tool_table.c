@@ -630,19 +630,70 @@ void tool_columns_json_object(tool_buf *b, const tool_column *cols, size_t n, un
   tool_buf_free(&text);
 }
 
-void tool_columns_help(FILE *out, const tool_column *cols, size_t n, unsigned view,
-                       const char *indent) {
+void tool_columns_keys(tool_buf *b, const tool_column *cols, size_t n, unsigned view,
+                       const char *group) {
+  const size_t gl = group ? strlen(group) : 0;
+  int first = 1;
   for (size_t i = 0; i < n; i++) {
     const tool_column *c = &cols[i];
-    if (!(c->in & view) || !c->unit) continue;
-    fprintf(out, "%s%s", indent, c->key);
-    if (c->label) {
-      fputs(" (", out);
-      const char *at = strstr(c->label, "{N}");
-      if (at) fprintf(out, "%.*sN%s", (int)(at - c->label), c->label, at + 3);
-      else fputs(c->label, out);
-      fputc(')', out);
+    if (!(c->in & view)) continue;
+    const size_t kl = group_len(c->key);
+    if (group ? kl != gl || strncmp(c->key, group, gl) != 0 : kl != 0) continue;
+    tool_buf_printf(b, "%s%s", first ? "" : ", ", c->key + (group ? gl + 1 : 0));
+    first = 0;
+  }
+}
+
+void tool_wrap(FILE *out, const char *text, size_t first, size_t indent, size_t width) {
+  size_t col = first;
+  const char *p = text;
+  int line_start = 1;
+  while (*p) {
+    while (*p == ' ') p++;
+    if (!*p) break;
+    const char *e = p;
+    while (*e && *e != ' ') e++;
+    char word[512];
+    const size_t len = (size_t)(e - p) < sizeof word - 1 ? (size_t)(e - p) : sizeof word - 1;
+    memcpy(word, p, len);
+    word[len] = '\0';
+    const size_t w = text_width(word);
+    if (!line_start && col + 1 + w > width) {
+      fputc('\n', out);
+      for (size_t i = 0; i < indent; i++) fputc(' ', out);
+      col = indent;
+      line_start = 1;
     }
-    fprintf(out, ": %s\n", c->unit);
+    if (!line_start) fputc(' ', out), col++;
+    fputs(word, out);
+    col += w;
+    line_start = 0;
+    p = e;
+  }
+  fputc('\n', out);
+}
+
+void tool_columns_help(FILE *out, const tool_column *cols, size_t n, unsigned view,
+                       size_t indent, size_t width) {
+  for (size_t i = 0; i < n; i++) {
+    const tool_column *c = &cols[i];
+    const unsigned keyed = TOOL_IN_JSON | TOOL_IN_CSV;
+    if (!(c->in & view) || !c->unit || ((view & keyed) ? !(c->in & keyed) : (c->in & keyed)))
+      continue;
+    char entry[1024], label[128] = "";
+    const char *lab = c->label;
+    if (lab) {
+      const char *at = strstr(lab, "{N}");
+      if (at) snprintf(label, sizeof label, "%.*sN%s", (int)(at - lab), lab, at + 3);
+      else snprintf(label, sizeof label, "%s", lab);
+    }
+    if (!(c->in & (TOOL_IN_JSON | TOOL_IN_CSV)))
+      snprintf(entry, sizeof entry, "%s: %s", label, c->unit);
+    else if (label[0] && strcmp(label, c->key) != 0)
+      snprintf(entry, sizeof entry, "%s (%s): %s", c->key, label, c->unit);
+    else
+      snprintf(entry, sizeof entry, "%s: %s", c->key, c->unit);
+    for (size_t k = 0; k < indent; k++) fputc(' ', out);
+    tool_wrap(out, entry, indent, indent + 2, width);
   }
 }

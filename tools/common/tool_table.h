@@ -130,8 +130,19 @@ void tool_columns_json_object(struct tool_buf_s *b, const tool_column *cols, siz
                               unsigned view, tool_column_test test, const void *ctx,
                               const void *row);
 
-/* Print the view's columns for a help text: "  key  label: unit" lines, wrapped to width. */
+/* Append to b the keys of the view's columns in group ("state" for the state.* keys, without
+ * the prefix; NULL: the top-level keys), separated by ", ". */
+void tool_columns_keys(struct tool_buf_s *b, const tool_column *cols, size_t n, unsigned view,
+                       const char *group);
+
+/* Print text to out wrapped at width columns, every line after the first indented by indent
+ * blanks (UTF-8 aware); the first line starts at column first. */
+void tool_wrap(FILE *out, const char *text, size_t first, size_t indent, size_t width);
+
+/* Print the view's columns for a help text, one "key (label): unit" entry each, wrapped at
+ * width with continuation lines indented by 2 more.  A view with JSON or CSV lists the
+ * columns with keys; a text-only view lists its text-only columns, by their labels. */
 void tool_columns_help(FILE *out, const tool_column *cols, size_t n, unsigned view,
-                       const char *indent);
+                       size_t indent, size_t width);
 
 #endif
