@@ -13,6 +13,8 @@ study       phi = 0.1, 0.3, 0.45 x alpha = 0.5, 0.9: mechanically equal intruder
 checks      phi = 0.3, alpha = 0.5: second seed, half the field, half the contact time, and
             the elastic control's second seed.
 checks45    phi = 0.45 at half the field: the elastic control and alpha = 0.5.
+weak45      phi = 0.45 at E* = 0.05, N = 8000, MSD window 128 t_mf: the elastic control and
+            alpha = 0.5 (about 10 min each on a free core).
 perf        atom-steps per second, serial and mpirun -np 2, at phi = 0.1 and 0.45.
 figure      docs/figures/md_study.png from the CSV files.
 tables      the Markdown tables of docs/md.md from the CSV files.
@@ -148,12 +150,17 @@ def part_study(out, args):
     for alpha in (0.5, 1.0, 0.9):
         for phi in _phis(args):
             run_point(path, "equal", seed=31, phi=phi, alpha=alpha, mass_ratio=1.0, **STUDY)
-    for m0 in (2.0, 0.5):
-        for phi in _phis(args):
-            run_point(path, "tracer", seed=41, phi=phi, alpha=0.5, mass_ratio=m0, x0=0.05,
-                      **STUDY)
+    for alpha in (0.5, 0.9):
+        for m0 in (2.0, 0.5):
+            for phi in _phis(args):
+                run_point(path, "tracer", seed=41, phi=phi, alpha=alpha, mass_ratio=m0,
+                          x0=0.05, **STUDY)
     if 0.3 in _phis(args):
+        # the x0 check: 5 % (above), 2.5 % and 1.25 % heavy tracers at phi = 0.3, alpha = 0.5;
+        # at 1.25 % N = 8000 keeps 100 tracers (as at 5 % of 2000)
         run_point(path, "x0", seed=43, phi=0.3, alpha=0.5, mass_ratio=2.0, x0=0.025, **STUDY)
+        run_point(path, "x0", seed=44, phi=0.3, alpha=0.5, mass_ratio=2.0, x0=0.0125,
+                  **dict(STUDY, particles=8000))
 
 
 def part_study_w8(out, args):
@@ -190,6 +197,22 @@ def part_checks45(out, args):
     for alpha in (1.0, 0.5):
         run_point(path, "field", seed=64, phi=0.45, alpha=alpha, mass_ratio=1.0,
                   **dict(STUDY_W8, field=0.1, field_time=240))
+
+
+# phi = 0.45 in linear response: the colour mobility there depends on the field down to
+# E* = 0.1 (docs/md.md), and D needs the MSD beyond 32 t_mf.  A weak field E* = 0.05 (groups
+# at 0.05 and 0.1) with a long field warm-up, N = 8000 and long phases for the error bar
+# (sigma_lambda ~ 1/(E sqrt(N T))), the MSD window 128 t_mf; the elastic control (exact
+# eps = 1 in linear response) and alpha = 0.5.  Frames every 0.5 t_mf keep the dumps small.
+WEAK45 = dict(phi=0.45, mass_ratio=1.0, particles=8000, time=300, msd_window=128,
+              field=0.05, field_warmup=30, field_time=240, steps_per_contact=25,
+              contact_time=0.04, sample_every=0.5)
+
+
+def part_weak45(out, args):
+    path = os.path.join(out, "weak45.csv")
+    for alpha in (1.0, 0.5):
+        run_point(path, "weak", with_dsmc=False, seed=91, alpha=alpha, **WEAK45)
 
 
 def part_perf(out, args):
@@ -327,11 +350,78 @@ def part_tables(out, args):
                      _fmt(*eps0_2E(r, -1.0)), "%.2e" % (f("th_eps0") - 1)]
             print("| " + " | ".join(cells) + " |")
 
+    if st:
+        x0_tables(st)
+    wk = load(os.path.join(out, "weak45.csv"))
+    if wk:
+        print()
+        print("| α | N | E\\* | W (t_mf) | T\\* | T\\* (field) | D\\* | λ\\*(E) | λ\\*(2E) | "
+              "ε0 − 1 (E) | ε0 − 1 (2E) | LAMMPS s |")
+        print("|---" * 12 + "|")
+        for r in wk:
+            f = lambda k: float(r[k])  # noqa: E731
+            print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f |" % (
+                r["alpha"], r["particles"], r["field"], r.get("msd_window", WEAK45["msd_window"]), _fmt(r["T_star"], r["T_star_err"]),
+                _fmt(r["T_star_field"], r["T_star_field_err"]),
+                _fmt(r["D_star"], r["D_star_err"]), _fmt(r["lambda_star"], r["lambda_star_err"]),
+                _fmt(r["lambda_star_2E"], r["lambda_star_2E_err"]),
+                _fmt(f("eps0") - 1, f("eps0_err")), _fmt(*eps0_2E(r, -1.0)), f("lammps_s")))
+
+
+def x0_tables(st):
+    """The x0 check (phi = 0.3, alpha = 0.5, m0/m = 2 at x0 = 5, 2.5, 1.25 %): a weighted
+    straight line in x0 for each quantity, its x0 -> 0 limit beside the tracer theory; and
+    at every tracer point the grain temperature against that of the equal-intruder run (the
+    same grains without intruders)."""
+    f = lambda r, k: float(r[k])  # noqa: E731
+    pts = [r for r in st if r["tag"] in ("tracer", "x0") and r["phi"] == "0.3"
+           and r["alpha"] == "0.5" and r["mass_ratio"] == "2.0"]
+    if len(pts) >= 2:
+        pts.sort(key=lambda r: -f(r, "x0"))
+        keys = ("T_star", "T0_over_T", "D_star", "lambda_star", "lambda_star_2E", "eps0")
+        th = {"T_star": "th_T_star", "T0_over_T": "th_T0_over_T", "D_star": "th_D_star",
+              "lambda_star": "th_lambda_star", "lambda_star_2E": "th_lambda_star",
+              "eps0": "th_eps0"}
+        print()
+        print("| x0 | N | tracers | " + " | ".join(keys) + " |")
+        print("|---" * (3 + len(keys)) + "|")
+        for r in pts:
+            print("| %s | %s | %s | " % (r["x0"], r["particles"], r["tagged"]) +
+                  " | ".join(_fmt(r[k], r[k + "_err"]) for k in keys) + " |")
+        x = np.array([f(r, "x0") for r in pts])
+        lim, slope = [], []
+        for k in keys:
+            y = np.array([f(r, k) for r in pts])
+            e = np.array([f(r, k + "_err") for r in pts])
+            w = 1.0 / e ** 2
+            A = np.vstack([np.ones(len(x)), x]).T
+            cov = np.linalg.inv(A.T @ (A * w[:, None]))
+            a = cov @ (A.T @ (w * y))
+            lim.append(_fmt(a[0], math.sqrt(cov[0, 0])))
+            slope.append(_fmt(a[1] / a[0], math.sqrt(cov[1, 1]) / abs(a[0])))
+        print("| x0 → 0 (linear fit) | | | " + " | ".join(lim) + " |")
+        print("| relative slope d ln y/d x0 | | | " + " | ".join(slope) + " |")
+        print("| tracer theory | | | " + " | ".join("%.5g" % f(pts[0], th[k]) for k in keys)
+              + " |")
+    eq = {(r["phi"], r["alpha"]): r for r in st if r["tag"] == "equal"}
+    rows = [r for r in st if r["tag"] in ("tracer", "x0") and (r["phi"], r["alpha"]) in eq]
+    if rows:
+        print()
+        print("| φ | α | m0/m | x0 | T\\*_tracer run / T\\*_equal run − 1 |")
+        print("|---" * 5 + "|")
+        for r in rows:
+            q = eq[(r["phi"], r["alpha"])]
+            v = f(r, "T_star") / f(q, "T_star")
+            e = v * math.hypot(f(r, "T_star_err") / f(r, "T_star"),
+                               f(q, "T_star_err") / f(q, "T_star"))
+            print("| %s | %s | %s | %s | %s |" % (r["phi"], r["alpha"], r["mass_ratio"],
+                                                 r["x0"], _fmt(v - 1, e)))
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--part", default="all",
-                    choices=("validation", "study", "study_w8", "checks", "checks45", "perf",
+                    choices=("validation", "study", "study_w8", "checks", "checks45", "weak45", "perf",
                              "figure",
                              "tables", "all"))
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "..", "docs",
@@ -340,7 +430,7 @@ def main():
     ap.add_argument("--figure", default=None, help="figure path (default docs/figures/md_study.png)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    parts = (("validation", "study", "checks", "checks45", "perf", "figure", "tables")
+    parts = (("validation", "study", "checks", "checks45", "weak45", "perf", "figure", "tables")
              if args.part == "all" else (args.part,))
     for p in parts:
         globals()["part_" + p](args.out, args)

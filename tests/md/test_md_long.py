@@ -27,7 +27,7 @@ def test_phi_0_3_beyond_enskog_and_the_elastic_control():
                 steps_per_contact=25, contact_time=0.04, msd_window=32)
     r = md.md(alpha=0.5, seed=72, **opts)
     D_E = float(sonine.converge(alpha=0.5, mass_ratio=1.0, phi=0.3, order=10,
-                                reference=11)["orders"]["D_star"][-1])
+                                ref_order=11)["orders"]["D_star"][-1])
     assert r["D_star"].value / D_E < 1 - 2 * r["D_star"].err / D_E
     control = md.md(alpha=1.0, seed=71, **opts)
     assert abs(control["eps"].value - 1) < 4 * control["eps"].err + 0.05
