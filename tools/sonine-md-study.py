@@ -398,9 +398,9 @@ def x0_tables(st):
             cov = np.linalg.inv(A.T @ (A * w[:, None]))
             a = cov @ (A.T @ (w * y))
             lim.append(_fmt(a[0], math.sqrt(cov[0, 0])))
-            slope.append(_fmt(a[1] / a[0], math.sqrt(cov[1, 1]) / abs(a[0])))
+            slope.append(_fmt(0.05 * a[1] / a[0], 0.05 * math.sqrt(cov[1, 1]) / abs(a[0])))
         print("| x0 → 0 (linear fit) | | | " + " | ".join(lim) + " |")
-        print("| relative slope d ln y/d x0 | | | " + " | ".join(slope) + " |")
+        print("| y(x0 = 5 %)/y(0) − 1 (fit) | | | " + " | ".join(slope) + " |")
         print("| tracer theory | | | " + " | ".join("%.5g" % f(pts[0], th[k]) for k in keys)
               + " |")
     eq = {(r["phi"], r["alpha"]): r for r in st if r["tag"] == "equal"}
