@@ -348,7 +348,12 @@ START_TEST(test_elastic_ratio_dimensional) {
   sonine_params p;
   sonine_params_default(&p);
   double a, b;
-  ck_assert_int_eq(sonine_closed_form_elastic_ratio(&p, 3, &a, &b), SONINE_EINVAL);
+  /* orders are size_t: 0 and 3 are outside {1, 2}, and the message says so */
+  EXPECT_FAIL(sonine_closed_form_elastic_ratio(&p, 3, &a, &b), SONINE_EINVAL,
+              "order = 3 is outside its valid range {1, 2}");
+  EXPECT_FAIL(sonine_closed_form_elastic_ratio(&p, 0, &a, &b), SONINE_EINVAL, "order = 0");
+  /* the former name reaches the same function */
+  EXPECT_FAIL(sonine_transport_elastic_ratio(&p, 3, &a, &b), SONINE_EINVAL, "order = 3");
   ck_assert_int_eq(sonine_closed_form_elastic_ratio(&p, 1, NULL, &b), SONINE_EINVAL);
 }
 END_TEST

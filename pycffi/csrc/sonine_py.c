@@ -65,6 +65,13 @@ static int check_finite(const double *v, int n, const char *what) {
   return SONINE_SUCCESS;
 }
 
+sonine_error_handler_t *sonine_py_enter(sonine_py_error *err) {
+  sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  memset(err, 0, sizeof *err);
+  sonine_clear_error();
+  return previous;
+}
+
 void sonine_py_error_set(sonine_py_error *err, size_t i, int st) {
   err->status = st;
   err->index = i;
@@ -111,9 +118,7 @@ sonine_engine *sonine_py_engine_plan(int d, size_t N, size_t grain_order) {
 }
 
 void *sonine_py_plan_alloc(int d, size_t N, size_t grain_order, sonine_py_error *err) {
-  sonine_error_handler_t *previous = sonine_set_error_handler_off();
-  memset(err, 0, sizeof *err);
-  sonine_clear_error();
+  sonine_error_handler_t *previous = sonine_py_enter(err);
   sonine_engine *e = NULL;
   if (N < 1 || N > sonine_py_max_order())
     err->status = SONINE_ERROR(SONINE_EINVAL, "order = %zu is outside its valid range [1, %zu]", N,
@@ -225,8 +230,7 @@ static void fill_nan(size_t i, size_t n, sonine_py_out *out) {
 
 size_t sonine_py_eval(const sonine_py_points *pts, sonine_py_out *out, int stop_on_error,
                       sonine_py_error *err) {
-  sonine_error_handler_t *previous = sonine_set_error_handler_off();
-  memset(err, 0, sizeof *err);
+  sonine_error_handler_t *previous = sonine_py_enter(err);
   if (out->orders && (out->order < 1 || out->order > sonine_py_max_order())) {
     SONINE_ERROR(SONINE_EINVAL, "order = %zu is outside its valid range [1, %zu]", out->order,
                  sonine_py_max_order());
@@ -277,9 +281,7 @@ void sonine_py_dsmc_close(sonine_dsmc *w, int st, sonine_dsmc **keep) {
 int sonine_py_dsmc_run(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
                        sonine_dsmc_result *r, sonine_py_error *err, sonine_dsmc **keep,
                        int *phase) {
-  sonine_error_handler_t *previous = sonine_set_error_handler_off();
-  memset(err, 0, sizeof *err);
-  sonine_clear_error();
+  sonine_error_handler_t *previous = sonine_py_enter(err);
   int st;
   sonine_dsmc *w = sonine_py_dsmc_open(pts, i, o, keep, phase, &st);
   if (w) {
@@ -322,9 +324,7 @@ static int table_point(const sonine_params *p, const sonine_table_options *opt, 
 
 size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, int stop_on_error,
                        sonine_py_error *err) {
-  sonine_error_handler_t *previous = sonine_set_error_handler_off();
-  memset(err, 0, sizeof *err);
-  sonine_clear_error();
+  sonine_error_handler_t *previous = sonine_py_enter(err);
   sonine_table *t = sonine_table_alloc(out->N_max, out->P_max);
   if (!t) {
     sonine_set_error_handler(previous);
@@ -465,9 +465,7 @@ static int converge_point(const sonine_params *p, size_t i, size_t n,
 
 size_t sonine_py_converge(const sonine_py_points *pts, sonine_py_converge_out *out,
                           int stop_on_error, sonine_py_error *err) {
-  sonine_error_handler_t *previous = sonine_set_error_handler_off();
-  memset(err, 0, sizeof *err);
-  sonine_clear_error();
+  sonine_error_handler_t *previous = sonine_py_enter(err);
   converge_ctx cx = {NULL, {NULL, NULL}, NULL};
   if (out->order >= 1 && out->order <= SONINE_ENGINE_N_TESTED && out->ref_order >= 2 &&
       out->ref_order <= SONINE_REFERENCE_PMAX) {
@@ -503,9 +501,7 @@ size_t sonine_py_converge(const sonine_py_points *pts, sonine_py_converge_out *o
 
 size_t sonine_py_ratio(const sonine_py_points *pts, sonine_py_ratio_out *out, int stop_on_error,
                        sonine_py_error *err) {
-  sonine_error_handler_t *previous = sonine_set_error_handler_off();
-  memset(err, 0, sizeof *err);
-  sonine_clear_error();
+  sonine_error_handler_t *previous = sonine_py_enter(err);
   sonine_table *t = NULL;
   if (out->order >= 1 && out->order <= SONINE_ENGINE_N_TESTED && out->ref_order >= 2 &&
       out->ref_order <= SONINE_REFERENCE_PMAX)

@@ -6,12 +6,17 @@
 
 #include "sonine_dsmc.h"
 #include "sonine_engine.h"
+#include "sonine_errno.h"
 #include "sonine_params.h"
 #include "sonine_py.h"
 #include "sonine_reference.h"
 
 /* The parameters of point i of pts, as sonine_py_eval reads them (sonine_py.c). */
 void sonine_py_point_params(const sonine_py_points *pts, size_t i, sonine_params *p);
+
+/* The start of every entry point: the calling thread's error handler off (returned, to be
+ * restored on leaving), err cleared, no pending message. */
+sonine_error_handler_t *sonine_py_enter(sonine_py_error *err);
 
 /* Errors of the entry points (the calling thread's message, or the status's text).
  * _set: a one-point call failed with st at point i; _note: point i of a batch failed (the

@@ -10,9 +10,7 @@
 
 int sonine_py_dsmc_block(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
                          int k0, int k1, unsigned char **bytes, size_t *len, sonine_py_error *err) {
-  sonine_error_handler_t *previous = sonine_set_error_handler_off();
-  memset(err, 0, sizeof *err);
-  sonine_clear_error();
+  sonine_error_handler_t *previous = sonine_py_enter(err);
   *bytes = NULL;
   *len = 0;
   int st;
@@ -46,9 +44,7 @@ int sonine_py_dsmc_gather(const sonine_py_points *pts, size_t i, const sonine_ds
                           int nblk, const int *cuts, unsigned char **bytes, const size_t *lens,
                           int stopped, sonine_dsmc_result *r, sonine_py_error *err,
                           sonine_dsmc **keep, int *phase) {
-  sonine_error_handler_t *previous = sonine_set_error_handler_off();
-  memset(err, 0, sizeof *err);
-  sonine_clear_error();
+  sonine_error_handler_t *previous = sonine_py_enter(err);
   int st;
   sonine_dsmc *w = sonine_py_dsmc_open(pts, i, o, keep, phase, &st);
   if (w) {

@@ -42,8 +42,7 @@ static int spectrum_point(const sonine_params *p, size_t i, size_t n,
 
 size_t sonine_py_spectrum(const sonine_py_points *pts, sonine_py_spectrum_out *out,
                           int stop_on_error, sonine_py_error *err) {
-  sonine_error_handler_t *previous = sonine_set_error_handler_off();
-  memset(err, 0, sizeof *err);
+  sonine_error_handler_t *previous = sonine_py_enter(err);
   const size_t n = pts->n, M = out->nomega * out->order;
   sonine_spectrum_result *r = NULL;
   sonine_engine *plans[2] = {out->plans[0], out->plans[1]};
@@ -82,9 +81,7 @@ size_t sonine_py_spectrum(const sonine_py_points *pts, sonine_py_spectrum_out *o
 int sonine_py_dsmc_spectrum(const sonine_py_points *pts, size_t i, const sonine_dsmc_options *o,
                             const sonine_dsmc_spectrum_options *so,
                             sonine_dsmc_spectrum_result **out, sonine_py_error *err) {
-  sonine_error_handler_t *previous = sonine_set_error_handler_off();
-  memset(err, 0, sizeof *err);
-  sonine_clear_error();
+  sonine_error_handler_t *previous = sonine_py_enter(err);
   sonine_params p;
   sonine_py_point_params(pts, i, &p);
   const int st = sonine_dsmc_spectrum_run(&p, o, so, out);

@@ -5,25 +5,15 @@
 #include <string.h>
 
 #include "sonine.h"
+#include "sonine_py_internal.h"
 
 static int finish(int st, size_t index, sonine_py_error *err, sonine_error_handler_t *previous) {
-  if (st) {
-    err->status = st;
-    err->index = index;
-    err->nfailed = 1;
-    snprintf(err->message, sizeof err->message, "%s",
-             sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(st));
-  }
+  if (st) sonine_py_error_set(err, index, st);
   sonine_set_error_handler(previous);
   return st;
 }
 
-static sonine_error_handler_t *start(sonine_py_error *err) {
-  sonine_error_handler_t *previous = sonine_set_error_handler_off();
-  memset(err, 0, sizeof *err);
-  sonine_clear_error();
-  return previous;
-}
+static sonine_error_handler_t *start(sonine_py_error *err) { return sonine_py_enter(err); }
 
 int sonine_py_units_init(sonine_units *u, const sonine_units_physical *x, double *reduced,
                          sonine_py_error *err) {
