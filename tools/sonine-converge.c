@@ -28,7 +28,7 @@
 #define CONVERGE_SAMPLES_DEFAULT 1024
 #define CONVERGE_REPLICAS_DEFAULT 8
 
-enum { EXIT_NUMERIC = TOOL_EXIT_NUMERIC, EXIT_USAGE = TOOL_EXIT_USAGE };
+enum { EXIT_NUMERIC = TOOL_EXIT_NUMERIC };
 enum {
   OPT_ORDER = 256, OPT_ESTIMATOR, OPT_SAMPLES, OPT_REPLICAS, OPT_SEED, OPT_REFERENCE,
   OPT_REF_ORDER, OPT_GRAINS, OPT_GRAINS_OLD, OPT_TABLE, OPT_OMEGA
@@ -152,11 +152,6 @@ static void usage(FILE *out) {
         "stderr and, in JSON, as an error object or notes; the other points are still\n"
         "computed); 2 bad option or value (nothing is computed).\n",
         out);
-}
-
-static int usage_error(const char *msg) {
-  fprintf(stderr, PROG ": %s\n", msg);
-  return EXIT_USAGE;
 }
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
@@ -1019,14 +1014,14 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
   if (co->mc_option_given && co->est.estimator == TOOL_EST_EXACT) {
     snprintf(msg, sizeof msg, "%s: only the sampled estimators use it (give --estimator mc or sobol)",
              co->mc_option);
-    return usage_error(msg);
+    return tool_opts_error(&op, "%s", msg);
   }
   if (co->P == 0) co->P = SONINE_TABLE_P_DEFAULT(co->N);
-  if (tool_phys_finish(ph, msg, sizeof msg) != 0) return usage_error(msg);
+  if (tool_phys_finish(ph, msg, sizeof msg) != 0) return tool_opts_error(&op, "%s", msg);
   if (co->omega.n && (co->fmt == TOOL_FORMAT_CSV || (co->fmt == TOOL_FORMAT_TEXT &&
                                                      ph->npoints > 1) || co->show_table))
-    return usage_error("--omega: the spectra are printed in JSON (any point or sweep) and in the "
-                       "text output of a single point without --table");
+    return tool_opts_error(&op, "--omega: the spectra are printed in JSON (any point or sweep) and in the "
+                       "text output of a single point, both without --table");
   return 0;
 }
 

@@ -20,7 +20,7 @@
 
 #define PROG "sonine-dsmc"
 
-enum { EXIT_NUMERIC = TOOL_EXIT_NUMERIC, EXIT_USAGE = TOOL_EXIT_USAGE };
+enum { EXIT_NUMERIC = TOOL_EXIT_NUMERIC };
 enum {
   OPT_GRAINS = 256, OPT_INTRUDERS, OPT_TIME, OPT_WARMUP, OPT_DT, OPT_SEED, OPT_THREADS,
   OPT_REPLICAS, OPT_FIELD, OPT_BATH, OPT_SPLITTING, OPT_HIST, OPT_SERIES,
@@ -177,11 +177,6 @@ static void usage(FILE *out) {
         "linear regime, non-finite statistics, write error) or interrupted; 2 bad option or\n"
         "value.\n",
         out);
-}
-
-static int usage_error(const char *msg) {
-  fprintf(stderr, PROG ": %s\n", msg);
-  return EXIT_USAGE;
 }
 
 static const struct {
@@ -480,15 +475,15 @@ static int dsmc_main(int argc, char **argv, const tool_mpi *mpi) {
     return 0;
   }
   sonine_params p;
-  if (status == 0 && tool_phys_finish(&ph, msg, sizeof msg) != 0) status = usage_error(msg);
+  if (status == 0 && tool_phys_finish(&ph, msg, sizeof msg) != 0) status = tool_opts_error(&op, "%s", msg);
   if (status == 0 && ph.npoints != 1)
-    status = usage_error("sweeps are not supported here: give one value per physical option");
+    status = tool_opts_error(&op, "sweeps are not supported here: give one value per physical option");
   sonine_dsmc_plan pl;
   if (status == 0) {
     tool_phys_point(&ph, 0, &p);
     if (sonine_dsmc_resolve(&p, &o, &o, &pl) != 0) {
       snprintf(msg, sizeof msg, "%s", sonine_last_error());
-      status = usage_error(msg);
+      status = tool_opts_error(&op, "%s", msg);
     }
   }
   tool_phys_free(&ph);

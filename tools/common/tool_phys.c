@@ -62,16 +62,6 @@ void tool_phys_free(tool_phys *ph) {
   ph->npoints = 0;
 }
 
-int tool_phys_long_options(struct option *opts, int val0) {
-  for (int i = 0; i < TOOL_PHYS_COUNT; i++) {
-    opts[i].name = SPEC[i].name;
-    opts[i].has_arg = required_argument;
-    opts[i].flag = NULL;
-    opts[i].val = val0 + i;
-  }
-  return TOOL_PHYS_COUNT;
-}
-
 const char *tool_phys_name(int i) { return SPEC[i].name; }
 
 void tool_phys_help(FILE *out) {

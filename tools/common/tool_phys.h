@@ -4,7 +4,6 @@
 #ifndef SONINE_TOOL_PHYS_H
 #define SONINE_TOOL_PHYS_H
 
-#include <getopt.h>
 #include <stdio.h>
 
 #include "sonine.h"
@@ -43,10 +42,6 @@ void tool_phys_init(tool_phys *ph);
 
 /* Release the value lists. */
 void tool_phys_free(tool_phys *ph);
-
-/* Write the long options into opts[0..TOOL_PHYS_COUNT-1], option i returning val0 + i from
- * getopt_long.  Returns TOOL_PHYS_COUNT. */
-int tool_phys_long_options(struct option *opts, int val0);
 
 /* Print the help lines of the physical options and of the sweep syntax. */
 void tool_phys_help(FILE *out);
