@@ -779,6 +779,13 @@ def case_help_version():
     rc, out, err = run("--version")
     check(rc == 0 and out.startswith("sonine-converge") and any(ch.isdigit() for ch in out),
           f"--version: {out!r}")
+    # a help or version that cannot be written is a failure (exit 1, a message), not success
+    for opt in ("--help", "--version"):
+        with open("/dev/full", "w") as full:
+            p = subprocess.run([BIN, opt], stdout=full, stderr=subprocess.PIPE, text=True,
+                               timeout=60)
+        check(p.returncode == 1 and "cannot write" in p.stderr,
+              f"{opt} > /dev/full: exit {p.returncode}, stderr {p.stderr.strip()!r}")
     finish()
 
 
