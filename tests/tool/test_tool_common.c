@@ -336,6 +336,101 @@ START_TEST(test_opts_values) {
 }
 END_TEST
 
+/* A schema: a number, a conditional column, a text-only column with a "{N}" label, a string
+ * that is unset in some rows and a JSON list built by its getter. */
+typedef struct {
+  double x;
+  int has_note;
+} schema_row;
+
+static void get_x(const tool_column *c, const void *row, tool_value *v) {
+  v->type = TOOL_VAL_NUM;
+  v->num = ((const schema_row *)row)->x * c->arg;
+}
+static void get_note(const tool_column *c, const void *row, tool_value *v) {
+  (void)c;
+  if (((const schema_row *)row)->has_note) v->type = TOOL_VAL_STR, v->str = "refused";
+}
+static void get_list(const tool_column *c, const void *row, tool_value *v) {
+  (void)c;
+  tool_buf_printf(v->text, "[%g]", ((const schema_row *)row)->x);
+  v->type = TOOL_VAL_RAW;
+  v->str = tool_buf_text(v->text);
+}
+static int schema_cond(int cond, const void *ctx) { return cond == *(const int *)ctx; }
+
+static const tool_column SCHEMA[] = {
+  {"g.x", "x", "a value", 3, TOOL_IN_JSON | TOOL_IN_CSV | TOOL_IN_TEXT, 0, 0, get_x, 1},
+  {"g.x2", "2x", "twice it, when condition 1 holds", 0, TOOL_IN_JSON | TOOL_IN_CSV, 1, 0, get_x, 2},
+  {"t.x", "x[{N}]", "text only", 0, TOOL_IN_TEXT, 0, 0, get_x, 10},
+  {"note", "note", "a message", 0, TOOL_IN_CSV | TOOL_IN_TEXT, 0, 2, get_note, 0},
+  {"list", NULL, "a list", 0, TOOL_IN_JSON, 0, 0, get_list, 0},
+};
+
+static char *render_schema(tool_format fmt, unsigned view, int cond) {
+  const schema_row rows[2] = {{0.5, 0}, {-1.25, 1}};
+  tool_table *t = tool_table_alloc(fmt);
+  ck_assert_ptr_nonnull(t);
+  ck_assert_int_eq(tool_table_schema(t, SCHEMA, 5, view, schema_cond, &cond, 7), 0);
+  for (int r = 0; r < 2; r++) {
+    ck_assert_int_eq(tool_table_row(t), 0);
+    ck_assert_int_eq(tool_table_fill(t, SCHEMA, 5, view, schema_cond, &cond, &rows[r]), 0);
+  }
+  char *out = render(t);
+  tool_table_free(t);
+  return out;
+}
+
+START_TEST(test_table_schema) {
+  char *out = render_schema(TOOL_FORMAT_JSON, TOOL_IN_JSON, 1);
+  ck_assert_str_eq(out, "[\n"
+                        "  {\"g\": {\"x\": 0.5, \"x2\": 1}, \"list\": [0.5]},\n"
+                        "  {\"g\": {\"x\": -1.25, \"x2\": -2.5}, \"list\": [-1.25]}\n"
+                        "]\n");
+  free(out);
+  out = render_schema(TOOL_FORMAT_CSV, TOOL_IN_CSV, 0); /* no g.x2 column without condition 1 */
+  ck_assert_str_eq(out, "g.x,note\n0.5,\n-1.25,refused\n");
+  free(out);
+  /* text: x at 3 digits, "{N}" replaced by 7, the note labelled only under condition 2 */
+  out = render_schema(TOOL_FORMAT_TEXT, TOOL_IN_TEXT, 2);
+  ck_assert_str_eq(out, "    x   x[7]  note\n"
+                        "  0.5      5  -\n"
+                        "-1.25  -12.5  refused\n");
+  free(out);
+  out = render_schema(TOOL_FORMAT_TEXT, TOOL_IN_TEXT, 0);
+  ck_assert_str_eq(out, "    x   x[7]\n"
+                        "  0.5      5\n"
+                        "-1.25  -12.5\n");
+  free(out);
+  tool_buf b;
+  tool_buf_init(&b);
+  const schema_row row = {2, 1};
+  int cond = 1;
+  tool_columns_json_object(&b, SCHEMA, 5, TOOL_IN_CSV, schema_cond, &cond, &row);
+  ck_assert_str_eq(tool_buf_text(&b), "{\"g.x\": 2, \"g.x2\": 4, \"note\": \"refused\"}");
+  tool_buf_clear(&b);
+  tool_columns_keys(&b, SCHEMA, 5, TOOL_IN_JSON, "g");
+  ck_assert_str_eq(tool_buf_text(&b), "x, x2");
+  tool_buf_clear(&b);
+  tool_columns_keys(&b, SCHEMA, 5, TOOL_IN_JSON | TOOL_IN_CSV, NULL);
+  ck_assert_str_eq(tool_buf_text(&b), "note, list");
+  tool_buf_free(&b);
+}
+END_TEST
+
+START_TEST(test_wrap) {
+  char *buf = NULL;
+  size_t len = 0;
+  FILE *f = open_memstream(&buf, &len);
+  ck_assert_ptr_nonnull(f);
+  /* width 12, continuation indented by 2; "χχχχ" is four columns wide */
+  tool_wrap(f, "aa bb χχχχ dddd e", 0, 2, 12);
+  fclose(f);
+  ck_assert_str_eq(buf, "aa bb χχχχ\n  dddd e\n");
+  free(buf);
+}
+END_TEST
+
 int main(void) {
   Suite *s = suite_create("tool_common");
   TCase *tc = tcase_create("core");
@@ -352,6 +447,8 @@ int main(void) {
   tcase_add_test(tc, test_opts_many_options);
   tcase_add_test(tc, test_opts_stops);
   tcase_add_test(tc, test_opts_values);
+  tcase_add_test(tc, test_table_schema);
+  tcase_add_test(tc, test_wrap);
   suite_add_tcase(s, tc);
   SRunner *sr = srunner_create(s);
   srunner_run_all(sr, CK_NORMAL);
