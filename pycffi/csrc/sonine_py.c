@@ -101,6 +101,15 @@ int sonine_py_reference_solve(const sonine_params *p, size_t ref_P, int ref_mode
   return sonine_reference_solve(p, &ro, ref);
 }
 
+/* The table options of the batches: the defaults with the model and the grains choice. */
+static sonine_table_options table_options(int reference_model, int grains) {
+  sonine_table_options o;
+  sonine_table_options_default(&o);
+  o.reference_model = reference_model;
+  o.grains = grains;
+  return o;
+}
+
 /* The message of a converge or ratio batch whose orders are out of range. */
 static int orders_invalid(size_t order, size_t ref_order) {
   return SONINE_ERROR(SONINE_EINVAL, "order = %zu, ref_order = %zu are outside their valid ranges [1, %d], [2, %d]",
@@ -330,10 +339,7 @@ size_t sonine_py_table(const sonine_py_points *pts, sonine_py_table_out *out, in
     sonine_set_error_handler(previous);
     return sonine_py_error_all(err, pts->n);
   }
-  sonine_table_options opt;
-  sonine_table_options_default(&opt);
-  opt.reference_model = out->reference_model;
-  opt.grains = out->grains;
+  const sonine_table_options opt = table_options(out->reference_model, out->grains);
   for (size_t i = 0; i < pts->n; i++) {
     sonine_params p;
     point_params(pts, i, &p);
@@ -377,10 +383,7 @@ static int converge_point(const sonine_params *p, size_t i, size_t n,
   int st = sonine_state_solve(p, &s);
   if (!st) st = sonine_closed_form_eval(p, &s, &cf);
   if (st) return st;
-  sonine_table_options to;
-  sonine_table_options_default(&to);
-  to.reference_model = out->reference_model;
-  to.grains = out->grains;
+  const sonine_table_options to = table_options(out->reference_model, out->grains);
   sonine_table *t = cx->tab;
   const int table_status = sonine_table_compute(p, &to, t);
   if (table_status && table_status != SONINE_ENOCONV && table_status != SONINE_ELOSS) return table_status;
@@ -512,10 +515,7 @@ size_t sonine_py_ratio(const sonine_py_points *pts, sonine_py_ratio_out *out, in
     sonine_set_error_handler(previous);
     return sonine_py_error_all(err, pts->n);
   }
-  sonine_table_options opt;
-  sonine_table_options_default(&opt);
-  opt.reference_model = out->reference_model;
-  opt.grains = out->grains;
+  const sonine_table_options opt = table_options(out->reference_model, out->grains);
   const size_t n = pts->n;
   for (size_t i = 0; i < n; i++) {
     sonine_params p;
