@@ -357,7 +357,7 @@ END_TEST
 
 /* A success never carries a non-finite number: closures and overrides at the edges of the
  * doubles (by value and by callback) either fail with a status and a message, or give a
- * state and closed forms whose every number is finite.  R0 = 1e300 with R = 1e-300 makes
+ * state, closed forms and reference state whose every number is finite.  R0 = 1e300 with R = 1e-300 makes
  * γ0* = γ* (σ0/m0)(R0/R) overflow, so at least that case must be refused. */
 static double closure_cb(const sonine_params *p, void *ctx) {
   (void)p;
@@ -404,6 +404,18 @@ START_TEST(test_success_is_finite) {
         } else {
           ck_assert_msg(all_finite(&st, &cf), "R = %g, R0 = %g (%s): success with a non-finite number",
                         vi, vj, by_cb ? "callback" : "value");
+        }
+        /* the reference state (full model, P = 4) under the same closures: the same guarantee */
+        sonine_reference ref;
+        sonine_clear_error();
+        if (sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 4), &ref) == 0) {
+          int fin = isfinite(ref.T_star) && isfinite(ref.gamma_star) && isfinite(ref.tau0) &&
+                    isfinite(ref.T0_star) && isfinite(ref.gamma0_star) && isfinite(ref.beta) &&
+                    isfinite(ref.residual);
+          for (size_t q = 0; q <= 4; q++) fin = fin && isfinite(ref.a[q]) && isfinite(ref.b[q]);
+          ck_assert_msg(fin, "R = %g, R0 = %g: reference success with a non-finite number", vi, vj);
+        } else {
+          ck_assert(sonine_last_error()[0] != '\0');
         }
       }
   ck_assert(overflow_refused);
