@@ -23,6 +23,14 @@ foreach(src ${SONINE_C_TESTS})
     set_tests_properties(${name} PROPERTIES LABELS "c")
   endif()
 endforeach()
+# A long statistical run takes longer than ctest's default limit (1500 s, include(CTest)); the
+# default case's four 1000-mean-free-time seeds take ~16 minutes on two idle cores.
+foreach(src ${SONINE_C_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  if(name MATCHES "^test_long_")
+    set_tests_properties(${name} PROPERTIES TIMEOUT 10800 PROCESSORS 2)
+  endif()
+endforeach()
 
 # Script-driven tests (tools, installation, Python) register themselves from their folders.
 file(GLOB SONINE_TEST_SUBDIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)

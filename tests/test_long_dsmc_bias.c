@@ -3,7 +3,9 @@
  * D*, λ* (the arbitrary-order engine at N = 10, converged to 1e-10), ε0 (their ratio) and
  * T0/T (the full reference state at P = 10), each within 3 (stderr² + bias²)^½ of the run.
  * Before the automatic step the default Δt = 0.05 put D* 3.6 standard errors high at this
- * length (+0.27 %).  About 4 minutes per seed on two cores. */
+ * length (+0.27 %).  About 4 minutes per seed on two cores.  One seed is one Check loop
+ * iteration: Check times a test in microseconds in an int, so a single test of the four seeds
+ * overflowed (35.8 minutes) on a busy machine and the run ended in "too big to pack". */
 #include <check.h>
 #include <math.h>
 #include <stdio.h>
@@ -21,7 +23,8 @@ static void agree(const char *what, sonine_dsmc_estimate e, double theory, int *
   *fails += !ok;
 }
 
-START_TEST(test_default_case_four_seeds) {
+START_TEST(test_default_case_seed) {
+  const unsigned seed = (unsigned)_i;
   sonine_params p;
   sonine_params_default(&p);
   sonine_state s;
@@ -38,7 +41,7 @@ START_TEST(test_default_case_four_seeds) {
   /* ε0 = D* / (τ0 λ*) with the τ0 of the state the engine used (the engine own ε0) */
   const double eps0 = D / (s.tau0 * L);
   int fails = 0;
-  for (unsigned seed = 1; seed <= 4; seed++) {
+  {
     sonine_dsmc_options o;
     sonine_dsmc_options_default(&o);
     o.time = 1000.0;
@@ -54,15 +57,16 @@ START_TEST(test_default_case_four_seeds) {
     /* the rule of the defaults: the bias stays below a third of the error bar */
     ck_assert_msg(!r.bias_dominates, "seed %u: the bias dominates at the automatic step", seed);
   }
-  ck_assert_msg(fails == 0, "%d of 16 comparisons outside 3 (stderr^2 + bias^2)^1/2", fails);
+  ck_assert_msg(fails == 0, "seed %u: %d of 4 comparisons outside 3 (stderr^2 + bias^2)^1/2",
+                1000 + seed, fails);
 }
 END_TEST
 
 int main(void) {
   Suite *s = suite_create("dsmc_bias_long");
   TCase *tc = tcase_create("default");
-  tcase_set_timeout(tc, 7200);
-  tcase_add_test(tc, test_default_case_four_seeds);
+  tcase_set_timeout(tc, 3600);
+  tcase_add_loop_test(tc, test_default_case_seed, 1, 5);
   suite_add_tcase(s, tc);
   return sonine_check_run(s);
 }

@@ -258,6 +258,25 @@ static void progress(sonine_dsmc_shared *sh, long long steps) {
   }
 }
 
+void sonine_dsmc_replica_step(sonine_dsmc_replica *r, unsigned flags) {
+  const double h = r->m->dt;
+  const int move = (flags & SONINE_DSMC_STEP_MOVE) != 0;
+  if (r->m->splitting == SONINE_DSMC_SPLIT_STRANG) {
+    if (!(flags & SONINE_DSMC_STEP_OPENED)) sonine_dsmc_bath_grains(r, 0.5 * h);
+    sonine_dsmc_bath_intruders(r, 0.5 * h, 0);
+    sonine_dsmc_collide_grains(r, 0.5 * h);
+    sonine_dsmc_collide_intruders(r, h);
+    sonine_dsmc_collide_grains(r, 0.5 * h);
+    sonine_dsmc_bath_grains(r, (flags & SONINE_DSMC_STEP_MERGE) ? h : 0.5 * h);
+    sonine_dsmc_bath_intruders(r, 0.5 * h, move);
+  } else {
+    sonine_dsmc_collide_grains(r, h);
+    sonine_dsmc_collide_intruders(r, h);
+    sonine_dsmc_bath_grains(r, h);
+    sonine_dsmc_bath_intruders(r, h, move);
+  }
+}
+
 int sonine_dsmc_replica_run(sonine_dsmc_replica *r, sonine_dsmc_shared *sh) {
   const sonine_dsmc_set *w = r->set;
   const sonine_dsmc_model *m = r->m;
@@ -292,26 +311,12 @@ int sonine_dsmc_replica_run(sonine_dsmc_replica *r, sonine_dsmc_shared *sh) {
     const long long sm = s - nw; /* measured step index (negative in warm-up) */
     const int sample_g = ((s + 1) % every) == 0;
     const long long c_before = r->coll, c0_before = r->coll0;
-    if (strang) {
-      if (!merged) sonine_dsmc_bath_grains(r, 0.5 * h);
-      sonine_dsmc_bath_intruders(r, 0.5 * h, 0);
-      sonine_dsmc_collide_grains(r, 0.5 * h);
-      sonine_dsmc_collide_intruders(r, h);
-      sonine_dsmc_collide_grains(r, 0.5 * h);
-      if (can_merge && !sample_g && s + 1 < total) {
-        sonine_dsmc_bath_grains(r, h);
-        merged = 1;
-      } else {
-        sonine_dsmc_bath_grains(r, 0.5 * h);
-        merged = 0;
-      }
-      sonine_dsmc_bath_intruders(r, 0.5 * h, 1);
-    } else {
-      sonine_dsmc_collide_grains(r, h);
-      sonine_dsmc_collide_intruders(r, h);
-      sonine_dsmc_bath_grains(r, h);
-      sonine_dsmc_bath_intruders(r, h, 1);
-    }
+    /* the grains' closing bath half step merges with the next opening one when nothing
+     * samples the grains in between */
+    const int merge = can_merge && !sample_g && s + 1 < total;
+    sonine_dsmc_replica_step(r, SONINE_DSMC_STEP_MOVE | (merged ? SONINE_DSMC_STEP_OPENED : 0u) |
+                                    (merge ? SONINE_DSMC_STEP_MERGE : 0u));
+    merged = merge;
     double gs2 = 0.0, gs4 = 0.0;
     if (sample_g) {
       moments(r->v, m->N, m->d, &gs2, &gs4);

@@ -138,6 +138,23 @@ double sonine_dsmc_wtime(void);
 /* Bytes that a replica of set s allocates (an estimate good to a few per cent). */
 double sonine_dsmc_replica_bytes(const sonine_dsmc_set *s);
 
+/* Flags of sonine_dsmc_replica_step. */
+enum {
+  SONINE_DSMC_STEP_MOVE = 1,   /* advance the group-0 positions (x += v dt, for the MSD) */
+  SONINE_DSMC_STEP_OPENED = 2, /* Strang: the grains' opening bath half step was already done
+                                  (by the previous step's SONINE_DSMC_STEP_MERGE) */
+  SONINE_DSMC_STEP_MERGE = 4   /* Strang: close the grains with the bath over the whole dt, this
+                                  step's closing half and the next step's opening half (the OU
+                                  semigroup; only when nothing reads the grains in between) */
+};
+/* One time step dt = r->m->dt of the splitting r->m->splitting: Strang, bath(dt/2) ∘
+ * grain collisions(dt/2) ∘ intruder collisions(dt) ∘ grain collisions(dt/2) ∘ bath(dt/2); or
+ * sequential, collisions then bath.  The bath carries the field of the twins' groups
+ * (r->m->E); what is done to the twins between steps (re-synchronisation, impulses) is the
+ * caller's.  The only step sequence of the simulation: the measured run and the spectra both
+ * use it. */
+void sonine_dsmc_replica_step(sonine_dsmc_replica *r, unsigned flags);
+
 /* Bath (OU or the paper's rule) over h on the grains. */
 void sonine_dsmc_bath_grains(sonine_dsmc_replica *r, double h);
 /* Bath and field over h on the intruders; with move != 0 then x += v·dt (positions). */

@@ -123,24 +123,6 @@ typedef struct {
   long *nC;        /* VACF buffers (two segments each) */
 } spec_acc;
 
-/* One time step: the composition of sonine_dsmc_replica_run (Strang or sequential). */
-static void step(sonine_dsmc_replica *r, double h, int strang) {
-  if (strang) {
-    sonine_dsmc_bath_grains(r, 0.5 * h);
-    sonine_dsmc_bath_intruders(r, 0.5 * h, 0);
-    sonine_dsmc_collide_grains(r, 0.5 * h);
-    sonine_dsmc_collide_intruders(r, h);
-    sonine_dsmc_collide_grains(r, 0.5 * h);
-    sonine_dsmc_bath_grains(r, 0.5 * h);
-    sonine_dsmc_bath_intruders(r, 0.5 * h, 0);
-  } else {
-    sonine_dsmc_collide_grains(r, h);
-    sonine_dsmc_collide_intruders(r, h);
-    sonine_dsmc_bath_grains(r, h);
-    sonine_dsmc_bath_intruders(r, h, 0);
-  }
-}
-
 static double grain_T(const sonine_dsmc_replica *r) {
   const sonine_dsmc_model *m = r->m;
   const size_t n = m->N * (size_t)m->d;
@@ -188,14 +170,12 @@ static void run_replica(sonine_dsmc *w, sonine_dsmc_replica *r, size_t K, double
                         fftw_plan bwd) {
   const sonine_dsmc_model *m = r->m;
   const size_t d = (size_t)m->d, gs = m->group_size, nc = vs->nc;
-  const double h = m->dt;
-  const int strang = m->splitting == SONINE_DSMC_SPLIT_STRANG;
   const int every = w->o.sample_every;
   const int override = m->gamma_override || m->gamma0_override;
   const long long nseg = w->set[0].nmeas / (long long)K;
   long long s = 0;
   for (; s < w->set[0].nwarm; s++) {
-    step(r, h, strang);
+    sonine_dsmc_replica_step(r, 0); /* no positions, no merged bath */
     if (override && (s + 1) % every == 0) {
       r->T_hat = grain_T(r);
       const double nu = sonine_dsmc_nu(m->d, m->n, m->chi, r->T_hat);
@@ -223,7 +203,7 @@ static void run_replica(sonine_dsmc *w, sonine_dsmc_replica *r, size_t K, double
       memcpy(vs->vb + ((size_t)(g % 2) * K + k) * nc * d, r->v0, nc * d * sizeof *vs->vb);
       R[k] += q / (2.0 * delta * (double)gs);
       acc->v2[b] += v2 / (double)(gs * d);
-      step(r, h, strang);
+      sonine_dsmc_replica_step(r, 0); /* no positions, no merged bath */
       s++;
       if ((s + 1) % every == 0) {
         const double T = grain_T(r);
