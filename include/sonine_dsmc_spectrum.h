@@ -46,7 +46,16 @@ typedef struct {
   double kick;       /* δ/√(T_b/m0) (default 0.05) */
   double omega_max;  /* largest ω* reported (default 30) */
   size_t pad;        /* zero padding of the FFT: length pad × (samples per segment) (default 8) */
+  /* Frequencies: nomega = 0 (default) gives the FFT grid ω*_j = 2π j/(pad T_w*) up to
+   * omega_max; nomega > 0 (at most SONINE_DSMC_SPECTRUM_NOMEGA_MAX) gives the spectra at
+   * these ω* ≥ 0 (omega[0..nomega), the caller's; the same estimator by direct summation,
+   * each jackknife sample at the same ω*); omega_max is then not used. */
+  size_t nomega;
+  const double *omega;
 } sonine_dsmc_spectrum_options;
+
+/* Most frequencies of one spectrum run. */
+#define SONINE_DSMC_SPECTRUM_NOMEGA_MAX 100000
 
 /* Results of sonine_dsmc_spectrum_run, released with sonine_dsmc_spectrum_result_free. */
 typedef struct {
@@ -60,12 +69,13 @@ typedef struct {
   sonine_dsmc_estimate *D_re, *D_im, *lambda_re, *lambda_im; /* D*(ω*_j), λ*(ω*_j): real, imaginary parts */
   sonine_dsmc_estimate *D_ratio;      /* Re D*(ω)/D*(0) */
   sonine_dsmc_estimate *lambda_ratio; /* Re λ*(ω)/λ*(0) */
-  sonine_dsmc_estimate *eps0;         /* Re D* /(τ0 Re λ*) */
+  sonine_dsmc_estimate *eps0;         /* Re D* /(τ0 Re λ*) = T_eff(ω)/T0 */
   sonine_dsmc_estimate T_star, T0_over_T; /* measured T* and T0/T */
   double nu;                    /* ν of (2.17) at the measured T (simulation units) */
   long segments;                /* segments over all replicas */
   long blocks;                  /* jackknife blocks over all replicas */
   double wall_s;                /* wall time of the run in seconds */
+  sonine_dsmc_estimate *eps;    /* (T/T_b) Re D* / Re λ* = T_eff(ω)/T_b, at ω*_j */
 } sonine_dsmc_spectrum_result;
 
 /* Defaults (see the field comments). */

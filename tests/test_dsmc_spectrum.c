@@ -83,6 +83,59 @@ START_TEST(test_short_run) {
 }
 END_TEST
 
+/* Given frequencies: the same run (same seed, the same series bit for bit) evaluated at a
+ * list of ω* by direct summation equals the FFT grid at the grid's own ω* to the FFT's
+ * roundoff (1e-12 relative, as above); off the grid it equals sonine_dsmc_spectrum_estimate
+ * on the run's series exactly (the same code path: 1e-15 for the sum's rounding); ε/ε0 is
+ * T0/T_b = τ0 T* / T_b* (the definitions, to rounding). */
+START_TEST(test_given_frequencies) {
+  sonine_params p;
+  sonine_params_default(&p);
+  sonine_dsmc_options o;
+  short_options(&o);
+  o.time = 60.0;
+  sonine_dsmc_spectrum_result *g = NULL, *r = NULL;
+  ck_assert_msg(sonine_dsmc_spectrum_run(&p, &o, NULL, &g) == SONINE_SUCCESS, "%s",
+                sonine_last_error());
+  const double w[5] = {g->omega[3], 0.0, 2.5, g->omega[40], 31.7};
+  sonine_dsmc_spectrum_options so;
+  sonine_dsmc_spectrum_options_default(&so);
+  so.nomega = 5;
+  so.omega = w;
+  ck_assert_msg(sonine_dsmc_spectrum_run(&p, &o, &so, &r) == SONINE_SUCCESS, "%s",
+                sonine_last_error());
+  ck_assert_uint_eq(r->nomega, 5);
+  ck_assert_uint_eq(r->nt, g->nt);
+  for (size_t k = 0; k < r->nt; k++) ck_assert(r->C_star[k] == g->C_star[k] && r->R_star[k] == g->R_star[k]);
+  const size_t jg[3] = {3, 0, 40}, jr[3] = {0, 1, 3};
+  for (int q = 0; q < 3; q++) {
+    const sonine_dsmc_estimate *a[5] = {&r->D_re[jr[q]], &r->D_im[jr[q]], &r->lambda_re[jr[q]],
+                                        &r->lambda_im[jr[q]], &r->eps[jr[q]]};
+    const sonine_dsmc_estimate *b[5] = {&g->D_re[jg[q]], &g->D_im[jg[q]], &g->lambda_re[jg[q]],
+                                        &g->lambda_im[jg[q]], &g->eps[jg[q]]};
+    ck_assert(r->omega[jr[q]] == g->omega[jg[q]]);
+    for (int c = 0; c < 5; c++)
+      ck_assert_msg(fabs(a[c]->value - b[c]->value) < 1e-12 * fabs(c < 2 ? g->D_re[0].value :
+                                                                   c < 4 ? g->lambda_re[0].value : 1.0),
+                    "w* = %g, quantity %d: given %.15g vs grid %.15g", r->omega[jr[q]], c,
+                    a[c]->value, b[c]->value);
+  }
+  double re[5], im[5];
+  ck_assert_int_eq(sonine_dsmc_spectrum_estimate(r->C_star, r->nt, r->h_star, 5, w, re, im), 0);
+  for (int j = 0; j < 5; j++) {
+    ck_assert(fabs(re[j] - r->D_re[j].value) <= 1e-15 * re[1] && fabs(im[j] - r->D_im[j].value) <= 1e-15 * re[1]);
+    const double ratio = r->eps[j].value / r->eps0[j].value;
+    const double expect = r->T0_over_T.value * r->T_star.value / p.Tb_star;
+    ck_assert_msg(fabs(ratio - expect) < 1e-13 * expect, "eps/eps0 = %.15g, tau0 T*/Tb* = %.15g",
+                  ratio, expect);
+    ck_assert(r->D_ratio[j].err > 0.0 || w[j] == 0.0);
+  }
+  ck_assert(r->D_ratio[1].value == 1.0 && r->lambda_ratio[1].value == 1.0);
+  sonine_dsmc_spectrum_result_free(g);
+  sonine_dsmc_spectrum_result_free(r);
+}
+END_TEST
+
 /* The window: the estimator is the exact transform of the linear interpolant truncated at the
  * last sample.  For f = e^{−Γt} the sampled sum is geometric, so the estimator is known in
  * closed form, h [sinc²(θ/2) (1/(1 − q) − 1) + w0(θ)] with q = e^{−(Γ−iω)h}; and against the
@@ -145,6 +198,22 @@ START_TEST(test_bad_input) {
   o.grains = 1;
   ck_assert_int_eq(sonine_dsmc_spectrum_check(&p, &o, NULL), SONINE_EDOM);
   ck_assert(strstr(sonine_last_error(), "grains") != NULL);
+  o.grains = 4000;
+  sonine_dsmc_spectrum_options_default(&so);
+  const double bad[3] = {1.0, -0.5, NAN};
+  so.nomega = 2;
+  so.omega = NULL;
+  ck_assert_int_eq(sonine_dsmc_spectrum_check(&p, &o, &so), SONINE_EINVAL);
+  so.omega = bad;
+  ck_assert_int_eq(sonine_dsmc_spectrum_check(&p, &o, &so), SONINE_EDOM);
+  ck_assert(strstr(sonine_last_error(), "omega[1]") != NULL);
+  so.omega = bad + 1;
+  ck_assert_int_eq(sonine_dsmc_spectrum_check(&p, &o, &so), SONINE_EDOM);
+  so.omega = bad + 2;
+  so.nomega = 1;
+  ck_assert_int_eq(sonine_dsmc_spectrum_check(&p, &o, &so), SONINE_ENONFINITE);
+  so.nomega = SONINE_DSMC_SPECTRUM_NOMEGA_MAX + 1;
+  ck_assert_int_eq(sonine_dsmc_spectrum_check(&p, &o, &so), SONINE_EDOM);
   double f[2] = {1, 0}, w = 1.0, a, b;
   ck_assert_int_eq(sonine_dsmc_spectrum_estimate(f, 2, -1.0, 1, &w, &a, &b), SONINE_EDOM);
   w = NAN;
@@ -158,6 +227,7 @@ int main(void) {
   tcase_add_checked_fixture(tc, setup, NULL);
   tcase_set_timeout(tc, 300);
   tcase_add_test(tc, test_short_run);
+  tcase_add_test(tc, test_given_frequencies);
   tcase_add_test(tc, test_window_bias);
   tcase_add_test(tc, test_bad_input);
   suite_add_tcase(s, tc);

@@ -16,6 +16,8 @@ void sonine_dsmc_spectrum_options_default(sonine_dsmc_spectrum_options *so) {
   so->kick = 0.05;
   so->omega_max = 30.0;
   so->pad = 8;
+  so->nomega = 0;
+  so->omega = NULL;
 }
 
 /* Group-0 intruders whose velocities enter the all-origins VACF. */
@@ -78,6 +80,16 @@ int sonine_dsmc_spectrum_check(const sonine_params *p, const sonine_dsmc_options
   if (so->pad < 1 || so->pad > 1024)
     return SONINE_ERROR(SONINE_EDOM, "spectrum pad = %zu is outside its valid range [1, 1024]",
                         so->pad);
+  if (so->nomega > SONINE_DSMC_SPECTRUM_NOMEGA_MAX)
+    return SONINE_ERROR(SONINE_EDOM, "spectrum nomega = %zu is outside its valid range [0, %d]",
+                        so->nomega, SONINE_DSMC_SPECTRUM_NOMEGA_MAX);
+  if (so->nomega && !so->omega)
+    return SONINE_ERROR(SONINE_EINVAL, "spectrum omega is NULL with nomega = %zu", so->nomega);
+  for (size_t j = 0; j < so->nomega; j++)
+    if (!isfinite(so->omega[j]) || !(so->omega[j] >= 0.0))
+      return SONINE_ERROR(isfinite(so->omega[j]) ? SONINE_EDOM : SONINE_ENONFINITE,
+                          "spectrum omega[%zu] = %g is outside its valid range [0, inf) "
+                          "(reduced frequency ω* = ω/ν)", j, so->omega[j]);
   return SONINE_SUCCESS;
 }
 
@@ -94,6 +106,13 @@ static double complex first_weight(double th) {
   return I / th - (cexp(I * th) - 1.0) / (th * th);
 }
 
+/* The estimator at one θ = ω* h* by direct summation (h* times the bracket). */
+static double complex transform(const double *f, size_t nt, double h, double th) {
+  double complex s = 0.0;
+  for (size_t k = 1; k < nt; k++) s += f[k] * cexp(I * th * (double)k);
+  return h * (interior_weight(th) * s + first_weight(th) * f[0]);
+}
+
 int sonine_dsmc_spectrum_estimate(const double *f, size_t nt, double h, size_t nomega,
                                   const double *omega, double *re, double *im) {
   if (!f || !omega || !re || !im || nt < 1)
@@ -103,10 +122,7 @@ int sonine_dsmc_spectrum_estimate(const double *f, size_t nt, double h, size_t n
   for (size_t j = 0; j < nomega; j++) {
     if (!isfinite(omega[j]))
       return SONINE_ERROR(SONINE_ENONFINITE, "omega[%zu] = %g is not finite", j, omega[j]);
-    const double th = omega[j] * h;
-    double complex s = 0.0;
-    for (size_t k = 1; k < nt; k++) s += f[k] * cexp(I * th * (double)k);
-    const double complex z = h * (interior_weight(th) * s + first_weight(th) * f[0]);
+    const double complex z = transform(f, nt, h, omega[j] * h);
     re[j] = creal(z);
     im[j] = cimag(z);
   }
@@ -238,12 +254,14 @@ void sonine_dsmc_spectrum_result_free(sonine_dsmc_spectrum_result *r) {
 typedef struct {
   double T, tau0, nu, h;
   double *C, *R;         /* K */
-  double *Dre, *Dim, *Lre, *Lim, *eps0, *Drat, *Lrat;  /* nomega each */
+  double *Dre, *Dim, *Lre, *Lim, *eps0, *Drat, *Lrat, *eps;  /* nomega each */
 } spec_sample;
 
+/* The spectra at the FFT grid ω*_j = 2π j/(M h*), j < nomega (omega NULL), or at the given
+ * ω*_j (omega non-NULL: direct summation at this sample's own h*). */
 static void evaluate(const sonine_dsmc *w, const spec_acc *acc, size_t nb, size_t K,
                      const double *wgt, fftw_plan plan, double *fin, fftw_complex *fout,
-                     size_t M, size_t nomega, spec_sample *o) {
+                     size_t M, size_t nomega, const double *omega, spec_sample *o) {
   const sonine_dsmc_model *m = &w->set[0].m;
   double ns = 0.0, nC = 0.0, T = 0.0, nT = 0.0, v2 = 0.0;
   for (size_t k = 0; k < K; k++) o->C[k] = o->R[k] = 0.0;
@@ -268,6 +286,22 @@ static void evaluate(const sonine_dsmc *w, const spec_acc *acc, size_t nb, size_
     o->C[k] *= m->m0 / (o->T * nC);
     o->R[k] /= ns;
   }
+  if (omega) {
+    const double D0 = creal(transform(o->C, K, o->h, 0.0)), L0 = creal(transform(o->R, K, o->h, 0.0));
+    for (size_t j = 0; j < nomega; j++) {
+      const double th = omega[j] * o->h;
+      const double complex zd = transform(o->C, K, o->h, th), zl = transform(o->R, K, o->h, th);
+      o->Dre[j] = creal(zd);
+      o->Dim[j] = cimag(zd);
+      o->Lre[j] = creal(zl);
+      o->Lim[j] = cimag(zl);
+      o->eps0[j] = o->Dre[j] / (o->tau0 * o->Lre[j]);
+      o->eps[j] = (o->T / m->Tb) * o->Dre[j] / o->Lre[j];
+      o->Drat[j] = o->Dre[j] / D0;
+      o->Lrat[j] = o->Lre[j] / L0;
+    }
+    return;
+  }
   for (int pass = 0; pass < 2; pass++) {
     const double *f = pass ? o->R : o->C;
     memset(fin, 0, M * sizeof *fin);
@@ -284,13 +318,14 @@ static void evaluate(const sonine_dsmc *w, const spec_acc *acc, size_t nb, size_
   }
   for (size_t j = 0; j < nomega; j++) {
     o->eps0[j] = o->Dre[j] / (o->tau0 * o->Lre[j]);
+    o->eps[j] = (o->T / m->Tb) * o->Dre[j] / o->Lre[j];
     o->Drat[j] = o->Dre[j] / o->Dre[0];
     o->Lrat[j] = o->Lre[j] / o->Lre[0];
   }
 }
 
 static int alloc_sample(spec_sample *s, size_t K, size_t nw) {
-  double *buf = malloc((2 * K + 7 * nw) * sizeof *buf);
+  double *buf = malloc((2 * K + 8 * nw) * sizeof *buf);
   if (!buf) return SONINE_ENOMEM;
   s->C = buf;
   s->R = buf + K;
@@ -301,6 +336,7 @@ static int alloc_sample(spec_sample *s, size_t K, size_t nw) {
   s->eps0 = s->Lim + nw;
   s->Drat = s->eps0 + nw;
   s->Lrat = s->Drat + nw;
+  s->eps = s->Lrat + nw;
   return SONINE_SUCCESS;
 }
 
@@ -381,25 +417,28 @@ int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *
     }
     (void)nthreads;
   }
-  /* frequencies: ω*_j = 2π j/(M h*) up to omega_max, h* from the full-sample ν */
+  /* frequencies: the given ω*, or ω*_j = 2π j/(M h*) up to omega_max, h* from the
+   * full-sample ν */
   for (size_t b = 0; b < nb; b++) wgt[b] = 1.0;
-  const size_t nwmax = M / 2 + 1;
+  const double *uw = so->nomega ? so->omega : NULL;
+  const size_t nwmax = uw ? so->nomega : M / 2 + 1;
   if ((st = alloc_sample(&full, K, nwmax)) || (st = alloc_sample(&jk, K, nwmax))) {
     st = SONINE_ERROR(SONINE_ENOMEM, "cannot allocate the spectrum samples");
     goto done;
   }
-  evaluate(w, &acc, nb, K, wgt, plan, fin, fout, M, nwmax, &full);
-  size_t nw = 0;
-  while (nw < nwmax && 2.0 * M_PI * (double)nw / ((double)M * full.h) <= so->omega_max * (1 + 1e-12))
+  evaluate(w, &acc, nb, K, wgt, plan, fin, fout, M, nwmax, uw, &full);
+  size_t nw = uw ? nwmax : 0;
+  while (!uw && nw < nwmax &&
+         2.0 * M_PI * (double)nw / ((double)M * full.h) <= so->omega_max * (1 + 1e-12))
     nw++;
   res = calloc(1, sizeof *res);
   if (res) {
     res->t_star = malloc(5 * K * sizeof *res->t_star);
     res->omega = malloc(nw * sizeof *res->omega);
-    res->D_re = malloc(7 * nw * sizeof *res->D_re);
+    res->D_re = malloc(8 * (nw ? nw : 1) * sizeof *res->D_re);
   }
-  jsum = calloc((2 * K + 7 * nw), sizeof *jsum);
-  jsum2 = calloc((2 * K + 7 * nw), sizeof *jsum2);
+  jsum = calloc((2 * K + 8 * nw), sizeof *jsum);
+  jsum2 = calloc((2 * K + 8 * nw), sizeof *jsum2);
   if (!res || !res->t_star || !res->omega || !res->D_re || !jsum || !jsum2) {
     st = SONINE_ERROR(SONINE_ENOMEM, "cannot allocate the spectrum result");
     goto done;
@@ -416,16 +455,19 @@ int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *
   res->D_ratio = res->lambda_im + nw;
   res->lambda_ratio = res->D_ratio + nw;
   res->eps0 = res->lambda_ratio + nw;
+  res->eps = res->eps0 + nw;
   /* jackknife over blocks: delete one block at a time */
   double jT = 0, jT2 = 0, jt = 0, jt2 = 0;
   for (size_t b = 0; b < nb; b++) {
     for (size_t c = 0; c < nb; c++) wgt[c] = c == b ? 0.0 : 1.0;
-    evaluate(w, &acc, nb, K, wgt, plan, fin, fout, M, nwmax, &jk);
-    /* the same frequencies as the full sample: the grid index j is fixed, its ω* moves with
-     * ν by O(error); compare at fixed j (the theory is then evaluated at the full-sample ω*) */
-    const double *src[9] = {jk.C, jk.R, jk.Dre, jk.Dim, jk.Lre, jk.Lim, jk.Drat, jk.Lrat, jk.eps0};
+    evaluate(w, &acc, nb, K, wgt, plan, fin, fout, M, nwmax, uw, &jk);
+    /* the same frequencies as the full sample: on the FFT grid the index j is fixed, its ω*
+     * moves with ν by O(error); compare at fixed j (the theory is then evaluated at the
+     * full-sample ω*); given frequencies are fixed ω* */
+    const double *src[10] = {jk.C,   jk.R,    jk.Dre,  jk.Dim, jk.Lre,
+                             jk.Lim, jk.Drat, jk.Lrat, jk.eps0, jk.eps};
     size_t off = 0;
-    for (int a = 0; a < 9; a++) {
+    for (int a = 0; a < 10; a++) {
       const size_t n = a < 2 ? K : nw;
       for (size_t j = 0; j < n; j++) {
         jsum[off + j] += src[a][j];
@@ -441,12 +483,12 @@ int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *
   const double fac = (double)(nb - 1) / (double)nb;
 #define JK_ERR(s, s2) sqrt(fmax(0.0, fac * ((s2) - (s) * (s) / (double)nb)))
   {
-    const double *src[9] = {full.C, full.R, full.Dre, full.Dim, full.Lre, full.Lim, full.Drat,
-                            full.Lrat, full.eps0};
-    sonine_dsmc_estimate *dst[7] = {res->D_re, res->D_im, res->lambda_re, res->lambda_im,
-                                    res->D_ratio, res->lambda_ratio, res->eps0};
+    const double *src[10] = {full.C,   full.R,    full.Dre,  full.Dim,  full.Lre,
+                             full.Lim, full.Drat, full.Lrat, full.eps0, full.eps};
+    sonine_dsmc_estimate *dst[8] = {res->D_re, res->D_im, res->lambda_re, res->lambda_im,
+                                    res->D_ratio, res->lambda_ratio, res->eps0, res->eps};
     size_t off = 0;
-    for (int a = 0; a < 9; a++) {
+    for (int a = 0; a < 10; a++) {
       const size_t n = a < 2 ? K : nw;
       for (size_t j = 0; j < n; j++) {
         const double v = src[a][j], e = JK_ERR(jsum[off + j], jsum2[off + j]);
@@ -462,7 +504,8 @@ int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *
     }
   }
   for (size_t k = 0; k < K; k++) res->t_star[k] = (double)k * full.h;
-  for (size_t j = 0; j < nw; j++) res->omega[j] = 2.0 * M_PI * (double)j / ((double)M * full.h);
+  for (size_t j = 0; j < nw; j++)
+    res->omega[j] = uw ? uw[j] : 2.0 * M_PI * (double)j / ((double)M * full.h);
   res->h_star = full.h;
   res->nu = full.nu;
   res->T_star = (sonine_dsmc_estimate){full.T, JK_ERR(jT, jT2), (long)nb, NAN, NAN};
