@@ -16,6 +16,8 @@
 #include "tool_mpi.h"
 #include "tool_number.h"
 #include "tool_phys.h"
+#include "tool_spectrum.h"
+#include "tool_sweep.h"
 #include "tool_table.h"
 
 #define PROG "sonine-dsmc"
@@ -25,6 +27,7 @@ enum {
   OPT_GRAINS = 256, OPT_INTRUDERS, OPT_TIME, OPT_WARMUP, OPT_DT, OPT_SEED, OPT_THREADS,
   OPT_REPLICAS, OPT_FIELD, OPT_BATH, OPT_SPLITTING, OPT_FORMAT, OPT_HIST, OPT_SERIES,
   OPT_MSD_WINDOW, OPT_VACF_TIME, OPT_VACF_INTRUDERS, OPT_NO_BIAS, OPT_DRY_RUN,
+  OPT_SPECTRUM, OPT_OMEGA,
   OPT_PHYS0 = 1000
 };
 
@@ -134,6 +137,15 @@ static void usage(FILE *out) {
         "                     (one replica: --time/4) if shorter)\n"
         "  --vacf-intruders K intruders whose VACF is computed (default 1024)\n"
         "  --no-bias          no companion replicas: no bias estimate (saves 1/k of the cost)\n"
+        "  --spectrum         also measure the frequency-resolved Einstein relation: a second\n"
+        "                     run of the same options and seed, without the field, whose twins\n"
+        "                     are re-synchronised and kicked every 6 mean free times\n"
+        "                     (docs/spectrum.md §8; as sonine.dsmc_spectrum); D*(ω), λ*(ω),\n"
+        "                     ε0(ω), ε(ω) with standard errors; default frequencies: the FFT\n"
+        "                     grid ω*_j = 2π j/(8 T_w*) up to ω* = 30 (T_w* = 6 ν/ν_b); not\n"
+        "                     under MPI, not with --format csv\n"
+        "  --omega LIST       the spectrum's reduced frequencies ω* = ω/ν >= 0 instead (a list\n"
+        "                     or a sweep, as sonine-converge --omega; implies --spectrum)\n"
         "\nOutput:\n"
         "  --format F         text (default), csv (header + one row, keys as in JSON joined by\n"
         "                     '.') or json, a list of one object:\n"
@@ -148,6 +160,13 @@ static void usage(FILE *out) {
         "                               warmup, warmup_auto, bias_ratio, bias_dominates,\n"
         "                               field, bath, seed, gamma, gamma0, nu, n},\n"
         "                       \"interrupted\": 0 or 1}]\n"
+        "                     with --spectrum also \"spectrum\": a list of {omega, D_re, D_im,\n"
+        "                     lambda_re, lambda_im, eps0, eps, D_ratio, lambda_ratio} each\n"
+        "                     with X_stderr (names of sonine-converge --omega), one per ω*;\n"
+        "                     \"spectrum_series\": {t_star, C_star, C_stderr, R_star,\n"
+        "                     R_stderr}; \"spectrum_run\": {T_star, T_star_stderr,\n"
+        "                     T0_over_T, T0_over_T_stderr, h_star, nu, segments, blocks,\n"
+        "                     wall_s}\n"
         "                     (null: not measured; bias null: not estimated)\n"
         "  --histograms FILE  speed histograms of both species vs their Sonine forms (text)\n"
         "  --series FILE      VACF and MSD time series (text)\n"
@@ -195,8 +214,31 @@ static const sonine_dsmc_estimate *est_of(const sonine_dsmc_result *r, size_t i)
   return all[i];
 }
 
+/* The --spectrum keys of the JSON object (docs/spectrum.md §9). */
+static int spectrum_record(tool_table *t, const sonine_dsmc_spectrum_result *sr) {
+  tool_buf b;
+  tool_buf_init(&b);
+  tool_spectrum_dsmc_json(&b, sr);
+  int bad = !tool_buf_text(&b) || tool_table_set_raw(t, "spectrum", tool_buf_text(&b)) != 0;
+  tool_buf_clear(&b);
+  tool_spectrum_dsmc_series_json(&b, sr);
+  bad |= !tool_buf_text(&b) || tool_table_set_raw(t, "spectrum_series", tool_buf_text(&b)) != 0;
+  tool_buf_free(&b);
+  bad |= tool_table_set_num(t, "spectrum_run.T_star", sr->T_star.value);
+  bad |= tool_table_set_num(t, "spectrum_run.T_star_stderr", sr->T_star.err);
+  bad |= tool_table_set_num(t, "spectrum_run.T0_over_T", sr->T0_over_T.value);
+  bad |= tool_table_set_num(t, "spectrum_run.T0_over_T_stderr", sr->T0_over_T.err);
+  bad |= tool_table_set_num(t, "spectrum_run.h_star", sr->h_star);
+  bad |= tool_table_set_num(t, "spectrum_run.nu", sr->nu);
+  bad |= tool_table_set_int(t, "spectrum_run.segments", sr->segments);
+  bad |= tool_table_set_int(t, "spectrum_run.blocks", sr->blocks);
+  bad |= tool_table_set_num(t, "spectrum_run.wall_s", sr->wall_s);
+  return bad;
+}
+
 static int write_csv_json(tool_format fmt, const sonine_params *p, const sonine_dsmc_options *o,
-                          const sonine_dsmc_plan *pl, const sonine_dsmc_result *r) {
+                          const sonine_dsmc_plan *pl, const sonine_dsmc_result *r,
+                          const sonine_dsmc_spectrum_result *sr) {
   tool_table *t = tool_table_alloc(fmt);
   if (!t) return -1;
   int bad = tool_table_row(t);
@@ -246,6 +288,7 @@ static int write_csv_json(tool_format fmt, const sonine_params *p, const sonine_
   bad |= tool_table_set_num(t, "run.nu", r->nu);
   bad |= tool_table_set_num(t, "run.n", r->n);
   bad |= tool_table_set_int(t, "interrupted", r->interrupted);
+  if (sr) bad |= spectrum_record(t, sr);
   if (!bad) bad = tool_table_write(t, stdout);
   tool_table_free(t);
   return bad ? -1 : 0;
@@ -385,9 +428,19 @@ static int parse_num(const char *opt, const char *arg, double *out, char *msg, s
   return 0;
 }
 
+static int dsmc_body(int argc, char **argv, const tool_mpi *mpi, tool_sweep *omega_list);
+
+/* The program; the --omega list is released here, whichever way the body returns. */
 static int dsmc_main(int argc, char **argv, const tool_mpi *mpi) {
+  tool_sweep omega = {0, NULL};
+  const int status = dsmc_body(argc, argv, mpi, &omega);
+  tool_sweep_free(&omega);
+  return status;
+}
+
+static int dsmc_body(int argc, char **argv, const tool_mpi *mpi, tool_sweep *omega_list) {
   sonine_set_error_handler_off();
-  struct option opts[TOOL_PHYS_COUNT + 24];
+  struct option opts[TOOL_PHYS_COUNT + 26];
   int nopt = tool_phys_long_options(opts, OPT_PHYS0);
   static const struct { const char *name; int val; } own[] = {
     {"grains", OPT_GRAINS}, {"intruders", OPT_INTRUDERS}, {"time", OPT_TIME},
@@ -399,6 +452,8 @@ static int dsmc_main(int argc, char **argv, const tool_mpi *mpi) {
   };
   opts[nopt++] = (struct option){"no-bias", no_argument, NULL, OPT_NO_BIAS};
   opts[nopt++] = (struct option){"dry-run", no_argument, NULL, OPT_DRY_RUN};
+  opts[nopt++] = (struct option){"spectrum", no_argument, NULL, OPT_SPECTRUM};
+  opts[nopt++] = (struct option){"omega", required_argument, NULL, OPT_OMEGA};
   opts[nopt++] = (struct option){"version", no_argument, NULL, 'V'};
   for (size_t i = 0; i < sizeof own / sizeof own[0]; i++)
     opts[nopt++] = (struct option){own[i].name, required_argument, NULL, own[i].val};
@@ -415,6 +470,8 @@ static int dsmc_main(int argc, char **argv, const tool_mpi *mpi) {
   int status = 0;
   unsigned long long uv;
   int dry_run = 0;
+  int spectrum = 0;            /* --spectrum or --omega */
+  tool_sweep *const om = omega_list; /* --omega (n = 0: the FFT grid) */
   opterr = 0;
   int c;
   while (status == 0 && (c = getopt_long(argc, argv, ":hV", opts, NULL)) != -1) {
@@ -487,6 +544,20 @@ static int dsmc_main(int argc, char **argv, const tool_mpi *mpi) {
     case OPT_VACF_INTRUDERS: bad = parse_int("vacf-intruders", optarg, 1, INT32_MAX, "[1, 2^31 - 1]", &uv, msg, sizeof msg); o.vacf_intruders = (size_t)uv; break;
     case OPT_NO_BIAS: o.bias = 0; break;
     case OPT_DRY_RUN: dry_run = 1; break;
+    case OPT_SPECTRUM: spectrum = 1; break;
+    case OPT_OMEGA:
+      spectrum = 1;
+      tool_sweep_free(om);
+      if (tool_sweep_parse(optarg, om, msg, sizeof msg) != 0 ||
+          tool_spectrum_check_omega(om, msg, sizeof msg) != 0) {
+        if (strncmp(msg, "--omega", 7)) {
+          char m2[sizeof msg];
+          snprintf(m2, sizeof m2, "--omega: %.900s", msg);
+          snprintf(msg, sizeof msg, "%s", m2);
+        }
+        bad = 1;
+      }
+      break;
     case 'V':
       printf(PROG " (sonine) %s\n", sonine_version());
       tool_phys_free(&ph);
@@ -517,10 +588,27 @@ static int dsmc_main(int argc, char **argv, const tool_mpi *mpi) {
   if (status == 0 && ph.npoints != 1)
     status = usage_error("sweeps are not supported here: give one value per physical option");
   sonine_dsmc_plan pl;
+  /* the spectrum run gets the options as given (it resolves its own step and warm-up, as
+   * sonine_dsmc_spectrum_run does for every caller) */
+  const sonine_dsmc_options o_given = o;
+  sonine_dsmc_spectrum_options so;
+  sonine_dsmc_spectrum_options_default(&so);
+  so.nomega = om->n;
+  so.omega = om->v;
   if (status == 0) {
     tool_phys_point(&ph, 0, &p);
     if (sonine_dsmc_resolve(&p, &o, &o, &pl) != 0) {
       snprintf(msg, sizeof msg, "%s", sonine_last_error());
+      status = usage_error(msg);
+    }
+  }
+  if (status == 0 && spectrum && !dry_run) {
+    if (fmt == TOOL_FORMAT_CSV)
+      status = usage_error("--spectrum: the spectra are printed in JSON and text, not CSV");
+    else if (mpi->size > 1)
+      status = usage_error("--spectrum: not available under MPI (run it with one process)");
+    else if (sonine_dsmc_spectrum_check(&p, &o_given, &so) != 0) {
+      snprintf(msg, sizeof msg, "--spectrum: %s", sonine_last_error());
       status = usage_error(msg);
     }
   }
@@ -609,12 +697,25 @@ static int dsmc_main(int argc, char **argv, const tool_mpi *mpi) {
   if (r.bias_dominates)
     fprintf(stderr, PROG ": warning: the time-step bias of some quantity exceeds a third of its "
             "standard error (dt = %g): use a smaller --dt, or quote value - bias\n", r.dt_mft);
+  sonine_dsmc_spectrum_result *sr = NULL;
+  int spec_failed = 0;
+  if (spectrum && st == SONINE_SUCCESS) {
+    /* the spectrum run has no progress line and no stop: Ctrl-C ends the program there */
+    signal(SIGINT, SIG_DFL);
+    if (sonine_dsmc_spectrum_run(&p, &o_given, &so, &sr) != SONINE_SUCCESS) {
+      fprintf(stderr, PROG ": --spectrum: %s\n", sonine_last_error());
+      spec_failed = 1;
+    }
+  }
   int out = 0;
   errno = 0;
-  if (fmt == TOOL_FORMAT_TEXT)
+  if (fmt == TOOL_FORMAT_TEXT) {
     write_text(&p, &o, &pl, &r);
-  else
-    out = write_csv_json(fmt, &p, &o, &pl, &r);
+    if (sr && tool_spectrum_dsmc_text(stdout, sr) != 0) out = -1;
+  } else {
+    out = write_csv_json(fmt, &p, &o, &pl, &r, sr);
+  }
+  sonine_dsmc_spectrum_result_free(sr);
   if (fflush(stdout) != 0 || ferror(stdout) || out) {
     fprintf(stderr, PROG ": cannot write the output: %s\n", errno ? strerror(errno) : "write error");
     out = -1;
@@ -628,7 +729,7 @@ static int dsmc_main(int argc, char **argv, const tool_mpi *mpi) {
     out = -1;
   }
   sonine_dsmc_free(w);
-  return (st || out) ? EXIT_NUMERIC : 0;
+  return (st || out || spec_failed) ? EXIT_NUMERIC : 0;
 }
 
 int main(int argc, char **argv) {

@@ -7,6 +7,8 @@ typedef struct {
   double kick;
   double omega_max;
   size_t pad;
+  size_t nomega;
+  const double *omega;
   ...;
 } sonine_dsmc_spectrum_options;
 
@@ -23,6 +25,7 @@ typedef struct {
   long segments;
   long blocks;
   double wall_s;
+  sonine_dsmc_estimate *eps;
   ...;
 } sonine_dsmc_spectrum_result;
 

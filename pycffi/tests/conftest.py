@@ -41,3 +41,12 @@ def run_tool(path, *args):
     out = subprocess.run([path] + list(args), check=True, capture_output=True, text=True,
                          timeout=120)
     return json.loads(out.stdout)
+
+
+@pytest.fixture(scope="session")
+def dsmc_tool():
+    """Path of the built sonine-dsmc; skips (with the reason) when it is not built."""
+    path = os.path.join(BUILD_DIR, "tools", "sonine-dsmc")
+    if not os.access(path, os.X_OK):
+        pytest.skip("sonine-dsmc is not built (%s missing)" % path)
+    return path

@@ -261,5 +261,71 @@ def fuzz(binary, budget=40.0, cases=400, seed=20261215):
     assert n >= 30, n
 
 
+SPEC_RUN = ["--grains", "2000", "--intruders", "1500", "--replicas", "1", "--time", "120",
+            "--seed", "11"]
+SPEC_KEYS = ["D_re", "D_im", "lambda_re", "lambda_im", "eps0", "eps", "D_ratio", "lambda_ratio"]
+
+
+def spectrum(binary):
+    """--spectrum / --omega: the JSON shape, the exact identities of the definitions, the
+    default grid, the text table and bad input (the spectra against sonine.dsmc_spectrum:
+    pycffi/tests/test_dsmc_spectrum.py; their physics: tests/test_dsmc_spectrum.c)."""
+    omega = [0.0, 0.7, 3.0, 10.0, 30.0]
+    p = run(binary, SPEC_RUN + ["--format", "json", "--omega", "0,0.7,3,10,30"])
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout)[0]
+    spec = r["spectrum"]
+    assert [e["omega"] for e in spec] == omega
+    for e in spec:
+        assert set(e) == {"omega"} | set(SPEC_KEYS) | {k + "_stderr" for k in SPEC_KEYS}, e
+        for k in SPEC_KEYS:
+            assert math.isfinite(e[k]) and math.isfinite(e[k + "_stderr"]), (k, e)
+            assert e[k + "_stderr"] > 0 or e["omega"] == 0, (k, e)
+        # ε/ε0 = T0/T_b = (T0/T) T*/T_b* of the same run (T_b* = 1): the definitions, to
+        # rounding (1e-13)
+        run_ = r["spectrum_run"]
+        assert abs(e["eps"] / e["eps0"] - run_["T0_over_T"] * run_["T_star"]) < 1e-13, e
+    # at ω* = 0: the ratios are 1 exactly, the imaginary parts vanish
+    assert spec[0]["D_ratio"] == 1 and spec[0]["lambda_ratio"] == 1
+    assert spec[0]["D_im"] == 0 and spec[0]["lambda_im"] == 0
+    # m0 R(0) = 1 by construction (the kick's rounding only)
+    ser = r["spectrum_series"]
+    assert abs(ser["R_star"][0] - 1) < 1e-12 and len(ser["t_star"]) == len(ser["C_star"]) > 10
+    assert set(run_) == {"T_star", "T_star_stderr", "T0_over_T", "T0_over_T_stderr", "h_star",
+                         "nu", "segments", "blocks", "wall_s"}, run_
+    # Re D*(0) is Green-Kubo over one window of the second run: it measures the D* of the
+    # main run (MSD) within 5 combined standard errors (different runs and estimators;
+    # the window's truncation e^{-Γ T_w*} is far below 1e-6 here)
+    d0, dm = spec[0]["D_re"], r["D_star"]
+    assert abs(d0 - dm["value"]) < 5 * math.hypot(spec[0]["D_re_stderr"], dm["stderr"]), (d0, dm)
+    # a sweep gives the same frequencies as the list it spells
+    p2 = run(binary, SPEC_RUN + ["--format", "json", "--omega", "0:30:0.5"])
+    assert p2.returncode == 0, p2.stderr
+    assert len(json.loads(p2.stdout)[0]["spectrum"]) == 61
+    # the default grid: ω*_0 = 0, evenly spaced, up to 30
+    p = run(binary, SPEC_RUN + ["--format", "json", "--spectrum"])
+    assert p.returncode == 0, p.stderr
+    g = [e["omega"] for e in json.loads(p.stdout)[0]["spectrum"]]
+    assert g[0] == 0 and g[-1] <= 30 * (1 + 1e-12) and len(g) > 100
+    steps = [b - a for a, b in zip(g, g[1:])]
+    assert max(steps) - min(steps) < 1e-12 * g[-1], (min(steps), max(steps))
+    # text: the main table, then one row per frequency
+    p = run(binary, SPEC_RUN + ["--omega", "0,3,30"])
+    assert p.returncode == 0, p.stderr
+    text = p.stdout.split("DSMC spectra", 1)
+    assert len(text) == 2 and "D* (MSD)" in text[0], p.stdout
+    rows = [l for l in text[1].splitlines()[3:] if l.strip()]
+    assert len(rows) == 3 and rows[2].split()[0] == "30", rows
+    # bad input: exit 2, one line naming the option, nothing on stdout, before any run
+    for args, word in [(["--omega", "-1"], "--omega"), (["--omega", "nan"], "--omega"),
+                       (["--omega", "0:3:0"], "--omega"), (["--omega", ""], "--omega"),
+                       (["--spectrum", "--format", "csv"], "--spectrum"),
+                       (["--spectrum", "--time", "60"], "--spectrum")]:
+        p = run(binary, args)
+        assert p.returncode == 2, (args, p.returncode, p.stderr)
+        assert p.stdout == "" and p.stderr.startswith("sonine-dsmc: " + word), (args, p.stderr)
+        assert p.stderr.count("\n") == 1, (args, p.stderr)
+
+
 if __name__ == "__main__":
     globals()[sys.argv[2]](sys.argv[1])

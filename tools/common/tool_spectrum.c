@@ -108,17 +108,17 @@ int tool_spectrum_text(FILE *out, const sonine_spectrum_result *r) {
   return bad ? -1 : 0;
 }
 
-void tool_spectrum_dsmc_json(tool_buf *b, const sonine_dsmc_spectrum_result *r, int series) {
+void tool_spectrum_dsmc_json(tool_buf *b, const sonine_dsmc_spectrum_result *r) {
   tool_buf_printf(b, "[");
   for (size_t j = 0; j < r->nomega; j++) {
-    const char *key[7] = {"D_re", "D_im", "lambda_re", "lambda_im", "D_ratio", "lambda_ratio",
-                          "eps0"};
-    const sonine_dsmc_estimate *e[7] = {&r->D_re[j], &r->D_im[j], &r->lambda_re[j],
-                                        &r->lambda_im[j], &r->D_ratio[j], &r->lambda_ratio[j],
-                                        &r->eps0[j]};
+    const char *key[8] = {"D_re", "D_im", "lambda_re", "lambda_im", "eps0", "eps", "D_ratio",
+                          "lambda_ratio"};
+    const sonine_dsmc_estimate *e[8] = {&r->D_re[j],      &r->D_im[j], &r->lambda_re[j],
+                                        &r->lambda_im[j], &r->eps0[j], &r->eps[j],
+                                        &r->D_ratio[j],   &r->lambda_ratio[j]};
     tool_buf_printf(b, j ? ", {\"omega\": " : "{\"omega\": ");
     tool_buf_json_num(b, r->omega[j]);
-    for (int q = 0; q < 7; q++) {
+    for (int q = 0; q < 8; q++) {
       tool_buf_printf(b, ", \"%s\": ", key[q]);
       tool_buf_json_num(b, e[q]->value);
       tool_buf_printf(b, ", \"%s_stderr\": ", key[q]);
@@ -127,8 +127,10 @@ void tool_spectrum_dsmc_json(tool_buf *b, const sonine_dsmc_spectrum_result *r, 
     tool_buf_printf(b, "}");
   }
   tool_buf_printf(b, "]");
-  if (!series) return;
-  tool_buf_printf(b, ", \"spectrum_series\": {\"t_star\": ");
+}
+
+void tool_spectrum_dsmc_series_json(tool_buf *b, const sonine_dsmc_spectrum_result *r) {
+  tool_buf_printf(b, "{\"t_star\": ");
   tool_buf_json_list(b, r->t_star, r->nt);
   tool_buf_printf(b, ", \"C_star\": ");
   tool_buf_json_list(b, r->C_star, r->nt);
@@ -141,19 +143,26 @@ void tool_spectrum_dsmc_json(tool_buf *b, const sonine_dsmc_spectrum_result *r, 
   tool_buf_printf(b, "}");
 }
 
-int tool_spectrum_dsmc_text(FILE *out, const sonine_dsmc_spectrum_result *r, size_t every) {
-  if (every < 1) every = 1;
-  int bad = fprintf(out, "\nDSMC spectra (%ld windows, %ld jackknife blocks; ω* = ω/ν, ± one "
-                    "standard error): Re D*(ω)/D*(0), Re λ*(ω)/λ*(0), ε0(ω) - 1\n",
-                    r->segments, r->blocks) < 0;
+int tool_spectrum_dsmc_text(FILE *out, const sonine_dsmc_spectrum_result *r) {
+  int bad = fprintf(out, "\nDSMC spectra (a second run of the same options and seed with "
+                    "re-synchronised, kicked twins: %ld windows, %ld jackknife blocks; T* = %.6g "
+                    "+- %.2g, T0/T = %.6g +- %.2g):\n"
+                    "# ω* = ω/ν; D*(ω), λ*(ω): transforms of C(t) and of the response to a force "
+                    "impulse, in the units of D*, λ* (4.26); ε0(ω) = Re D*/(τ0 Re λ*), ε(ω) = "
+                    "T_eff(ω)/T_b; +- one standard error (no time-step bias estimate)\n",
+                    r->segments, r->blocks, r->T_star.value, r->T_star.err, r->T0_over_T.value,
+                    r->T0_over_T.err) < 0;
   {
-    static const char *const lab[4] = {"ω*", "Re D*(ω)/D*(0)", "Re λ*(ω)/λ*(0)", "ε0(ω) - 1"};
-    static const int w[4] = {10, 24, 24, 24};
-    bad |= put_labels(out, lab, w, 4);
+    static const char *const lab[6] = {"ω*", "Re D*", "Re λ*", "Re D*(ω)/D*(0)", "ε0(ω) - 1",
+                                       "ε(ω)"};
+    static const int w[6] = {10, 24, 24, 24, 24, 24};
+    bad |= put_labels(out, lab, w, 6);
   }
-  for (size_t j = 0; j < r->nomega; j += every)
-    bad |= fprintf(out, "%10.4g %12.6f ± %9.6f %12.6f ± %9.6f %12.5f ± %9.5f\n", r->omega[j],
-                   r->D_ratio[j].value, r->D_ratio[j].err, r->lambda_ratio[j].value,
-                   r->lambda_ratio[j].err, r->eps0[j].value - 1.0, r->eps0[j].err) < 0;
+  for (size_t j = 0; j < r->nomega; j++)
+    bad |= fprintf(out, "%10.4g %11.6f +- %9.6f %11.6f +- %9.6f %11.6f +- %9.6f %11.5f +- %9.5f "
+                   "%11.5f +- %9.5f\n", r->omega[j], r->D_re[j].value, r->D_re[j].err,
+                   r->lambda_re[j].value, r->lambda_re[j].err, r->D_ratio[j].value,
+                   r->D_ratio[j].err, r->eps0[j].value - 1.0, r->eps0[j].err, r->eps[j].value,
+                   r->eps[j].err) < 0;
   return bad ? -1 : 0;
 }

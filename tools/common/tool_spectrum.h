@@ -39,13 +39,16 @@ void tool_spectrum_json(tool_buf *b, const sonine_spectrum_result *r);
  * ε0 − 1 from order N − 1.  Returns 0 or -1 on a write error. */
 int tool_spectrum_text(FILE *out, const sonine_spectrum_result *r);
 
-/* JSON list of the DSMC spectrum: {omega, D_re, D_re_stderr, D_im, D_im_stderr, lambda_re,
- * lambda_re_stderr, lambda_im, lambda_im_stderr, D_ratio, D_ratio_stderr, lambda_ratio,
- * lambda_ratio_stderr, eps0, eps0_stderr}, one object per frequency; and the series
- * {t_star, C_star, C_stderr, R_star, R_stderr} (series = 1). */
-void tool_spectrum_dsmc_json(tool_buf *b, const sonine_dsmc_spectrum_result *r, int series);
+/* JSON list of the DSMC spectrum (sonine-dsmc --spectrum): one object per frequency,
+ * {omega, D_re, D_re_stderr, D_im, D_im_stderr, lambda_re, lambda_re_stderr, lambda_im,
+ * lambda_im_stderr, eps0, eps0_stderr, eps, eps_stderr, D_ratio, D_ratio_stderr,
+ * lambda_ratio, lambda_ratio_stderr} (the names of tool_spectrum_json, plus _stderr). */
+void tool_spectrum_dsmc_json(tool_buf *b, const sonine_dsmc_spectrum_result *r);
 
-/* Text table of the DSMC spectrum, one row per frequency (every `every`-th). */
-int tool_spectrum_dsmc_text(FILE *out, const sonine_dsmc_spectrum_result *r, size_t every);
+/* JSON object of the measured series {t_star, C_star, C_stderr, R_star, R_stderr}. */
+void tool_spectrum_dsmc_series_json(tool_buf *b, const sonine_dsmc_spectrum_result *r);
+
+/* Text table of the DSMC spectrum, one row per frequency.  Returns 0 or -1 on a write error. */
+int tool_spectrum_dsmc_text(FILE *out, const sonine_dsmc_spectrum_result *r);
 
 #endif

@@ -268,7 +268,7 @@ def dsmc(*, progress=None, grains=None, intruders=None, replicas=None, threads=N
          time=None, warmup=None, dt=None, field=None, bath="exact", splitting="strang",
          msd_window=None, vacf_time=None, vacf_intruders=None, sample_every=None, blocks=None,
          bias=True, histograms=False, hist_bins=None, hist_max=None,
-         progress_every=None, executor=None, **params):
+         progress_every=None, executor=None, spectrum=None, **params):
     """Direct simulation Monte Carlo of grains and intruders in the homogeneous steady state.
 
     Parameters: the model's keyword arguments as for sonine.state (scalars or arrays, which
@@ -302,6 +302,17 @@ def dsmc(*, progress=None, grains=None, intruders=None, replicas=None, threads=N
     array parameters, object arrays of such dicts.  A RuntimeWarning says when some bias
     exceeds a third of its standard error (bias_dominates).
 
+    spectrum: None or False (default), True, or a list of reduced frequencies omega* >= 0:
+    also measure the frequency-resolved Einstein relation, in a second run of each point
+    with the same options and seed (that of sonine.dsmc_spectrum, no field; the twins
+    re-synchronised and kicked every window), at these frequencies (True: the FFT grid up to
+    omega* = 30).  The result's "spectrum" is then the dict of sonine.dsmc_spectrum (D_re,
+    D_im, lambda_re, lambda_im, eps0, eps, D_ratio, lambda_ratio as Estimate arrays over
+    omega, the series, T_star, T0_over_T, ...), the run of `sonine-dsmc --spectrum --omega
+    LIST --seed S` (the same numbers: its JSON key "spectrum", X and X_stderr); for array
+    parameters an object array of such dicts.  The spectrum run has no progress or stop of
+    its own.
+
     executor: None (this process, OpenMP threads) or any concurrent.futures.Executor (a
     ProcessPoolExecutor, dask.distributed's Client.get_executor(), mpi4py.futures'
     MPIPoolExecutor): each replica runs as a task in a worker and the replicas are reduced
@@ -320,6 +331,13 @@ def dsmc(*, progress=None, grains=None, intruders=None, replicas=None, threads=N
               sample_every=sample_every, blocks=blocks, bias=bias, histograms=histograms,
               hist_bins=hist_bins, hist_max=hist_max)
     o = _options(kw)
+    # the spectrum run gets the options as given, without the progress callback
+    spec = None
+    if spectrum is not None and not (isinstance(spectrum, (bool, np.bool_)) and not spectrum):
+        from . import _spectrum
+        so, keep_w = _spectrum.dsmc_spectrum_options(
+            omega=None if isinstance(spectrum, (bool, np.bool_)) else spectrum)
+        spec = (_options(kw), so, keep_w)
     # Without a user callback the C code still calls ours, so that Ctrl-C is honoured.
     pe = _as_real("progress_every", progress_every) if progress_every is not None else None
     o.progress_every = pe if pe is not None else (0.5 if progress else 0.2)
@@ -330,6 +348,14 @@ def dsmc(*, progress=None, grains=None, intruders=None, replicas=None, threads=N
     points = Points(params)
     n = points.size
     seeds = _seeds(seed, points.shape, n)
+    spec_pts = None
+    if spec is not None:
+        from . import _spectrum
+        spec_keep = []
+        spec_pts = points.c_points(0, n, spec_keep)
+        for i in range(n):  # bad input is refused before any run
+            spec[0].seed = seeds[i]
+            _spectrum.dsmc_spectrum_check(spec_pts, i, spec[0], spec[1])
     results = []
     for i in range(n):
         run = _Run(callback, i / n, 1.0 / n)
@@ -341,6 +367,9 @@ def dsmc(*, progress=None, grains=None, intruders=None, replicas=None, threads=N
         r = _result(res)
         r.update(extra)
         r["seed"] = seeds[i]
+        if spec is not None:
+            spec[0].seed = seeds[i]
+            r["spectrum"] = _spectrum.dsmc_spectrum_point(spec_pts, i, spec[0], spec[1])
         if r["bias_dominates"]:
             warnings.warn("sonine.dsmc: the time-step bias of some quantity exceeds a third "
                           "of its standard error (dt = %g%s): use a smaller dt, or quote "
@@ -359,7 +388,7 @@ def dsmc(*, progress=None, grains=None, intruders=None, replicas=None, threads=N
     for k in SCALARS:
         out[k] = np.array([r[k] for r in results]).reshape(shape)
     out["seed"] = np.array(seeds, dtype=object).reshape(shape)
-    for k in ("series", "plan", "histograms"):
+    for k in ("series", "plan", "histograms", "spectrum"):
         if k in results[0]:
             arr = np.empty(n, dtype=object)
             for j, r in enumerate(results):

@@ -129,45 +129,62 @@ _DSMC_OPTIONS = ("grains", "intruders", "replicas", "threads", "seed", "time", "
 _DSMC_SPECTRUM_OPTIONS = ("window", "kick", "omega_max", "pad")
 
 
-def dsmc_spectrum(*, grains=None, intruders=None, replicas=None, threads=None, seed=None,
-                  time=None, warmup=None, dt=None, bath="exact", splitting="strang",
-                  sample_every=None, blocks=None, window=None, kick=None, omega_max=None,
-                  pad=None, **params):
-    """The frequency-resolved Einstein relation measured by DSMC (sonine_dsmc_spectrum.h).
+def dsmc_frequencies(omega):
+    """The frequencies of a DSMC spectrum as a contiguous float array (None: the FFT grid),
+    validated as the library does (finite, >= 0, at most SONINE_DSMC_SPECTRUM_NOMEGA_MAX)."""
+    if omega is None:
+        return None
+    try:
+        w = np.ascontiguousarray(np.asarray(omega, dtype=np.float64).reshape(-1))
+    except (TypeError, ValueError):
+        raise error_from_status(lib.SONINE_EINVAL, "omega = %r is not a list of reduced "
+                                "frequencies" % (omega,)) from None
+    if w.size == 0:
+        raise error_from_status(lib.SONINE_EDOM, "omega is empty (give None for the FFT grid)")
+    if w.size > lib.SONINE_DSMC_SPECTRUM_NOMEGA_MAX:
+        raise error_from_status(lib.SONINE_EDOM, "omega has %d values: at most %d"
+                                % (w.size, lib.SONINE_DSMC_SPECTRUM_NOMEGA_MAX))
+    bad = ~(np.isfinite(w) & (w >= 0))
+    if bad.any():
+        j = int(np.argmax(bad))
+        raise error_from_status(lib.SONINE_ENONFINITE if not np.isfinite(w[j]) else lib.SONINE_EDOM,
+                                "omega[%d] = %g is outside its valid range [0, inf) (reduced "
+                                "frequency omega* = omega/nu)" % (j, w[j]))
+    return w
 
-    One run for one parameter point (scalar parameters, as for sonine.state).  Run options as
-    for sonine.dsmc (None: the library's default); window (segment length, mean free times),
-    kick (impulse, thermal speeds), omega_max and pad (FFT zero padding) of the spectrum.
-    The twins are re-synchronised with their partners at the start of every window and kicked
-    by +-kick; C(t) is the all-origins VACF.  Returns a dict with
-      t_star, C_star, C_err, R_star, R_err   the series (reduced units, t* = nu t),
-      omega                                   omega* of the FFT grid up to omega_max,
-      D_star, lambda_star                     complex, with D_err, lambda_err (complex: the
-                                              errors of the real and imaginary parts),
-      D_ratio, lambda_ratio, eps0             Estimate(value, err, n) arrays over omega,
-      T_star, T0_over_T                       Estimate,
-      h_star, nu, segments, blocks, wall_s.
-    """
-    from ._core import Points
-    from ._dsmc import Estimate, _options
-    o = _options(dict(grains=grains, intruders=intruders, replicas=replicas, threads=threads,
-                      seed=seed, time=time, warmup=warmup, dt=dt, bath=bath, splitting=splitting,
-                      sample_every=sample_every, blocks=blocks))
+
+def dsmc_spectrum_options(window=None, kick=None, omega_max=None, pad=None, omega=None):
+    """The sonine_dsmc_spectrum_options of these values (None: the library's default) and
+    what must stay alive while they are used (the frequencies)."""
     so = ffi.new("sonine_dsmc_spectrum_options *")
     lib.sonine_dsmc_spectrum_options_default(so)
     for name, value in (("window", window), ("kick", kick), ("omega_max", omega_max),
                         ("pad", pad)):
         if value is not None:
             setattr(so, name, _small_int(name, value) if name == "pad" else float(value))
-    points = Points(params)
-    if points.shape:
-        raise error_from_status(lib.SONINE_EINVAL, "dsmc_spectrum takes scalar parameters "
-                                "(one run), not arrays of shape %s" % (points.shape,))
-    keep = []
-    pts = points.c_points(0, 1, keep)
+    w = dsmc_frequencies(omega)
+    keep = None
+    if w is not None:
+        keep = ffi.from_buffer("double[]", w)
+        so.nomega = w.size
+        so.omega = keep
+    return so, (w, keep)
+
+
+def dsmc_spectrum_check(pts, i, o, so):
+    """sonine_dsmc_spectrum_check at point i (ParameterError before any run)."""
+    err = ffi.new("sonine_py_error *")
+    st = lib.sonine_py_dsmc_spectrum_check(pts, i, o, so, err)
+    if st:
+        raise error_from_status(st, ffi.string(err.message).decode("utf-8", "replace"), index=i)
+
+
+def dsmc_spectrum_point(pts, i, o, so):
+    """sonine_dsmc_spectrum_run at point i of the C points pts, as the dict of dsmc_spectrum."""
+    from ._dsmc import Estimate
     outp = ffi.new("sonine_dsmc_spectrum_result **")
     err = ffi.new("sonine_py_error *")
-    st = lib.sonine_py_dsmc_spectrum(pts, 0, o, so, outp, err)
+    st = lib.sonine_py_dsmc_spectrum(pts, i, o, so, outp, err)
     if st:
         raise error_from_status(st, ffi.string(err.message).decode("utf-8", "replace"))
     r = outp[0]
@@ -189,7 +206,9 @@ def dsmc_spectrum(*, grains=None, intruders=None, replicas=None, threads=None, s
             "omega": arr(r.omega, nw),
             "D_star": Dre.value + 1j * Dim.value, "D_err": Dre.err + 1j * Dim.err,
             "lambda_star": Lre.value + 1j * Lim.value, "lambda_err": Lre.err + 1j * Lim.err,
+            "D_re": Dre, "D_im": Dim, "lambda_re": Lre, "lambda_im": Lim,
             "D_ratio": est(r.D_ratio), "lambda_ratio": est(r.lambda_ratio), "eps0": est(r.eps0),
+            "eps": est(r.eps),
             "T_star": Estimate(r.T_star.value, r.T_star.err, r.T_star.n),
             "T0_over_T": Estimate(r.T0_over_T.value, r.T0_over_T.err, r.T0_over_T.n),
             "h_star": r.h_star, "nu": r.nu, "segments": r.segments, "blocks": r.blocks,
@@ -197,4 +216,46 @@ def dsmc_spectrum(*, grains=None, intruders=None, replicas=None, threads=None, s
         }
     finally:
         lib.sonine_dsmc_spectrum_result_free(r)
+    return out
+
+
+def dsmc_spectrum(*, grains=None, intruders=None, replicas=None, threads=None, seed=None,
+                  time=None, warmup=None, dt=None, bath="exact", splitting="strang",
+                  sample_every=None, blocks=None, window=None, kick=None, omega_max=None,
+                  pad=None, omega=None, **params):
+    """The frequency-resolved Einstein relation measured by DSMC (sonine_dsmc_spectrum.h).
+
+    One run for one parameter point (scalar parameters, as for sonine.state).  Run options as
+    for sonine.dsmc (None: the library's default); window (segment length, mean free times),
+    kick (impulse, thermal speeds), omega_max and pad (FFT zero padding) of the spectrum;
+    omega: the reduced frequencies omega* >= 0 to report (None: the FFT grid
+    2 pi j/(pad window*) up to omega_max), as `sonine-dsmc --omega`.
+    The twins are re-synchronised with their partners at the start of every window and kicked
+    by +-kick; C(t) is the all-origins VACF.  Returns a dict with
+      t_star, C_star, C_err, R_star, R_err   the series (reduced units, t* = nu t),
+      omega                                   the frequencies omega*,
+      D_star, lambda_star                     complex, with D_err, lambda_err (complex: the
+                                              errors of the real and imaginary parts),
+      D_re, D_im, lambda_re, lambda_im,       Estimate(value, err, n) arrays over omega (the
+      eps0, eps, D_ratio, lambda_ratio        names of the JSON of `sonine-dsmc --spectrum`,
+                                              err its X_stderr),
+      T_star, T0_over_T                       Estimate,
+      h_star, nu, segments, blocks, wall_s.
+    The same run is `sonine.dsmc(..., spectrum=omega)["spectrum"]` and the "spectrum" of
+    `sonine-dsmc --spectrum --format json` with the same options and seed.
+    """
+    from ._core import Points
+    from ._dsmc import _options
+    o = _options(dict(grains=grains, intruders=intruders, replicas=replicas, threads=threads,
+                      seed=seed, time=time, warmup=warmup, dt=dt, bath=bath, splitting=splitting,
+                      sample_every=sample_every, blocks=blocks))
+    so, keep_w = dsmc_spectrum_options(window, kick, omega_max, pad, omega)
+    points = Points(params)
+    if points.shape:
+        raise error_from_status(lib.SONINE_EINVAL, "dsmc_spectrum takes scalar parameters "
+                                "(one run), not arrays of shape %s" % (points.shape,))
+    keep = []
+    pts = points.c_points(0, 1, keep)
+    out = dsmc_spectrum_point(pts, 0, o, so)
+    del keep_w
     return out
