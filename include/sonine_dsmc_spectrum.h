@@ -50,8 +50,8 @@ typedef struct {
    * omega_max; nomega > 0 (at most SONINE_DSMC_SPECTRUM_NOMEGA_MAX) gives the spectra at
    * these ω* ≥ 0 (omega[0..nomega), the caller's; the same estimator by direct summation,
    * each jackknife sample at the same ω*); omega_max is then not used. */
-  size_t nomega;
-  const double *omega;
+  size_t nomega;        /* number of given frequencies (0: the FFT grid, the default) */
+  const double *omega;  /* the given ω* (NULL with nomega = 0) */
 } sonine_dsmc_spectrum_options;
 
 /* Most frequencies of one spectrum run. */

@@ -251,7 +251,8 @@ def make_ffibuilder(relative_sources, opts=None):
         '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n'
         '#include "sonine_py_spectrum.h"\n'
         '#include "sonine_py_units.h"\n'
-        '#include "sonine_py_scale.h"\n',
+        '#include "sonine_py_scale.h"\n'
+        '#include "sonine_py_dsmcspec.h"\n',
         sources=[os.path.relpath(f, HERE) if relative_sources else f
                  for f in [source] + extra_sources],
         include_dirs=[SRC] + opts.pop("include_dirs", []),

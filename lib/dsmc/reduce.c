@@ -214,11 +214,14 @@ int sonine_dsmc_reduce_series(const sonine_dsmc_set *w, const sonine_dsmc_replic
       vacf_err[j] = nseg > 1 ? sqrt(fmax(s2 / nseg - mean * mean, 0.0) / (nseg - 1.0)) : NAN;
   }
   if (msd) {
-    /* MSD_k = d h² [k C_0 + 2 Σ_{j=1}^{k−1} (k − j) C_j]: x advances by v·h each step */
+    /* MSD_k = d h² [k C_0 + 2 A_k], A_k = Σ_{j=1}^{k−1} (k − j) C_j: x advances by v·h each
+     * step.  A_{k+1} = A_k + Σ_{j=1}^{k} C_j, so the series costs O(len), not O(len²) (a
+     * tiny step makes len ~ 10^6 and more) */
+    double A = 0.0, S = 0.0; /* A_k and S_k = Σ_{j=1}^{k} C_j */
     for (size_t k = 0; k < len; k++) {
-      double s = (double)k * C[0];
-      for (size_t j = 1; j < k; j++) s += 2.0 * (double)(k - j) * C[j];
-      msd[k] = d * h * h * s;
+      msd[k] = d * h * h * ((double)k * C[0] + 2.0 * A);
+      if (k >= 1) S += C[k];
+      A += S;
     }
   }
   free(C);

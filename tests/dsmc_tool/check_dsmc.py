@@ -216,11 +216,27 @@ def _plan(binary, args):
     return json.loads(p.stdout)
 
 
+def _work(binary, args):
+    """The work of a run by its plan: collision candidates plus particle updates (the bath
+    moves every grain and intruder every step; with a tiny automatic step, e.g. a large
+    --gamma-star, these dominate), of the main replicas and the companion at k dt."""
+    pl = _plan(binary, args)
+    n = {"grains": 100000, "intruders": 30000}
+    for k in n:
+        if "--" + k in args:
+            n[k] = int(args[len(args) - 1 - args[::-1].index("--" + k) + 1])
+    reps = int(args[len(args) - 1 - args[::-1].index("--replicas") + 1]) if "--replicas" in args else 2
+    k = pl["bias_ratio"]
+    steps = pl["steps"] * (1 + (1 / k if k else 0))
+    return pl["candidates"] + steps * reps * (n["grains"] + n["intruders"])
+
+
 def fuzz(binary, budget=40.0, cases=400, seed=20261215):
     """Seeded random hostile values for every option of --help (one to three at a time on a
     cheap base run).  Exit 0 => finite, admissible numbers; exit 1 or 2 => a one-line-or-more
     message naming something; a run stopped at 8 s must be one that the tool's own cost
-    estimate (--dry-run) knew to be long: at least 1/50 of what this machine does in
+    estimate (--dry-run: candidates and steps, see _work) knew to be long: at least 1/50 of
+    what this machine does in
     8 s, measured on the base run (a sanitizer build is judged by its own speed; the slack
     allows for a loaded machine).
     Bounded: `cases` inputs or `budget` seconds, whichever comes first."""
@@ -231,7 +247,7 @@ def fuzz(binary, budget=40.0, cases=400, seed=20261215):
     base = ["--grains", "300", "--intruders", "300", "--time", "4", "--vacf-intruders", "50"]
     tb = time.monotonic()
     assert run(binary, base).returncode == 0
-    speed = _plan(binary, base)["candidates"] / max(time.monotonic() - tb, 1e-3)
+    speed = _work(binary, base) / max(time.monotonic() - tb, 1e-3)
     t0 = time.monotonic()
     tally = {0: 0, 1: 0, 2: 0, "slow": 0}
     n = 0
@@ -248,7 +264,7 @@ def fuzz(binary, budget=40.0, cases=400, seed=20261215):
         try:
             p = subprocess.run(args, capture_output=True, text=True, timeout=8)
         except subprocess.TimeoutExpired:
-            cost = _plan(binary, base + extra)["candidates"]
+            cost = _work(binary, base + extra)
             assert cost > 0.02 * speed * 8, ("slow without a word", extra, cost, speed)
             tally["slow"] += 1
             continue
