@@ -22,7 +22,7 @@
 
 #define PROG "sonine-dsmc"
 
-enum { EXIT_NUMERIC = TOOL_EXIT_NUMERIC, EXIT_USAGE = TOOL_EXIT_USAGE };
+enum { EXIT_NUMERIC = TOOL_EXIT_NUMERIC };
 enum {
   OPT_GRAINS = 256, OPT_INTRUDERS, OPT_TIME, OPT_WARMUP, OPT_DT, OPT_SEED, OPT_THREADS,
   OPT_REPLICAS, OPT_FIELD, OPT_BATH, OPT_SPLITTING, OPT_HIST, OPT_SERIES,
@@ -148,7 +148,8 @@ static void usage(FILE *out) {
         "\nOutput:\n"
         "  --format F         text (default), csv (header + one row, keys as in JSON joined by\n"
         "                     '.') or json, a list of one object:\n"
-        "                     [{\"d\": .., \"phi\": .., ... (the physical parameters),\n"
+        "                     [{\"params\": {d, phi, Tb_star, alpha, alpha0, mass_ratio,\n"
+        "                                 size_ratio},\n"
         "                       \"T_star\": {\"value\", \"stderr\", \"bias\", \"bias_err\",\n"
         "                                  \"extrapolated\"}, and the same for c, T0_over_T,\n"
         "                       c0, D_star, D_star_gk, lambda_star, lambda_star_2E,\n"
@@ -175,7 +176,18 @@ static void usage(FILE *out) {
         "                     bytes} and stop\n"
         ,out);
   tool_opts_help_common(out);
-  fputs("\nText output: value +- standard error, then the estimated time-step bias of the\n"
+  fputs("\nQuantities: T*, c (grains' temperature T/(m σ² γ_St²) and fourth cumulant), T0/T,\n"
+        "c0 (the intruders'), D* from the mean square displacement (MSD) and from the\n"
+        "Green-Kubo integral of the velocity autocorrelation (D_star_gk), λ* from the drift\n"
+        "under the field E and under 2E (lambda_star_2E), linearity = λ*(2E)/λ*(E) - 1 (zero\n"
+        "in the linear regime), ε = D/(T_b λ), ε0 = D/(T0 λ) (from the MSD D* and λ*(E)),\n"
+        "coll_freq, coll_freq0: collisions per grain and per intruder and unit time over\n"
+        "ν(T) of (2.17); reduced as D* = m0 ν D/(T n0), λ* = m0 ν λ/n0 (4.26).  perf:\n"
+        "accepted collisions and candidate pairs of grains and of intruders, raises of the\n"
+        "bound g_max of the no-time-counter scheme (in warm-up and measuring), wall time in\n"
+        "s, time steps; run: the run as done (time, dt, warm-up in mean free times; gamma,\n"
+        "gamma0: γ, γ0; nu: ν(T); n: number density, in units m = σ = γ_St = 1).\n"
+        "\nText output: value +- standard error, then the estimated time-step bias of the\n"
         "value +- its error (value - bias is the extrapolated value).  A warning on stderr\n"
         "(and a line in the output) says when a bias exceeds a third of its standard error,\n"
         "or when the run will be long.  A progress line is shown on stderr only when it is a\n"
@@ -184,11 +196,6 @@ static void usage(FILE *out) {
         "linear regime, non-finite statistics, write error) or interrupted; 2 bad option or\n"
         "value.\n",
         out);
-}
-
-static int usage_error(const char *msg) {
-  fprintf(stderr, PROG ": %s\n", msg);
-  return EXIT_USAGE;
 }
 
 static const struct {
@@ -539,9 +546,9 @@ static int dsmc_body(int argc, char **argv, const tool_mpi *mpi, tool_sweep *ome
     return 0;
   }
   sonine_params p;
-  if (status == 0 && tool_phys_finish(&ph, msg, sizeof msg) != 0) status = usage_error(msg);
+  if (status == 0 && tool_phys_finish(&ph, msg, sizeof msg) != 0) status = tool_opts_error(&op, "%s", msg);
   if (status == 0 && ph.npoints != 1)
-    status = usage_error("sweeps are not supported here: give one value per physical option");
+    status = tool_opts_error(&op, "sweeps are not supported here: give one value per physical option");
   sonine_dsmc_plan pl;
   /* the spectrum run gets the options as given (it resolves its own step and warm-up, as
    * sonine_dsmc_spectrum_run does for every caller) */
@@ -554,17 +561,19 @@ static int dsmc_body(int argc, char **argv, const tool_mpi *mpi, tool_sweep *ome
     tool_phys_point(&ph, 0, &p);
     if (sonine_dsmc_resolve(&p, &o, &o, &pl) != 0) {
       snprintf(msg, sizeof msg, "%s", sonine_last_error());
-      status = usage_error(msg);
+      status = tool_opts_error(&op, "%s", msg);
     }
   }
   if (status == 0 && spectrum && !dry_run) {
     if (fmt == TOOL_FORMAT_CSV)
-      status = usage_error("--spectrum: the spectra are printed in JSON and text, not CSV");
+      status = tool_opts_error(&op, "--spectrum: the spectra are printed in JSON and text, "
+                               "not CSV");
     else if (mpi->size > 1)
-      status = usage_error("--spectrum: not available under MPI (run it with one process)");
+      status = tool_opts_error(&op, "--spectrum: not available under MPI (run it with one "
+                               "process)");
     else if (sonine_dsmc_spectrum_check(&p, &o_given, &so) != 0) {
       snprintf(msg, sizeof msg, "--spectrum: %s", sonine_last_error());
-      status = usage_error(msg);
+      status = tool_opts_error(&op, "%s", msg);
     }
   }
   tool_phys_free(&ph);

@@ -62,16 +62,6 @@ void tool_phys_free(tool_phys *ph) {
   ph->npoints = 0;
 }
 
-int tool_phys_long_options(struct option *opts, int val0) {
-  for (int i = 0; i < TOOL_PHYS_COUNT; i++) {
-    opts[i].name = SPEC[i].name;
-    opts[i].has_arg = required_argument;
-    opts[i].flag = NULL;
-    opts[i].val = val0 + i;
-  }
-  return TOOL_PHYS_COUNT;
-}
-
 const char *tool_phys_name(int i) { return SPEC[i].name; }
 
 void tool_phys_help(FILE *out) {
@@ -319,6 +309,10 @@ int tool_phys_columns(const tool_phys *ph, tool_table *t) {
   }
   if (used && tool_table_note(t, "fixed: %s", fixed) != 0) return -1;
   return 0;
+}
+
+const char *tool_phys_param_key(size_t i) {
+  return i < NPARAM_COLUMNS ? PARAM_COLUMNS[i].key : NULL;
 }
 
 int tool_phys_record(const sonine_params *p, tool_table *t) {

@@ -4,7 +4,6 @@
 #ifndef SONINE_TOOL_PHYS_H
 #define SONINE_TOOL_PHYS_H
 
-#include <getopt.h>
 #include <stdio.h>
 
 #include "sonine.h"
@@ -44,10 +43,6 @@ void tool_phys_init(tool_phys *ph);
 /* Release the value lists. */
 void tool_phys_free(tool_phys *ph);
 
-/* Write the long options into opts[0..TOOL_PHYS_COUNT-1], option i returning val0 + i from
- * getopt_long.  Returns TOOL_PHYS_COUNT. */
-int tool_phys_long_options(struct option *opts, int val0);
-
 /* Print the help lines of the physical options and of the sweep syntax. */
 void tool_phys_help(FILE *out);
 
@@ -74,6 +69,9 @@ int tool_phys_varies(const tool_phys *ph, int i);
 /* Declare the params.* columns (d, phi, Tb_star, alpha, alpha0, mass_ratio, size_ratio) with
  * text labels on those that vary, and add a text note with the values held fixed. */
 int tool_phys_columns(const tool_phys *ph, tool_table *t);
+
+/* Key of the i-th params.* column ("params.d", ...), NULL past the last. */
+const char *tool_phys_param_key(size_t i);
 
 /* Set the params.* fields of the current row from p. */
 int tool_phys_record(const sonine_params *p, tool_table *t);
