@@ -216,11 +216,27 @@ def _plan(binary, args):
     return json.loads(p.stdout)
 
 
+def _work(binary, args):
+    """The work of a run by its plan: collision candidates plus particle updates (the bath
+    moves every grain and intruder every step; with a tiny automatic step, e.g. a large
+    --gamma-star, these dominate), of the main replicas and the companion at k dt."""
+    pl = _plan(binary, args)
+    n = {"grains": 100000, "intruders": 30000}
+    for k in n:
+        if "--" + k in args:
+            n[k] = int(args[len(args) - 1 - args[::-1].index("--" + k) + 1])
+    reps = int(args[len(args) - 1 - args[::-1].index("--replicas") + 1]) if "--replicas" in args else 2
+    k = pl["bias_ratio"]
+    steps = pl["steps"] * (1 + (1 / k if k else 0))
+    return pl["candidates"] + steps * reps * (n["grains"] + n["intruders"])
+
+
 def fuzz(binary, budget=40.0, cases=400, seed=20261215):
     """Seeded random hostile values for every option of --help (one to three at a time on a
     cheap base run).  Exit 0 => finite, admissible numbers; exit 1 or 2 => a one-line-or-more
     message naming something; a run stopped at 8 s must be one that the tool's own cost
-    estimate (--dry-run) knew to be long: at least 1/50 of what this machine does in
+    estimate (--dry-run: candidates and steps, see _work) knew to be long: at least 1/50 of
+    what this machine does in
     8 s, measured on the base run (a sanitizer build is judged by its own speed; the slack
     allows for a loaded machine).
     Bounded: `cases` inputs or `budget` seconds, whichever comes first."""
@@ -231,7 +247,7 @@ def fuzz(binary, budget=40.0, cases=400, seed=20261215):
     base = ["--grains", "300", "--intruders", "300", "--time", "4", "--vacf-intruders", "50"]
     tb = time.monotonic()
     assert run(binary, base).returncode == 0
-    speed = _plan(binary, base)["candidates"] / max(time.monotonic() - tb, 1e-3)
+    speed = _work(binary, base) / max(time.monotonic() - tb, 1e-3)
     t0 = time.monotonic()
     tally = {0: 0, 1: 0, 2: 0, "slow": 0}
     n = 0
@@ -248,7 +264,7 @@ def fuzz(binary, budget=40.0, cases=400, seed=20261215):
         try:
             p = subprocess.run(args, capture_output=True, text=True, timeout=8)
         except subprocess.TimeoutExpired:
-            cost = _plan(binary, base + extra)["candidates"]
+            cost = _work(binary, base + extra)
             assert cost > 0.02 * speed * 8, ("slow without a word", extra, cost, speed)
             tally["slow"] += 1
             continue
@@ -262,6 +278,72 @@ def fuzz(binary, budget=40.0, cases=400, seed=20261215):
     print("fuzz: %d inputs in %.1f s: exit 0: %d, exit 1: %d, exit 2: %d, stopped slow: %d"
           % (n, time.monotonic() - t0, tally[0], tally[1], tally[2], tally["slow"]))
     assert n >= 30, n
+
+
+SPEC_RUN = ["--grains", "2000", "--intruders", "1500", "--replicas", "1", "--time", "120",
+            "--seed", "11"]
+SPEC_KEYS = ["D_re", "D_im", "lambda_re", "lambda_im", "eps0", "eps", "D_ratio", "lambda_ratio"]
+
+
+def spectrum(binary):
+    """--spectrum / --omega: the JSON shape, the exact identities of the definitions, the
+    default grid, the text table and bad input (the spectra against sonine.dsmc_spectrum:
+    pycffi/tests/test_dsmc_spectrum.py; their physics: tests/test_dsmc_spectrum.c)."""
+    omega = [0.0, 0.7, 3.0, 10.0, 30.0]
+    p = run(binary, SPEC_RUN + ["--format", "json", "--omega", "0,0.7,3,10,30"])
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout)[0]
+    spec = r["spectrum"]
+    assert [e["omega"] for e in spec] == omega
+    for e in spec:
+        assert set(e) == {"omega"} | set(SPEC_KEYS) | {k + "_stderr" for k in SPEC_KEYS}, e
+        for k in SPEC_KEYS:
+            assert math.isfinite(e[k]) and math.isfinite(e[k + "_stderr"]), (k, e)
+            assert e[k + "_stderr"] > 0 or e["omega"] == 0, (k, e)
+        # ε/ε0 = T0/T_b = (T0/T) T*/T_b* of the same run (T_b* = 1): the definitions, to
+        # rounding (1e-13)
+        run_ = r["spectrum_run"]
+        assert abs(e["eps"] / e["eps0"] - run_["T0_over_T"] * run_["T_star"]) < 1e-13, e
+    # at ω* = 0: the ratios are 1 exactly, the imaginary parts vanish
+    assert spec[0]["D_ratio"] == 1 and spec[0]["lambda_ratio"] == 1
+    assert spec[0]["D_im"] == 0 and spec[0]["lambda_im"] == 0
+    # m0 R(0) = 1 by construction (the kick's rounding only)
+    ser = r["spectrum_series"]
+    assert abs(ser["R_star"][0] - 1) < 1e-12 and len(ser["t_star"]) == len(ser["C_star"]) > 10
+    assert set(run_) == {"T_star", "T_star_stderr", "T0_over_T", "T0_over_T_stderr", "h_star",
+                         "nu", "segments", "blocks", "wall_s"}, run_
+    # Re D*(0) is Green-Kubo over one window of the second run: it measures the D* of the
+    # main run (MSD) within 5 combined standard errors (different runs and estimators;
+    # the window's truncation e^{-Γ T_w*} is far below 1e-6 here)
+    d0, dm = spec[0]["D_re"], r["D_star"]
+    assert abs(d0 - dm["value"]) < 5 * math.hypot(spec[0]["D_re_stderr"], dm["stderr"]), (d0, dm)
+    # a sweep gives the same frequencies as the list it spells
+    p2 = run(binary, SPEC_RUN + ["--format", "json", "--omega", "0:30:0.5"])
+    assert p2.returncode == 0, p2.stderr
+    assert len(json.loads(p2.stdout)[0]["spectrum"]) == 61
+    # the default grid: ω*_0 = 0, evenly spaced, up to 30
+    p = run(binary, SPEC_RUN + ["--format", "json", "--spectrum"])
+    assert p.returncode == 0, p.stderr
+    g = [e["omega"] for e in json.loads(p.stdout)[0]["spectrum"]]
+    assert g[0] == 0 and g[-1] <= 30 * (1 + 1e-12) and len(g) > 100
+    steps = [b - a for a, b in zip(g, g[1:])]
+    assert max(steps) - min(steps) < 1e-12 * g[-1], (min(steps), max(steps))
+    # text: the main table, then one row per frequency
+    p = run(binary, SPEC_RUN + ["--omega", "0,3,30"])
+    assert p.returncode == 0, p.stderr
+    text = p.stdout.split("DSMC spectra", 1)
+    assert len(text) == 2 and "D* (MSD)" in text[0], p.stdout
+    rows = [l for l in text[1].splitlines()[3:] if l.strip()]
+    assert len(rows) == 3 and rows[2].split()[0] == "30", rows
+    # bad input: exit 2, one line naming the option, nothing on stdout, before any run
+    for args, word in [(["--omega", "-1"], "--omega"), (["--omega", "nan"], "--omega"),
+                       (["--omega", "0:3:0"], "--omega"), (["--omega", ""], "--omega"),
+                       (["--spectrum", "--format", "csv"], "--spectrum"),
+                       (["--spectrum", "--time", "60"], "--spectrum")]:
+        p = run(binary, args)
+        assert p.returncode == 2, (args, p.returncode, p.stderr)
+        assert p.stdout == "" and p.stderr.startswith("sonine-dsmc: " + word), (args, p.stderr)
+        assert p.stderr.count("\n") == 1, (args, p.stderr)
 
 
 if __name__ == "__main__":
