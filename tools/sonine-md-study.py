@@ -15,6 +15,7 @@ checks      phi = 0.3, alpha = 0.5: second seed, half the field, half the contac
 checks45    phi = 0.45 at half the field: the elastic control and alpha = 0.5.
 weak45      phi = 0.45 at E* = 0.05, N = 8000, MSD window 128 t_mf: the elastic control and
             alpha = 0.5 (about 10 min each on a free core).
+msd45       phi = 0.45, alpha = 0.5: local slopes of the MSD up to 256 t_mf (free phase 600).
 perf        atom-steps per second, serial and mpirun -np 2, at phi = 0.1 and 0.45.
 figure      docs/figures/md_study.png from the CSV files.
 tables      the Markdown tables of docs/md.md from the CSV files.
@@ -28,6 +29,7 @@ import argparse
 import csv
 import math
 import os
+import shutil
 import sys
 import time
 
@@ -215,6 +217,47 @@ def part_weak45(out, args):
         run_point(path, "weak", with_dsmc=False, seed=91, alpha=alpha, **WEAK45)
 
 
+def part_msd45(out, args):
+    """Local slopes of the MSD at phi = 0.45, alpha = 0.5 (equal intruders, N = 2000, free
+    phase 600 t_mf, frames every 0.4 t_mf): does D still fall beyond the 128 t_mf window of
+    weak45?  D*(t, 2t) = [MSD(2t) - MSD(t)]/(6t), reduced as D* by the ratio D*/slope of the
+    run's own W = 256 estimate (slope between 64 and 256); error bars from 16 groups of
+    particles."""
+    import tempfile
+    path = os.path.join(out, "msd45.csv")
+    if os.path.exists(path):
+        print("skip", path)
+        return
+    wd = tempfile.mkdtemp(prefix="sonine-md-msd45-")
+    t0 = time.time()
+    r = md.md(phi=0.45, alpha=0.5, mass_ratio=1.0, particles=2000, time=600, field_time=5,
+              field_warmup=1, msd_window=256, sample_every=0.4, steps_per_contact=25,
+              contact_time=0.04, seed=92, workdir=wd)
+    n = r["tagged"]
+    _, x = md._read_dump(os.path.join(wd, "pos_free.txt"), n)
+    h = 0.4                                    # t_mf per frame (250 steps of 1/625 t_mf)
+
+    def msd(lag):
+        orig = np.arange(0, len(x) - lag, max(1, lag // 4))
+        return ((x[orig + lag] - x[orig]) ** 2).sum(axis=2).mean(axis=0)   # per particle
+
+    def slope(a, b):
+        return (msd(b) - msd(a)) / (6.0 * (b - a) * h)
+    scale = r["D_star"].value / slope(160, 640).mean()      # W = 256 t_mf = 640 frames
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["t1", "t2", "D_star_local", "err", "D_star_W256", "D_star_W256_err",
+                    "T_star", "wall_s"])
+        for t1 in (2, 4, 8, 16, 32, 64, 128):
+            s12 = slope(int(round(t1 / h)), int(round(2 * t1 / h))) * scale
+            g = np.array([s12[k::16].mean() for k in range(16)])
+            w.writerow([t1, 2 * t1, g.mean(), g.std(ddof=1) / 4.0, r["D_star"].value,
+                        r["D_star"].err, r["T_star"].value, round(time.time() - t0, 1)])
+            print("D*(%g-%g) = %.4f(%.4f)" % (t1, 2 * t1, g.mean(), g.std(ddof=1) / 4.0),
+                  flush=True)
+    shutil.rmtree(wd)
+
+
 def part_perf(out, args):
     path = os.path.join(out, "perf.csv")
     for phi in (0.1, 0.45):
@@ -361,7 +404,8 @@ def part_tables(out, args):
         for r in wk:
             f = lambda k: float(r[k])  # noqa: E731
             print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f |" % (
-                r["alpha"], r["particles"], r["field"], r.get("msd_window", WEAK45["msd_window"]), _fmt(r["T_star"], r["T_star_err"]),
+                r["alpha"], r["particles"], r["field"], r.get("msd_window", WEAK45["msd_window"]),
+                _fmt(r["T_star"], r["T_star_err"]),
                 _fmt(r["T_star_field"], r["T_star_field_err"]),
                 _fmt(r["D_star"], r["D_star_err"]), _fmt(r["lambda_star"], r["lambda_star_err"]),
                 _fmt(r["lambda_star_2E"], r["lambda_star_2E_err"]),
@@ -421,16 +465,16 @@ def x0_tables(st):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--part", default="all",
-                    choices=("validation", "study", "study_w8", "checks", "checks45", "weak45", "perf",
-                             "figure",
-                             "tables", "all"))
+                    choices=("validation", "study", "study_w8", "checks", "checks45", "weak45",
+                             "msd45", "perf", "figure", "tables", "all"))
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "..", "docs",
                                                   "data", "md"))
     ap.add_argument("--phi", default=None, help="study: comma list of phi (default all)")
     ap.add_argument("--figure", default=None, help="figure path (default docs/figures/md_study.png)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    parts = (("validation", "study", "checks", "checks45", "weak45", "perf", "figure", "tables")
+    parts = (("validation", "study", "checks", "checks45", "weak45", "msd45", "perf", "figure",
+              "tables")
              if args.part == "all" else (args.part,))
     for p in parts:
         globals()["part_" + p](args.out, args)
