@@ -317,6 +317,17 @@ def part_figure(out, args):
                 a.plot(phi, [f(r, "th_T0_over_T") for r in sel], color=col, ls="--")
             a.set_title(title)
             a.set_xlabel(r"$\phi$")
+    # phi = 0.45 in the weak field (weak45.csv): open symbols, shifted right for legibility
+    weak = []
+    for r in load(os.path.join(out, "weak45.csv")):
+        col = "C7" if f(r, "alpha") == 1.0 else "C0"
+        weak.append(ax[3].errorbar(f(r, "phi") + 0.01, f(r, "eps0") - 1, f(r, "eps0_err"), color=col,
+                       marker="o", mfc="none", ls="none", capsize=3,
+                       label=r"$\alpha=%g$, $E^*=%g$, $N=%s$, $W=128$" % (
+                           f(r, "alpha"), f(r, "field"), r["particles"])))
+    ax[3].set_ylim(-0.4, 0.7)
+    if weak:
+        ax[3].legend(handles=weak, fontsize=7, loc="upper left")
     ax[0].legend(fontsize=7)
     fig.tight_layout()
     dest = args.figure or os.path.join(os.path.dirname(out.rstrip("/")), "..", "figures",
