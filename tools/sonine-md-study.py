@@ -14,12 +14,12 @@ checks      phi = 0.3, alpha = 0.5: second seed, half the field, half the contac
             the elastic control's second seed.
 checks45    phi = 0.45 at half the field: the elastic control and alpha = 0.5.
 weak45      phi = 0.45 at E* = 0.05, N = 8000, MSD window 128 t_mf: the elastic control and
-            alpha = 0.5 (about 10 min each on a free core).
+            alpha = 0.5 (about 5 min each on a free core).
 msd45       phi = 0.45, alpha = 0.5: local slopes of the MSD up to 256 t_mf (free phase 600).
 perf        atom-steps per second, serial and mpirun -np 2, at phi = 0.1 and 0.45.
 figure      docs/figures/md_study.png from the CSV files.
 tables      the Markdown tables of docs/md.md from the CSV files.
-all         all of these in turn (about 1.5 hours on one free core).
+all         all of these in turn (about 1.8 hours on one free core).
 
 Each part appends one CSV row per finished point to OUT/<part>.csv and skips points already
 there, so an interrupted study resumes where it stopped.  Run it with nice -n 10 on a shared
@@ -221,8 +221,8 @@ def part_msd45(out, args):
     """Local slopes of the MSD at phi = 0.45, alpha = 0.5 (equal intruders, N = 2000, free
     phase 600 t_mf, frames every 0.4 t_mf): does D still fall beyond the 128 t_mf window of
     weak45?  D*(t, 2t) = [MSD(2t) - MSD(t)]/(6t), reduced as D* by the ratio D*/slope of the
-    run's own W = 256 estimate (slope between 64 and 256); error bars from 16 groups of
-    particles."""
+    run's own reduction (D*/D_s at the measured T); error bars from 16 groups of particles.
+    The run's W = 256 estimate (slope between 64 and 256) is recorded beside them."""
     import tempfile
     path = os.path.join(out, "msd45.csv")
     if os.path.exists(path):
@@ -230,11 +230,13 @@ def part_msd45(out, args):
         return
     wd = tempfile.mkdtemp(prefix="sonine-md-msd45-")
     t0 = time.time()
-    r = md.md(phi=0.45, alpha=0.5, mass_ratio=1.0, particles=2000, time=600, field_time=5,
-              field_warmup=1, msd_window=256, sample_every=0.4, steps_per_contact=25,
-              contact_time=0.04, seed=92, workdir=wd)
-    n = r["tagged"]
-    _, x = md._read_dump(os.path.join(wd, "pos_free.txt"), n)
+    try:
+        r = md.md(phi=0.45, alpha=0.5, mass_ratio=1.0, particles=2000, time=600, field_time=20,
+                  field_warmup=1, msd_window=256, sample_every=0.4, steps_per_contact=25,
+                  contact_time=0.04, seed=92, workdir=wd)
+        _, x = md._read_dump(os.path.join(wd, "pos_free.txt"), r["tagged"])
+    finally:
+        shutil.rmtree(wd)
     h = 0.4                                    # t_mf per frame (250 steps of 1/625 t_mf)
 
     def msd(lag):
@@ -243,7 +245,9 @@ def part_msd45(out, args):
 
     def slope(a, b):
         return (msd(b) - msd(a)) / (6.0 * (b - a) * h)
-    scale = r["D_star"].value / slope(160, 640).mean()      # W = 256 t_mf = 640 frames
+    # D* = (D*/D_s) D_s: the run's own reduction factor, D_s in LAMMPS units = nu_b * slope
+    scale = r["D_star"].value / r["D_s"].value * md.mapping(phi=0.45, alpha=0.5,
+                                                             mass_ratio=1.0)["nu_b"]
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["t1", "t2", "D_star_local", "err", "D_star_W256", "D_star_W256_err",
@@ -255,7 +259,6 @@ def part_msd45(out, args):
                         r["D_star"].err, r["T_star"].value, round(time.time() - t0, 1)])
             print("D*(%g-%g) = %.4f(%.4f)" % (t1, 2 * t1, g.mean(), g.std(ddof=1) / 4.0),
                   flush=True)
-    shutil.rmtree(wd)
 
 
 def part_perf(out, args):
