@@ -1,28 +1,30 @@
 #!/usr/bin/env python3
 """The molecular-dynamics study of docs/md.md (opt-in; minutes to hours).
 
-  python3 tools/sonine-md-study.py --part validation|study|perf|figure [--out docs/data/md]
+  python3 tools/sonine-md-study.py --part validation|study|weak45|msd45|perf|figure|tables
+                                   [--out docs/data/md]
 
 validation  phi = 0.1, alpha = 0.5, mechanically equal intruders: contact times
             t_c/t_mf = 0.04, 0.02, 0.01 and the linear extrapolation to t_c -> 0; time-step
             (steps per contact 25 vs 50) and warm-up (10 vs 30 mean free times) checks; DSMC
             (sonine.dsmc) and the converged theory at the same point.
 study       phi = 0.1, 0.3, 0.45 x alpha = 0.5, 0.9: mechanically equal intruders (all particles
-            tagged), then m0/m = 0.5 and 2 at x0 = 0.05 (and x0 = 0.025 at one point), MD beside
-            DSMC and the converged theory (Sonine order 10 on the full reference state P = 11).
+            tagged), then m0/m = 0.5 and 2 at x0 = 0.05 (and x0 = 0.025, 0.0125 at one point
+            for the x0 check), MD beside DSMC and the converged theory (Sonine order 10 on the
+            full reference state P = 11).
 checks      phi = 0.3, alpha = 0.5: second seed, half the field, half the contact time, and
             the elastic control's second seed.
 checks45    phi = 0.45 at half the field: the elastic control and alpha = 0.5.
 weak45      phi = 0.45 at E* = 0.05, N = 8000, MSD window 128 t_mf: the elastic control and
-            alpha = 0.5 (about 5 min each on a free core).
+            alpha = 0.5 at two seeds (about 5 min each on a free core).
 msd45       phi = 0.45, alpha = 0.5: local slopes of the MSD up to 256 t_mf (free phase 600).
 perf        atom-steps per second, serial and mpirun -np 2, at phi = 0.1 and 0.45.
 figure      docs/figures/md_study.png from the CSV files.
 tables      the Markdown tables of docs/md.md from the CSV files.
 all         all of these in turn (about 1.8 hours on one free core).
 
-Each part appends one CSV row per finished point to OUT/<part>.csv and skips points already
-there, so an interrupted study resumes where it stopped.  Run it with nice -n 10 on a shared
+Each part appends one CSV row per finished point to OUT/<part>.csv (msd45 writes its
+file once) and skips points already there, so an interrupted study resumes where it stopped.  Run it with nice -n 10 on a shared
 machine.
 """
 import argparse
@@ -215,6 +217,8 @@ def part_weak45(out, args):
     path = os.path.join(out, "weak45.csv")
     for alpha in (1.0, 0.5):
         run_point(path, "weak", with_dsmc=False, seed=91, alpha=alpha, **WEAK45)
+    # a second seed where the departure is seen
+    run_point(path, "weak_seed2", with_dsmc=False, seed=93, alpha=0.5, **WEAK45)
 
 
 def part_msd45(out, args):
@@ -322,12 +326,12 @@ def part_figure(out, args):
             a.set_xlabel(r"$\phi$")
     # phi = 0.45 in the weak field (weak45.csv): open symbols, shifted right for legibility
     weak = []
-    for r in load(os.path.join(out, "weak45.csv")):
+    for k, r in enumerate(load(os.path.join(out, "weak45.csv"))):
         col = "C7" if f(r, "alpha") == 1.0 else "C0"
-        weak.append(ax[3].errorbar(f(r, "phi") + 0.01, f(r, "eps0") - 1, f(r, "eps0_err"), color=col,
+        weak.append(ax[3].errorbar(f(r, "phi") + 0.008 * (k + 1), f(r, "eps0") - 1, f(r, "eps0_err"), color=col,
                        marker="o", mfc="none", ls="none", capsize=3,
-                       label=r"$\alpha=%g$, $E^*=%g$, $N=%s$, $W=128$" % (
-                           f(r, "alpha"), f(r, "field"), r["particles"])))
+                       label=r"$\alpha=%g$, $E^*=%g$, $N=%s$, $W=128$, seed %s" % (
+                           f(r, "alpha"), f(r, "field"), r["particles"], r["seed"])))
     ax[3].set_ylim(-0.4, 0.7)
     if weak:
         ax[3].legend(handles=weak, fontsize=7, loc="upper left")
@@ -412,13 +416,13 @@ def part_tables(out, args):
     wk = load(os.path.join(out, "weak45.csv"))
     if wk:
         print()
-        print("| α | N | E\\* | W (t_mf) | T\\* | T\\* (field) | D\\* | λ\\*(E) | λ\\*(2E) | "
-              "ε0 − 1 (E) | ε0 − 1 (2E) | LAMMPS s |")
-        print("|---" * 12 + "|")
+        print("| α | seed | N | E\\* | W (t_mf) | T\\* | T\\* (field) | D\\* | λ\\*(E) | "
+              "λ\\*(2E) | ε0 − 1 (E) | ε0 − 1 (2E) | LAMMPS s |")
+        print("|---" * 13 + "|")
         for r in wk:
             f = lambda k: float(r[k])  # noqa: E731
-            print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f |" % (
-                r["alpha"], r["particles"], r["field"], r.get("msd_window", WEAK45["msd_window"]),
+            print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f |" % (
+                r["alpha"], r["seed"], r["particles"], r["field"], r.get("msd_window", WEAK45["msd_window"]),
                 _fmt(r["T_star"], r["T_star_err"]),
                 _fmt(r["T_star_field"], r["T_star_field_err"]),
                 _fmt(r["D_star"], r["D_star_err"]), _fmt(r["lambda_star"], r["lambda_star_err"]),
