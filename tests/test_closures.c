@@ -15,15 +15,7 @@
 
 #include "check_run.h"
 #include "sonine.h"
-
-#define EXPECT_FAIL(call, status, needle)                                              \
-  do {                                                                                 \
-    sonine_clear_error();                                                              \
-    int st_ = (call);                                                                  \
-    ck_assert_int_eq(st_, (status));                                                   \
-    ck_assert_msg(strstr(sonine_last_error(), (needle)) != NULL,                       \
-                  "message \"%s\" does not name \"%s\"", sonine_last_error(), (needle)); \
-  } while (0)
+#include "test_params.h"
 
 static void setup(void) { sonine_set_error_handler_off(); }
 
@@ -61,7 +53,7 @@ static void check_equal_intruders(const sonine_params *p, const char *what) {
   for (int model = SONINE_REFERENCE_PAPER; model <= SONINE_REFERENCE_FULL; model++) {
     sonine_reference ref;
     const size_t P = 6;
-    ck_assert_msg(sonine_reference_solve(p, P, model, &ref) == SONINE_SUCCESS, "%s: %s", what,
+    ck_assert_msg(sonine_reference_solve(p, SONINE_TEST_REF(model, P), &ref) == SONINE_SUCCESS, "%s: %s", what,
                   sonine_last_error());
     ck_assert_msg(fabs(ref.tau0 - 1.0) < REF_TOL, "%s, model %d: T0/T = %.17g", what, model,
                   ref.tau0);
@@ -276,7 +268,7 @@ START_TEST(test_state_consistency) {
   sonine_closed_form cf;
   EXPECT_FAIL(sonine_closed_form_eval(&q, &s, &cf), SONINE_EINVAL, "alpha = 0.35");
   double D, L;
-  EXPECT_FAIL(sonine_imm_transport(&q, &s, &D, &L), SONINE_EINVAL, "alpha = 0.35");
+  EXPECT_FAIL(sonine_closed_form_imm(&q, &s, &D, &L), SONINE_EINVAL, "alpha = 0.35");
   q = p;
   q.tau0 = (sonine_override){1, 1.0};
   EXPECT_FAIL(sonine_engine_solve(e, &q, &s, r), SONINE_EINVAL, "tau0");
@@ -290,7 +282,7 @@ START_TEST(test_state_consistency) {
   EXPECT_FAIL(sonine_engine_solve(e, &p, &z, r), SONINE_EINVAL, "not filled by sonine_state_solve");
   /* the reference route passes through the same check */
   sonine_reference ref;
-  ck_assert_int_eq(sonine_reference_solve(&p, 3, SONINE_REFERENCE_FULL, &ref), SONINE_SUCCESS);
+  ck_assert_int_eq(sonine_reference_solve(&p, SONINE_TEST_REF(SONINE_REFERENCE_FULL, 3), &ref), SONINE_SUCCESS);
   q = p;
   q.phi = 0.2;
   EXPECT_FAIL(sonine_engine_solve_reference(e, &q, &s, &ref, r), SONINE_EINVAL, "phi = 0.1");

@@ -28,7 +28,7 @@
 #define CONVERGE_SAMPLES_DEFAULT 1024
 #define CONVERGE_REPLICAS_DEFAULT 8
 
-enum { EXIT_NUMERIC = TOOL_EXIT_NUMERIC, EXIT_USAGE = TOOL_EXIT_USAGE };
+enum { EXIT_NUMERIC = TOOL_EXIT_NUMERIC };
 enum {
   OPT_ORDER = 256, OPT_ESTIMATOR, OPT_SAMPLES, OPT_REPLICAS, OPT_SEED, OPT_REFERENCE,
   OPT_REF_ORDER, OPT_GRAINS, OPT_GRAINS_OLD, OPT_TABLE, OPT_OMEGA
@@ -154,11 +154,6 @@ static void usage(FILE *out) {
         out);
 }
 
-static int usage_error(const char *msg) {
-  fprintf(stderr, PROG ": %s\n", msg);
-  return EXIT_USAGE;
-}
-
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
 static const char *estimator_name(int est) {
@@ -182,19 +177,6 @@ static void value_text(char *buf, size_t len, double v, const double *err, int d
 /* ---------------------------------------------------------------------------------------- */
 /* Computation */
 
-static int check_finite_point(const converge_point *pt) {
-  const sonine_state *s = &pt->s;
-  const sonine_closed_form *cf = &pt->cf;
-  const double all[] = {s->T_star, s->c, s->tau0, s->c0, s->gamma_star, s->gamma0_star,
-                        s->closures.chi, s->closures.chi0, s->closures.R, s->closures.R0,
-                        cf->nu1, cf->nu2, cf->nu3, cf->nu4, cf->D1, cf->D2, cf->lambda1,
-                        cf->lambda2, cf->eps_1, cf->eps0_1, cf->eps_2, cf->eps0_2};
-  for (size_t i = 0; i < COUNT(all); i++)
-    if (!isfinite(all[i]))
-      return SONINE_ERROR(SONINE_ESANITY, "the library returned a non-finite result (field %zu)", i);
-  return SONINE_SUCCESS;
-}
-
 static void keep_message(char *dst, size_t len, int status) {
   const char *why = sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(status);
   snprintf(dst, len, "%s", why);
@@ -206,7 +188,6 @@ static void compute_point(const converge_opts *co, tool_engines *te, converge_po
   sonine_clear_error();
   pt->status = sonine_state_solve(&pt->p, &pt->s);
   if (pt->status == SONINE_SUCCESS) pt->status = sonine_closed_form_eval(&pt->p, &pt->s, &pt->cf);
-  if (pt->status == SONINE_SUCCESS) pt->status = check_finite_point(pt);
   if (pt->status == SONINE_SUCCESS) {
     sonine_table_options to;
     sonine_table_options_default(&to);
@@ -1019,14 +1000,14 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
   if (co->mc_option_given && co->est.estimator == TOOL_EST_EXACT) {
     snprintf(msg, sizeof msg, "%s: only the sampled estimators use it (give --estimator mc or sobol)",
              co->mc_option);
-    return usage_error(msg);
+    return tool_opts_error(&op, "%s", msg);
   }
   if (co->P == 0) co->P = SONINE_TABLE_P_DEFAULT(co->N);
-  if (tool_phys_finish(ph, msg, sizeof msg) != 0) return usage_error(msg);
+  if (tool_phys_finish(ph, msg, sizeof msg) != 0) return tool_opts_error(&op, "%s", msg);
   if (co->omega.n && (co->fmt == TOOL_FORMAT_CSV || (co->fmt == TOOL_FORMAT_TEXT &&
                                                      ph->npoints > 1) || co->show_table))
-    return usage_error("--omega: the spectra are printed in JSON (any point or sweep) and in the "
-                       "text output of a single point without --table");
+    return tool_opts_error(&op, "--omega: the spectra are printed in JSON (any point or sweep) and in the "
+                       "text output of a single point, both without --table");
   return 0;
 }
 
