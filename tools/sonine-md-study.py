@@ -1,33 +1,37 @@
 #!/usr/bin/env python3
 """The molecular-dynamics study of docs/md.md (opt-in; minutes to hours).
 
-  python3 tools/sonine-md-study.py --part validation|study|perf|figure [--out docs/data/md]
+  python3 tools/sonine-md-study.py --part validation|study|weak45|msd45|perf|figure|tables
+                                   [--out docs/data/md]
 
 validation  phi = 0.1, alpha = 0.5, mechanically equal intruders: contact times
             t_c/t_mf = 0.04, 0.02, 0.01 and the linear extrapolation to t_c -> 0; time-step
             (steps per contact 25 vs 50) and warm-up (10 vs 30 mean free times) checks; DSMC
             (sonine.dsmc) and the converged theory at the same point.
 study       phi = 0.1, 0.3, 0.45 x alpha = 0.5, 0.9: mechanically equal intruders (all particles
-            tagged), then m0/m = 0.5 and 2 at x0 = 0.05 (and x0 = 0.025 at one point), MD beside
-            DSMC and the converged theory (Sonine order 10 on the full reference state P = 11).
+            tagged), then m0/m = 0.5 and 2 at x0 = 0.05 (and x0 = 0.025, 0.0125 at one point
+            for the x0 check), MD beside DSMC and the converged theory (Sonine order 10 on the
+            full reference state P = 11).
 checks      phi = 0.3, alpha = 0.5: second seed, half the field, half the contact time, and
             the elastic control's second seed.
 checks45    phi = 0.45 at half the field: the elastic control and alpha = 0.5.
 weak45      phi = 0.45 at E* = 0.05, N = 8000, MSD window 128 t_mf: the elastic control and
-            alpha = 0.5 (about 10 min each on a free core).
+            alpha = 0.5 at two seeds (about 5 min each on a free core).
+msd45       phi = 0.45, alpha = 0.5: local slopes of the MSD up to 256 t_mf (free phase 600).
 perf        atom-steps per second, serial and mpirun -np 2, at phi = 0.1 and 0.45.
 figure      docs/figures/md_study.png from the CSV files.
 tables      the Markdown tables of docs/md.md from the CSV files.
-all         all of these in turn (about 1.5 hours on one free core).
+all         all of these in turn (about 1.8 hours on one free core).
 
-Each part appends one CSV row per finished point to OUT/<part>.csv and skips points already
-there, so an interrupted study resumes where it stopped.  Run it with nice -n 10 on a shared
+Each part appends one CSV row per finished point to OUT/<part>.csv (msd45 writes its
+file once) and skips points already there, so an interrupted study resumes where it stopped.  Run it with nice -n 10 on a shared
 machine.
 """
 import argparse
 import csv
 import math
 import os
+import shutil
 import sys
 import time
 
@@ -213,6 +217,52 @@ def part_weak45(out, args):
     path = os.path.join(out, "weak45.csv")
     for alpha in (1.0, 0.5):
         run_point(path, "weak", with_dsmc=False, seed=91, alpha=alpha, **WEAK45)
+    # a second seed where the departure is seen
+    run_point(path, "weak_seed2", with_dsmc=False, seed=93, alpha=0.5, **WEAK45)
+
+
+def part_msd45(out, args):
+    """Local slopes of the MSD at phi = 0.45, alpha = 0.5 (equal intruders, N = 2000, free
+    phase 600 t_mf, frames every 0.4 t_mf): does D still fall beyond the 128 t_mf window of
+    weak45?  D*(t, 2t) = [MSD(2t) - MSD(t)]/(6t), reduced as D* by the ratio D*/slope of the
+    run's own reduction (D*/D_s at the measured T); error bars from 16 groups of particles.
+    The run's W = 256 estimate (slope between 64 and 256) is recorded beside them."""
+    import tempfile
+    path = os.path.join(out, "msd45.csv")
+    if os.path.exists(path):
+        print("skip", path)
+        return
+    wd = tempfile.mkdtemp(prefix="sonine-md-msd45-")
+    t0 = time.time()
+    try:
+        r = md.md(phi=0.45, alpha=0.5, mass_ratio=1.0, particles=2000, time=600, field_time=20,
+                  field_warmup=1, msd_window=256, sample_every=0.4, steps_per_contact=25,
+                  contact_time=0.04, seed=92, workdir=wd)
+        _, x = md._read_dump(os.path.join(wd, "pos_free.txt"), r["tagged"])
+    finally:
+        shutil.rmtree(wd)
+    h = 0.4                                    # t_mf per frame (250 steps of 1/625 t_mf)
+
+    def msd(lag):
+        orig = np.arange(0, len(x) - lag, max(1, lag // 4))
+        return ((x[orig + lag] - x[orig]) ** 2).sum(axis=2).mean(axis=0)   # per particle
+
+    def slope(a, b):
+        return (msd(b) - msd(a)) / (6.0 * (b - a) * h)
+    # D* = (D*/D_s) D_s: the run's own reduction factor, D_s in LAMMPS units = nu_b * slope
+    scale = r["D_star"].value / r["D_s"].value * md.mapping(phi=0.45, alpha=0.5,
+                                                             mass_ratio=1.0)["nu_b"]
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["t1", "t2", "D_star_local", "err", "D_star_W256", "D_star_W256_err",
+                    "T_star", "wall_s"])
+        for t1 in (2, 4, 8, 16, 32, 64, 128):
+            s12 = slope(int(round(t1 / h)), int(round(2 * t1 / h))) * scale
+            g = np.array([s12[k::16].mean() for k in range(16)])
+            w.writerow([t1, 2 * t1, g.mean(), g.std(ddof=1) / 4.0, r["D_star"].value,
+                        r["D_star"].err, r["T_star"].value, round(time.time() - t0, 1)])
+            print("D*(%g-%g) = %.4f(%.4f)" % (t1, 2 * t1, g.mean(), g.std(ddof=1) / 4.0),
+                  flush=True)
 
 
 def part_perf(out, args):
@@ -274,6 +324,17 @@ def part_figure(out, args):
                 a.plot(phi, [f(r, "th_T0_over_T") for r in sel], color=col, ls="--")
             a.set_title(title)
             a.set_xlabel(r"$\phi$")
+    # phi = 0.45 in the weak field (weak45.csv): open symbols, shifted right for legibility
+    weak = []
+    for k, r in enumerate(load(os.path.join(out, "weak45.csv"))):
+        col = "C7" if f(r, "alpha") == 1.0 else "C0"
+        weak.append(ax[3].errorbar(f(r, "phi") + 0.008 * (k + 1), f(r, "eps0") - 1, f(r, "eps0_err"), color=col,
+                       marker="o", mfc="none", ls="none", capsize=3,
+                       label=r"$\alpha=%g$, $E^*=%g$, $N=%s$, $W=128$, seed %s" % (
+                           f(r, "alpha"), f(r, "field"), r["particles"], r["seed"])))
+    ax[3].set_ylim(-0.4, 0.7)
+    if weak:
+        ax[3].legend(handles=weak, fontsize=7, loc="upper left")
     ax[0].legend(fontsize=7)
     fig.tight_layout()
     dest = args.figure or os.path.join(os.path.dirname(out.rstrip("/")), "..", "figures",
@@ -355,13 +416,14 @@ def part_tables(out, args):
     wk = load(os.path.join(out, "weak45.csv"))
     if wk:
         print()
-        print("| α | N | E\\* | W (t_mf) | T\\* | T\\* (field) | D\\* | λ\\*(E) | λ\\*(2E) | "
-              "ε0 − 1 (E) | ε0 − 1 (2E) | LAMMPS s |")
-        print("|---" * 12 + "|")
+        print("| α | seed | N | E\\* | W (t_mf) | T\\* | T\\* (field) | D\\* | λ\\*(E) | "
+              "λ\\*(2E) | ε0 − 1 (E) | ε0 − 1 (2E) | LAMMPS s |")
+        print("|---" * 13 + "|")
         for r in wk:
             f = lambda k: float(r[k])  # noqa: E731
-            print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f |" % (
-                r["alpha"], r["particles"], r["field"], r.get("msd_window", WEAK45["msd_window"]), _fmt(r["T_star"], r["T_star_err"]),
+            print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f |" % (
+                r["alpha"], r["seed"], r["particles"], r["field"], r.get("msd_window", WEAK45["msd_window"]),
+                _fmt(r["T_star"], r["T_star_err"]),
                 _fmt(r["T_star_field"], r["T_star_field_err"]),
                 _fmt(r["D_star"], r["D_star_err"]), _fmt(r["lambda_star"], r["lambda_star_err"]),
                 _fmt(r["lambda_star_2E"], r["lambda_star_2E_err"]),
@@ -421,16 +483,16 @@ def x0_tables(st):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--part", default="all",
-                    choices=("validation", "study", "study_w8", "checks", "checks45", "weak45", "perf",
-                             "figure",
-                             "tables", "all"))
+                    choices=("validation", "study", "study_w8", "checks", "checks45", "weak45",
+                             "msd45", "perf", "figure", "tables", "all"))
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "..", "docs",
                                                   "data", "md"))
     ap.add_argument("--phi", default=None, help="study: comma list of phi (default all)")
     ap.add_argument("--figure", default=None, help="figure path (default docs/figures/md_study.png)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    parts = (("validation", "study", "checks", "checks45", "weak45", "perf", "figure", "tables")
+    parts = (("validation", "study", "checks", "checks45", "weak45", "msd45", "perf", "figure",
+              "tables")
              if args.part == "all" else (args.part,))
     for p in parts:
         globals()["part_" + p](args.out, args)
