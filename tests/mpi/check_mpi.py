@@ -178,6 +178,16 @@ def case_dsmc_replicas():
                 fail(f"-np 3 --format {fmt}: differs from one process\n{out0}\n{out}\n{err}")
 
 
+def cpu_seconds(pid):
+    """User + system CPU time of a process (0 once it has gone)."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return 0.0
+
+
 def children(pid):
     """Process ids whose parent is pid (the ranks that mpirun started)."""
     kids = []
@@ -208,7 +218,13 @@ def case_dsmc_interrupt():
         while len(kids) < 3 and time.time() - t0 < 30:
             time.sleep(0.2)
             kids = children(p.pid)
-        time.sleep(2.0)  # every rank in its measurement
+        # Every rank must be in its measurement before the signal: wait until each has used
+        # 1.5 s of CPU (MPI start-up, allocation and the 1-mean-free-time warm-up of 2000
+        # grains take well under 1 s of CPU), so that a loaded machine only makes the wait
+        # longer, not the test wrong; 120 s of wall time is the hang guard.
+        t0 = time.time()
+        while min((cpu_seconds(k) for k in kids), default=0.0) < 1.5 and time.time() - t0 < 120:
+            time.sleep(0.2)
         os.kill(kids[-1] if target == "rank" else p.pid, signal.SIGINT)
         try:
             out, err = p.communicate(timeout=60)
