@@ -502,10 +502,18 @@ sonine_dsmc *sonine_dsmc_alloc(const sonine_params *p, const sonine_dsmc_options
     if (!w->rep[q]) goto nomem;
     for (int k = 0; k < w->R; k++)
       if (sonine_dsmc_replica_alloc(&w->set[q], &w->rep[q][k])) goto nomem;
-    sonine_dsmc_replica *r0 = &w->rep[q][0];
-    const int n2 = (int)(2 * r0->L);
-    w->set[q].fwd = fftw_plan_dft_r2c_1d(n2, r0->fft_in, r0->fft_out, FFTW_ESTIMATE);
-    w->set[q].bwd = fftw_plan_dft_c2r_1d(n2, r0->fft_out, r0->cbuf, FFTW_ESTIMATE);
+    /* the plans on scratch arrays of the replicas' sizes and alignment (fftw_malloc): the
+     * replicas execute them on their own arrays (new-array execution) */
+    const size_t L = w->rep[q][0].L;
+    double *in = fftw_malloc(2 * L * sizeof *in), *cb = fftw_malloc(2 * L * sizeof *cb);
+    fftw_complex *out = fftw_malloc((L + 1) * sizeof *out);
+    if (in && cb && out) {
+      w->set[q].fwd = fftw_plan_dft_r2c_1d((int)(2 * L), in, out, FFTW_ESTIMATE);
+      w->set[q].bwd = fftw_plan_dft_c2r_1d((int)(2 * L), out, cb, FFTW_ESTIMATE);
+    }
+    fftw_free(in);
+    fftw_free(cb);
+    fftw_free(out);
     if (!w->set[q].fwd || !w->set[q].bwd) goto nomem;
   }
   return w;
@@ -649,6 +657,13 @@ static int trust(const sonine_dsmc *w, const sonine_dsmc_result *r) {
 int sonine_dsmc_run_range(sonine_dsmc *w, int k0, int k1) {
   w->t_start = sonine_dsmc_wtime();
   const int R = w->R, nk = k1 - k0, nrep = w->nsets * nk;
+  /* the particles of the replicas that run here, and of no others */
+  for (int q = 0; q < w->nsets; q++)
+    for (int k = k0; k < k1; k++)
+      if (sonine_dsmc_replica_alloc_state(&w->rep[q][k]))
+        return SONINE_ERROR(SONINE_ENOMEM, "out of memory allocating the particles of replica "
+                            "%d (grains = %zu, intruders = %zu)", k, w->o.grains,
+                            w->o.intruders);
   for (int q = 0; q < w->nsets; q++)
     for (int k = k0; k < k1; k++)
       sonine_dsmc_replica_reset(&w->rep[q][k], w->o.seed, 2 * (uint64_t)k + (uint64_t)q);
@@ -675,9 +690,16 @@ int sonine_dsmc_run_range(sonine_dsmc *w, int k0, int k1) {
 /* Reduce all replicas (in index order) into res, with the bias and the trust checks. */
 int sonine_dsmc_finish(sonine_dsmc *w, sonine_dsmc_result *res, int stopped) {
   const int R = w->R;
-  int overflow = 0;
+  int overflow = 0, nomem = -1;
   for (int q = 0; q < w->nsets; q++)
-    for (int k = 0; k < R; k++) overflow |= w->rep[q][k].overflow != 0;
+    for (int k = 0; k < R; k++) {
+      overflow |= w->rep[q][k].overflow != 0;
+      if (w->rep[q][k].nomem && nomem < 0) nomem = k;
+    }
+  if (nomem >= 0)
+    return SONINE_ERROR(SONINE_ENOMEM, "out of memory allocating the particles of replica %d "
+                        "(grains = %zu, intruders = %zu): it did not run", nomem, w->o.grains,
+                        w->o.intruders);
   w->have_run = 1;
   sonine_dsmc_reduce(&w->set[0], w->rep[0], R, res);
   res->dt_mft = w->o.dt;
@@ -709,6 +731,7 @@ int sonine_dsmc_run(sonine_dsmc *w, sonine_dsmc_result *res) {
   if (!w) return SONINE_ERROR(SONINE_EINVAL, "workspace pointer w is NULL");
   if (!res) return SONINE_ERROR(SONINE_EINVAL, "result pointer r is NULL");
   const int st = sonine_dsmc_run_range(w, 0, w->R);
+  if (st == SONINE_ENOMEM) return st;
   return sonine_dsmc_finish(w, res, st == SONINE_EINTR);
 }
 

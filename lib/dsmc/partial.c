@@ -26,7 +26,7 @@ static int get(const unsigned char *p, size_t len, size_t *pos, void *x, size_t 
 
 #define FIELDS(X)                                                                          \
   X(gmax) X(g0max) X(gamma) X(gamma0) X(T_hat) X(coll) X(coll0) X(cand) X(cand0) X(raises)  \
-  X(raises0) X(overflow) X(measuring) X(raises_at_start) X(raises0_at_start) X(nblocks)     \
+  X(raises0) X(overflow) X(nomem) X(measuring) X(raises_at_start) X(raises0_at_start) X(nblocks)     \
   X(nticks) X(nwin) X(msd_sum) X(msd_sum2) X(msd_cnt) X(dgk_sum) X(dgk_sum2) X(nseg)
 
 static void pack_one(cursor *c, const sonine_dsmc_set *s, const sonine_dsmc_replica *r) {
@@ -72,7 +72,9 @@ static int check_range(const sonine_dsmc *w, int k0, int k1) {
 int sonine_dsmc_run_replicas(sonine_dsmc *w, int k0, int k1) {
   const int st = check_range(w, k0, k1);
   if (st) return st;
-  if (sonine_dsmc_run_range(w, k0, k1) == SONINE_EINTR)
+  const int rs = sonine_dsmc_run_range(w, k0, k1);
+  if (rs == SONINE_ENOMEM) return rs; /* the replicas carry the failure to the reduction */
+  if (rs == SONINE_EINTR)
     return SONINE_ERROR(SONINE_EINTR, "DSMC replicas stopped by the progress callback");
   return SONINE_SUCCESS;
 }

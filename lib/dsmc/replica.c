@@ -28,7 +28,6 @@ double sonine_dsmc_replica_bytes(const sonine_dsmc_set *s) {
 
 int sonine_dsmc_replica_alloc(const sonine_dsmc_set *s, sonine_dsmc_replica *r) {
   const sonine_dsmc_model *m = &s->m;
-  const size_t d = (size_t)m->d;
   memset(r, 0, sizeof *r);
   r->set = s;
   r->m = m;
@@ -38,20 +37,8 @@ int sonine_dsmc_replica_alloc(const sonine_dsmc_set *s, sonine_dsmc_replica *r) 
   r->K = s->K;
   r->L = 2 * r->K;
   r->zcap = 4096;
-  r->v = malloc(m->N * d * sizeof *r->v);
-  r->v0 = malloc(m->N0 * d * sizeof *r->v0);
-  r->r0 = malloc(r->n_msd * d * sizeof *r->r0);
-  r->z = malloc(r->zcap * sizeof *r->z);
-  r->ub = malloc(sizeof *r->ub);
-  r->cw = malloc((3 * 1024 + SONINE_DSMC_NBLOCK) * sizeof *r->cw);
   r->blocks = calloc((size_t)r->nblocks, sizeof *r->blocks);
-  r->snap = malloc(5 * r->n_msd * d * sizeof *r->snap);
   r->qsum = calloc(r->n_msd, sizeof *r->qsum);
-  r->vbuf = malloc(r->L * r->n_vacf * d * sizeof *r->vbuf);
-  r->fft_in = fftw_malloc(2 * r->L * sizeof *r->fft_in);
-  r->fft_out = fftw_malloc((r->L + 1) * sizeof *r->fft_out);
-  r->cbuf = fftw_malloc(2 * r->L * sizeof *r->cbuf);
-  r->power = calloc(r->L + 1, sizeof *r->power);
   r->vacf_sum = calloc(r->K, sizeof *r->vacf_sum);
   r->vacf_sum2 = calloc(r->K, sizeof *r->vacf_sum2);
   if (s->histograms) {
@@ -60,10 +47,49 @@ int sonine_dsmc_replica_alloc(const sonine_dsmc_set *s, sonine_dsmc_replica *r) 
     r->hist_0 = calloc((size_t)r->nblocks * r->hbins, sizeof *r->hist_0);
     if (!r->hist_g || !r->hist_0) return SONINE_ENOMEM;
   }
-  if (!r->ub || !r->cw || !r->v || !r->v0 || !r->r0 || !r->z || !r->blocks || !r->snap ||
-      !r->qsum || !r->vbuf || !r->fft_in || !r->fft_out || !r->cbuf || !r->power ||
-      !r->vacf_sum || !r->vacf_sum2)
+  if (!r->blocks || !r->qsum || !r->vacf_sum || !r->vacf_sum2) return SONINE_ENOMEM;
+  return SONINE_SUCCESS;
+}
+
+int sonine_dsmc_replica_alloc_state(sonine_dsmc_replica *r) {
+  if (r->v) return SONINE_SUCCESS;
+  const sonine_dsmc_model *m = r->m;
+  const size_t d = (size_t)m->d;
+  r->v = malloc(m->N * d * sizeof *r->v);
+  r->v0 = malloc(m->N0 * d * sizeof *r->v0);
+  r->r0 = malloc(r->n_msd * d * sizeof *r->r0);
+  r->z = malloc(r->zcap * sizeof *r->z);
+  r->ub = malloc(sizeof *r->ub);
+  r->cw = malloc((3 * 1024 + SONINE_DSMC_NBLOCK) * sizeof *r->cw);
+  r->snap = malloc(5 * r->n_msd * d * sizeof *r->snap);
+  r->vbuf = malloc(r->L * r->n_vacf * d * sizeof *r->vbuf);
+  r->fft_in = fftw_malloc(2 * r->L * sizeof *r->fft_in);
+  r->fft_out = fftw_malloc((r->L + 1) * sizeof *r->fft_out);
+  r->cbuf = fftw_malloc(2 * r->L * sizeof *r->cbuf);
+  r->power = calloc(r->L + 1, sizeof *r->power);
+  if (!r->ub || !r->cw || !r->v || !r->v0 || !r->r0 || !r->z || !r->snap || !r->vbuf ||
+      !r->fft_in || !r->fft_out || !r->cbuf || !r->power) {
+    /* all or nothing: r->v marks a replica that can run */
+    free(r->v);
+    free(r->v0);
+    free(r->r0);
+    free(r->z);
+    free(r->ub);
+    free(r->cw);
+    free(r->snap);
+    free(r->vbuf);
+    fftw_free(r->fft_in);
+    fftw_free(r->fft_out);
+    fftw_free(r->cbuf);
+    free(r->power);
+    r->v = r->v0 = r->r0 = r->snap = r->vbuf = r->cbuf = r->power = r->fft_in = NULL;
+    r->z = NULL;
+    r->ub = NULL;
+    r->cw = NULL;
+    r->fft_out = NULL;
+    r->nomem = 1;
     return SONINE_ENOMEM;
+  }
   return SONINE_SUCCESS;
 }
 
@@ -114,6 +140,7 @@ void sonine_dsmc_replica_reset(sonine_dsmc_replica *r, uint64_t seed, uint64_t s
                                  : m->gamma0;
   r->coll = r->coll0 = r->cand = r->cand0 = r->raises = r->raises0 = 0;
   r->overflow = 0;
+  r->nomem = 0;
   r->measuring = 0;
   r->raises_at_start = r->raises0_at_start = 0;
   memset(r->blocks, 0, (size_t)r->nblocks * sizeof *r->blocks);

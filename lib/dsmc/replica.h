@@ -96,6 +96,7 @@ typedef struct {
   double T_hat;               /* grains' temperature at the latest sample */
   long long coll, coll0, cand, cand0, raises, raises0;
   int overflow;               /* a candidate count left the 64-bit range (g_max ran away) */
+  int nomem;                  /* the particles could not be allocated where it was to run */
   /* measurement */
   int measuring;
   long long raises_at_start, raises0_at_start;
@@ -126,10 +127,19 @@ typedef struct {
   double *hist_g, *hist_0;    /* per block: nblocks · hbins counts */
 } sonine_dsmc_replica;
 
-/* Allocate / release the arrays of a replica of set s (0 or SONINE_ENOMEM). */
+/* Allocate the accumulators of a replica of set s (0 or SONINE_ENOMEM): every replica of a
+ * workspace has them, the reduction reads them whether the replica ran here or was
+ * unpacked.  The particles and the scratch of the step loop are allocated only where the
+ * replica runs (sonine_dsmc_replica_alloc_state), so that a process running some replicas,
+ * or only gathering them, holds the particles of its own replicas alone. */
 int sonine_dsmc_replica_alloc(const sonine_dsmc_set *s, sonine_dsmc_replica *r);
+/* Allocate the particles, buffers and FFT scratch of a replica that is to run here (once:
+ * 0 at once when they exist; SONINE_ENOMEM, r->nomem set, when they cannot be had). */
+int sonine_dsmc_replica_alloc_state(sonine_dsmc_replica *r);
+/* Release both. */
 void sonine_dsmc_replica_free(sonine_dsmc_replica *r);
-/* Fresh initial conditions (Maxwellians at T_b) from stream `stream` of `seed`. */
+/* Fresh initial conditions (Maxwellians at T_b) from stream `stream` of `seed` (after
+ * sonine_dsmc_replica_alloc_state). */
 void sonine_dsmc_replica_reset(sonine_dsmc_replica *r, uint64_t seed, uint64_t stream);
 /* Warm-up and measurement; SONINE_EINTR if stopped, SONINE_ESANITY on a count overflow. */
 int sonine_dsmc_replica_run(sonine_dsmc_replica *r, sonine_dsmc_shared *sh);

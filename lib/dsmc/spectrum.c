@@ -402,6 +402,11 @@ int sonine_dsmc_spectrum_run(const sonine_params *p, const sonine_dsmc_options *
     st = SONINE_ERROR(SONINE_ENOMEM, "cannot plan an FFT of length %zu", M);
     goto done;
   }
+  for (int k = 0; k < R; k++)
+    if (sonine_dsmc_replica_alloc_state(&w->rep[0][k])) {
+      st = SONINE_ERROR(SONINE_ENOMEM, "cannot allocate the particles of replica %d", k);
+      goto done;
+    }
   for (int k = 0; k < R; k++) sonine_dsmc_replica_reset(&w->rep[0][k], w->o.seed, (uint64_t)k);
   {
     int nthreads = o->threads > 0 ? o->threads : R;
