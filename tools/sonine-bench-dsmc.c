@@ -63,6 +63,7 @@ int main(int argc, char **argv) {
   sonine_dsmc *w = sonine_dsmc_alloc(&p, &o);
   if (!w) return 1;
   sonine_dsmc_replica *r = &w->rep[0][0];
+  if (sonine_dsmc_replica_alloc_state(r)) return 1; /* the particles (a run allocates them) */
   sonine_dsmc_replica_reset(r, o.seed, 0);
   /* settle the grains near their steady state first */
   for (int s = 0; s < 200; s++) {
