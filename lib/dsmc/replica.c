@@ -51,6 +51,28 @@ int sonine_dsmc_replica_alloc(const sonine_dsmc_set *s, sonine_dsmc_replica *r) 
   return SONINE_SUCCESS;
 }
 
+/* Free the particle state and step buffers of sonine_dsmc_replica_alloc_state (and mark
+ * the replica as one that cannot run: r->v = NULL). */
+static void free_state(sonine_dsmc_replica *r) {
+  free(r->v);
+  free(r->v0);
+  free(r->r0);
+  free(r->z);
+  free(r->ub);
+  free(r->cw);
+  free(r->snap);
+  free(r->vbuf);
+  fftw_free(r->fft_in);
+  fftw_free(r->fft_out);
+  fftw_free(r->cbuf);
+  free(r->power);
+  r->v = r->v0 = r->r0 = r->snap = r->vbuf = r->cbuf = r->power = r->fft_in = NULL;
+  r->z = NULL;
+  r->ub = NULL;
+  r->cw = NULL;
+  r->fft_out = NULL;
+}
+
 int sonine_dsmc_replica_alloc_state(sonine_dsmc_replica *r) {
   if (r->v) return SONINE_SUCCESS;
   const sonine_dsmc_model *m = r->m;
@@ -70,23 +92,7 @@ int sonine_dsmc_replica_alloc_state(sonine_dsmc_replica *r) {
   if (!r->ub || !r->cw || !r->v || !r->v0 || !r->r0 || !r->z || !r->snap || !r->vbuf ||
       !r->fft_in || !r->fft_out || !r->cbuf || !r->power) {
     /* all or nothing: r->v marks a replica that can run */
-    free(r->v);
-    free(r->v0);
-    free(r->r0);
-    free(r->z);
-    free(r->ub);
-    free(r->cw);
-    free(r->snap);
-    free(r->vbuf);
-    fftw_free(r->fft_in);
-    fftw_free(r->fft_out);
-    fftw_free(r->cbuf);
-    free(r->power);
-    r->v = r->v0 = r->r0 = r->snap = r->vbuf = r->cbuf = r->power = r->fft_in = NULL;
-    r->z = NULL;
-    r->ub = NULL;
-    r->cw = NULL;
-    r->fft_out = NULL;
+    free_state(r);
     r->nomem = 1;
     return SONINE_ENOMEM;
   }
@@ -94,20 +100,9 @@ int sonine_dsmc_replica_alloc_state(sonine_dsmc_replica *r) {
 }
 
 void sonine_dsmc_replica_free(sonine_dsmc_replica *r) {
-  free(r->v);
-  free(r->v0);
-  free(r->r0);
-  free(r->z);
-  free(r->ub);
-  free(r->cw);
+  free_state(r);
   free(r->blocks);
-  free(r->snap);
   free(r->qsum);
-  free(r->vbuf);
-  fftw_free(r->fft_in);
-  fftw_free(r->fft_out);
-  fftw_free(r->cbuf);
-  free(r->power);
   free(r->vacf_sum);
   free(r->vacf_sum2);
   free(r->hist_g);

@@ -27,13 +27,18 @@ def _expected_package():
         assert os.path.samefile(got, expect), "imported sonine from %s, expected %s" % (got, expect)
 
 
+def built_tool(name):
+    """Path of the built tool `name`; skips (with the reason) when it is not built."""
+    path = os.path.join(BUILD_DIR, "tools", name)
+    if not os.access(path, os.X_OK):
+        pytest.skip("%s is not built (%s missing)" % (name, path))
+    return path
+
+
 @pytest.fixture(scope="session")
 def converge_tool():
     """Path of the built sonine-converge; skips (with the reason) when it is not built."""
-    path = os.path.join(BUILD_DIR, "tools", "sonine-converge")
-    if not os.access(path, os.X_OK):
-        pytest.skip("sonine-converge is not built (%s missing)" % path)
-    return path
+    return built_tool("sonine-converge")
 
 
 def run_tool(path, *args):
@@ -46,7 +51,4 @@ def run_tool(path, *args):
 @pytest.fixture(scope="session")
 def dsmc_tool():
     """Path of the built sonine-dsmc; skips (with the reason) when it is not built."""
-    path = os.path.join(BUILD_DIR, "tools", "sonine-dsmc")
-    if not os.access(path, os.X_OK):
-        pytest.skip("sonine-dsmc is not built (%s missing)" % path)
-    return path
+    return built_tool("sonine-dsmc")

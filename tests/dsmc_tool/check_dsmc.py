@@ -285,29 +285,16 @@ def progress_line(binary):
     pipe (a log) stderr stays empty; on a pseudo-terminal it holds carriage-return updates
     'sonine-dsmc: xx.x %' and ends with the line blanked.  The run is sized from a timed
     probe to last about 2 s (4x the half second between updates), whatever the machine."""
-    import pty
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+    from pty_capture import stderr_on_tty
     base = ["--grains", "5000", "--intruders", "1000", "--seed", "3"]
     t0 = time.monotonic()
     p = run(binary, base + ["--time", "40"])
     per_mft = (time.monotonic() - t0) / (40 + 10)  # measured time and the automatic warm-up
     assert p.returncode == 0 and p.stderr == "", ("pipe", p.returncode, p.stderr[:120])
     args = base + ["--time", "%.0f" % max(40, min(4000, 2.0 / per_mft))]
-    master, slave = pty.openpty()
-    proc = subprocess.Popen([binary] + args, stdout=subprocess.DEVNULL, stderr=slave)
-    os.close(slave)
-    chunks = []
-    while True:
-        try:
-            data = os.read(master, 4096)
-        except OSError:
-            break
-        if not data:
-            break
-        chunks.append(data)
-    proc.wait(timeout=500)
-    os.close(master)
-    text = b"".join(chunks).decode("utf-8", "replace")
-    assert proc.returncode == 0, proc.returncode
+    status, text = stderr_on_tty([binary] + args, timeout=500)
+    assert status == 0, status
     assert "\rsonine-dsmc: " in text and " %" in text, text[:120]
     assert text.endswith("\r") and text.rstrip(" ").endswith("\r"), text[-60:]
 

@@ -734,7 +734,8 @@ def case_progress_line():
     The sweep is sized from a timed probe to last about 1.5 s (3x the delay before the first
     draw), so the check neither depends on the machine's speed nor runs long under sanitizers."""
     import os
-    import pty
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+    from pty_capture import stderr_on_tty
     import time
     t0 = time.monotonic()
     probe = subprocess.run([BIN, "--format", "csv", "--mass-ratio", "1:20:1", "--order", "15"],
@@ -745,22 +746,8 @@ def case_progress_line():
     check(probe.returncode == 0 and probe.stderr == "", f"no tty: stderr {probe.stderr[:80]!r}")
     p = subprocess.run(args, capture_output=True, text=True, timeout=60)
     check(p.returncode == 0 and p.stderr == "", f"no tty: stderr {p.stderr[:80]!r}")
-    master, slave = pty.openpty()
-    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=slave)
-    os.close(slave)
-    chunks = []
-    while True:
-        try:
-            data = os.read(master, 4096)
-        except OSError:
-            break
-        if not data:
-            break
-        chunks.append(data)
-    proc.wait(timeout=60)
-    os.close(master)
-    text = b"".join(chunks).decode("utf-8", "replace")
-    check(proc.returncode == 0, f"tty run exit {proc.returncode}")
+    status, text = stderr_on_tty(args, timeout=60)
+    check(status == 0, f"tty run exit {status}")
     check("point " in text and f" of {n}" in text, f"no progress line ({n} points): {text[:120]!r}")
     tail = text.rstrip(" ")
     check(text.endswith("\r") and tail.endswith("\r"), f"progress line not erased: {text[-60:]!r}")
