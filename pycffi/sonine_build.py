@@ -73,13 +73,14 @@ def _cdef():
     body = ""
     for name in ("cdef_dsmc.h", "sonine_py.h", "cdef_md.h", "cdef_spectrum.h", "cdef_closures.h",
                  "cdef_units.h", "sonine_py_spectrum.h", "cdef_model.h", "cdef_scale.h",
-                 "sonine_py_units.h", "cdef_dsmcspec.h"):
+                 "sonine_py_scale.h", "sonine_py_units.h", "cdef_dsmcspec.h"):
         with open(os.path.join(SRC, name), encoding="utf-8") as fh:
             body += "".join(line for line in fh
                             if not line.lstrip().startswith(("#include", "#ifndef", "#endif",
                                                               "#define SONINE_PY_H",
                                                               "#define SONINE_PY_SPECTRUM_H",
-                                                              "#define SONINE_PY_UNITS_H")))
+                                                              "#define SONINE_PY_UNITS_H",
+                                                              "#define SONINE_PY_SCALE_H")))
     return body + """
 const char *sonine_strerror(int status);
 #define SONINE_SUCCESS ...

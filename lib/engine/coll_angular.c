@@ -24,10 +24,26 @@ typedef struct {
   size_t nGd; /* number of G nodes in R^d */
 } ang_ctx;
 
+/* One node's rank-one update of the collision block: F[j][k] += (dot L_j(x1') − x1 L_j(x1))
+ * × W L_k(x1), with L the engine's Laguerre polynomials of orders 0…N−1. */
+static void add_node(ang_ctx *cx, double x1, double x1p, double dot, double W, double *F) {
+  const sonine_engine *e = cx->e;
+  const size_t N = e->N;
+  engine_laguerre(e, N, x1, cx->A);
+  engine_laguerre(e, N, x1p, cx->Lp);
+  for (size_t j = 0; j < N; j++) cx->B[j] = dot * cx->Lp[j] - x1 * cx->A[j];
+  for (size_t k = 0; k < N; k++) cx->A[k] *= W;
+  for (size_t j = 0; j < N; j++) {
+    const double bj = cx->B[j];
+    double *Fj = F + j * N;
+    for (size_t k = 0; k < N; k++) Fj[k] += bj * cx->A[k];
+  }
+}
+
 /* F += Σ_{G,g} weight × integrand at fixed σ̂ (times wsig). */
 static void accumulate_sigma(ang_ctx *cx, const double sig[3], double wsig, double *F) {
   const sonine_engine *e = cx->e;
-  const size_t N = e->N, nG = cx->r->G.n;
+  const size_t nG = cx->r->G.n;
   const int d = e->d;
   const int grains = cx->ph->na > 2;
   for (size_t iG = 0; iG < cx->nGd; iG++) {
@@ -63,15 +79,7 @@ static void accumulate_sigma(ang_ctx *cx, const double sig[3], double wsig, doub
         }
         W *= engine_grain_factor(d, cx->ph->na, cx->ph->a, cx->theta * v2sq);
       }
-      engine_laguerre(e, N, x1, cx->A);
-      engine_laguerre(e, N, x1p, cx->Lp);
-      for (size_t j = 0; j < N; j++) cx->B[j] = dot * cx->Lp[j] - x1 * cx->A[j];
-      for (size_t k = 0; k < N; k++) cx->A[k] *= W;
-      for (size_t j = 0; j < N; j++) {
-        const double bj = cx->B[j];
-        double *Fj = F + j * N;
-        for (size_t k = 0; k < N; k++) Fj[k] += bj * cx->A[k];
-      }
+      add_node(cx, x1, x1p, dot, W, F);
     }
   }
 }
@@ -166,7 +174,6 @@ int engine_coll_angular(const sonine_engine *e, const engine_angular_rules *r,
 static void accumulate_point(ang_ctx *cx, const double sig[3], const double G[3], double w,
                              double *F) {
   const sonine_engine *e = cx->e;
-  const size_t N = e->N;
   const int d = e->d;
   const int grains = cx->ph->na > 2;
   for (size_t it = 0; it < cx->r->g.n; it++) {
@@ -184,15 +191,7 @@ static void accumulate_point(ang_ctx *cx, const double sig[3], const double G[3]
     }
     double W = w * cx->r->g.w[it] * cx->gnorm;
     if (grains) W *= engine_grain_factor(d, cx->ph->na, cx->ph->a, cx->theta * v2sq);
-    engine_laguerre(e, N, x1, cx->A);
-    engine_laguerre(e, N, x1p, cx->Lp);
-    for (size_t j = 0; j < N; j++) cx->B[j] = dot * cx->Lp[j] - x1 * cx->A[j];
-    for (size_t k = 0; k < N; k++) cx->A[k] *= W;
-    for (size_t j = 0; j < N; j++) {
-      const double bj = cx->B[j];
-      double *Fj = F + j * N;
-      for (size_t k = 0; k < N; k++) Fj[k] += bj * cx->A[k];
-    }
+    add_node(cx, x1, x1p, dot, W, F);
   }
 }
 

@@ -261,6 +261,37 @@ def _raise_first(points, n, lo, m, err):
     raise error_from_status(err.status, message, index=where, params=p)
 
 
+def run_batches(points, step, layout, call, errors):
+    """The chunked foreign-call loop of every evaluator: at most `step` points per call, so
+    that a call stays short (Ctrl-C is honoured) and the GIL is released per chunk.  `layout`
+    maps each output key to (leading, trailing) axes around the point axis; `call(pts, bufs,
+    st, stop, err)` fills the chunk's buffers and status for the C points `pts`.  Returns the
+    outputs with the point axis replaced by the broadcast shape, and "status"."""
+    n = points.size
+    full = {k: np.empty(b + (n,) + a) for k, (b, a) in layout.items()}
+    status = np.zeros(n, dtype=np.intc)
+    err = ffi.new("sonine_py_error *")
+    stop = 1 if errors == "raise" else 0
+    for lo in range(0, n, step):
+        hi = min(n, lo + step)
+        m = hi - lo
+        keep = []
+        pts = points.c_points(lo, hi, keep)
+        bufs = {k: np.empty(b + (m,) + a) for k, (b, a) in layout.items()}
+        keep.extend(bufs.values())
+        st = np.zeros(m, dtype=np.intc)
+        call(pts, bufs, st, stop, err)
+        points.raise_closure_errors()
+        for k, (b, _) in layout.items():
+            full[k][(slice(None),) * len(b) + (slice(lo, hi),)] = bufs[k]
+        status[lo:hi] = st
+        if err.nfailed and stop:
+            _raise_first(points, n, lo, m, err)
+    out = {k: full[k].reshape(b + points.shape + a) for k, (b, a) in layout.items()}
+    out["status"] = status.reshape(points.shape)
+    return out
+
+
 def evaluate(kwargs, state=False, closed=False, ratio_order=None, errors="raise", ref_P=0,
              ref_model="full"):
     """Run sonine_py_eval (the paper's state, closed forms, closed-form ratios; with ref_P >= 2
@@ -268,28 +299,16 @@ def evaluate(kwargs, state=False, closed=False, ratio_order=None, errors="raise"
     points.  Returns (points, dict of arrays)."""
     _check_errors(errors)
     points = Points(kwargs)
-    n, shape = points.size, points.shape
-    res = {}
+    layout = {}
     if state:
-        res["state"] = np.empty((lib.SONINE_PY_NSTATE, n))
+        layout["state"] = ((lib.SONINE_PY_NSTATE,), ())
     if closed:
-        res["closed"] = np.empty((lib.SONINE_PY_NCLOSED, n))
+        layout["closed"] = ((lib.SONINE_PY_NCLOSED,), ())
     if ratio_order is not None:
-        res["ratio"] = np.empty((lib.SONINE_PY_NRATIO, n))
-    status = np.zeros(n, dtype=np.intc)
-    err = ffi.new("sonine_py_error *")
-    stop = 1 if errors == "raise" else 0
-    for lo in range(0, n, CHUNK):
-        hi = min(n, lo + CHUNK)
-        m = hi - lo
-        keep = []
-        pts = points.c_points(lo, hi, keep)
+        layout["ratio"] = ((lib.SONINE_PY_NRATIO,), ())
+
+    def call(pts, bufs, st, stop, err):
         out = ffi.new("sonine_py_out *")
-        bufs = {}
-        for key in res:
-            bufs[key] = np.empty((res[key].shape[0], m) + res[key].shape[2:])
-            keep.append(bufs[key])
-        st = np.zeros(m, dtype=np.intc)
         out.state = ffi.from_buffer("double[]", bufs["state"]) if state else ffi.NULL
         out.closed = ffi.from_buffer("double[]", bufs["closed"]) if closed else ffi.NULL
         out.orders = ffi.NULL
@@ -302,16 +321,8 @@ def evaluate(kwargs, state=False, closed=False, ratio_order=None, errors="raise"
         out.ratio_order = ratio_order or 0
         out.status = ffi.from_buffer("int[]", st)
         lib.sonine_py_eval(pts, out, stop, err)
-        points.raise_closure_errors()
-        for key in res:
-            res[key][:, lo:hi] = bufs[key]
-        status[lo:hi] = st
-        if err.nfailed and stop:
-            _raise_first(points, n, lo, m, err)
-    out = {"status": status.reshape(shape)}
-    for key, arr in res.items():
-        out[key] = arr.reshape((arr.shape[0],) + shape + arr.shape[2:])
-    return points, out
+
+    return points, run_batches(points, CHUNK, layout, call, errors)
 
 
 def _model_chunk(order):
@@ -324,78 +335,44 @@ def evaluate_converge(kwargs, opts, errors="raise"):
     """Run sonine_py_converge over the broadcast points.  Returns (points, dict of arrays)."""
     _check_errors(errors)
     points = Points(kwargs)
-    n, shape = points.size, points.shape
     N, P = opts["order"], opts["ref_order"]
     nref = lib.SONINE_PY_NREFERENCE_FIXED + 2 * (P + 1)
-    res = {"state": (lib.SONINE_PY_NSTATE,), "paper_state": (lib.SONINE_PY_NPAPER,),
-           "closed": (lib.SONINE_PY_NCLOSED,), "orders": (lib.SONINE_PY_NORDER, N),
-           "orders_err": (lib.SONINE_PY_NORDER, N), "best": (lib.SONINE_PY_NBEST,),
-           "reference": (nref,)}
-    full = {k: np.empty((v[0], n) + v[1:]) for k, v in res.items()}
-    status = np.zeros(n, dtype=np.intc)
-    err = ffi.new("sonine_py_error *")
-    stop = 1 if errors == "raise" else 0
-    step = _model_chunk(N)
-    for lo in range(0, n, step):
-        hi = min(n, lo + step)
-        m = hi - lo
-        keep = []
-        pts = points.c_points(lo, hi, keep)
+    layout = {"state": ((lib.SONINE_PY_NSTATE,), ()), "paper_state": ((lib.SONINE_PY_NPAPER,), ()),
+              "closed": ((lib.SONINE_PY_NCLOSED,), ()), "orders": ((lib.SONINE_PY_NORDER,), (N,)),
+              "orders_err": ((lib.SONINE_PY_NORDER,), (N,)), "best": ((lib.SONINE_PY_NBEST,), ()),
+              "reference": ((nref,), ())}
+
+    def call(pts, bufs, st, stop, err):
         out = ffi.new("sonine_py_converge_out *")
         out.order, out.ref_order = N, P
         out.reference_model = getattr(lib, REFERENCE_MODELS[opts["reference"]])
         out.grains = getattr(lib, GRAINS[opts["grains"]])
         out.estimator = ESTIMATORS[opts["estimator"]]
         out.samples, out.replicas, out.seed = opts["samples"], opts["replicas"], opts["seed"]
-        bufs = {k: np.empty((v[0], m) + v[1:]) for k, v in res.items()}
         for k, v in bufs.items():
-            keep.append(v)
             setattr(out, k, ffi.from_buffer("double[]", v))
-        st = np.zeros(m, dtype=np.intc)
         out.status = ffi.from_buffer("int[]", st)
         lib.sonine_py_converge(pts, out, stop, err)
-        points.raise_closure_errors()
-        for k in res:
-            full[k][:, lo:hi] = bufs[k]
-        status[lo:hi] = st
-        if err.nfailed and stop:
-            _raise_first(points, n, lo, m, err)
-    out = {"status": status.reshape(shape)}
-    for k, arr in full.items():
-        out[k] = arr.reshape((arr.shape[0],) + shape + arr.shape[2:])
-    return points, out
+
+    return points, run_batches(points, _model_chunk(N), layout, call, errors)
 
 
 def evaluate_ratio(kwargs, opts, errors="raise"):
     """Run sonine_py_ratio (sonine_table_elastic_ratio) over the broadcast points."""
     _check_errors(errors)
     points = Points(kwargs)
-    n, shape = points.size, points.shape
-    ratio = np.empty((lib.SONINE_PY_NRATIO, n))
-    status = np.zeros(n, dtype=np.intc)
-    err = ffi.new("sonine_py_error *")
-    stop = 1 if errors == "raise" else 0
-    step = _model_chunk(opts["order"])
-    for lo in range(0, n, step):
-        hi = min(n, lo + step)
-        m = hi - lo
-        keep = []
-        pts = points.c_points(lo, hi, keep)
-        buf = np.empty((lib.SONINE_PY_NRATIO, m))
-        st = np.zeros(m, dtype=np.intc)
+
+    def call(pts, bufs, st, stop, err):
         out = ffi.new("sonine_py_ratio_out *")
         out.order, out.ref_order = opts["order"], opts["ref_order"]
         out.reference_model = getattr(lib, REFERENCE_MODELS[opts["reference"]])
         out.grains = getattr(lib, GRAINS[opts["grains"]])
-        out.ratio = ffi.from_buffer("double[]", buf)
+        out.ratio = ffi.from_buffer("double[]", bufs["ratio"])
         out.status = ffi.from_buffer("int[]", st)
         lib.sonine_py_ratio(pts, out, stop, err)
-        points.raise_closure_errors()
-        ratio[:, lo:hi], status[lo:hi] = buf, st
-        if err.nfailed and stop:
-            _raise_first(points, n, lo, m, err)
-    return points, {"ratio": ratio.reshape((ratio.shape[0],) + shape),
-                    "status": status.reshape(shape)}
+
+    return points, run_batches(points, _model_chunk(opts["order"]),
+                               {"ratio": ((lib.SONINE_PY_NRATIO,), ())}, call, errors)
 
 
 def to_mapping(keys, block):
@@ -408,38 +385,19 @@ def evaluate_table(kwargs, N_max, P_max, opts, errors="raise"):
     table costs ~10 ms).  Returns (points, dict of arrays)."""
     _check_errors(errors)
     points = Points(kwargs)
-    n, shape = points.size, points.shape
     nP = P_max - 1
-    grid = np.empty((lib.SONINE_PY_NTABLE, n, nP, N_max))
-    scalar = np.empty((lib.SONINE_PY_NTABLE_SCALAR, n))
-    n_valid = np.empty((n, nP))
-    status = np.zeros(n, dtype=np.intc)
-    err = ffi.new("sonine_py_error *")
-    stop = 1 if errors == "raise" else 0
-    chunk = _model_chunk(N_max)
-    for lo in range(0, n, chunk):
-        hi = min(n, lo + chunk)
-        m = hi - lo
-        keep = []
-        pts = points.c_points(lo, hi, keep)
-        g = np.empty((lib.SONINE_PY_NTABLE, m, nP, N_max))
-        sc = np.empty((lib.SONINE_PY_NTABLE_SCALAR, m))
-        nv = np.empty((m, nP))
-        st = np.zeros(m, dtype=np.intc)
+    layout = {"grid": ((lib.SONINE_PY_NTABLE,), (nP, N_max)),
+              "scalar": ((lib.SONINE_PY_NTABLE_SCALAR,), ()), "n_valid": ((), (nP,))}
+
+    def call(pts, bufs, st, stop, err):
         out = ffi.new("sonine_py_table_out *")
         out.N_max, out.P_max = N_max, P_max
         out.reference_model = getattr(lib, REFERENCE_MODELS[opts["reference"]])
         out.grains = getattr(lib, GRAINS[opts["grains"]])
-        out.grid = ffi.from_buffer("double[]", g)
-        out.scalar = ffi.from_buffer("double[]", sc)
-        out.n_valid = ffi.from_buffer("double[]", nv)
+        out.grid = ffi.from_buffer("double[]", bufs["grid"])
+        out.scalar = ffi.from_buffer("double[]", bufs["scalar"])
+        out.n_valid = ffi.from_buffer("double[]", bufs["n_valid"])
         out.status = ffi.from_buffer("int[]", st)
         lib.sonine_py_table(pts, out, stop, err)
-        points.raise_closure_errors()
-        grid[:, lo:hi], scalar[:, lo:hi], n_valid[lo:hi], status[lo:hi] = g, sc, nv, st
-        if err.nfailed and stop:
-            _raise_first(points, n, lo, m, err)
-    return points, {"grid": grid.reshape((grid.shape[0],) + shape + grid.shape[2:]),
-                    "scalar": scalar.reshape((scalar.shape[0],) + shape),
-                    "n_valid": n_valid.reshape(shape + (nP,)),
-                    "status": status.reshape(shape)}
+
+    return points, run_batches(points, _model_chunk(N_max), layout, call, errors)

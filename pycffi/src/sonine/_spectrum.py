@@ -4,7 +4,8 @@ import inspect
 import numpy as np
 
 from . import _api
-from ._core import REFERENCE_MODELS, _small_int, converge_options, engine_plan, evaluate, to_mapping
+from ._core import (REFERENCE_MODELS, _small_int, converge_options, engine_plan, evaluate,
+                    run_batches, to_mapping)
 from ._errors import error_from_status
 from ._sonine import ffi, lib
 
@@ -63,24 +64,14 @@ def spectrum(omega, *, order=None, reference=None, ref_order=None, grains=None, 
     points, st_out = evaluate(params, state=True, errors=errors, ref_P=ref_P,
                               ref_model=reference_model)
     n, shape, nw = points.size, points.shape, w.size
-    spec = np.empty((lib.SONINE_PY_NSPECTRUM, n, nw, order))
-    status = np.zeros(n, dtype=np.intc)
     plans = [ffi.NULL, ffi.NULL]
     if n:
         for d in np.unique(points.flat["d"]):
             if d in (2, 3):
                 plans[d - 2] = engine_plan(d, order, grain_order)
-    err = ffi.new("sonine_py_error *")
-    stop = 1 if errors == "raise" else 0
     wbuf = ffi.from_buffer("double[]", w)
-    step = max(1, 4096 // max(1, nw))  # points per foreign call
-    for lo in range(0, n, step):
-        hi = min(n, lo + step)
-        m = hi - lo
-        keep = []
-        pts = points.c_points(lo, hi, keep)
-        buf = np.empty((lib.SONINE_PY_NSPECTRUM, m, nw, order))
-        st = np.zeros(m, dtype=np.intc)
+
+    def call(pts, bufs, st, stop, err):
         out = ffi.new("sonine_py_spectrum_out *")
         out.order = order
         out.plans[0], out.plans[1] = plans
@@ -89,22 +80,14 @@ def spectrum(omega, *, order=None, reference=None, ref_order=None, grains=None, 
         out.ref_model = getattr(lib, REFERENCE_MODELS[reference_model])
         out.nomega = nw
         out.omega = wbuf
-        out.spectrum = ffi.from_buffer("double[]", buf)
+        out.spectrum = ffi.from_buffer("double[]", bufs["spectrum"])
         out.status = ffi.from_buffer("int[]", st)
         lib.sonine_py_spectrum(pts, out, stop, err)
-        spec[:, lo:hi] = buf
-        status[lo:hi] = st
-        if err.nfailed and stop:
-            i = lo + err.index
-            message = ffi.string(err.message).decode("utf-8", "replace")
-            where = np.unravel_index(i, shape) if shape else ()
-            where = tuple(int(x) for x in where)
-            p = points.point(i)
-            if n > 1:
-                message += " [at index %s: %s]" % (where, ", ".join(
-                    "%s=%s" % (k, v) for k, v in p.items() if v is not None))
-            raise error_from_status(err.status, message, index=where, params=p)
-    spec = spec.reshape((spec.shape[0],) + shape + (nw, order))
+
+    step = max(1, 4096 // max(1, nw))  # points per foreign call
+    batch = run_batches(points, step, {"spectrum": ((lib.SONINE_PY_NSPECTRUM,), (nw, order))},
+                        call, errors)
+    spec, status = batch["spectrum"], batch["status"].reshape(-1)
     cols = dict(zip(_SPECTRUM_KEYS, spec))
     result = {
         "params": to_mapping(_api.PARAM_KEYS, [points.full(k) for k in _api.PARAM_KEYS]),
