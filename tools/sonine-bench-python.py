@@ -5,7 +5,8 @@
   1..N) through sonine.converge, against the engine's "table N = 1..N, plan reused" line of
   tools/sonine-bench (target: Python within 1.3 x) and its "paper model, one point" line (the
   same point through sonine_converge in C: what the bindings add);
-- the Python side alone: converge's time outside its foreign call;
+- the Python side alone: converge's time outside its foreign call (the result's sections
+  are made when first read), and the call with every section read (all but the shifts);
 - a full-model point (N = 10, P = 11) with its shifts (read from eps0_best, computed on that
   access) and a 100-point full-model alpha sweep through Python.
 
@@ -119,6 +120,15 @@ def main():
     py, table, point = (statistics.median(v) for v in (py, table, point))
     side = python_side(sonine, kw, args.repeat)
 
+    def read_all():
+        r = sonine.converge(**kw)
+        for k, sec in r.items():
+            if k == "eps0_best":
+                sec["value"], sec["error"]  # the shifts are two more solves: not read
+            elif hasattr(sec, "items"):
+                dict(sec.items())
+    t_read = median_time(read_all, args.repeat)
+
     full = sonine.converge(order=10)
     t_full = median_time(lambda: sonine.converge(order=10)["eps0_best"]["shift_grains"], 11)
     alpha = 0.1 + 0.9 * np.arange(100) / 99
@@ -132,6 +142,7 @@ def main():
     print("C   the point through sonine_converge      %8.3f ms" % (1e3 * point))
     print("Py  sonine.converge                        %8.3f ms" % (1e3 * py))
     print("Py  of which outside the foreign call      %8.3f ms" % (1e3 * side))
+    print("Py  sonine.converge, every section read    %8.3f ms" % (1e3 * t_read))
     print("ratio Python / C table line  %6.2f  (target <= %.1f)" % (py / table, TARGET))
     print("ratio Python / C point       %6.2f" % (py / point))
     print("full model (N = 10, P = 11): one point with its shifts %.2f ms; "

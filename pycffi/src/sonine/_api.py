@@ -6,6 +6,7 @@ table and sonine_converge_options_default): order 10, the full model (reference 
 ref_order = order + 1, grain_model "sonine"), the exact estimator.
 """
 import collections.abc
+import functools
 from typing import Any, Dict, Optional
 
 import numpy as np
@@ -15,7 +16,7 @@ from ._base import CONVERGE_DEFAULTS as _CD
 from ._base import ERRORS_DOC, MODEL_DOC, PARAMS_DOC, group_keys, with_params
 from ._core import (CLOSED_KEYS, ORDER_KEYS, PARAM_KEYS, RATIO_KEYS, STATE_KEYS, Points,
                     _check_errors, converge_options, corner_size, evaluate, evaluate_converge,
-                    evaluate_ratio, evaluate_shifts, to_mapping)
+                    evaluate_ratio, evaluate_shifts, layout, run_converge, to_mapping)
 from ._errors import error_from_status
 from ._results import (CONVERGE_SECTIONS, BestEstimate, Result, Section, converge_json,
                        dims_of, section, table_json)
@@ -26,7 +27,6 @@ from ._sonine import ffi, lib
 _TOOL_CLOSED_KEYS = group_keys("closed_form", exclude=("eps_1", "eps0_1"))
 PAPER_STATE_KEYS = group_keys("paper_state")
 BEST_KEYS = group_keys("eps0_best")
-REFERENCE_KEYS = ("a", "b", "T_star", "T0_over_T", "converging")
 # the reference's diagnostics in the tool's JSON, after its verdict
 REFERENCE_DIAGNOSTICS = ("dT_rel", "dT0_over_T", "a_last", "b_last", "a_ratio", "b_ratio",
                          "T_over_Tb", "consistent")
@@ -90,6 +90,43 @@ def _top(orders, N):
                            "top (N = %d)" % N)
 
 
+# converge()'s fields in its rows: the scalars (by section, in these slices of the scalar
+# group), then the orders, then the reference's coefficients (one Layout group each)
+_REF_SCALARS = ("T_star", "T0_over_T", "converging") + REFERENCE_DIAGNOSTICS
+_SCALARS = ([("state", k) for k in STATE_KEYS] + [("paper_state", k) for k in PAPER_STATE_KEYS]
+            + [("closed_form", k) for k in _TOOL_CLOSED_KEYS]
+            + [("reference", k) for k in _REF_SCALARS]
+            + [("eps0_best", "value"), ("eps0_best", "error"), ("orders", "n_valid")])
+
+
+def _slices(*counts):
+    out, lo = [], 0
+    for n in counts:
+        out.append(slice(lo, lo + n))
+        lo += n
+    return out
+
+
+_AT_STATE, _AT_PAPER, _AT_CLOSED, _AT_REF, _AT_BEST = _slices(
+    len(STATE_KEYS), len(PAPER_STATE_KEYS), len(_TOOL_CLOSED_KEYS), len(_REF_SCALARS), 2)
+_AT_N_VALID = len(_SCALARS) - 1
+_CONVERGE_AXES = {"orders": ("N",), "engine.cond": ("N",), "engine.check": ("N",),
+                  "reference.a": ("p",), "reference.b": ("p",)}
+_CONVERGE_SUMMARY = ("eps0_best", "state.T_star", "state.T0_over_T")
+
+
+@functools.lru_cache(maxsize=16)
+def _converge_layout(N, P, sampled):
+    """converge()'s Layout at orders N, P (and its order keys), made once per options."""
+    order_keys = ORDER_KEYS + (tuple(k + "_stderr" for k in ORDER_KEYS) if sampled else ())
+    fields = (_SCALARS + [("orders", k) for k in order_keys + ("cond", "check")]
+              + [("reference", "a"), ("reference", "b")])
+    lay = layout(tuple(fields), N, P, 0)
+    assert [g[3][0] for g in lay.groups] == [_SCALARS[0], ("orders", "D_star"),
+                                             ("reference", "a")]
+    return lay, order_keys
+
+
 def _converge_result(data):
     """converge()'s sections (plain mappings, or a result again) as its Result."""
     data = dict(data)
@@ -102,11 +139,8 @@ def _converge_result(data):
         out["status"] = data["status"]
     shape = np.shape(next(iter(out["params"].values())))
     N = int(np.asarray(out["orders"]["N"])[-1]) if np.size(out["orders"]["N"]) else 0
-    return Result(out, "converge", dims=dims_of(out["params"], shape),
-                  axes={"orders": ("N",), "engine.cond": ("N",), "engine.check": ("N",),
-                        "reference.a": ("p",), "reference.b": ("p",)},
-                  summary=("eps0_best", "state.T_star", "state.T0_over_T"),
-                  json=converge_json, top=_top(out["orders"], N))
+    return Result(out, "converge", dims=dims_of(out["params"], shape), axes=_CONVERGE_AXES,
+                  summary=_CONVERGE_SUMMARY, json=converge_json, top=_top(out["orders"], N))
 
 
 def _point_result(data, name, keys):
@@ -352,23 +386,20 @@ def converge(*, order: int = _CD["order"], reference: str = _CD["reference"],
             params))
     opts = converge_options(order, reference, ref_order, grain_model, estimator, samples,
                             replicas, seed)
-    sampled = opts["estimator"] != "exact"
-    fields = ([("state", k) for k in STATE_KEYS] + [("paper_state", k) for k in PAPER_STATE_KEYS]
-              + [("closed_form", k) for k in _TOOL_CLOSED_KEYS]
-              + [("orders", k) for k in ORDER_KEYS]
-              + [("orders", k + "_stderr") for k in ORDER_KEYS if sampled]
-              + [("orders", k) for k in ("cond", "check", "n_valid")]
-              + [("reference", k) for k in REFERENCE_KEYS + REFERENCE_DIAGNOSTICS]
-              + [("eps0_best", "value"), ("eps0_best", "error")])
     _check_errors(errors)
-    points = Points(params)
-    corners = np.zeros((points.size, corner_size()), dtype=np.uint8)
-    points, out, status = evaluate_converge(params, opts, fields, errors, points=points,
-                                            corners=corners)
     N, P = opts["order"], opts["ref_order"]
-    orders = {"N": np.arange(1, N + 1)}
-    orders.update({k: out[("orders", k)] for (g, k) in fields
-                   if g == "orders" and k not in ("cond", "check", "n_valid")})
+    sampled = opts["estimator"] != "exact"
+    lay, order_keys = _converge_layout(N, P, sampled)
+    points = Points(params)
+    shape = points.shape
+    corners = np.zeros((points.size, corner_size()), dtype=np.uint8)
+    values, status = run_converge(points, opts, lay, errors, corners=corners)
+    n_orders = len(order_keys)
+
+    def take(group, at=slice(None)):
+        """Fields at.start..at.stop-1 of a group of the layout: 0 the scalars, 1 the
+        orders, 2 the reference's coefficients."""
+        return lay.take(values, shape, group, at.start or 0, at.stop)
 
     def shifts():
         """The shifts, computed on first access from what the points left (their corners):
@@ -376,35 +407,63 @@ def converge(*, order: int = _CD["order"], reference: str = _CD["reference"],
         sr, sg = evaluate_shifts(points, opts, corners, errors)
         return {"shift_reference": _scalar(sr), "shift_grains": _scalar(sg)}
 
-    n_valid = out[("orders", "n_valid")]
-    engine = {"estimator": opts["estimator"], "N": N,
-              "n_valid": _scalar(n_valid.astype(int) if errors == "raise" else n_valid),
-              "cond": out[("orders", "cond")], "check": out[("orders", "check")]}
-    if sampled:
-        engine.update(samples=opts["samples"], replicas=opts["replicas"], seed=opts["seed"])
-    ref = {k: _scalar(out[("reference", k)]) for k in REFERENCE_DIAGNOSTICS}
-    converging = np.asarray(out[("reference", "converging")] == 1)
-    verdict = np.vectorize(lambda c, ar, br, t: _verdict(bool(c), P, float(ar), float(br),
-                                                         float(t)), otypes=[object])(
-        converging, out[("reference", "a_ratio")], out[("reference", "b_ratio")],
-        out[("reference", "T_over_Tb")])
-    ref["consistent"] = np.asarray(out[("reference", "consistent")] == 1)[()]
-    result = {
-        "params": to_mapping(PARAM_KEYS, [points.full(k) for k in PARAM_KEYS]),
-        "state": {k: _scalar(out[("state", k)]) for k in STATE_KEYS},
-        "paper_state": {k: _scalar(out[("paper_state", k)]) for k in PAPER_STATE_KEYS},
-        "closed_form": {k: _scalar(out[("closed_form", k)]) for k in _TOOL_CLOSED_KEYS},
-        "orders": orders,
-        "engine": engine,
-        "reference": dict({"model": reference, "order": P, "grain_model": grain_model,
-                           "a": out[("reference", "a")], "b": out[("reference", "b")],
-                           "T_star": _scalar(out[("reference", "T_star")]),
-                           "T0_over_T": _scalar(out[("reference", "T0_over_T")]),
-                           "converging": converging[()], "verdict": verdict[()]}, **ref),
-        "eps0_best": _LazyBest({k: _scalar(out[("eps0_best", k)]) for k in ("value", "error")},
-                               shifts),
-    }
-    return _converge_result(_add_status(result, {"status": status}, errors))
+    def orders():
+        out = {"N": np.arange(1, N + 1)}
+        out.update(zip(order_keys, take(1, slice(0, n_orders))))
+        return out
+
+    def engine():
+        (n_valid,) = take(0, slice(_AT_N_VALID, _AT_N_VALID + 1))
+        cond, check = take(1, slice(n_orders, n_orders + 2))
+        out = {"estimator": opts["estimator"], "N": N,
+               "n_valid": n_valid.astype(int) if errors == "raise" else n_valid,
+               "cond": cond, "check": check}
+        if sampled:
+            out.update(samples=opts["samples"], replicas=opts["replicas"], seed=opts["seed"])
+        return out
+
+    def reference_():
+        r = dict(zip(_REF_SCALARS, take(0, _AT_REF)))
+        converging = np.asarray(r["converging"] == 1)
+        if shape:
+            verdict = np.empty(shape, dtype=object)
+            verdict.reshape(-1)[:] = [_verdict(bool(c), P, float(ar), float(br), float(t))
+                                      for c, ar, br, t in zip(converging.flat, r["a_ratio"].flat,
+                                                              r["b_ratio"].flat,
+                                                              r["T_over_Tb"].flat)]
+        else:
+            verdict = _verdict(bool(converging), P, float(r["a_ratio"]), float(r["b_ratio"]),
+                               float(r["T_over_Tb"]))
+        a, b = take(2)
+        out = {"model": reference, "order": P, "grain_model": grain_model, "a": a, "b": b,
+               "T_star": r["T_star"], "T0_over_T": r["T0_over_T"],
+               "converging": converging[()], "verdict": verdict}
+        out.update((k, r[k]) for k in REFERENCE_DIAGNOSTICS)
+        out["consistent"] = np.asarray(r["consistent"] == 1)[()]
+        return out
+
+    # the result and its sections are made from the values when first read (Section.deferred)
+    sections = Section.deferred
+    params = sections(points.params, "params")
+    orders_ = sections(orders, "orders")  # the result's top too
+
+    def contents():
+        out = {"params": params,
+               "state": sections(lambda: zip(STATE_KEYS, take(0, _AT_STATE)), "state"),
+               "paper_state": sections(lambda: zip(PAPER_STATE_KEYS, take(0, _AT_PAPER)),
+                                       "paper_state"),
+               "closed_form": sections(lambda: zip(_TOOL_CLOSED_KEYS, take(0, _AT_CLOSED)),
+                                       "closed_form"),
+               "orders": orders_, "engine": sections(engine, "engine"),
+               "reference": sections(reference_, "reference"),
+               "eps0_best": _LazyBest(dict(zip(("value", "error"), take(0, _AT_BEST))), shifts)}
+        if errors == "nan":
+            out["status"] = status
+        return out
+
+    return Result(contents, "converge", dims=dims_of(params, shape) if shape else (),
+                  axes=_CONVERGE_AXES, summary=_CONVERGE_SUMMARY, json=converge_json,
+                  top=_top(orders_, N))
 
 
 TABLE_SCALARS = ("eps0_minus_1", "eps0_error", "eps0_change_N", "eps0_change_P", "consistent",

@@ -22,6 +22,9 @@ from ._sonine import ffi, lib
 
 # sonine_py_points.f holds the parameters in the order of the library's table (d first).
 FIELDS = NAMES
+_KNOWN = frozenset(DEFAULTS)
+_FIELD_INDEX = {name: k for k, name in enumerate(FIELDS)}
+_CLOSURE_INDEX = {name: k for k, name in enumerate(CLOSURE_NAMES)}
 assert len(FIELDS) == lib.SONINE_PARAMS_COUNT == len(ffi.new("sonine_py_points *").f)
 
 # The names of the numbers are the library's (sonine_converge_field_info).
@@ -33,6 +36,7 @@ RATIO_KEYS = ("D_ratio", "lambda_ratio")
 # the choices (system, field_protocol, as their words).
 CHOICE_KEYS = tuple(k for k in NAMES if PARAMETERS[k].kind == "choice")
 PARAM_KEYS = NAMES[:7] + CHOICE_KEYS
+_CHOICE_WORDS = {k: np.asarray(PARAMETERS[k].choices) for k in CHOICE_KEYS}
 assert len(STATE_KEYS) == lib.SONINE_PY_NSTATE and len(CLOSED_KEYS) == lib.SONINE_PY_NCLOSED
 
 # Points per foreign call of the paper's state and closed forms: large enough that the call
@@ -48,7 +52,7 @@ class Points:
     """Parameters of one call, broadcast to a common shape."""
 
     def __init__(self, kwargs):
-        unknown = set(kwargs) - set(DEFAULTS)
+        unknown = kwargs.keys() - _KNOWN
         if unknown:
             raise TypeError("unknown parameter(s): %s" % ", ".join(sorted(unknown)))
         self.given = {}
@@ -66,12 +70,13 @@ class Points:
                 self.given[name] = as_choice(name, value)
             else:
                 self.given[name] = as_real_array(name, value)
+        shapes = [a.shape for a in self.given.values() if a.ndim]
         try:
-            self.shape = np.broadcast_shapes(*(a.shape for a in self.given.values()))
+            self.shape = np.broadcast_shapes(*shapes) if shapes else ()
         except ValueError:
             shapes = ", ".join("%s%s" % (k, a.shape) for k, a in self.given.items() if a.ndim)
             raise ValueError("parameter shapes do not broadcast together: " + shapes) from None
-        self.size = int(np.prod(self.shape, dtype=np.int64))
+        self.size = math.prod(self.shape)
         # Scalars are passed once with stride 0; arrays are expanded to the broadcast shape.
         self.flat = {}
         for name, arr in self.given.items():
@@ -96,11 +101,8 @@ class Points:
                          PARAMETERS[name].choices[int(v)] if name in CHOICE_KEYS else float(v))
         return out
 
-    def full(self, name):
-        """Parameter `name` broadcast to the full shape, as the library reads it (its
-        default where not given; alpha0 follows alpha: sonine_params_follow_alpha, by
-        sonine_py_point_values; NaN where it has no value)."""
-        k = FIELDS.index(name)
+    def _library_values(self):
+        """Every parameter of every point as the library reads it, (count, size)."""
         if self._values is None:
             values = np.empty((lib.SONINE_PARAMS_COUNT, self.size))
             if self.size:
@@ -108,27 +110,42 @@ class Points:
                 pts = self.c_points(0, self.size, keep)
                 lib.sonine_py_point_values(pts, ffi.from_buffer("double[]", values))
             self._values = values
-        v = self._values[k].reshape(self.shape).copy()
+        return self._values
+
+    def full(self, name):
+        """Parameter `name` broadcast to the full shape, as the library reads it (its
+        default where not given; alpha0 follows alpha: sonine_params_follow_alpha, by
+        sonine_py_point_values; NaN where it has no value)."""
+        v = self._library_values()[_FIELD_INDEX[name]].reshape(self.shape).copy()
         if name in CHOICE_KEYS:
             return choice_words(name, v)
         return v.astype(int) if name == "d" else v
 
+    def params(self):
+        """The parameters of the tool's JSON (PARAM_KEYS) by name, each full(): 0-d values
+        as numpy scalars (to_mapping), the choices as their words."""
+        values = self._library_values()
+        if self.shape:
+            return to_mapping(PARAM_KEYS, [self.full(k) for k in PARAM_KEYS])
+        out = {}
+        for k in PARAM_KEYS:  # one point: the same numpy scalars, without the 0-d arrays
+            v = values[_FIELD_INDEX[k], 0]
+            out[k] = (_CHOICE_WORDS[k][int(v)] if k in _CHOICE_WORDS else
+                      np.int64(v) if k == "d" else v)
+        return out
+
     def c_points(self, lo, hi, keep):
-        pts = ffi.new("sonine_py_points *")
+        pts = ffi.new("sonine_py_points *")  # zeroed: NULL values and closures, stride 0
         pts.n = hi - lo
-        for k, name in enumerate(FIELDS):
-            arr = self.flat.get(name)
-            if arr is None:
-                pts.f[k].values = ffi.NULL
-                pts.f[k].stride = 0
-                continue
+        f = pts.f
+        for name, arr in self.flat.items():
+            k = _FIELD_INDEX[name]
             buf = ffi.from_buffer("double[]", arr if arr.size == 1 else arr[lo:hi])
             keep.append(buf)
-            pts.f[k].values = buf
-            pts.f[k].stride = 0 if arr.size == 1 else 1
-        for k, name in enumerate(CLOSURE_NAMES):
-            c = self.closures.get(name)
-            pts.closure_ctx[k] = c.handle if c is not None else ffi.NULL
+            f[k].values = buf
+            f[k].stride = 0 if arr.size == 1 else 1
+        for name, c in self.closures.items():
+            pts.closure_ctx[_CLOSURE_INDEX[name]] = c.handle
         return pts
 
     def raise_closure_errors(self):
@@ -150,7 +167,24 @@ Number = float
 def converge_options(order, reference, ref_order, grain_model, estimator="exact", samples=None,
                      replicas=None, seed=None):
     """The model and estimator options of converge, table and transport_ratio, validated as the
-    tool validates its options (same names, ranges and defaults)."""
+    tool validates its options (same names, ranges and defaults): a new dict each call, the
+    checks of options already seen (by type and value) not made again."""
+    args = (order, reference, ref_order, grain_model, estimator, samples, replicas, seed)
+    try:
+        key = tuple((type(a), a) for a in args)
+        hash(key)
+    except TypeError:  # an unhashable value: checked (and refused) as it is
+        return _checked_options(*args)
+    return dict(_options_seen(key))
+
+
+@functools.lru_cache(maxsize=64)
+def _options_seen(key):
+    return _checked_options(*(a for _, a in key))
+
+
+def _checked_options(order, reference, ref_order, grain_model, estimator, samples, replicas,
+                     seed):
     order = check_int("order", order, 1, int(lib.SONINE_ENGINE_N_TESTED))
     check_choice("reference", reference, tuple(REFERENCE_MODELS))
     pmax = int(lib.SONINE_REFERENCE_PMAX)
@@ -201,14 +235,17 @@ def run_batches(points, step, layout, call, errors):
         m = hi - lo
         keep = []
         pts = points.c_points(lo, hi, keep)
-        bufs = {k: np.empty(b + (m,) + a) for k, (b, a) in layout.items()}
+        # the chunk of an output with the point axis first is filled in place (a contiguous
+        # view of the whole); one with leading axes is filled apart and copied in
+        bufs = {k: full[k][lo:hi] if not b else np.empty(b + (m,) + a)
+                for k, (b, a) in layout.items()}
         keep.extend(bufs.values())
-        st = np.zeros(m, dtype=np.intc)
+        st = status[lo:hi]
         call(pts, bufs, st, stop, err)
         points.raise_closure_errors()
         for k, (b, _) in layout.items():
-            full[k][(slice(None),) * len(b) + (slice(lo, hi),)] = bufs[k]
-        status[lo:hi] = st
+            if b:
+                full[k][(slice(None),) * len(b) + (slice(lo, hi),)] = bufs[k]
         if err.nfailed and stop:
             _raise_first(points, n, lo, m, err)
     out = {k: full[k].reshape(b + points.shape + a) for k, (b, a) in layout.items()}
@@ -288,49 +325,107 @@ def _workspace(opts, shifts, omega):
     return ws
 
 
+class Layout:
+    """Where the named fields of a pipeline call sit in its rows: grouped by their shape
+    (the scalars together, the per-order fields together, ..., in the order each kind first
+    appears in the fields), so that a call's
+    values are split by one view per group, not one per field.  The same for every call of
+    a sweep's options: made once (layout()), as the workspace is."""
+
+    __slots__ = ("fields", "groups", "stride", "index", "nfields")
+
+    def __init__(self, fields, N, P, nw):
+        self.fields = fields
+        entries = [RESULT_FIELDS[f] for f in fields]
+        by_shape = {}  # (shape code, trailing shape) -> positions in fields, first seen first
+        for j, e in enumerate(entries):
+            by_shape.setdefault((e.shape, field_shape(e, N, P, nw)), []).append(j)
+        groups, order, off = [], [], 0
+        for (_, sh), js in by_shape.items():
+            size = math.prod(sh)
+            groups.append((off, off + len(js) * size, (len(js),) + sh,
+                           tuple(fields[j] for j in js)))
+            off += len(js) * size
+            order += js
+        self.groups = tuple(groups)
+        self.stride = off
+        self.nfields = len(order)
+        self.index = ffi.new("int[]", [entries[j].index for j in order])
+
+    def take(self, values, shape, group, start=0, stop=None):
+        """Fields start..stop-1 of a group (in layout order) from values (shape + the
+        stride): views of shape + the field's shape, by one view of the run; for one point
+        (shape ()) a scalar field is a numpy scalar."""
+        lo, _, sh, keys = self.groups[group]
+        stop = len(keys) if stop is None else stop
+        size = math.prod(sh[1:])
+        if not shape:
+            return list(values[lo + start * size:lo + stop * size].reshape((stop - start,) + sh[1:]))
+        k = len(shape)
+        b = values[..., lo + start * size:lo + stop * size].reshape(shape + (stop - start,) + sh[1:])
+        # the field axis (after the k point axes) to the front
+        return list(b.transpose((k,) + tuple(range(k)) + tuple(range(k + 1, k + len(sh)))))
+
+    def split(self, values, shape):
+        """{(group, key): array of shape + the field's shape} in the order of the fields, 0-d
+        arrays for the scalars of one point."""
+        got = {}
+        for g, (_, _, sh, keys) in enumerate(self.groups):
+            arrays = self.take(values, shape, g)
+            if not shape and len(sh) == 1:
+                arrays = [np.asarray(a) for a in arrays]
+            got.update(zip(keys, arrays))
+        return {f: got[f] for f in self.fields}
+
+
 @functools.lru_cache(maxsize=64)
-def _layout(fields, N, P, nw):
-    """Shapes, sizes, row stride and C index array of the named fields (the same for every
-    call of a sweep's options: made once, as the workspace is)."""
-    entries = [RESULT_FIELDS[f] for f in fields]
-    shapes = tuple(field_shape(f, N, P, nw) for f in entries)
-    sizes = tuple(math.prod(sh) for sh in shapes)
-    return shapes, sizes, sum(sizes), ffi.new("int[]", [f.index for f in entries])
+def layout(fields, N, P, nw):
+    """The Layout of the named fields (a tuple of (group, key)) at orders N, P, nw
+    frequencies, made once per distinct call."""
+    return Layout(fields, N, P, nw)
+
+
+def run_converge(points, opts, lay, errors="raise", shifts=False, omega=None, corners=None):
+    """Run the pipeline (sonine_py_converge) over the points for the fields of the Layout
+    lay and return (values: shape + (lay.stride,), status: shape).  shifts: compute the best
+    estimate's shifts; omega: the frequencies of the spectra (a float array) or None;
+    corners: None, or a zeroed uint8 array of (points, corner_size()) that receives what each
+    point leaves for its shifts later (evaluate_shifts)."""
+    ws = _workspace(opts, shifts, omega)
+    index, nfields, n = lay.index, lay.nfields, points.size
+    values = np.empty((n, lay.stride))
+    status = np.zeros(n, dtype=np.intc)
+    err = ffi.new("sonine_py_error *")
+    stop = 1 if errors == "raise" else 0
+    step = _model_chunk(opts["order"])  # ~1 to 10 ms a point at order 10, ~N^3 beyond
+    for lo in range(0, n, step):  # as run_batches, on contiguous views of the whole
+        hi = min(n, lo + step)
+        keep = []
+        pts = points.c_points(lo, hi, keep)
+        lib.sonine_py_converge(pts, ws, index, nfields, ffi.from_buffer("double[]", values[lo:hi]),
+                               ffi.from_buffer("int[]", status[lo:hi]),
+                               ffi.NULL if corners is None else
+                               ffi.from_buffer("unsigned char[]", corners[lo:hi]), stop, err)
+        points.raise_closure_errors()
+        if err.nfailed and stop:
+            _raise_first(points, n, lo, hi - lo, err)
+    return values.reshape(points.shape + (lay.stride,)), status.reshape(points.shape)
 
 
 def evaluate_converge(kwargs, opts, fields, errors="raise", shifts=False, omega=None,
                       points=None, corners=None):
     """Run the pipeline (sonine_py_converge) over the broadcast points and return (points,
     {(group, key): array of the broadcast shape + the field's shape}, status) for the fields
-    named (group, key) in `fields`.  shifts: compute the best estimate's shifts; omega: the
-    frequencies of the spectra (a float array) or None; corners: None, or a zeroed uint8 array
-    of (points, corner_size()) that receives what each point leaves for its shifts later
-    (evaluate_shifts)."""
+    named (group, key) in `fields` (shifts, omega, corners: as run_converge)."""
     _check_errors(errors)
     points = Points(kwargs) if points is None else points
-    N, P = opts["order"], opts["ref_order"]
     nw = 0 if omega is None else omega.size
-    ws = _workspace(opts, shifts, omega)
-    shapes, sizes, stride, index = _layout(tuple(fields), N, P, nw)
-    done = [0]  # points before the chunk (the chunks run in order)
-
-    def call(pts, bufs, st, stop, err):
-        keep = ffi.NULL
-        if corners is not None:
-            keep = ffi.from_buffer("unsigned char[]", corners[done[0]:done[0] + pts.n])
-        done[0] += pts.n
-        lib.sonine_py_converge(pts, ws, index, len(sizes), ffi.from_buffer("double[]", bufs["v"]),
-                               ffi.from_buffer("int[]", st), keep, stop, err)
-
-    # a few points per foreign call (~1 to 10 ms a point at order 10, ~N^3 beyond)
-    out = run_batches(points, _model_chunk(N), {"v": ((), (stride,))}, call, errors)
-    values, result, off = out["v"], {}, 0
-    for f, sh, size in zip(fields, shapes, sizes):
-        result[f] = values[..., off:off + size].reshape(points.shape + sh)
-        off += size
-    return points, result, out["status"]
+    lay = layout(tuple(fields), opts["order"], opts["ref_order"], nw)
+    values, status = run_converge(points, opts, lay, errors, shifts, omega, corners)
+    return points, lay.split(values, points.shape), status
 
 
+@functools.lru_cache(maxsize=None)
 def corner_size():
     """Bytes per point of the corners of evaluate_converge (a sonine_converge_corner)."""
     return int(lib.sonine_py_corner_size())

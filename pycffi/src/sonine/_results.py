@@ -111,11 +111,21 @@ def _fmt(v):
 class Section(collections.abc.Mapping):
     """A read-only mapping with attribute access: one section of a result (``r.state``)."""
 
-    __slots__ = ("_data", "_name")
+    __slots__ = ("_data", "_name", "_make")
 
     def __init__(self, data, name=""):
         object.__setattr__(self, "_data", dict(data))
         object.__setattr__(self, "_name", name)
+        object.__setattr__(self, "_make", None)
+
+    @classmethod
+    def deferred(cls, make, name=""):
+        """A Section whose contents make() (a mapping or (key, value) pairs) gives on first
+        use, so that a result's sections cost nothing until they are read; then as any."""
+        self = cls.__new__(cls)
+        object.__setattr__(self, "_name", name)
+        object.__setattr__(self, "_make", make)
+        return self
 
     def __getitem__(self, key):
         return self._data[key]
@@ -127,6 +137,17 @@ class Section(collections.abc.Mapping):
         return len(self._data)
 
     def __getattr__(self, name):
+        if name == "_data":  # a deferred section's first use: its contents made once
+            make = self._make
+            if make is None:
+                raise AttributeError("_data")
+            try:
+                data = dict(make())
+            except AttributeError as e:  # not "no _data": that would hide the error
+                raise RuntimeError("%s: %s" % (self._name, e)) from e
+            object.__setattr__(self, "_data", data)
+            object.__setattr__(self, "_make", None)
+            return data
         try:
             return self._data[name]
         except KeyError:
@@ -206,7 +227,11 @@ class Result(Section):
 
     def __init__(self, data, name, *, dims=(), axes=None, summary=(), json=None, top=None,
                  hidden=()):
-        super().__init__(data, name)
+        if callable(data):  # the contents made on first use, as Section.deferred
+            object.__setattr__(self, "_name", name)
+            object.__setattr__(self, "_make", data)
+        else:
+            super().__init__(data, name)
         # keys reached by name (r.params, r["params"]) but left out of the iteration, where
         # the former dicts had only the quantities (state, closed_form, transport_ratio)
         object.__setattr__(self, "_hidden", frozenset(hidden))
