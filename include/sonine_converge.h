@@ -51,7 +51,7 @@ typedef struct {
   int reference_model;   /* SONINE_REFERENCE_FULL (default) or SONINE_REFERENCE_PAPER */
   size_t ref_order;      /* P of the reference state, 2 ≤ P ≤ SONINE_REFERENCE_PMAX; 0
                             (default): SONINE_TABLE_P_DEFAULT(N) = N + 1, at most PMAX */
-  int grain_model;       /* SONINE_GRAINS_SONINE (default) or SONINE_GRAINS_MAXWELLIAN */
+  int grain_model;       /* SONINE_GRAIN_MODEL_SONINE (default) or SONINE_GRAIN_MODEL_MAXWELLIAN */
   int estimator;         /* SONINE_CONVERGE_EXACT (default), _MC or _SOBOL */
   size_t samples;        /* mc/sobol: samples per replica, 2…SONINE_ENGINE_MC_SAMPLES_MAX
                             (default 1024) */
@@ -59,7 +59,7 @@ typedef struct {
                             2…SONINE_ENGINE_MC_REPLICAS_MAX (default 8) */
   unsigned long seed;    /* mc/sobol: base seed, 0…SONINE_ENGINE_MC_SEED_MAX (default 1) */
   int shifts;            /* 1 (default): the best estimate's shifts under the other reference
-                            model and the other grains choice (two more solves of the corner);
+                            model and the other grain model (two more solves of the corner);
                             0: not computed (NaN) */
   size_t nomega;         /* frequencies of the spectra (default 0: no spectra; only with the
                             exact estimator: the spectra solve the exact rules' matrix) */
@@ -212,19 +212,19 @@ SONINE_API int sonine_converge_corner_of(const sonine_converge_result *r,
                                          sonine_converge_corner *c);
 
 /* The shifts of the best estimate of the point p whose corner is c (from a workspace of w's
- * order, reference order, reference model and grains): *shift_reference, *shift_grains as
- * sonine_table's shift_reference, shift_grains (NaN where not available, as with n_valid = 0).
+ * order, reference order, reference model and grain model): *shift_reference, *shift_grain_model as
+ * sonine_table's shift_reference, shift_grain_model (NaN where not available, as with n_valid = 0).
  * SONINE_EINVAL for a NULL argument or a corner of other orders; the statuses of
  * sonine_params_check and of the grains' collision tensor.
  * \param w the workspace (its options' shifts 0 or 1)
  * \param p the parameters of the point
  * \param c the point's corner (sonine_converge_corner_of)
  * \param shift_reference receives the shift under the other reference model
- * \param shift_grains receives the shift under the other grains choice
+ * \param shift_grain_model receives the shift under the other grain model
  * \return SONINE_SUCCESS or the failure */
 SONINE_API int sonine_converge_shifts(sonine_converge *w, const sonine_params *p,
                                       const sonine_converge_corner *c, double *shift_reference,
-                                      double *shift_grains);
+                                      double *shift_grain_model);
 
 /* ---- names ---------------------------------------------------------------------------- */
 
@@ -236,10 +236,10 @@ SONINE_API const char *sonine_converge_estimator_name(int estimator);
  * \param reference_model SONINE_REFERENCE_FULL or _PAPER
  * \return its word ("full", "paper"), or NULL for a bad value */
 SONINE_API const char *sonine_converge_reference_name(int reference_model);
-/* The word of a grains choice.
- * \param grains SONINE_GRAINS_SONINE or _MAXWELLIAN
+/* The word of a grain model.
+ * \param grain_model SONINE_GRAIN_MODEL_SONINE or _MAXWELLIAN
  * \return its word ("sonine", "maxwellian"), or NULL for a bad value */
-SONINE_API const char *sonine_converge_grains_name(int grains);
+SONINE_API const char *sonine_converge_grain_model_name(int grain_model);
 
 /* The value of a word of option `option` ("estimator", "reference" or "grain_model") in *value:
  * SONINE_SUCCESS, or SONINE_EINVAL with a message listing the valid words ("grains", the

@@ -8,12 +8,12 @@
  *
  * The model.  The default options are the full model, the library's one meaning of
  * "converged": the full nonlinear reference state (SONINE_REFERENCE_FULL), the grains' own
- * non-Gaussian distribution inside the collision integrals (SONINE_GRAINS_SONINE), and
+ * non-Gaussian distribution inside the collision integrals (SONINE_GRAIN_MODEL_SONINE), and
  * P_max = N_max + 1 (SONINE_TABLE_P_DEFAULT).  The paper's approximations are options with one
  * name each, in C, in the tool (--reference paper, --grain-model maxwellian) and in Python
  * (reference="paper", grain_model="maxwellian").  The error of the best estimate covers truncation
  * in N and P only; beside it the table gives the shift that each approximation would cause
- * (shift_reference, shift_grains), so that a modelling choice is not read as noise.
+ * (shift_reference, shift_grain_model), so that a modelling choice is not read as noise.
  *
  * Workspace.  A table owns the engine plans and the grains' collision tensor it needs and keeps
  * them across calls (a plan depends on d only, the tensor on d and α), so a sweep over the
@@ -36,8 +36,8 @@ extern "C" {
 
 /* Grains inside the collision integrals of the intruders. */
 enum {
-  SONINE_GRAINS_MAXWELLIAN = 0, /* Maxwellian grains there (the paper's approximation) */
-  SONINE_GRAINS_SONINE = 1      /* the grains' Sonine series a_2…a_P there too (default) */
+  SONINE_GRAIN_MODEL_MAXWELLIAN = 0, /* Maxwellian grains there (the paper's approximation) */
+  SONINE_GRAIN_MODEL_SONINE = 1      /* the grains' Sonine series a_2…a_P there too (default) */
 };
 
 /* The default reference order for transport order N: P = N + 1 (at most PMAX). */
@@ -46,9 +46,9 @@ enum {
 /* Options of the (N, P) table. */
 typedef struct {
   int reference_model;      /* SONINE_REFERENCE_FULL (default) or SONINE_REFERENCE_PAPER */
-  int grain_model;          /* SONINE_GRAINS_SONINE (default) or SONINE_GRAINS_MAXWELLIAN */
+  int grain_model;          /* SONINE_GRAIN_MODEL_SONINE (default) or SONINE_GRAIN_MODEL_MAXWELLIAN */
   int shifts;               /* 1 (default): also the corner under the other reference model and
-                               the other grains choice (shift_reference, shift_grains); 0: not */
+                               the other grain model (shift_reference, shift_grain_model); 0: not */
 } sonine_table_options;
 
 /* A table's workspace: the engine plans and collision tensor kept across calls. */
@@ -74,9 +74,9 @@ typedef struct {
   int consistent;           /* 1 if P_max ≥ N_max + 1 (the reference is complete at N_max) */
   /* ε0 at the corner with one option switched, minus the best estimate: shift_reference with
    * the other reference model (for the default: what the paper's linearisation would cause),
-   * shift_grains with the other grains choice (for the default: Maxwellian grains).  NaN when
+   * shift_grain_model with the other grain model (for the default: Maxwellian grains).  NaN when
    * not asked for (opt.shifts = 0) or when that alternative fails at the corner. */
-  double shift_reference, shift_grains;
+  double shift_reference, shift_grain_model;
   sonine_table_work *work;  /* plans and tensors kept across calls (private) */
 } sonine_table;
 

@@ -31,7 +31,7 @@ START_TEST(test_paper_model_point_is_the_closed_form) {
   o.order = 2;
   o.ref_order = 2;
   o.reference_model = SONINE_REFERENCE_PAPER;
-  o.grain_model = SONINE_GRAINS_MAXWELLIAN;
+  o.grain_model = SONINE_GRAIN_MODEL_MAXWELLIAN;
   sonine_converge *w;
   sonine_converge_result *r = point(&o, &w);
   const double alphas[] = {0.3, 0.7, 1.0};
@@ -303,7 +303,7 @@ START_TEST(test_sweep_carries_nothing_from_point_to_point) {
       ck_assert(r->D_star[n] == q->D_star[n] && r->eps0[n] == q->eps0[n] &&
                 r->eps0_err[n] == q->eps0_err[n]);
     ck_assert(r->table->eps0_minus_1 == q->table->eps0_minus_1 &&
-              r->table->shift_grains == q->table->shift_grains);
+              r->table->shift_grain_model == q->table->shift_grain_model);
     /* the result is a copy: another point overwrites the workspace, not r */
     const double keep = r->eps0[3];
     ck_assert_int_eq(sonine_converge_point(fresh, &a, q), SONINE_SUCCESS);
@@ -330,8 +330,8 @@ START_TEST(test_shifts_only_when_asked) {
   sonine_params_default(&p);
   ck_assert_int_eq(sonine_converge_point(w1, &p, r1), SONINE_SUCCESS);
   ck_assert_int_eq(sonine_converge_point(w0, &p, r0), SONINE_SUCCESS);
-  ck_assert(isfinite(r1->table->shift_reference) && isfinite(r1->table->shift_grains));
-  ck_assert(isnan(r0->table->shift_reference) && isnan(r0->table->shift_grains));
+  ck_assert(isfinite(r1->table->shift_reference) && isfinite(r1->table->shift_grain_model));
+  ck_assert(isnan(r0->table->shift_reference) && isnan(r0->table->shift_grain_model));
   ck_assert(r0->table->eps0_minus_1 == r1->table->eps0_minus_1 &&
             r0->table->eps0_error == r1->table->eps0_error && r0->eps0[4] == r1->eps0[4]);
   sonine_converge_result_free(r1);
@@ -344,12 +344,12 @@ END_TEST
 /* The shifts computed later from a point's corner (sonine_converge_corner_of, then
  * sonine_converge_shifts on the workspace without shifts) are the point's own with shifts = 1,
  * bit for bit (the same operations on the same inputs), for both reference models and both
- * grains choices, across a sweep whose corners are kept and read back after the sweep; a point
+ * grain models, across a sweep whose corners are kept and read back after the sweep; a point
  * without a best estimate gives NaN; a corner of other orders is refused. */
 START_TEST(test_shifts_later_are_the_points_shifts) {
   static const struct { int model, grains; } choice[] = {
-      {SONINE_REFERENCE_FULL, SONINE_GRAINS_SONINE}, {SONINE_REFERENCE_PAPER, SONINE_GRAINS_SONINE},
-      {SONINE_REFERENCE_FULL, SONINE_GRAINS_MAXWELLIAN}};
+      {SONINE_REFERENCE_FULL, SONINE_GRAIN_MODEL_SONINE}, {SONINE_REFERENCE_PAPER, SONINE_GRAIN_MODEL_SONINE},
+      {SONINE_REFERENCE_FULL, SONINE_GRAIN_MODEL_MAXWELLIAN}};
   static const double alpha[] = {0.3, 0.7, 0.95}, mass[] = {0.5, 2.0, 5.0};
   for (size_t c = 0; c < sizeof choice / sizeof choice[0]; c++) {
     sonine_converge_options o;
@@ -370,7 +370,7 @@ START_TEST(test_shifts_later_are_the_points_shifts) {
       p[k].mass_ratio = mass[k];
       ck_assert_int_eq(sonine_converge_point(w1, &p[k], r1), SONINE_SUCCESS);
       want[k][0] = r1->table->shift_reference;
-      want[k][1] = r1->table->shift_grains;
+      want[k][1] = r1->table->shift_grain_model;
       ck_assert(isfinite(want[k][0]) && isfinite(want[k][1]));
       ck_assert_int_eq(sonine_converge_point(w0, &p[k], r0), SONINE_SUCCESS);
       ck_assert_int_eq(sonine_converge_corner_of(r0, &corner[k]), SONINE_SUCCESS);
@@ -425,7 +425,7 @@ START_TEST(test_options_defaults_and_messages) {
   ck_assert_ptr_nonnull(w);
   const sonine_converge_options *o = sonine_converge_options_of(w);
   ck_assert(o->order == 10 && o->ref_order == SONINE_TABLE_P_DEFAULT(10) &&
-            o->reference_model == SONINE_REFERENCE_FULL && o->grain_model == SONINE_GRAINS_SONINE &&
+            o->reference_model == SONINE_REFERENCE_FULL && o->grain_model == SONINE_GRAIN_MODEL_SONINE &&
             o->estimator == SONINE_CONVERGE_EXACT && o->shifts == 1 && o->nomega == 0);
   sonine_converge_options b;
   sonine_converge_options_default(&b);
@@ -481,7 +481,7 @@ START_TEST(test_choice_words) {
   const struct { const char *option; int n; const char *(*name)(int); } C[] = {
     {"estimator", 3, sonine_converge_estimator_name},
     {"reference", 2, sonine_converge_reference_name},
-    {"grain_model", 2, sonine_converge_grains_name}};
+    {"grain_model", 2, sonine_converge_grain_model_name}};
   for (int c = 0; c < 3; c++) {
     for (int v = 0; v < C[c].n; v++) {
       int got = -1;
@@ -492,7 +492,7 @@ START_TEST(test_choice_words) {
   }
   ck_assert_str_eq(sonine_converge_estimator_name(SONINE_CONVERGE_SOBOL), "sobol");
   ck_assert_str_eq(sonine_converge_reference_name(SONINE_REFERENCE_FULL), "full");
-  ck_assert_str_eq(sonine_converge_grains_name(SONINE_GRAINS_MAXWELLIAN), "maxwellian");
+  ck_assert_str_eq(sonine_converge_grain_model_name(SONINE_GRAIN_MODEL_MAXWELLIAN), "maxwellian");
   int v;
   EXPECT_FAIL(sonine_converge_choice("grain_model", "spherical", &v), SONINE_EINVAL,
               "(valid: 'maxwellian', 'sonine')");
@@ -532,7 +532,7 @@ START_TEST(test_fields_name_the_result) {
     {"orders", "eps0", 4, r->eps0[0]},
     {"orders", "n_valid", 1, 4.0},
     {"eps0_best", "value", 1, 1.0 + r->table->eps0_minus_1},
-    {"eps0_best", "shift_grains", 1, r->table->shift_grains},
+    {"eps0_best", "shift_grain_model", 1, r->table->shift_grain_model},
     {"reference", "b", 6, r->table->reference->order[5].b[0]},
     {"table", "eps0", 16, r->table->eps0[0]},
     {"table", "n_valid", 4, (double)r->table->n_valid[0]},

@@ -27,7 +27,7 @@ START_TEST(test_corner_2_2_is_the_paper) {
       ck_assert_int_eq(sonine_state_solve(&p, &s), 0);
       ck_assert_int_eq(sonine_closed_form_eval(&p, &s, &cf), 0);
       sonine_table *t = sonine_table_alloc(2, 2);
-      sonine_table_options o = {SONINE_REFERENCE_PAPER, SONINE_GRAINS_MAXWELLIAN, 0};
+      sonine_table_options o = {SONINE_REFERENCE_PAPER, SONINE_GRAIN_MODEL_MAXWELLIAN, 0};
       ck_assert_int_eq(sonine_table_compute(&p, &o, t), 0);
       /* 1e-12: relative roundoff of D*, λ* (O(1) numbers from 2×2 solves) */
       ck_assert_double_eq_tol(sonine_table_D_star(t, 2, 2), cf.D2, 1e-12 * cf.D2);
@@ -71,7 +71,7 @@ START_TEST(test_error_estimate_covers_a_larger_table) {
     sonine_params_default(&p);
     p.mass_ratio = masses[i];
     p.alpha = p.alpha0 = 0.3;
-    sonine_table_options o = {SONINE_REFERENCE_FULL, SONINE_GRAINS_MAXWELLIAN, 0};
+    sonine_table_options o = {SONINE_REFERENCE_FULL, SONINE_GRAIN_MODEL_MAXWELLIAN, 0};
     sonine_table *small = sonine_table_alloc(8, 9), *big = sonine_table_alloc(14, 15);
     ck_assert_int_eq(sonine_table_compute(&p, &o, small), 0);
     ck_assert_int_eq(sonine_table_compute(&p, &o, big), 0);
@@ -118,13 +118,13 @@ START_TEST(test_default_is_the_full_model) {
   sonine_table_options o;
   sonine_table_options_default(&o);
   ck_assert_int_eq(o.reference_model, SONINE_REFERENCE_FULL);
-  ck_assert_int_eq(o.grain_model, SONINE_GRAINS_SONINE);
+  ck_assert_int_eq(o.grain_model, SONINE_GRAIN_MODEL_SONINE);
   ck_assert_int_eq(o.shifts, 1);
   ck_assert_int_eq(SONINE_TABLE_P_DEFAULT(10), 11);
   sonine_table *t = sonine_table_alloc(10, SONINE_TABLE_P_DEFAULT(10));
   ck_assert_int_eq(sonine_table_compute(&p, NULL, t), 0);
   ck_assert_int_eq(t->opt.reference_model, SONINE_REFERENCE_FULL);
-  ck_assert_int_eq(t->opt.grain_model, SONINE_GRAINS_SONINE);
+  ck_assert_int_eq(t->opt.grain_model, SONINE_GRAIN_MODEL_SONINE);
 
   sonine_reference ref;
   sonine_state s;
@@ -147,14 +147,14 @@ START_TEST(test_default_is_the_full_model) {
   ck_assert_double_eq_tol(t->shift_reference, r->eps0[9] - 1.0 - t->eps0_minus_1, 5e-15);
   sonine_engine *em = sonine_engine_alloc(3, 10, NULL);
   ck_assert_int_eq(sonine_engine_solve_reference(em, &p, &s, &ref, r), 0);
-  ck_assert_double_eq_tol(t->shift_grains, r->eps0[9] - 1.0 - t->eps0_minus_1, 5e-15);
+  ck_assert_double_eq_tol(t->shift_grain_model, r->eps0[9] - 1.0 - t->eps0_minus_1, 5e-15);
   /* the issue's measurement: Maxwellian grains give -2.50434e-4, 9e-8 above the full model;
    * the shift is far outside the truncation error (which must not be read as covering it) */
-  ck_assert_double_eq_tol(t->eps0_minus_1 + t->shift_grains, -2.50434e-4, 1e-9);
-  ck_assert(fabs(t->shift_grains) > 100 * t->eps0_error);
+  ck_assert_double_eq_tol(t->eps0_minus_1 + t->shift_grain_model, -2.50434e-4, 1e-9);
+  ck_assert(fabs(t->shift_grain_model) > 100 * t->eps0_error);
   printf("default model at alpha = 0.3: eps0 - 1 = %.9e +- %.1e, shift (paper reference) %.3e, "
          "shift (Maxwellian grains) %.3e\n", t->eps0_minus_1, t->eps0_error, t->shift_reference,
-         t->shift_grains);
+         t->shift_grain_model);
   sonine_engine_free(e);
   sonine_engine_free(em);
   sonine_engine_result_free(r);
@@ -170,7 +170,7 @@ START_TEST(test_workspace_reuse_is_transparent) {
   sonine_params p;
   sonine_params_default(&p);
   ck_assert_int_eq(sonine_table_compute(&p, NULL, t), 0);
-  const double first = t->eps0_minus_1, first_shift = t->shift_grains;
+  const double first = t->eps0_minus_1, first_shift = t->shift_grain_model;
   sonine_params q = p;
   q.alpha = q.alpha0 = 0.8;
   q.mass_ratio = 2.0;
@@ -178,7 +178,7 @@ START_TEST(test_workspace_reuse_is_transparent) {
   ck_assert(t->eps0_minus_1 != first);
   ck_assert_int_eq(sonine_table_compute(&p, NULL, t), 0);
   ck_assert(t->eps0_minus_1 == first);
-  ck_assert(t->shift_grains == first_shift);
+  ck_assert(t->shift_grain_model == first_shift);
   sonine_table_free(t);
 }
 END_TEST

@@ -120,7 +120,7 @@ def main():
     side = python_side(sonine, kw, args.repeat)
 
     full = sonine.converge(order=10)
-    t_full = median_time(lambda: sonine.converge(order=10)["eps0_best"]["shift_grains"], 11)
+    t_full = median_time(lambda: sonine.converge(order=10)["eps0_best"]["shift_grain_model"], 11)
     alpha = 0.1 + 0.9 * np.arange(100) / 99
     alpha[-1] = 1.0
     sonine.converge(alpha=alpha, order=10)

@@ -80,7 +80,7 @@ int main(int argc, char **argv) {
    * workspace made once and reused, as the tools and Python do.  The paper's model (its
    * reference at P = 2, Maxwellian grains) costs one solve at N = 10; the full model (the
    * reference series at P = 11, the grains' series in the collisions) a table column, and
-   * its best estimate's shifts under the other reference and grains choices two more. */
+   * its best estimate's shifts under the other reference and grain models two more. */
   const int sweep_reps = reps < 5 ? reps : 5;
   double *c = malloc(reps * sizeof *c);
   if (!c) return 1;
@@ -100,7 +100,7 @@ int main(int argc, char **argv) {
     if (models[m].paper) {
       co.reference_model = SONINE_REFERENCE_PAPER;
       co.ref_order = 2;
-      co.grain_model = SONINE_GRAINS_MAXWELLIAN;
+      co.grain_model = SONINE_GRAIN_MODEL_MAXWELLIAN;
     }
     sonine_converge *w = sonine_converge_alloc(&co);
     sonine_converge_result *r = w ? sonine_converge_result_alloc(w) : NULL;
@@ -116,7 +116,7 @@ int main(int argc, char **argv) {
       tool_bench_report("  the same, CPU time", c, reps);
       printf("  (eps0 - 1 = %.9e +- %.1e, shifts: paper's reference %.2e, Maxwellian grains "
              "%.2e)\n", r->table->eps0_minus_1, r->table->eps0_error, r->table->shift_reference,
-             r->table->shift_grains);
+             r->table->shift_grain_model);
     }
     /* α sweep: 100 points α = α0 in [0.1, 1], one workspace */
     if (!models[m].shifts) {

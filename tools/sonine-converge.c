@@ -153,7 +153,7 @@ static void usage(FILE *out) {
 
 #define estimator_name sonine_converge_estimator_name
 #define model_name sonine_converge_reference_name
-#define grains_name sonine_converge_grains_name
+#define grain_model_name sonine_converge_grain_model_name
 
 /* Text of a value with its standard error ("0.2967 ± 3.1e-06"), or the plain value. */
 static void value_text(char *buf, size_t len, double v, const double *err, int digits) {
@@ -205,7 +205,7 @@ static void json_reference(tool_buf *b, const converge_opts *co, const sonine_ta
   char verdict[512];
   reference_verdict(tab, verdict, sizeof verdict);
   tool_buf_printf(b, "{\"model\": \"%s\", \"order\": %zu, \"grain_model\": \"%s\", \"a\": ",
-                  model_name(co->lo.reference_model), tab->P_max, grains_name(co->lo.grain_model));
+                  model_name(co->lo.reference_model), tab->P_max, grain_model_name(co->lo.grain_model));
   tool_buf_json_list(b, r->a, r->P + 1);
   tool_buf_printf(b, ", \"b\": ");
   tool_buf_json_list(b, r->b, r->P + 1);
@@ -372,7 +372,7 @@ static void g_best(const tool_column *c, const void *vrow, tool_value *v) {
   case 0: set_finite(v, 1.0 + tab->eps0_minus_1); break;
   case 1: if (isfinite(tab->eps0_minus_1)) set_num(v, tab->eps0_error); break;
   case 2: set_finite(v, tab->shift_reference); break;
-  case 3: set_finite(v, tab->shift_grains); break;
+  case 3: set_finite(v, tab->shift_grain_model); break;
   default: if (isfinite(tab->eps0_minus_1)) set_num(v, tab->eps0_minus_1); break;
   }
 }
@@ -548,7 +548,7 @@ static const tool_column CONVERGE_COLUMNS[] = {
   {"eps0_best.value", NULL, "best estimate of ε0: the corner (N, P) of the table", 0, V_JSON | V_CSV, 0, 0, g_best, 0},
   {"eps0_best.error", NULL, "its error: truncation in N and P", 0, V_JSON | V_CSV, 0, 0, g_best, 1},
   {"eps0_best.shift_reference", NULL, "change of ε0 with the other --reference", 0, V_JSON | V_CSV, 0, 0, g_best, 2},
-  {"eps0_best.shift_grains", NULL, "change of ε0 with the other --grain-model", 0, V_JSON | V_CSV, 0, 0, g_best, 3},
+  {"eps0_best.shift_grain_model", NULL, "change of ε0 with the other --grain-model", 0, V_JSON | V_CSV, 0, 0, g_best, 3},
   {"spectrum", NULL, "the frequency-resolved D*(ω), λ*(ω), ε0(ω), ε(ω) at every order (--omega)", 0, V_JSON, 0, 0, g_json, 4},
   {"spectrum_best", NULL, "per frequency, the spectra at the corner (N, P) with their truncation errors, the rule of eps0_best (--omega)", 0, V_JSON, 0, 0, g_json, 6},
   {"notes", NULL, "messages on refused orders and frequencies and on a reference series that does not converge", 0, V_JSON, 0, 0, g_json, 5},
@@ -573,7 +573,7 @@ static const tool_column CONVERGE_COLUMNS[] = {
   {"text.best", "ε0-1(best)", "best estimate of ε0 - 1 (the corner of the (N, P) table)", 8, V_SWEEP, 0, 0, g_best, 4},
   {"text.best_err", "±", "its error (truncation in N and P)", 2, V_SWEEP, 0, 0, g_best, 1},
   {"text.shift_ref", "shift-ref", "change of ε0 with the other --reference", 2, V_SWEEP, 0, 0, g_best, 2},
-  {"text.shift_grains", "shift-grains", "change of ε0 with the other --grain-model", 2, V_SWEEP, 0, 0, g_best, 3},
+  {"text.shift_grain_model", "shift-grain-model", "change of ε0 with the other --grain-model", 2, V_SWEEP, 0, 0, g_best, 3},
   {"text.ref", "reference", "verdict on the reference series", 0, V_SWEEP, 0, 0, g_text_reference, 0},
   {"text.note", "note", "orders the engine refused", 0, V_SWEEP, 0, 0, g_text_note, 0},
   {"error.status", NULL, "a failed point: its status (sonine_errno.h)", 0, V_JSON | V_CSV, 0, 0, g_error, 0},
@@ -678,7 +678,7 @@ static int declare_table(const converge_opts *co, const tool_phys *ph, tool_tabl
                          co->lo.grain_model ? "Sonine-corrected" : "Maxwellian", co->lo.order, co->lo.ref_order) != 0;
   bad |= tool_table_note(t, "best ε0-1 ± error: corner of the (N, P) table, error from its tail "
                             "(truncation in N and P); shift-ref: change of ε0 with the %s "
-                            "reference; shift-grains: with %s grains",
+                            "reference; shift-grain-model: with %s grains",
                          co->lo.reference_model == SONINE_REFERENCE_FULL ? "paper's" : "full",
                          co->lo.grain_model ? "Maxwellian" : "Sonine-corrected") != 0;
   return bad ? -1 : 0;
@@ -773,7 +773,7 @@ static int write_best(const converge_opts *co, const converge_point *pt, FILE *o
     if (isfinite(tab->shift_reference)) fprintf(out, "%+.3g", tab->shift_reference);
     else fputs("not available", out);
     fprintf(out, "; --grain-model %s: ", co->lo.grain_model ? "maxwellian" : "sonine");
-    if (isfinite(tab->shift_grains)) fprintf(out, "%+.3g\n", tab->shift_grains);
+    if (isfinite(tab->shift_grain_model)) fprintf(out, "%+.3g\n", tab->shift_grain_model);
     else fputs("not available\n", out);
   } else {
     fputs("best estimate: none (no valid engine order at P_max)\n", out);
@@ -879,11 +879,11 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
   /* the words of the choices are the library's (sonine_converge_*_name) */
   static const int EST_VALS[] = {SONINE_CONVERGE_EXACT, SONINE_CONVERGE_MC, SONINE_CONVERGE_SOBOL};
   static const int REF_VALS[] = {SONINE_REFERENCE_PAPER, SONINE_REFERENCE_FULL};
-  static const int GRAIN_VALS[] = {SONINE_GRAINS_SONINE, SONINE_GRAINS_MAXWELLIAN};
+  static const int GRAIN_VALS[] = {SONINE_GRAIN_MODEL_SONINE, SONINE_GRAIN_MODEL_MAXWELLIAN};
   const char *EST_WORDS[3], *REF_WORDS[2], *GRAIN_WORDS[2];
   for (int k = 0; k < 3; k++) EST_WORDS[k] = sonine_converge_estimator_name(EST_VALS[k]);
   for (int k = 0; k < 2; k++) REF_WORDS[k] = sonine_converge_reference_name(REF_VALS[k]);
-  for (int k = 0; k < 2; k++) GRAIN_WORDS[k] = sonine_converge_grains_name(GRAIN_VALS[k]);
+  for (int k = 0; k < 2; k++) GRAIN_WORDS[k] = sonine_converge_grain_model_name(GRAIN_VALS[k]);
   char msg[1024];
   int c;
   while ((c = tool_opts_next(&op, argc, argv)) >= 0) {

@@ -25,7 +25,7 @@ for j, P in enumerate(t["P"]):
 print()
 print("best estimate eps0 - 1 = %.6e +- %.1e" % (t["eps0_minus_1"], t["eps0_error"]))
 print("shift if the paper's linearised reference were used: %+.1e" % t["shift_reference"])
-print("shift if the grains were Maxwellian in the collisions: %+.1e" % t["shift_grains"])
+print("shift if the grains were Maxwellian in the collisions: %+.1e" % t["shift_grain_model"])
 
 # %%
 # How fast it converges: the distance of every entry from the corner, on a log scale.

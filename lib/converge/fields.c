@@ -73,7 +73,7 @@ static const entry FIELDS[] = {
   {{"eps0_best", "value", "ε0", "best estimate of ε0: the corner (N, P) of the table", SC, S_TABLE}, G_BEST, 0},
   {{"eps0_best", "error", "±", "its error: truncation in N and P", SC, S_TABLE}, G_BEST, 1},
   {{"eps0_best", "shift_reference", "shift-ref", "change of ε0 with the other reference model", SC, S_TABLE}, G_BEST, 2},
-  {{"eps0_best", "shift_grains", "shift-grains", "change of ε0 with the other grains choice", SC, S_TABLE}, G_BEST, 3},
+  {{"eps0_best", "shift_grain_model", "shift-grain-model", "change of ε0 with the other grain model", SC, S_TABLE}, G_BEST, 3},
   {{"reference", "a", "a_p", "the grains' Sonine coefficients a_0..a_P of the reference state at P", PK, S_TABLE}, G_REFERENCE, 0},
   {{"reference", "b", "b_p", "the intruders' Sonine coefficients b_0..b_P", PK, S_TABLE}, G_REFERENCE, 1},
   {{"reference", "T_star", "T*", "T* of the reference state at P", SC, S_TABLE}, G_REFERENCE, 2},
@@ -186,7 +186,7 @@ size_t sonine_converge_field_get(const sonine_converge_result *r, size_t i, doub
   }
   case G_BEST: {
     const double v[4] = {1.0 + t->eps0_minus_1, t->eps0_error, t->shift_reference,
-                         t->shift_grains};
+                         t->shift_grain_model};
     out[0] = v[a];
     break;
   }

@@ -13,7 +13,7 @@ void sonine_converge_options_default(sonine_converge_options *opt) {
   opt->order = 10; /* D*, λ* of the default case converged to ~1e-10 there (docs/cli.md) */
   opt->reference_model = SONINE_REFERENCE_FULL;
   opt->ref_order = 0; /* SONINE_TABLE_P_DEFAULT(order) */
-  opt->grain_model = SONINE_GRAINS_SONINE;
+  opt->grain_model = SONINE_GRAIN_MODEL_SONINE;
   opt->estimator = SONINE_CONVERGE_EXACT;
   opt->samples = 1024;
   opt->replicas = 8;
@@ -26,7 +26,7 @@ void sonine_converge_options_default(sonine_converge_options *opt) {
 /* The words of the choices, in the order their values count from 0. */
 static const char *const ESTIMATORS[] = {"exact", "mc", "sobol"};
 static const char *const REFERENCES[] = {"paper", "full"};  /* SONINE_REFERENCE_PAPER = 0 */
-static const char *const GRAINS[] = {"maxwellian", "sonine"}; /* SONINE_GRAINS_MAXWELLIAN = 0 */
+static const char *const GRAIN_MODELS[] = {"maxwellian", "sonine"}; /* SONINE_GRAIN_MODEL_MAXWELLIAN = 0 */
 
 static const char *word_of(const char *const *words, int n, int v) {
   return v >= 0 && v < n ? words[v] : NULL;
@@ -40,11 +40,11 @@ const char *sonine_converge_reference_name(int reference_model) {
   return word_of(REFERENCES, 2, reference_model);
 }
 
-const char *sonine_converge_grains_name(int grains) { return word_of(GRAINS, 2, grains); }
+const char *sonine_converge_grain_model_name(int grain_model) { return word_of(GRAIN_MODELS, 2, grain_model); }
 
 int sonine_converge_choice(const char *option, const char *word, int *value) {
   const struct { const char *option; const char *const *words; int n; } CHOICES[] = {
-    {"estimator", ESTIMATORS, 3}, {"reference", REFERENCES, 2}, {"grain_model", GRAINS, 2}};
+    {"estimator", ESTIMATORS, 3}, {"reference", REFERENCES, 2}, {"grain_model", GRAIN_MODELS, 2}};
   if (!option || !word || !value)
     return SONINE_ERROR(SONINE_EINVAL, "sonine_converge_choice: NULL argument");
   if (strcmp(option, "grains") == 0) /* the former name; grains are a count elsewhere */
@@ -80,9 +80,9 @@ int sonine_converge_options_check(const sonine_converge_options *o, sonine_conve
   if (!sonine_converge_reference_name(o->reference_model))
     return SONINE_ERROR(SONINE_EINVAL, "reference_model = %d is neither SONINE_REFERENCE_PAPER "
                         "nor SONINE_REFERENCE_FULL", o->reference_model);
-  if (!sonine_converge_grains_name(o->grain_model))
-    return SONINE_ERROR(SONINE_EINVAL, "grain_model = %d is neither SONINE_GRAINS_MAXWELLIAN nor "
-                        "SONINE_GRAINS_SONINE", o->grain_model);
+  if (!sonine_converge_grain_model_name(o->grain_model))
+    return SONINE_ERROR(SONINE_EINVAL, "grain_model = %d is neither SONINE_GRAIN_MODEL_MAXWELLIAN nor "
+                        "SONINE_GRAIN_MODEL_SONINE", o->grain_model);
   if (!sonine_converge_estimator_name(o->estimator))
     return SONINE_ERROR(SONINE_EINVAL, "estimator = %d is not SONINE_CONVERGE_EXACT, _MC or "
                         "_SOBOL", o->estimator);

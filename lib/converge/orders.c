@@ -14,7 +14,7 @@ static sonine_engine *mc_plan(sonine_converge *w, int d) {
   sonine_engine_options_default(&o);
   o.method = SONINE_ENGINE_MC;
   o.self_check = 0;
-  o.grain_order = w->opt.grain_model == SONINE_GRAINS_SONINE ? w->opt.ref_order : 0;
+  o.grain_order = w->opt.grain_model == SONINE_GRAIN_MODEL_SONINE ? w->opt.ref_order : 0;
   o.mc_samples = w->opt.samples;
   o.mc_replicas = w->opt.replicas;
   o.mc_seed = w->opt.seed;

@@ -193,10 +193,10 @@ int sonine_converge_corner_of(const sonine_converge_result *r, sonine_converge_c
 
 int sonine_converge_shifts(sonine_converge *w, const sonine_params *p,
                            const sonine_converge_corner *c, double *shift_reference,
-                           double *shift_grains) {
-  if (!w || !p || !c || !shift_reference || !shift_grains)
+                           double *shift_grain_model) {
+  if (!w || !p || !c || !shift_reference || !shift_grain_model)
     return SONINE_ERROR(SONINE_EINVAL, "sonine_converge_shifts: NULL argument");
-  *shift_reference = *shift_grains = NAN;
+  *shift_reference = *shift_grain_model = NAN;
   if (c->n_valid == 0) return SONINE_SUCCESS;
   sonine_table_options to;
   sonine_table_options_default(&to);
@@ -204,5 +204,5 @@ int sonine_converge_shifts(sonine_converge *w, const sonine_params *p,
   to.grain_model = w->opt.grain_model;
   to.shifts = 1;
   return sonine_table_shifts_with(p, &to, w->table, &c->reference, c->n_valid, c->eps0,
-                                  shift_reference, shift_grains);
+                                  shift_reference, shift_grain_model);
 }

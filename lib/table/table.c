@@ -15,7 +15,7 @@
 void sonine_table_options_default(sonine_table_options *opt) {
   if (!opt) return;
   opt->reference_model = SONINE_REFERENCE_FULL;
-  opt->grain_model = SONINE_GRAINS_SONINE;
+  opt->grain_model = SONINE_GRAIN_MODEL_SONINE;
   opt->shifts = 1;
 }
 
@@ -166,7 +166,7 @@ double sonine_table_tail_change(const double *re, const double *im, size_t n, si
   return m;
 }
 
-/* ε0 at order N on the reference ref with the given grains choice; NaN if the engine does not
+/* ε0 at order N on the reference ref with the given grain model; NaN if the engine does not
  * reach N there. */
 static double corner_eps0(sonine_table_work *w, const sonine_params *p, const sonine_state *base,
                           const sonine_reference *ref, int grains, size_t N) {
@@ -180,20 +180,20 @@ static double corner_eps0(sonine_table_work *w, const sonine_params *p, const so
 
 /* The shifts of the best estimate best = ε0 at order nv on the model's reference ref at P_max
  * (o's model and grains): ε0 at the corner under the other reference model (solved here) and
- * under the other grains choice, minus best; NaN where the engine does not reach nv. */
+ * under the other grain model, minus best; NaN where the engine does not reach nv. */
 static void shifts_on(sonine_table_work *w, const sonine_params *p, const sonine_table_options *o,
                       const double *gK, const sonine_state *base, const sonine_reference *ref,
-                      size_t nv, double best, double *shift_reference, double *shift_grains) {
+                      size_t nv, double best, double *shift_reference, double *shift_grain_model) {
   sonine_reference alt;
   sonine_reference_options other;
   sonine_reference_options_default(&other);
   other.P = w->P_max;
   other.model = o->reference_model == SONINE_REFERENCE_FULL ? SONINE_REFERENCE_PAPER
                                                             : SONINE_REFERENCE_FULL;
-  *shift_reference = *shift_grains = NAN;
+  *shift_reference = *shift_grain_model = NAN;
   if (!ref_solve_tensor(p, &other, gK, &alt))
     *shift_reference = corner_eps0(w, p, base, &alt, o->grain_model, nv) - best;
-  *shift_grains = corner_eps0(w, p, base, ref, !o->grain_model, nv) - best;
+  *shift_grain_model = corner_eps0(w, p, base, ref, !o->grain_model, nv) - best;
   sonine_clear_error();
 }
 
@@ -210,10 +210,10 @@ static int engine_base(const sonine_params *p, sonine_state *base) {
 
 int sonine_table_shifts_with(const sonine_params *p, const sonine_table_options *opt,
                              sonine_table_work *w, const sonine_reference *ref, size_t nv,
-                             double best, double *shift_reference, double *shift_grains) {
-  if (!p || !opt || !w || !ref || !shift_reference || !shift_grains)
+                             double best, double *shift_reference, double *shift_grain_model) {
+  if (!p || !opt || !w || !ref || !shift_reference || !shift_grain_model)
     return SONINE_ERROR(SONINE_EINVAL, "table shifts: NULL argument");
-  *shift_reference = *shift_grains = NAN;
+  *shift_reference = *shift_grain_model = NAN;
   if (nv < 1 || nv > w->N_max || ref->P != w->P_max)
     return SONINE_ERROR(SONINE_EINVAL, "table shifts: the corner (N = %zu, P = %zu) is not one "
                         "of this workspace (N in [1, %zu], P = %zu)", nv, ref->P, w->N_max,
@@ -224,7 +224,7 @@ int sonine_table_shifts_with(const sonine_params *p, const sonine_table_options 
   if (st) return st;
   sonine_state base;
   if ((st = engine_base(p, &base))) return st;
-  shifts_on(w, p, opt, gK, &base, ref, nv, best, shift_reference, shift_grains);
+  shifts_on(w, p, opt, gK, &base, ref, nv, best, shift_reference, shift_grain_model);
   return SONINE_SUCCESS;
 }
 
@@ -246,15 +246,15 @@ int sonine_table_compute_with(const sonine_params *p, const sonine_table_options
   if (o.reference_model != SONINE_REFERENCE_PAPER && o.reference_model != SONINE_REFERENCE_FULL)
     return SONINE_ERROR(SONINE_EINVAL, "reference_model = %d is neither SONINE_REFERENCE_PAPER nor SONINE_REFERENCE_FULL",
                         o.reference_model);
-  if (o.grain_model != SONINE_GRAINS_MAXWELLIAN && o.grain_model != SONINE_GRAINS_SONINE)
-    return SONINE_ERROR(SONINE_EINVAL, "grain_model = %d is neither SONINE_GRAINS_MAXWELLIAN nor SONINE_GRAINS_SONINE",
+  if (o.grain_model != SONINE_GRAIN_MODEL_MAXWELLIAN && o.grain_model != SONINE_GRAIN_MODEL_SONINE)
+    return SONINE_ERROR(SONINE_EINVAL, "grain_model = %d is neither SONINE_GRAIN_MODEL_MAXWELLIAN nor SONINE_GRAIN_MODEL_SONINE",
                         o.grain_model);
   t->opt = o;
   const size_t N = t->N_max, Pm = t->P_max, n = N * (Pm - 1);
   for (size_t i = 0; i < 4 * n + 2 * N; i++) t->D_star[i] = NAN;
   memset(t->n_valid, 0, (Pm - 1) * sizeof *t->n_valid);
   t->eps0_minus_1 = t->eps0_error = t->eps0_change_N = t->eps0_change_P = NAN;
-  t->shift_reference = t->shift_grains = NAN;
+  t->shift_reference = t->shift_grain_model = NAN;
   t->consistent = Pm >= N + 1;
   t->reference_status = SONINE_SUCCESS;
 
@@ -319,7 +319,7 @@ int sonine_table_compute_with(const sonine_params *p, const sonine_table_options
     t->eps0_error = t->eps0_change_N + t->eps0_change_P;
     if (o.shifts)
       shifts_on(w, p, &o, gK, &base, &t->reference->order[Pm], nv, row[nv - 1],
-                &t->shift_reference, &t->shift_grains);
+                &t->shift_reference, &t->shift_grain_model);
   }
   if (engine_status == SONINE_ELOSS && nv == 0)
     return SONINE_ERROR(SONINE_ELOSS, "order table: no engine order is reliable at P = %zu (%s)", Pm, loss);

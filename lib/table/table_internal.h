@@ -30,7 +30,7 @@ struct sonine_table_work {
 sonine_table_work *sonine_table_work_alloc(size_t N_max, size_t P_max);
 void sonine_table_work_free(sonine_table_work *w);
 
-/* The engine plan of w for d, grains (SONINE_GRAINS_*) and the self-check (0, 1): order
+/* The engine plan of w for d, grains (SONINE_GRAIN_MODEL_*) and the self-check (0, 1): order
  * N_max, grain_order P_max with the grains' series, the engine's defaults otherwise.  NULL
  * with the error reported. */
 sonine_engine *sonine_table_work_plan(sonine_table_work *w, int d, int grains, int check);
@@ -49,7 +49,7 @@ int sonine_table_compute_with(const sonine_params *p, const sonine_table_options
  * available); SONINE_EINVAL for a corner that is not of w. */
 int sonine_table_shifts_with(const sonine_params *p, const sonine_table_options *opt,
                              sonine_table_work *w, const sonine_reference *ref, size_t nv,
-                             double best, double *shift_reference, double *shift_grains);
+                             double best, double *shift_reference, double *shift_grain_model);
 
 /* The truncation rule of every best estimate (the table's eps0_error, the spectra's errors
  * of sonine_converge_spectrum_best): the tail change of a sequence x_1…x_n read with the

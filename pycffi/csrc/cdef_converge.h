@@ -36,5 +36,5 @@ typedef struct {
 void sonine_converge_options_default(sonine_converge_options *opt);
 const char *sonine_converge_estimator_name(int estimator);
 const char *sonine_converge_reference_name(int reference_model);
-const char *sonine_converge_grains_name(int grains);
+const char *sonine_converge_grain_model_name(int grain_model);
 const sonine_converge_field *sonine_converge_field_info(size_t i);

@@ -52,7 +52,7 @@ size_t sonine_py_error_all(sonine_py_error *err, size_t n) {
   return n;
 }
 
-/* The table options of the batches: the defaults with the model and the grains choice. */
+/* The table options of the batches: the defaults with the model and the grain model. */
 static sonine_table_options table_options(int reference_model, int grain_model) {
   sonine_table_options o;
   sonine_table_options_default(&o);

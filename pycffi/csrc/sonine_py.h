@@ -91,7 +91,7 @@ size_t sonine_py_converge(const sonine_py_points *pts, sonine_py_converge_ws *ws
  * (its sonine_converge_corner: what the point leaves for its shifts), point i at
  * i * sonine_py_corner_size(); a point not reached is left as it was (all zero bytes: no best
  * estimate).  sonine_py_converge_shifts: sonine_converge_shifts of every point from its
- * corner into shifts[2i] (shift_reference), shifts[2i + 1] (shift_grains), on a workspace of
+ * corner into shifts[2i] (shift_reference), shifts[2i + 1] (shift_grain_model), on a workspace of
  * the options that made the corners; status and the return as sonine_py_converge. */
 size_t sonine_py_corner_size(void);
 size_t sonine_py_converge_shifts(const sonine_py_points *pts, sonine_py_converge_ws *ws,

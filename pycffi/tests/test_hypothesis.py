@@ -63,7 +63,7 @@ def _finite_except_shifts(r):
     available": the alternative model failed at the corner), the best estimate may not."""
     best = dict(r["eps0_best"])
     best.pop("shift_reference")
-    best.pop("shift_grains")
+    best.pop("shift_grain_model")
     rest = {k: v for k, v in r.items() if k not in ("eps0_best", "reference")}
     ref = {k: v for k, v in r["reference"].items() if k not in ("model", "grain_model")}
     return _all_finite(rest) and _all_finite(best) and _all_finite(ref)

@@ -128,10 +128,10 @@ def test_default_table_is_converge():
     assert list(t["P"])[-1] == 11 and list(t["N"])[-1] == 10
     assert t["eps0_minus_1"] == r["eps0_best"]["value"] - 1
     assert t["eps0_error"] == r["eps0_best"]["error"]
-    assert t["shift_grains"] == r["eps0_best"]["shift_grains"]
+    assert t["shift_grain_model"] == r["eps0_best"]["shift_grain_model"]
     # the measurement: -2.50525e-4 (full model) and -2.50434e-4 with Maxwellian grains
     assert abs(t["eps0_minus_1"] + 2.50525e-4) < 1e-9
-    assert abs(t["eps0_minus_1"] + t["shift_grains"] + 2.50434e-4) < 1e-9
+    assert abs(t["eps0_minus_1"] + t["shift_grain_model"] + 2.50434e-4) < 1e-9
 
 
 def test_shifts_on_access_are_the_tables_and_run_no_point_again():
@@ -152,9 +152,9 @@ def test_shifts_on_access_are_the_tables_and_run_no_point_again():
 
     _core.lib = Counted()
     try:
-        sr, sg = r["eps0_best"]["shift_reference"], r["eps0_best"]["shift_grains"]
+        sr, sg = r["eps0_best"]["shift_reference"], r["eps0_best"]["shift_grain_model"]
     finally:
         _core.lib = real
     assert "sonine_py_converge" not in calls and "sonine_py_converge_shifts" in calls
     assert sr.shape == (2, 3) and np.all(np.isfinite(sr)) and np.all(np.isfinite(sg))
-    assert np.array_equal(sr, t["shift_reference"]) and np.array_equal(sg, t["shift_grains"])
+    assert np.array_equal(sr, t["shift_reference"]) and np.array_equal(sg, t["shift_grain_model"])

@@ -103,7 +103,7 @@ def test_attributes_are_the_mapping_and_the_top_order_is_the_last():
     np.testing.assert_array_equal(r.top.D_star, r["orders"]["D_star"][:, -1])
     # the best estimate has its error and its shifts by attribute
     b = r.eps0_best
-    assert b.error.shape == (3,) and b.shift_reference.shape == (3,) and b.shift_grains.shape == (3,)
+    assert b.error.shape == (3,) and b.shift_reference.shape == (3,) and b.shift_grain_model.shape == (3,)
     t = sonine.table(order=4, alpha=0.3)
     assert t.top.eps0 == t["eps0"][-1, -1] and t.top.eps0 - 1 == t.eps0_minus_1
     s = sonine.spectrum([0.0, 2.0], order=4, alpha=0.3)

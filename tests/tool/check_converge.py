@@ -26,7 +26,7 @@ CLOSED_KEYS = {"nu1", "nu2", "nu3", "nu4", "D1", "D2", "lambda1", "lambda2",
 PAPER_STATE_KEYS = {"T_star", "c", "T0_over_T", "c0", "gamma_star", "gamma0_star"}
 POINT_KEYS = {"params", "state", "paper_state", "closed_form", "orders", "engine", "reference",
               "eps0_best"}
-BEST_KEYS = {"value", "error", "shift_reference", "shift_grains"}
+BEST_KEYS = {"value", "error", "shift_reference", "shift_grain_model"}
 # The paper's model: its linearised reference at P = 2 (the paper's state) and Maxwellian
 # grains in the collision integrals; the closed forms (4.27)-(4.31) are its orders 1 and 2.
 PAPER = ["--reference", "paper", "--ref-order", "2", "--grain-model", "maxwellian"]
@@ -432,7 +432,7 @@ def case_text_table():
     b = j["eps0_best"]
     check(f"ε0 - 1 = {b['value'] - 1:.10g} ± {b['error']:.2g}" in after[0], f"best line {after[0]}")
     check(any(f"--reference paper: {b['shift_reference']:+.3g}" in l
-              and f"--grain-model maxwellian: {b['shift_grains']:+.3g}" in l for l in after),
+              and f"--grain-model maxwellian: {b['shift_grain_model']:+.3g}" in l for l in after),
           f"shift line missing: {after}")
     cols = ("D_star", "lambda_star", "eps", "eps0")
     for k, line in enumerate(lines[1:]):
@@ -458,7 +458,7 @@ def case_text_table():
     header = lines[0].split()
     check(header[:3] == ["α", "α0", "m0/m"], f"sweep header {header[:3]}")
     for col in ("T*", "c", "T0/T", "c0", "D*[7]", "ΔD*", "λ*[7]", "Δλ*", "ε[7]", "Δε", "ε0[7]-1", "Δε0",
-                "ε0-1(best)", "±", "shift-ref", "shift-grains", "reference"):
+                "ε0-1(best)", "±", "shift-ref", "shift-grain-model", "reference"):
         check(col in header, f"sweep header lacks {col}: {header}")
     data = run_json("--alpha", "0.3,0.6", "--mass-ratio", "1,2", "--order", "7")
     for line, p in zip(lines[1:], data):
@@ -467,7 +467,7 @@ def case_text_table():
         d = p["orders"][6]["eps0"] - p["orders"][5]["eps0"]
         check(float(row["Δε0"]) == float(f"{d:.3g}"), f"sweep Δε0 {row['Δε0']} vs {d}")
         check(float(row["±"]) == float(f"{p['eps0_best']['error']:.2g}"), f"sweep error {row}")
-        check(float(row["shift-grains"]) == float(f"{p['eps0_best']['shift_grains']:.2g}"),
+        check(float(row["shift-grain-model"]) == float(f"{p['eps0_best']['shift_grain_model']:.2g}"),
               f"sweep shift {row}")
     finish()
 

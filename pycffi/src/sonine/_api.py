@@ -39,7 +39,7 @@ def _scalar(a):
 
 class _LazyBest(BestEstimate):
     """converge()'s eps0_best: value and error at once, the shifts (shift_reference,
-    shift_grains: two more solves of the table's corner per point) computed on first access."""
+    shift_grain_model: two more solves of the table's corner per point) computed on first access."""
 
     __slots__ = ("_shifts",)
 
@@ -50,7 +50,7 @@ class _LazyBest(BestEstimate):
     def __getitem__(self, key):
         if key not in self._data and key in BEST_KEYS:
             self._data.update(self._shifts())
-        return self._data[key]
+        return super().__getitem__(key)
 
     def __getattr__(self, name):
         if name in BEST_KEYS:
@@ -324,7 +324,7 @@ def converge(*, order: int = _CD["order"], reference: str = _CD["reference"],
             shape + (:math:`P + 1`,)), ``T_star``, ``T0_over_T``, ``converging`` (bool).
         ``eps0_best``
             ``value`` (:math:`\epsilon_0` at the table's corner), ``error`` (its truncation
-            in :math:`N` and :math:`P`), ``shift_reference``, ``shift_grains`` (the change
+            in :math:`N` and :math:`P`), ``shift_reference``, ``shift_grain_model`` (the change
             of :math:`\epsilon_0` if `reference` or `grain_model` were switched; NaN where not
             available).
 {errors}
@@ -374,7 +374,7 @@ def converge(*, order: int = _CD["order"], reference: str = _CD["reference"],
         """The shifts, computed on first access from what the points left (their corners):
         the two solves of each corner, not the points again."""
         sr, sg = evaluate_shifts(points, opts, corners, errors)
-        return {"shift_reference": _scalar(sr), "shift_grains": _scalar(sg)}
+        return {"shift_reference": _scalar(sr), "shift_grain_model": _scalar(sg)}
 
     n_valid = out[("orders", "n_valid")]
     engine = {"estimator": opts["estimator"], "N": N,
@@ -408,7 +408,7 @@ def converge(*, order: int = _CD["order"], reference: str = _CD["reference"],
 
 
 TABLE_SCALARS = ("eps0_minus_1", "eps0_error", "eps0_change_N", "eps0_change_P", "consistent",
-                 "shift_reference", "shift_grains")
+                 "shift_reference", "shift_grain_model")
 
 
 @with_params
@@ -441,7 +441,7 @@ def table(*, order: int = _CD["order"], ref_order: Optional[int] = None,
             Broadcast shape + (`ref_order` − 1,): the orders that passed the engine's checks.
         ``eps0_minus_1``, ``eps0_error``, ``eps0_change_N``, ``eps0_change_P``
             The corner :math:`\epsilon_0 - 1`, its error and the two tail changes.
-        ``shift_reference``, ``shift_grains``
+        ``shift_reference``, ``shift_grain_model``
             The change of :math:`\epsilon_0` at the corner with the other reference model
             and with the other `grain_model` (NaN where not available).
         ``consistent``

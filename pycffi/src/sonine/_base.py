@@ -7,7 +7,7 @@ but the compiled extension, the exceptions and the rule of real numbers (_number
   here, never write them again: PARAMETERS, NAMES, DEFAULTS, check_point().
 - The one-point pipeline's options (sonine_converge_options_default) and the words of its
   choices (estimator, reference model, grain model), and the names of the numbers of its result
-  (sonine_converge_field_info): CONVERGE_DEFAULTS, ESTIMATORS, REFERENCE_MODELS, GRAINS,
+  (sonine_converge_field_info): CONVERGE_DEFAULTS, ESTIMATORS, REFERENCE_MODELS, GRAIN_MODELS,
   FIELDS.
 - Estimate, the value of a measurement with its standard error (DSMC, MD).
 - The converters of keyword values to what the C side takes, with the library's messages
@@ -28,7 +28,7 @@ from ._numbers import as_flag, is_real, not_real, real_array
 from ._sonine import ffi, lib
 
 __all__ = ["Parameter", "PARAMETERS", "NAMES", "DEFAULTS", "check_point", "Estimate",
-           "CONVERGE_DEFAULTS", "ESTIMATORS", "REFERENCE_MODELS", "GRAINS", "Field", "FIELDS",
+           "CONVERGE_DEFAULTS", "ESTIMATORS", "REFERENCE_MODELS", "GRAIN_MODELS", "Field", "FIELDS",
            "as_real_array", "as_dimension", "small_int", "check_int", "check_choice",
            "check_errors", "raise_parameter", "params_signature", "DSMC_OPTIONS", "dsmc_options",
            "as_int_option", "as_real_option", "as_choice", "choice_words", "PARAMS_DOC", "MODEL_DOC", "ERRORS_DOC",
@@ -87,8 +87,8 @@ ESTIMATORS = _choices(lib.sonine_converge_estimator_name,
                       (lib.SONINE_CONVERGE_EXACT, lib.SONINE_CONVERGE_MC, lib.SONINE_CONVERGE_SOBOL))
 REFERENCE_MODELS = _choices(lib.sonine_converge_reference_name,
                             (lib.SONINE_REFERENCE_PAPER, lib.SONINE_REFERENCE_FULL))
-GRAINS = _choices(lib.sonine_converge_grains_name,
-                  (lib.SONINE_GRAINS_MAXWELLIAN, lib.SONINE_GRAINS_SONINE))
+GRAIN_MODELS = _choices(lib.sonine_converge_grain_model_name,
+                  (lib.SONINE_GRAIN_MODEL_MAXWELLIAN, lib.SONINE_GRAIN_MODEL_SONINE))
 
 
 def _converge_defaults():
@@ -96,7 +96,7 @@ def _converge_defaults():
     lib.sonine_converge_options_default(o)
     return {"order": int(o.order), "reference": _string(lib.sonine_converge_reference_name(
                 o.reference_model)), "ref_order": int(o.ref_order) or None,
-            "grain_model": _string(lib.sonine_converge_grains_name(o.grain_model)),
+            "grain_model": _string(lib.sonine_converge_grain_model_name(o.grain_model)),
             "estimator": _string(lib.sonine_converge_estimator_name(o.estimator)),
             "samples": int(o.samples), "replicas": int(o.replicas), "seed": int(o.seed)}
 

@@ -13,7 +13,7 @@ import threading
 import numpy as np
 
 from ._base import FIELDS as RESULT_FIELDS
-from ._base import (CONVERGE_DEFAULTS, DEFAULTS, ESTIMATORS, GRAINS, NAMES, PARAMETERS,
+from ._base import (CONVERGE_DEFAULTS, DEFAULTS, ESTIMATORS, GRAIN_MODELS, NAMES, PARAMETERS,
                     REFERENCE_MODELS, as_choice, as_dimension, as_real_array, check_choice,
                     check_errors, check_int, choice_words, field_shape, small_int)
 from ._closures import CLOSURE_NAMES, Closure, is_callable_closure
@@ -157,7 +157,7 @@ def converge_options(order, reference, ref_order, grain_model, estimator="exact"
     if ref_order is None:
         ref_order = min(order + 1, pmax)
     ref_order = check_int("ref_order", ref_order, 2, pmax)
-    check_choice("grain_model", grain_model, tuple(GRAINS))
+    check_choice("grain_model", grain_model, tuple(GRAIN_MODELS))
     check_choice("estimator", estimator, tuple(ESTIMATORS))
     mc = {"samples": (samples, 2, int(lib.SONINE_ENGINE_MC_SAMPLES_MAX)),
           "replicas": (replicas, 2, int(lib.SONINE_ENGINE_MC_REPLICAS_MAX)),
@@ -268,7 +268,7 @@ def _workspace(opts, shifts, omega):
     lib.sonine_converge_options_default(o)
     o.order, o.ref_order = opts["order"], opts["ref_order"]
     o.reference_model = REFERENCE_MODELS[opts["reference"]]
-    o.grain_model = GRAINS[opts["grain_model"]]
+    o.grain_model = GRAIN_MODELS[opts["grain_model"]]
     o.estimator = ESTIMATORS[opts["estimator"]]
     o.samples, o.replicas, o.seed = opts["samples"], opts["replicas"], opts["seed"]
     o.shifts = 1 if shifts else 0
@@ -338,7 +338,7 @@ def corner_size():
 
 def evaluate_shifts(points, opts, corners, errors="raise"):
     """The best estimate's shifts of the points from the corners their evaluate_converge
-    (shifts off, the same options) kept: (shift_reference, shift_grains) arrays of the
+    (shifts off, the same options) kept: (shift_reference, shift_grain_model) arrays of the
     broadcast shape, the same numbers as a pipeline run with shifts (sonine_converge_shifts:
     the two solves of the corner only, not the point again)."""
     ws = _workspace(opts, False, None)
@@ -363,7 +363,7 @@ def evaluate_ratio(kwargs, opts, errors="raise"):
         out = ffi.new("sonine_py_ratio_out *")
         out.order, out.ref_order = opts["order"], opts["ref_order"]
         out.reference_model = REFERENCE_MODELS[opts["reference"]]
-        out.grain_model = GRAINS[opts["grain_model"]]
+        out.grain_model = GRAIN_MODELS[opts["grain_model"]]
         out.ratio = ffi.from_buffer("double[]", bufs["ratio"])
         out.status = ffi.from_buffer("int[]", st)
         lib.sonine_py_ratio(pts, out, stop, err)

@@ -23,8 +23,11 @@ import math
 
 import numpy as np
 
-__all__ = ["Result", "Section", "BestEstimate", "describe", "UNITS", "converge_json",
-           "table_json", "spectrum_json", "dsmc_json"]
+__all__ = ["Result", "Section", "BestEstimate", "describe", "UNITS", "FORMER_KEYS",
+           "converge_json", "table_json", "spectrum_json", "dsmc_json"]
+
+#: Former keys of the results, refused with their replacement named (as Estimate.err).
+FORMER_KEYS = {"shift_grains": "shift_grain_model"}
 
 # The units and descriptions of the quantities, for the attributes of to_xarray() (reduced
 # units of the paper: lengths in sigma, temperatures in units of m sigma^2 gamma_St^2, rates
@@ -118,7 +121,28 @@ class Section(collections.abc.Mapping):
         object.__setattr__(self, "_name", name)
 
     def __getitem__(self, key):
-        return self._data[key]
+        try:
+            return self._data[key]
+        except KeyError:
+            raise KeyError(self._former(key) or key) from None
+
+    def _former(self, key):
+        """The message refusing a former key (FORMER_KEYS) not in this section, else None."""
+        if isinstance(key, str) and key in FORMER_KEYS and key not in self._data:
+            return "%s has no %s: it is now %s" % (self._name or type(self).__name__, key,
+                                                   FORMER_KEYS[key])
+        return None
+
+    def get(self, key, default=None):
+        """As dict.get, except that a former key (FORMER_KEYS) is refused, naming its
+        replacement, instead of reading as the default."""
+        message = self._former(key)
+        if message:
+            raise KeyError(message)
+        try:
+            return self[key]
+        except KeyError:
+            return default
 
     def __iter__(self):
         return iter(self._data)
@@ -130,6 +154,9 @@ class Section(collections.abc.Mapping):
         try:
             return self._data[name]
         except KeyError:
+            message = self._former(name)
+            if message:
+                raise AttributeError(message) from None
             raise AttributeError("%s has no %r (it has: %s)"
                                  % (self._name or type(self).__name__, name,
                                     ", ".join(self._data))) from None
@@ -180,15 +207,15 @@ def section(data, name=""):
 class BestEstimate(Section):
     """The converged best estimate of a quantity: ``value``, its truncation ``error`` (the tail
     of the (N, P) table) and the shifts the paper's two approximations would cause
-    (``shift_reference``, ``shift_grains``)."""
+    (``shift_reference``, ``shift_grain_model``)."""
 
     __slots__ = ()
 
     def __repr__(self):
         v, e = np.asarray(self["value"]), np.asarray(self["error"])
         if v.ndim == 0:
-            return "%s(value=%.10g, error=%.2g, shift_reference=%.2g, shift_grains=%.2g)" % (
-                self._name or "BestEstimate", v, e, self["shift_reference"], self["shift_grains"])
+            return "%s(value=%.10g, error=%.2g, shift_reference=%.2g, shift_grain_model=%.2g)" % (
+                self._name or "BestEstimate", v, e, self["shift_reference"], self["shift_grain_model"])
         return "%s(value=array%s, error=array%s, ...)" % (self._name or "BestEstimate",
                                                           v.shape, e.shape)
 
@@ -447,7 +474,7 @@ def table_json(r):
         best = {"value": _plain(_at(r["eps0_minus_1"], shape, i) + 1.0),
                 "error": _plain(_at(r["eps0_error"], shape, i)),
                 "shift_reference": _plain(_at(r["shift_reference"], shape, i)),
-                "shift_grains": _plain(_at(r["shift_grains"], shape, i))}
+                "shift_grain_model": _plain(_at(r["shift_grain_model"], shape, i))}
         out.append({"params": _section(r["params"], shape, i), "table": rows,
                     "eps0_best": best})
     return out
