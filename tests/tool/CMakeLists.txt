@@ -20,6 +20,13 @@ endforeach()
 # The fuzz test also runs in the sanitizer job of CI (label "sanitize"): its budget is
 # bounded (40 s or 1500 runs), every run a sanitizer-instrumented tool.
 set_tests_properties(tool_converge_fuzz PROPERTIES LABELS "tool;sanitize")
+# docs/cli.md's option tables are sonine-converge --help-markdown (the library's parameter
+# table and the tool's --help): the test fails, with a diff and the command that regenerates
+# them, when the guide is out of date.
+add_test(NAME tool_converge_cli_docs_current
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/sonine-cli-docs.py --check
+                 --tool $<TARGET_FILE:sonine-converge> --doc ${PROJECT_SOURCE_DIR}/docs/cli.md)
+set_tests_properties(tool_converge_cli_docs_current PROPERTIES LABELS "tool;docs" TIMEOUT 60)
 else()
   message(STATUS "tests/tool: python3 missing, the sonine-converge script tests are skipped")
 endif()

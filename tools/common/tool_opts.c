@@ -9,7 +9,7 @@
 #include "sonine.h"
 #include "tool_number.h"
 
-enum { VAL_HELP = 'h', VAL_VERSION = 'V' };
+enum { VAL_HELP = 'h', VAL_VERSION = 'V', VAL_HELP_MARKDOWN = 901 };
 
 void tool_opts_init(tool_opts *op, const char *prog, void (*usage)(FILE *)) {
   memset(op, 0, sizeof *op);
@@ -18,6 +18,8 @@ void tool_opts_init(tool_opts *op, const char *prog, void (*usage)(FILE *)) {
   op->status = TOOL_OPTS_OK;
   tool_opts_add(op, "help", no_argument, VAL_HELP);
   tool_opts_add(op, "version", no_argument, VAL_VERSION);
+  /* not in --help: the option tables of docs/cli.md (tools/sonine-cli-docs.py) */
+  tool_opts_add(op, "help-markdown", no_argument, VAL_HELP_MARKDOWN);
 }
 
 void tool_opts_free(tool_opts *op) {
@@ -101,6 +103,15 @@ int tool_opts_next(tool_opts *op, int argc, char **argv) {
       errno = 0;
       op->usage(stdout);
       written(op, "help");
+      return TOOL_OPTS_STOP;
+    case VAL_HELP_MARKDOWN:
+      errno = 0;
+      if (tool_help_markdown(stdout, op->usage, op->ph != NULL) != 0) {
+        fprintf(stderr, "%s: out of memory\n", op->prog);
+        op->status = TOOL_EXIT_NUMERIC;
+        return TOOL_OPTS_STOP;
+      }
+      written(op, "tables");
       return TOOL_OPTS_STOP;
     case VAL_VERSION:
       errno = 0;

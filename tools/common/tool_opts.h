@@ -1,6 +1,6 @@
 /* tool_opts.h: the command-line options of the tools in one place: a long-option table that
  * sizes itself, the options every tool has (the physical parameters of tool_phys.h, --format,
- * --help, --version), one getopt loop with one message style, and value parsers whose
+ * --help, --version; the hidden --help-markdown), one getopt loop with one message style, and value parsers whose
  * messages name the option and its valid range.  A usage error is one line on stderr,
  * "prog: --name: ..." and exit status 2, with nothing on stdout.
  *
@@ -93,5 +93,11 @@ int tool_opts_choice(const char *name, const char *arg, const char *what,
 
 /* The help lines of --help and --version, in the layout of every tool's help. */
 void tool_opts_help_common(FILE *out);
+
+/* The option tables of the user guide (docs/cli.md, the hidden option --help-markdown, which
+ * tools/sonine-cli-docs.py reads): with phys, the physical parameters from the library's
+ * table and their --help lines (tool_phys_help_markdown); then every section of usage's text
+ * that lists options, as a table of option and meaning.  0, or -1 when out of memory. */
+int tool_help_markdown(FILE *out, void (*usage)(FILE *), int phys);
 
 #endif

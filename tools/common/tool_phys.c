@@ -53,18 +53,30 @@ void tool_phys_free(tool_phys *ph) {
 
 const char *tool_phys_name(int i) { return info(i)->option; }
 
+/* The default of option i as the help prints it (the table's: a number or a choice's word),
+ * "" when it has none. */
+static void default_text(int i, char *buf, size_t len) {
+  if (isnan(info(i)->value)) snprintf(buf, len, "%s", "");
+  else if (info(i)->kind == SONINE_PARAM_CHOICE)
+    snprintf(buf, len, "%s", info(i)->choices[(int)info(i)->value]);
+  else snprintf(buf, len, "%g", info(i)->value);
+}
+
+/* The help text of option i after its "--name METAVAR" column, with the table's default. */
+static void help_text(int i, char *buf, size_t len) {
+  char def[64];
+  default_text(i, def, sizeof def);
+  if (SPEC[i].help_tail) snprintf(buf, len, "%s%s%s", SPEC[i].help, def, SPEC[i].help_tail);
+  else snprintf(buf, len, "%s", SPEC[i].help);
+}
+
 void tool_phys_help(FILE *out) {
   fputs("Physical parameters (each takes a value or a sweep list, see below):\n", out);
   for (int i = 0; i < TOOL_PHYS_COUNT; i++) {
-    char opt[32];
+    char opt[32], text[512];
     snprintf(opt, sizeof opt, "--%s %s", info(i)->option, SPEC[i].metavar);
-    if (SPEC[i].help_tail && info(i)->kind == SONINE_PARAM_CHOICE)
-      fprintf(out, "  %-18s %s%s%s\n", opt, SPEC[i].help, info(i)->choices[(int)info(i)->value],
-              SPEC[i].help_tail);
-    else if (SPEC[i].help_tail)
-      fprintf(out, "  %-18s %s%g%s\n", opt, SPEC[i].help, info(i)->value, SPEC[i].help_tail);
-    else
-      fprintf(out, "  %-18s %s\n", opt, SPEC[i].help);
+    help_text(i, text, sizeof text);
+    fprintf(out, "  %-18s %s\n", opt, text);
   }
   fputs("\nSweeps: any option above accepts a comma list (0.3,0.5,0.7), a range start:stop:step\n"
         "  (0.1:1:0.05 runs from 0.1 to 1 inclusive; step > 0; values are start + i*step rounded\n"
@@ -73,6 +85,25 @@ void tool_phys_help(FILE *out) {
         "  Cartesian product, looped in the order listed above: --d outermost, --field-protocol\n"
         "  innermost (fastest varying).  Without --alpha0, α0 equals α at every point.\n",
         out);
+}
+
+void tool_phys_help_markdown(FILE *out) {
+  fputs("| option | Python keyword | symbol | valid range | default | meaning (`--help`) |\n"
+        "|---|---|---|---|---|---|\n", out);
+  for (int i = 0; i < TOOL_PHYS_COUNT; i++) {
+    char text[512], def[64];
+    help_text(i, text, sizeof text);
+    default_text(i, def, sizeof def);
+    fprintf(out, "| `--%s %s` | `%s` | ", info(i)->option, SPEC[i].metavar, info(i)->name);
+    tool_markdown_cell(out, info(i)->symbol);
+    fputs(" | ", out);
+    tool_markdown_cell(out, info(i)->range);
+    fputs(" | ", out);
+    tool_markdown_cell(out, *def ? def : "none (see its meaning)");
+    fputs(" | ", out);
+    tool_markdown_cell(out, text);
+    fputs(" |\n", out);
+  }
 }
 
 /* A comma list of the words of choice parameter i as its values. */

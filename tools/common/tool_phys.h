@@ -48,6 +48,15 @@ void tool_phys_free(tool_phys *ph);
 /* Print the help lines of the physical options and of the sweep syntax. */
 void tool_phys_help(FILE *out);
 
+/* The physical options as a Markdown table (docs/cli.md, --help-markdown): per option of the
+ * library's table its option, Python keyword, symbol, valid range and default, and the
+ * meaning its --help line gives. */
+void tool_phys_help_markdown(FILE *out);
+
+/* Text as one cell of a Markdown table: a line break and the indentation after it become one
+ * space, and '|', '*', '`', '$' (math in the docs) and '\\' are escaped. */
+void tool_markdown_cell(FILE *out, const char *text);
+
 /* Long option name of option i ("alpha", "mass-ratio", ...). */
 const char *tool_phys_name(int i);
 
