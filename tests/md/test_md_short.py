@@ -262,6 +262,31 @@ def test_md_returns_a_result_whose_to_dict_is_the_tools_json(equal_run):
     assert json.dumps(r.to_dict(), allow_nan=False) == json.dumps(md.to_json(r), allow_nan=False)
 
 
+# The measured times of a run, the only numbers that differ between two runs of one seed
+# (LAMMPS with one process is deterministic: the same input gives the same trajectory).
+MEASURED_TIMES = ("wall_s", "lammps_s", "atom_steps_per_s")
+
+
+@needs_tool
+def test_md_to_dict_is_a_sonine_md_process_json(tmp_path):
+    """md.md(...).to_dict() and the JSON of a sonine-md process with the same options are
+    the same object (keys, order, numbers bit for bit), the measured times aside: the tool's
+    options map onto md.md's parameters and defaults with nothing lost or added."""
+    args = ["--format", "json", "--alpha", "1", "--mass-ratio", "1", "--grains", "100",
+            "--time", "4", "--field", "0", "--msd-window", "2", "--seed", "5",
+            "--min-warmup", "5"]
+    p = _tool(args, cwd=str(tmp_path), timeout=300)
+    assert p.returncode == 0, p.stderr
+    tool = json.loads(p.stdout)
+    r = md.md(alpha=1.0, mass_ratio=1.0, grains=100, time=4, field=0, msd_window=2, seed=5,
+              min_warmup=5)
+    ours = json.loads(json.dumps(r.to_dict(), allow_nan=False))
+    for j in (tool, ours):
+        for k in MEASURED_TIMES:
+            assert j[0]["perf"].pop(k) > 0, k
+    assert ours == tool and json.dumps(ours) == json.dumps(tool)  # the same keys in order
+
+
 def test_end_to_end_tracer_intruders():
     r = md.md(alpha=0.5, mass_ratio=2.0, grains=400, intruders=20, time=15, field=0,
               msd_window=8, seed=5, **SHORT)
