@@ -27,9 +27,21 @@ static void point_params(const sonine_py_points *pts, size_t i, sonine_params *p
 
 sonine_error_handler_t *sonine_py_enter(sonine_py_error *err) {
   sonine_error_handler_t *previous = sonine_set_error_handler_off();
+  char *const messages = err->messages;
+  const size_t size = err->message_size;
   memset(err, 0, sizeof *err);
+  err->messages = messages;
+  err->message_size = size;
   sonine_clear_error();
   return previous;
+}
+
+/* Point i's message into the caller's per-point messages, where it asked for them. */
+static void error_keep(sonine_py_error *err, size_t i, int st) {
+  if (!err->messages || err->message_size == 0) return;
+  const char *msg = sonine_last_error();
+  snprintf(err->messages + i * err->message_size, err->message_size, "%s",
+           msg[0] ? msg : sonine_strerror(st));
 }
 
 void sonine_py_error_set(sonine_py_error *err, size_t i, int st) {
@@ -38,16 +50,25 @@ void sonine_py_error_set(sonine_py_error *err, size_t i, int st) {
   err->nfailed = 1;
   const char *msg = sonine_last_error();
   snprintf(err->message, sizeof err->message, "%s", msg[0] ? msg : sonine_strerror(st));
+  error_keep(err, i, st);
 }
 
 void sonine_py_error_note(sonine_py_error *err, size_t i, int st) {
   const size_t nfailed = err->nfailed;
-  if (nfailed == 0) sonine_py_error_set(err, i, st);
+  if (nfailed == 0)
+    sonine_py_error_set(err, i, st);
+  else
+    error_keep(err, i, st);
   err->nfailed = nfailed + 1;
+  /* the next failure's message is its own, not this one's (a status without a message
+     reads as the status's words) */
+  sonine_clear_error();
 }
 
 size_t sonine_py_error_all(sonine_py_error *err, size_t n) {
-  sonine_py_error_set(err, 0, sonine_last_status_or(SONINE_ENOMEM));
+  const int st = sonine_last_status_or(SONINE_ENOMEM);
+  sonine_py_error_set(err, 0, st);
+  for (size_t i = 1; i < n; i++) error_keep(err, i, st);
   err->nfailed = n;
   return n;
 }

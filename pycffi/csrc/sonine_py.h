@@ -39,12 +39,15 @@ typedef struct {
   int *status;     /* per point status (may be NULL) */
 } sonine_py_out;
 
-/* First failure of a batch. */
+/* First failure of a batch, and optionally the message of every failed point. */
 typedef struct {
   int status;      /* its status code, 0 if none failed */
   size_t index;    /* its point */
   char message[512];
   size_t nfailed;  /* number of failed points */
+  char *messages;  /* NULL, or the caller's n * message_size bytes: point i's message at
+                      messages + i * message_size where it failed (kept by sonine_py_enter) */
+  size_t message_size;
 } sonine_py_error;
 
 /* Evaluate every point; stop at the first failure when stop_on_error != 0, else fill the

@@ -8,6 +8,7 @@ random streams depend on the seed and the replica only, bit for bit (its measure
 aside)."""
 import json
 import math
+import subprocess
 import sys
 
 import numpy as np
@@ -178,3 +179,50 @@ def test_missing_extra_is_a_clear_import_error(module, monkeypatch):
     monkeypatch.setitem(sys.modules, module, None)    # import raises ImportError
     with pytest.raises(ImportError, match=r"%s is needed.*pip install \"sonine\[tables\]\"" % module):
         getattr(r, "to_" + module)()
+
+
+# A point that fails numerically (gamma* = 0 with alpha < 1: a freely cooling gas has no
+# steady state) beside one that succeeds: the tool prints the failed point as {"params",
+# "error": {"status", "message"}} and errors="nan" must give the same object, with the
+# library's own message, while the good point keeps its sections.
+FAILING = ("--order", "3", "--alpha", "0.5", "--gamma-star", "0.4,0")
+FAILING_KW = dict(order=3, alpha=0.5, gamma_star=[0.4, 0.0], errors="nan")
+
+
+@pytest.mark.parametrize("extra, call, keys", [
+    ((), lambda: sonine.converge(**FAILING_KW), None),
+    (("--table",), lambda: sonine.table(**FAILING_KW), ("params", "table", "eps0_best")),
+    (("--omega", "0,1"), lambda: sonine.spectrum([0, 1], **FAILING_KW),
+     ("params", "state", "spectrum")),
+])
+def test_failed_points_to_dict_are_the_tools_error_objects(converge_tool, extra, call, keys):
+    p = subprocess.run([converge_tool, "--format", "json", *FAILING, *extra],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 1, p.stderr  # a numerical failure: exit 1 with the valid points
+    tool = json.loads(p.stdout)
+    r = call()
+    assert list(r["status"]) == [0, tool[1]["error"]["status"]]
+    assert r["message"][0] == "" and "no steady state" in r["message"][1]
+    ours = json.loads(json.dumps(r.to_dict(), allow_nan=False))
+    if keys:
+        tool[0] = {k: tool[0][k] for k in keys}
+    same(tool, ours)
+
+
+DSMC_SPECTRUM_ARGS = ("--grains", "2000", "--intruders", "1500", "--replicas", "1", "--time",
+                      "120", "--seed", "11", "--omega", "0,0.7,3")
+DSMC_SPECTRUM_KW = dict(grains=2000, intruders=1500, replicas=1, time=120, seed=11)
+
+
+def test_dsmc_with_spectrum_to_dict_is_the_tools_json_bit_for_bit(dsmc_tool):
+    """dsmc(spectrum=omega).to_dict() and dsmc_spectrum(omega=...).to_dict() have sonine-dsmc
+    --omega's "spectrum" (rows of X and X_stderr), "spectrum_series" and "spectrum_run",
+    bit for bit with the same seed (the same C runs), the measured wall times aside."""
+    tool = run_tool(dsmc_tool, "--format", "json", *DSMC_SPECTRUM_ARGS)
+    wall = ("[0].perf.wall_s", "[0].spectrum_run.wall_s")
+    r = sonine.dsmc(spectrum=[0, 0.7, 3], **DSMC_SPECTRUM_KW)
+    same(tool, json.loads(json.dumps(r.to_dict(), allow_nan=False)), rtol=0, skip=wall)
+    s = sonine.dsmc_spectrum(omega=[0, 0.7, 3], **DSMC_SPECTRUM_KW)
+    keys = ("params", "spectrum", "spectrum_series", "spectrum_run")
+    same([{k: tool[0][k] for k in keys}], json.loads(json.dumps(s.to_dict(), allow_nan=False)),
+         rtol=0, skip=wall)

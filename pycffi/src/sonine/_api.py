@@ -98,8 +98,9 @@ def _converge_result(data):
         best = BestEstimate(best, "eps0_best")
     out = {k: section(data[k], k) for k in CONVERGE_SECTIONS if k != "eps0_best"}
     out["eps0_best"] = best
-    if "status" in data:
-        out["status"] = data["status"]
+    for k in ("status", "message"):
+        if k in data:
+            out[k] = data[k]
     shape = np.shape(next(iter(out["params"].values())))
     N = int(np.asarray(out["orders"]["N"])[-1]) if np.size(out["orders"]["N"]) else 0
     return Result(out, "converge", dims=dims_of(out["params"], shape),
@@ -121,8 +122,12 @@ _PARAMS_DOC, _MODEL_DOC, _ERRORS_DOC = PARAMS_DOC, MODEL_DOC, ERRORS_DOC
 
 
 def _add_status(result, out, errors):
+    """errors="nan": the status of every point (0: success) and, where the evaluation gave
+    them, the library's messages of the failed points ("" elsewhere)."""
     if errors == "nan":
         result["status"] = out["status"]
+        if out.get("message") is not None:
+            result["message"] = out["message"]
     return result
 
 
@@ -404,7 +409,7 @@ def converge(*, order: int = _CD["order"], reference: str = _CD["reference"],
         "eps0_best": _LazyBest({k: _scalar(out[("eps0_best", k)]) for k in ("value", "error")},
                                shifts),
     }
-    return _converge_result(_add_status(result, {"status": status}, errors))
+    return _converge_result(_add_status(result, {"status": status, "message": out.get("message")}, errors))
 
 
 TABLE_SCALARS = ("eps0_minus_1", "eps0_error", "eps0_change_N", "eps0_change_P", "consistent",
@@ -478,6 +483,8 @@ def table(*, order: int = _CD["order"], ref_order: Optional[int] = None,
         if errors == "raise":
             raise error_from_status(lib.SONINE_ESANITY, message)
         status = np.where(bad, lib.SONINE_ESANITY, status)
+        if "message" in out:
+            out["message"] = np.where(bad, message, out["message"]).astype(object)
         for g in grid:
             g[bad] = np.nan
     result = {"params": _params(points), "N": np.arange(1, N + 1), "P": np.arange(2, P + 1)}
@@ -487,7 +494,7 @@ def table(*, order: int = _CD["order"], ref_order: Optional[int] = None,
     result["consistent"] = np.asarray(out[("reference", "consistent")] == 1)[()]
     n_valid = out[("table", "n_valid")]
     result["n_valid"] = n_valid.astype(int) if errors == "raise" else n_valid
-    result = _add_status(result, {"status": status}, errors)
+    result = _add_status(result, {"status": status, "message": out.get("message")}, errors)
     shape = points.shape
     corner = {k: np.asarray(result[k])[..., -1, -1] for k in ORDER_KEYS}
     return Result({k: section(v, k) if isinstance(v, collections.abc.Mapping) else v

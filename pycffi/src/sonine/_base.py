@@ -211,7 +211,10 @@ PARAMS_DOC = r"""
         two give different mobilities in the cooling system only.
     errors : {"raise", "nan"}, default "raise"
         "raise" raises at the first failing point; "nan" fills failing points with NaN and
-        adds an integer array ``"status"`` (0 = success) to the result.""" % (
+        adds an integer array ``"status"`` (0 = success) and a string array ``"message"``
+        (the library's message of each failed point, "" elsewhere) to the result; its
+        ``to_dict()`` gives a failed point as the tools print it, ``{"params", "error":
+        {"status", "message"}}``.""" % (
     _default("d"), _range("d"), _default("alpha"), _range("alpha"), _range("alpha0"),
     _default("mass_ratio"), _range("mass_ratio"), _default("size_ratio"), _range("size_ratio"),
     _default("phi"), _range("phi"), _default("Tb_star"), _range("Tb_star"),

@@ -185,6 +185,10 @@ def _raise_first(points, n, lo, m, err):
     raise error_from_status(err.status, message, index=where, params=p)
 
 
+#: Bytes kept of each failed point's message (the library's messages are one line).
+_MESSAGE_SIZE = 512
+
+
 def run_batches(points, step, layout, call, errors):
     """The chunked foreign-call loop of every evaluator: at most `step` points per call, so
     that a call stays short (Ctrl-C is honoured) and the GIL is released per chunk.  `layout`
@@ -196,6 +200,8 @@ def run_batches(points, step, layout, call, errors):
     status = np.zeros(n, dtype=np.intc)
     err = ffi.new("sonine_py_error *")
     stop = 1 if errors == "raise" else 0
+    # errors="nan": every failed point's message ("" where it succeeded)
+    messages = None if stop else np.full(n, "", dtype=object)
     for lo in range(0, n, step):
         hi = min(n, lo + step)
         m = hi - lo
@@ -204,8 +210,17 @@ def run_batches(points, step, layout, call, errors):
         bufs = {k: np.empty(b + (m,) + a) for k, (b, a) in layout.items()}
         keep.extend(bufs.values())
         st = np.zeros(m, dtype=np.intc)
+        if not stop:
+            text = ffi.new("char[]", m * _MESSAGE_SIZE)
+            err.messages, err.message_size = text, _MESSAGE_SIZE
         call(pts, bufs, st, stop, err)
         points.raise_closure_errors()
+        if not stop:
+            for j in np.flatnonzero(st):
+                msg = ffi.string(text + j * _MESSAGE_SIZE) or lib.sonine_strerror(int(st[j]))
+                messages[lo + j] = (msg if isinstance(msg, bytes) else ffi.string(msg)).decode(
+                    "utf-8", "replace")
+            err.messages = ffi.NULL
         for k, (b, _) in layout.items():
             full[k][(slice(None),) * len(b) + (slice(lo, hi),)] = bufs[k]
         status[lo:hi] = st
@@ -213,7 +228,10 @@ def run_batches(points, step, layout, call, errors):
             _raise_first(points, n, lo, m, err)
     out = {k: full[k].reshape(b + points.shape + a) for k, (b, a) in layout.items()}
     out["status"] = status.reshape(points.shape)
+    if not stop:
+        out["message"] = messages.reshape(points.shape)
     return out
+
 
 
 def evaluate(kwargs, state=False, closed=False, ratio_order=None, errors="raise"):
@@ -328,6 +346,8 @@ def evaluate_converge(kwargs, opts, fields, errors="raise", shifts=False, omega=
     for f, sh, size in zip(fields, shapes, sizes):
         result[f] = values[..., off:off + size].reshape(points.shape + sh)
         off += size
+    if "message" in out:  # errors="nan": the library's message of each failed point
+        result["message"] = out["message"]
     return points, result, out["status"]
 
 

@@ -396,6 +396,19 @@ def _section(sec, shape, i):
     return {k: _plain(_at(v, shape, i)) for k, v in sec.items()}
 
 
+def _failed(r, shape, i):
+    """Point i as the tools print a failed point, {"params", "error": {"status",
+    "message"}}, or None where it succeeded (or the result has no status: errors="raise")."""
+    if "status" not in r:
+        return None
+    st = int(np.asarray(_at(r["status"], shape, i)))
+    if st == 0:
+        return None
+    msg = _at(r["message"], shape, i) if "message" in r else ""
+    return {"params": _section(r["params"], shape, i),
+            "error": {"status": st, "message": str(msg)}}
+
+
 #: The sections of a point of `sonine-converge --format json`, in its order.
 CONVERGE_SECTIONS = ("params", "state", "paper_state", "closed_form", "orders", "engine",
                      "reference", "eps0_best")
@@ -408,6 +421,10 @@ def converge_json(r):
     shape, points = _each(r)
     out = []
     for i in points:
+        pt = _failed(r, shape, i)
+        if pt is not None:
+            out.append(pt)
+            continue
         pt = {}
         for sec in CONVERGE_SECTIONS:
             if sec == "orders":
@@ -418,7 +435,8 @@ def converge_json(r):
                            for j, n in enumerate(N)]
             elif sec == "engine":
                 e = _section(r[sec], shape, i)
-                nv = e["n_valid"] or 0
+                # an integer as the tool prints it (errors="nan" keeps it a float array)
+                nv = e["n_valid"] = int(e["n_valid"] or 0)
                 e["cond"], e["check"] = e["cond"][:nv], e["check"][:nv]
                 pt[sec] = e
             else:
@@ -437,6 +455,10 @@ def table_json(r):
     shape, points = _each(r)
     out = []
     for i in points:
+        failed = _failed(r, shape, i)
+        if failed is not None:
+            out.append(failed)
+            continue
         grid = {k: _at(r[k], shape, i) for k in _GRID}
         n_valid = np.asarray(_at(r["n_valid"], shape, i))
         rows = []
@@ -465,6 +487,10 @@ def spectrum_json(r):
            and np.ndim(v) == len(shape) + 2 and np.shape(v)[len(shape):] == (w.size, N.size)]
     out = []
     for i in points:
+        failed = _failed(r, shape, i)
+        if failed is not None:
+            out.append(failed)
+            continue
         cols = {k: np.asarray(_at(r[k], shape, i)) for k in per}
         rows = []
         for a, om in enumerate(w):
@@ -527,9 +553,45 @@ def dsmc_json(r):
                      "nu": _plain(at("nu")), "n": _plain(at("n"))}
         pt["interrupted"] = int(_plain(at("interrupted")))
         if "spectrum" in r:
-            pt["spectrum"] = _plain(at("spectrum"))
+            pt.update(dsmc_spectrum_sections(at("spectrum")))
         out.append(pt)
     return out
+
+
+#: The spectrum's quantities in a row of `sonine-dsmc --spectrum`'s "spectrum", in its order
+#: (each followed by its X_stderr).
+DSMC_SPECTRUM_JSON = ("D_re", "D_im", "lambda_re", "lambda_im", "eps0", "eps", "D_ratio",
+                      "lambda_ratio")
+
+
+def dsmc_spectrum_sections(s):
+    """The three sections sonine-dsmc --spectrum adds to a point, from a dsmc_spectrum
+    result (or the "spectrum" of a dsmc result) s: "spectrum" (one row per frequency:
+    omega, then each quantity and its X_stderr), "spectrum_series" and "spectrum_run"."""
+    rows = []
+    for j, w in enumerate(np.asarray(s["omega"])):
+        row = {"omega": _plain(w)}
+        for k in DSMC_SPECTRUM_JSON:
+            row[k] = _plain(np.asarray(s[k].value)[j])
+            row[k + "_stderr"] = _plain(np.asarray(s[k].stderr)[j])
+        rows.append(row)
+    series = {"t_star": _plain(s["t_star"]), "C_star": _plain(s["C_star"]),
+              "C_stderr": _plain(s["C_err"]), "R_star": _plain(s["R_star"]),
+              "R_stderr": _plain(s["R_err"])}
+    run = {}
+    for k in ("T_star", "T0_over_T"):
+        run[k], run[k + "_stderr"] = _plain(s[k].value), _plain(s[k].stderr)
+    run.update({k: _plain(s[k]) for k in ("h_star", "nu", "segments", "blocks", "wall_s")})
+    # a result is returned only from a run that finished (Ctrl-C raises KeyboardInterrupt)
+    run["interrupted"] = int(_plain(s["interrupted"])) if "interrupted" in s else 0
+    return {"spectrum": rows, "spectrum_series": series, "spectrum_run": run}
+
+
+def dsmc_spectrum_json(r):
+    """The keys of sonine-dsmc --spectrum's JSON that dsmc_spectrum()'s result r holds (one
+    run, a list of one point as the tool prints it): params, "spectrum", "spectrum_series",
+    "spectrum_run"."""
+    return [dict({"params": _plain(r["params"])}, **dsmc_spectrum_sections(r))]
 
 
 def _shape_of(data):
@@ -560,7 +622,8 @@ def dsmc_spectrum_result(data):
         axes.update({k + "_" + f: ("omega",) for f in ("stderr", "bias", "bias_err",
                                                             "extrapolated", "n")})
     axes.update({k: ("t_star",) for k in ("C_star", "C_err", "R_star", "R_err")})
-    return Result(data, "dsmc_spectrum", axes=axes, summary=("T_star", "T0_over_T"))
+    return Result(data, "dsmc_spectrum", axes=axes, summary=("T_star", "T0_over_T"),
+                  json=dsmc_spectrum_json)
 
 
 def dsmc_result(data):

@@ -132,6 +132,8 @@ def spectrum(omega: ArrayLike, *, order: Optional[int] = None, reference: Option
     }
     if errors == "nan":
         result["status"] = status
+        if out.get("message") is not None:  # a point fails in every block alike
+            result["message"] = out["message"]
     return spectrum_result(result)
 
 
