@@ -219,6 +219,30 @@ def _raise_first(points, n, lo, m, err):
     raise error_from_status(err.status, message, index=where, params=p)
 
 
+#: Bytes kept of each failed point's message (the library's messages are one line).
+_MESSAGE_SIZE = 512
+
+
+def _message_buffer(err, m, stop):
+    """errors="nan" (stop 0): a buffer for the messages of a chunk's m points, given to err."""
+    if stop:
+        return None
+    text = ffi.new("char[]", m * _MESSAGE_SIZE)
+    err.messages, err.message_size = text, _MESSAGE_SIZE
+    return text
+
+
+def _keep_messages(err, text, st, messages, lo):
+    """The messages of a chunk's failed points (status st) into messages[lo:]."""
+    if text is None:
+        return
+    for j in np.flatnonzero(st):
+        msg = ffi.string(text + j * _MESSAGE_SIZE) or lib.sonine_strerror(int(st[j]))
+        messages[lo + j] = (msg if isinstance(msg, bytes) else ffi.string(msg)).decode(
+            "utf-8", "replace")
+    err.messages = ffi.NULL
+
+
 def run_batches(points, step, layout, call, errors):
     """The chunked foreign-call loop of every evaluator: at most `step` points per call, so
     that a call stays short (Ctrl-C is honoured) and the GIL is released per chunk.  `layout`
@@ -230,6 +254,8 @@ def run_batches(points, step, layout, call, errors):
     status = np.zeros(n, dtype=np.intc)
     err = ffi.new("sonine_py_error *")
     stop = 1 if errors == "raise" else 0
+    # errors="nan": every failed point's message ("" where it succeeded)
+    messages = None if stop else np.full(n, "", dtype=object)
     for lo in range(0, n, step):
         hi = min(n, lo + step)
         m = hi - lo
@@ -241,8 +267,10 @@ def run_batches(points, step, layout, call, errors):
                 for k, (b, a) in layout.items()}
         keep.extend(bufs.values())
         st = status[lo:hi]
+        text = _message_buffer(err, m, stop)
         call(pts, bufs, st, stop, err)
         points.raise_closure_errors()
+        _keep_messages(err, text, st, messages, lo)
         for k, (b, _) in layout.items():
             if b:
                 full[k][(slice(None),) * len(b) + (slice(lo, hi),)] = bufs[k]
@@ -250,7 +278,10 @@ def run_batches(points, step, layout, call, errors):
             _raise_first(points, n, lo, m, err)
     out = {k: full[k].reshape(b + points.shape + a) for k, (b, a) in layout.items()}
     out["status"] = status.reshape(points.shape)
+    if not stop:
+        out["message"] = messages.reshape(points.shape)
     return out
+
 
 
 def evaluate(kwargs, state=False, closed=False, ratio_order=None, errors="raise"):
@@ -387,7 +418,8 @@ def layout(fields, N, P, nw):
 
 def run_converge(points, opts, lay, errors="raise", shifts=False, omega=None, corners=None):
     """Run the pipeline (sonine_py_converge) over the points for the fields of the Layout
-    lay and return (values: shape + (lay.stride,), status: shape).  shifts: compute the best
+    lay and return (values: shape + (lay.stride,), status: shape, messages: shape, the
+    library's message of each failed point, "" elsewhere, or None with errors="raise").  shifts: compute the best
     estimate's shifts; omega: the frequencies of the spectra (a float array) or None;
     corners: None, or a zeroed uint8 array of (points, corner_size()) that receives what each
     point leaves for its shifts later (evaluate_shifts)."""
@@ -397,19 +429,23 @@ def run_converge(points, opts, lay, errors="raise", shifts=False, omega=None, co
     status = np.zeros(n, dtype=np.intc)
     err = ffi.new("sonine_py_error *")
     stop = 1 if errors == "raise" else 0
+    messages = None if stop else np.full(n, "", dtype=object)
     step = _model_chunk(opts["order"])  # ~1 to 10 ms a point at order 10, ~N^3 beyond
     for lo in range(0, n, step):  # as run_batches, on contiguous views of the whole
         hi = min(n, lo + step)
         keep = []
         pts = points.c_points(lo, hi, keep)
+        text = _message_buffer(err, hi - lo, stop)
         lib.sonine_py_converge(pts, ws, index, nfields, ffi.from_buffer("double[]", values[lo:hi]),
                                ffi.from_buffer("int[]", status[lo:hi]),
                                ffi.NULL if corners is None else
                                ffi.from_buffer("unsigned char[]", corners[lo:hi]), stop, err)
         points.raise_closure_errors()
+        _keep_messages(err, text, status[lo:hi], messages, lo)
         if err.nfailed and stop:
             _raise_first(points, n, lo, hi - lo, err)
-    return values.reshape(points.shape + (lay.stride,)), status.reshape(points.shape)
+    return (values.reshape(points.shape + (lay.stride,)), status.reshape(points.shape),
+            None if messages is None else messages.reshape(points.shape))
 
 
 def evaluate_converge(kwargs, opts, fields, errors="raise", shifts=False, omega=None,
@@ -421,8 +457,11 @@ def evaluate_converge(kwargs, opts, fields, errors="raise", shifts=False, omega=
     points = Points(kwargs) if points is None else points
     nw = 0 if omega is None else omega.size
     lay = layout(tuple(fields), opts["order"], opts["ref_order"], nw)
-    values, status = run_converge(points, opts, lay, errors, shifts, omega, corners)
-    return points, lay.split(values, points.shape), status
+    values, status, messages = run_converge(points, opts, lay, errors, shifts, omega, corners)
+    result = lay.split(values, points.shape)
+    if messages is not None:  # errors="nan": the library's message of each failed point
+        result["message"] = messages
+    return points, result, status
 
 
 @functools.lru_cache(maxsize=None)
