@@ -61,6 +61,12 @@ typedef struct {
   int shifts;            /* 1 (default): the best estimate's shifts under the other reference
                             model and the other grain model (two more solves of the corner);
                             0: not computed (NaN) */
+  int keep_table;        /* 0 (default): a point whose paper-level state or closed forms fail
+                            stops there, before the table; 1: the (N, P) table, which rests on
+                            the model's own reference series and not on the paper's state, is
+                            computed all the same (its status in stage[SONINE_CONVERGE_STAGE_TABLE],
+                            the result's table_kept), the point stopped at the paper's stage as
+                            before */
   size_t nomega;         /* frequencies of the spectra (default 0: no spectra; only with the
                             exact estimator: the spectra solve the exact rules' matrix) */
   const double *omega;   /* the reduced frequencies ω* ≥ 0, finite (copied by _alloc) */
@@ -119,6 +125,10 @@ typedef struct {
   char message[512];         /* its message */
   int stopped;               /* nonzero when a stage stopped the point (stage[stopped_at]) */
   int stopped_at;            /* that stage; SONINE_CONVERGE_NSTAGES when none did */
+  int table_kept;            /* 1 when a point stopped at the paper's state or closed forms
+                                has its table nevertheless (options' keep_table, the table's
+                                status a success or partial): the table, its best estimate
+                                and reference fields hold values; 0 otherwise */
   sonine_converge_stage stage[SONINE_CONVERGE_NSTAGES]; /* each stage's outcome */
   sonine_state paper_state;  /* (2.15)–(3.15): what the closed forms rest on */
   sonine_closed_form closed_form; /* the paper's closed forms on paper_state */

@@ -278,6 +278,79 @@ START_TEST(test_stopped_and_partial_points) {
 }
 END_TEST
 
+/* keep_table: where the paper-level state fails (the cooling gas in a constant field, m0/m =
+ * 5, α = 0.3: a singular paper-level system, SONINE_ESING) the point stops at the paper's
+ * state as without the option, and its table is nevertheless there with its own status: the
+ * same numbers as sonine_table_compute on a table of its own (a second route: the table's
+ * standalone entry point, its own plans), every entry, the best estimate and the reference
+ * series; the table's fields hold values, the orders' stay NaN.  Where the paper-level state
+ * succeeds the option changes nothing. */
+START_TEST(test_kept_table_where_the_paper_state_fails_is_the_tables_own) {
+  sonine_params p;
+  sonine_params_default(&p);
+  p.system = SONINE_SYSTEM_COOLING;
+  p.field = SONINE_FIELD_CONSTANT;
+  p.mass_ratio = 5.0;
+  p.alpha = p.alpha0 = 0.3;
+  sonine_converge_options o;
+  sonine_converge_options_default(&o);
+  o.order = 4;
+  o.ref_order = 5;
+  sonine_converge *w0, *w1;
+  sonine_converge_result *r0 = point(&o, &w0);
+  o.keep_table = 1;
+  sonine_converge_result *r1 = point(&o, &w1);
+  ck_assert_int_eq(sonine_converge_options_of(w1)->keep_table, 1);
+  const int st0 = sonine_converge_point(w0, &p, r0);
+  ck_assert_int_eq(st0, SONINE_ESING);
+  ck_assert(r0->stopped && r0->stopped_at == SONINE_CONVERGE_STAGE_STATE && !r0->table_kept);
+  ck_assert_int_eq(r0->stage[SONINE_CONVERGE_STAGE_TABLE].status, SONINE_SUCCESS); /* not run */
+  ck_assert_int_eq(sonine_converge_point(w1, &p, r1), st0);
+  ck_assert(r1->stopped && r1->stopped_at == SONINE_CONVERGE_STAGE_STATE);
+  ck_assert_str_eq(r1->message, r0->message);
+  sonine_table *t = sonine_table_alloc(4, 5);
+  ck_assert_ptr_nonnull(t);
+  const int tst = sonine_table_compute(&p, NULL, t);
+  ck_assert(tst == SONINE_SUCCESS || tst == SONINE_ENOCONV || tst == SONINE_ELOSS);
+  ck_assert_int_eq(r1->stage[SONINE_CONVERGE_STAGE_TABLE].status, tst);
+  ck_assert(r1->table_kept);
+  const sonine_table *k = r1->table;
+  for (size_t P = 2; P <= 5; P++) {
+    ck_assert_uint_eq(k->n_valid[P - 2], t->n_valid[P - 2]);
+    for (size_t N = 1; N <= 4; N++) {
+      const double a = sonine_table_eps0(k, N, P), b = sonine_table_eps0(t, N, P);
+      ck_assert_msg(a == b || (isnan(a) && isnan(b)), "eps0(%zu, %zu) %.17g, %.17g", N, P, a, b);
+      const double d = sonine_table_D_star(k, N, P), e = sonine_table_D_star(t, N, P);
+      ck_assert_msg(d == e || (isnan(d) && isnan(e)), "D*(%zu, %zu) %.17g, %.17g", N, P, d, e);
+    }
+    ck_assert(k->reference->order[P].P == t->reference->order[P].P);
+    if (t->reference->order[P].P == P) ck_assert(k->reference->order[P].b[2] == t->reference->order[P].b[2]);
+  }
+  ck_assert(k->eps0_minus_1 == t->eps0_minus_1 || (isnan(k->eps0_minus_1) && isnan(t->eps0_minus_1)));
+  double v[5];
+  sonine_converge_field_get(r1, (size_t)sonine_converge_field_find("reference", "b"), v);
+  ck_assert(v[2] == t->reference->order[5].b[2] || (isnan(v[2]) && t->reference->order[5].P != 5));
+  sonine_converge_field_get(r1, (size_t)sonine_converge_field_find("table", "eps0"), v);
+  ck_assert(v[0] == sonine_table_eps0(t, 1, 2));
+  sonine_converge_field_get(r0, (size_t)sonine_converge_field_find("table", "eps0"), v);
+  ck_assert(isnan(v[0])); /* without the option: not computed */
+  sonine_converge_field_get(r1, (size_t)sonine_converge_field_find("orders", "eps0"), v);
+  ck_assert(isnan(v[0]) && isnan(v[3])); /* the orders rest on the paper's state */
+  sonine_table_free(t);
+  /* the paper-level state succeeds: the same point with and without the option */
+  p.field = SONINE_FIELD_SCALED;
+  p.mass_ratio = 1.0;
+  p.alpha = p.alpha0 = 0.8;
+  ck_assert_int_eq(sonine_converge_point(w1, &p, r1), sonine_converge_point(w0, &p, r0));
+  ck_assert(!r1->table_kept && r1->stopped == r0->stopped && r1->n_valid == r0->n_valid);
+  for (size_t n = 0; n < 4; n++) ck_assert(r1->eps0[n] == r0->eps0[n]);
+  sonine_converge_result_free(r0);
+  sonine_converge_result_free(r1);
+  sonine_converge_free(w0);
+  sonine_converge_free(w1);
+}
+END_TEST
+
 /* The workspace keeps plans and tensors across a sweep, never results: a point computed
  * after others is bit for bit the point computed in a fresh workspace, in d = 3 and d = 2,
  * with the Monte Carlo estimator too (its plans are per dimension). */
@@ -565,6 +638,7 @@ int main(void) {
   tcase_add_test(tc, test_spectrum_error_at_zero_is_the_best_estimates);
   tcase_add_test(tc, test_spectrum_error_bounds_the_truncation);
   tcase_add_test(tc, test_stopped_and_partial_points);
+  tcase_add_test(tc, test_kept_table_where_the_paper_state_fails_is_the_tables_own);
   tcase_add_test(tc, test_sweep_carries_nothing_from_point_to_point);
   tcase_add_test(tc, test_shifts_only_when_asked);
   tcase_add_test(tc, test_shifts_later_are_the_points_shifts);

@@ -7,9 +7,9 @@
  *
  * DSMC: sonine_dsmc_run with system = SONINE_SYSTEM_COOLING (d = 3, σ0 = σ, α0 = α, φ = 0.1:
  * at σ0 = σ the reduced results do not depend on φ).  Theory: the paper-level state and the
- * closed forms at N = 1, 2 (sonine_state_solve, sonine_closed_form_eval), the full reference
- * series to P = 11 with its verdict and the engine to N = 10 on it, and the Santos–Dufty
- * control parameter.  Exit status 0 when the DSMC run was trusted, 1 otherwise (the JSON is
+ * closed forms at N = 1, 2, the full reference series to P = 11 with its verdict and the
+ * engine to N = 10 on it (one point of sonine_converge_point, the table kept where the
+ * paper-level state fails), and the Santos–Dufty control parameter.  Exit status 0 when the DSMC run was trusted, 1 otherwise (the JSON is
  * printed either way, with "status"). */
 #include <math.h>
 #include <stdio.h>
@@ -65,11 +65,25 @@ int main(int argc, char **argv) {
   sonine_set_error_handler_off();
   printf("{\"alpha\": %g, \"mass_ratio\": %g, \"field_protocol\": \"%s\"", p.alpha, p.mass_ratio,
          p.field == SONINE_FIELD_SCALED ? "scaled" : "constant");
-  /* theory */
-  sonine_state s;
-  int st = sonine_state_solve(&p, &s);
-  sonine_closed_form cf;
-  if (!st) st = sonine_closed_form_eval(&p, &s, &cf);
+  /* theory: one point of the pipeline, N = 10, P = 11, the table kept where the paper-level
+   * state fails (sonine_converge_options.keep_table) */
+  sonine_converge_options co;
+  sonine_converge_options_default(&co);
+  co.order = 10;
+  co.ref_order = 11;
+  co.keep_table = 1;
+  sonine_converge *cw = sonine_converge_alloc(&co);
+  sonine_converge_result *cr = cw ? sonine_converge_result_alloc(cw) : NULL;
+  if (!cr) {
+    fprintf(stderr, "cooling-dsmc-point: %s\n", sonine_last_error());
+    sonine_converge_free(cw);
+    return 2;
+  }
+  sonine_converge_point(cw, &p, cr);
+  const sonine_state s = cr->paper_state;
+  const sonine_closed_form cf = cr->closed_form;
+  int st = cr->stage[SONINE_CONVERGE_STAGE_STATE].status;
+  if (!st) st = cr->stage[SONINE_CONVERGE_STAGE_CLOSED_FORM].status;
   printf(", \"paper_status\": %d", st);
   if (!st) {
     num("paper_zeta", s.zeta_star); num("paper_a2", s.c); num("paper_tau0", s.tau0);
@@ -81,9 +95,8 @@ int main(int argc, char **argv) {
     num("sd_control", cc.control);
     num("sd_mass_ratio", cc.mass_ratio_critical);
   }
-  sonine_table *t = sonine_table_alloc(10, 11);
-  const int tst = sonine_table_compute(&p, NULL, t);
-  printf(", \"table_status\": %d", tst);
+  const sonine_table *t = cr->table;
+  printf(", \"table_status\": %d", cr->stage[SONINE_CONVERGE_STAGE_TABLE].status);
   const sonine_reference *L = &t->reference->order[11];
   if (L->P == 11) {
     num("zeta", L->zeta_star); num("a2", L->a[2]); num("a3", L->a[3]); num("tau0", L->tau0);
@@ -100,7 +113,8 @@ int main(int argc, char **argv) {
     snprintf(k, sizeof k, "P%zu_a3", P); num(k, R->a[3]);
     snprintf(k, sizeof k, "P%zu_zeta", P); num(k, R->zeta_star);
   }
-  sonine_table_free(t);
+  sonine_converge_result_free(cr);
+  sonine_converge_free(cw);
   if (theory_only) {
     printf("}\n");
     return 0;

@@ -143,9 +143,11 @@ size_t sonine_converge_field_size(const sonine_converge_result *r, size_t i) {
   }
 }
 
-/* Whether the stage that computes a field gave it values (partial counts). */
+/* Whether the stage that computes a field gave it values (partial counts; the table kept
+ * after the paper's stage stopped the point, options' keep_table). */
 static int reached(const sonine_converge_result *r, int stage) {
-  return !r->stopped || stage < r->stopped_at;
+  return !r->stopped || stage < r->stopped_at ||
+         (stage == SONINE_CONVERGE_STAGE_TABLE && r->table_kept);
 }
 
 /* The state's numbers in the order of the state's fields (and of the paper's state). */

@@ -19,6 +19,7 @@ void sonine_converge_options_default(sonine_converge_options *opt) {
   opt->replicas = 8;
   opt->seed = 1;
   opt->shifts = 1;
+  opt->keep_table = 0;
   opt->nomega = 0;
   opt->omega = NULL;
 }
@@ -114,5 +115,6 @@ int sonine_converge_options_check(const sonine_converge_options *o, sonine_conve
   *out = *o;
   out->ref_order = P;
   out->shifts = o->shifts != 0;
+  out->keep_table = o->keep_table != 0;
   return SONINE_SUCCESS;
 }

@@ -42,6 +42,33 @@ static void reset(sonine_converge_result *r, const sonine_params *p) {
     r->stage[k].message[0] = '\0';
   }
   r->n_valid = 0;
+  r->table_kept = 0;
+}
+
+/* The table stage of the point p into r (its status). */
+static int table_of(sonine_converge *w, const sonine_params *p, sonine_converge_result *r) {
+  sonine_table_options to;
+  sonine_table_options_default(&to);
+  to.reference_model = w->opt.reference_model;
+  to.grain_model = w->opt.grain_model;
+  to.shifts = w->opt.shifts;
+  sonine_clear_error();
+  return sonine_table_compute_with(p, &to, w->table, r->table);
+}
+
+/* The paper's stage stopped the point: with the options' keep_table the table still runs,
+ * its status and message in its own stage, the point's status and stop unchanged. */
+static int stopped_before_table(sonine_converge *w, const sonine_params *p,
+                                sonine_converge_result *r) {
+  if (!w->opt.keep_table) return r->status;
+  const int st = table_of(w, p, r);
+  sonine_converge_stage *s = &r->stage[SONINE_CONVERGE_STAGE_TABLE];
+  s->status = st;
+  if (st != SONINE_SUCCESS)
+    snprintf(s->message, sizeof s->message, "%s",
+             sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(st));
+  r->table_kept = st == SONINE_SUCCESS || st == SONINE_ELOSS || st == SONINE_ENOCONV;
+  return r->status;
 }
 
 /* The spectra on the model's state at P (the table's plan with the self-check: the engine's
@@ -142,18 +169,12 @@ int sonine_converge_point(sonine_converge *w, const sonine_params *p, sonine_con
   reset(r, p);
   sonine_clear_error();
   if (record(r, SONINE_CONVERGE_STAGE_STATE, sonine_state_solve(p, &r->paper_state)))
-    return r->status;
+    return stopped_before_table(w, p, r);
   sonine_clear_error();
   if (record(r, SONINE_CONVERGE_STAGE_CLOSED_FORM,
              sonine_closed_form_eval(p, &r->paper_state, &r->closed_form)))
-    return r->status;
-  sonine_table_options to;
-  sonine_table_options_default(&to);
-  to.reference_model = w->opt.reference_model;
-  to.grain_model = w->opt.grain_model;
-  to.shifts = w->opt.shifts;
-  sonine_clear_error();
-  record(r, SONINE_CONVERGE_STAGE_TABLE, sonine_table_compute_with(p, &to, w->table, r->table));
+    return stopped_before_table(w, p, r);
+  record(r, SONINE_CONVERGE_STAGE_TABLE, table_of(w, p, r));
   if (r->stopped) return r->status;
   sonine_clear_error();
   if (record(r, SONINE_CONVERGE_STAGE_MODEL_STATE,
@@ -181,7 +202,8 @@ int sonine_converge_corner_of(const sonine_converge_result *r, sonine_converge_c
   memset(c, 0, sizeof *c);
   c->eps0 = NAN;
   const sonine_table *t = r->table;
-  const int table_ran = !r->stopped || r->stopped_at > SONINE_CONVERGE_STAGE_TABLE;
+  const int table_ran =
+      !r->stopped || r->stopped_at > SONINE_CONVERGE_STAGE_TABLE || r->table_kept;
   if (!table_ran || !t || !isfinite(t->eps0_minus_1)) return SONINE_SUCCESS;
   const size_t P = t->P_max, nv = t->n_valid[P - 2];
   if (nv < 1 || t->reference->order[P].P != P) return SONINE_SUCCESS;

@@ -3,7 +3,7 @@
 No C file of tools/ or pycffi/csrc calls sonine_table_compute (or _with), an sonine_engine_*
 function or sonine_spectrum_eval, except the files docs/architecture.md names: the
 benchmarks of one component (sonine-bench: the engine; sonine-bench-spectrum: the engine
-and the spectrum) and the two study programs of the cooling gas that print the table itself.
+and the spectrum).
 Comments and string literals are not calls.
 
 usage: check_front_ends.py SOURCE_DIR
@@ -18,8 +18,6 @@ CALL = re.compile(r"\b(sonine_table_compute\w*|sonine_engine_\w+|sonine_spectrum
 ALLOWED = {
     "tools/sonine-bench.c": re.compile(r"sonine_engine_\w+"),
     "tools/sonine-bench-spectrum.c": re.compile(r"sonine_engine_\w+|sonine_spectrum_eval"),
-    "tools/cooling-compare.c": re.compile(r"sonine_table_compute"),
-    "tools/cooling-dsmc-point.c": re.compile(r"sonine_table_compute"),
 }
 CODE = re.compile(r'/\*.*?\*/|//[^\n]*|"(?:\\.|[^"\\\n])*"|\'(?:\\.|[^\'\\\n])*\'', re.S)
 
