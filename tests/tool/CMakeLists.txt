@@ -31,6 +31,17 @@ else()
   message(STATUS "tests/tool: python3 missing, the sonine-converge script tests are skipped")
 endif()
 
+# The tools' outputs byte for byte against tests/data/golden (52 invocations of
+# sonine-converge and sonine-dsmc, under a second; check_golden.py says how to regenerate
+# the files after an intended change).
+if(TARGET sonine-converge AND TARGET sonine-dsmc AND Python3_Interpreter_FOUND)
+  add_test(NAME tool_outputs_are_byte_identical_to_the_golden_files
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.py
+                   $<TARGET_FILE_DIR:sonine-converge> ${PROJECT_SOURCE_DIR}/tests/data/golden)
+  set_tests_properties(tool_outputs_are_byte_identical_to_the_golden_files PROPERTIES
+                       LABELS "tool" TIMEOUT 120)
+endif()
+
 # The shared tool code (numbers, sweeps, table writer) as a Check program: a C unit test
 # (label "c", which the sanitizer run covers) of the tools' code (label "tool").
 add_executable(test_tool_common ${CMAKE_CURRENT_SOURCE_DIR}/test_tool_common.c)
