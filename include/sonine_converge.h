@@ -95,8 +95,11 @@ typedef struct {
  * along P (the same over the last two reference orders P' < P whose table column reached N,
  * at N; the spectra at those P' are evaluated for this).  At ω* = 0 it is the table's
  * eps0_error (the same numbers: D*(0), λ*(0) are the static ones).  D_error, lambda_error:
- * the same rule on the complex D*(ω), λ*(ω), the changes measured as moduli.  Entry k is
- * frequency k; NaN at a refused frequency. */
+ * the same rule on the complex D*(ω), λ*(ω), the changes measured as moduli.  eps: the
+ * same rule on ε(ω) = T_eff(ω)/T_b, whose P tail also carries the change of T* with P (the
+ * spectra at P' rest on the reference state at P'); at ω* = 0 it is the rule applied to the
+ * table's ε column (the table has no ε best estimate of its own).  Entry k is frequency k;
+ * NaN at a refused frequency. */
 typedef struct {
   size_t nomega;       /* number of frequencies */
   size_t N;            /* the order of the corner: the spectrum's n_valid (0: none) */
@@ -104,6 +107,9 @@ typedef struct {
   double *eps0;        /* ε0(ω) at the corner */
   double *eps0_error;  /* its truncation error: eps0_change_N + eps0_change_P */
   double *eps0_change_N, *eps0_change_P; /* the two tail changes */
+  double *eps;         /* ε(ω) = T_eff(ω)/T_b at the corner */
+  double *eps_error;   /* its truncation error: eps_change_N + eps_change_P */
+  double *eps_change_N, *eps_change_P;   /* the two tail changes of ε(ω) */
   double *D_re, *D_im, *D_error;             /* D*(ω) at the corner and its error */
   double *lambda_re, *lambda_im, *lambda_error; /* λ*(ω) at the corner and its error */
 } sonine_converge_spectrum_best;

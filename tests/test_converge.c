@@ -127,9 +127,10 @@ static sonine_converge_result *spectrum_point(size_t N, size_t P, size_t nw, con
 /* At ω* = 0 the spectra are the static orders, so the spectra's error by the tail rule is
  * the table's eps0_best error, term by term: a second route to the same number (the table
  * reads the engine's nested real solves at every P, the spectra one complex LU at P and
- * their own plans at the lower P).  1e-14: ε0 ≈ 1 from either route carries a roundoff of a
- * few 1e-16 (measured differences of the errors ≤ 1e-15); the changes are differences of
- * such numbers. */
+ * their own plans at the lower P).  The same for ε(0) against the rule applied in the test
+ * to the table's ε column (its T* at each P from the table's reference series).  1e-14:
+ * ε0 ≈ 1 and ε ≈ 0.9 from either route carry a roundoff of a few 1e-16 (measured
+ * differences of the errors ≤ 1e-15); the changes are differences of such numbers. */
 START_TEST(test_spectrum_error_at_zero_is_the_best_estimates) {
   const double om[2] = {0.0, 3.0};
   const size_t NP[3][2] = {{4, 5}, {6, 7}, {10, 11}};
@@ -152,6 +153,21 @@ START_TEST(test_spectrum_error_at_zero_is_the_best_estimates) {
       /* the P tail is there (two reference orders below P) and is not the N tail */
       ck_assert(b->P[1] == NP[j][1] - 1 && b->P[2] == NP[j][1] - 2);
       ck_assert(b->eps0_change_P[0] > 0.0 && b->eps0_change_P[1] > 0.0);
+      /* ε(0): the table has no ε best estimate, so the rule is applied here, by hand, to the
+       * table's ε column (the corner, the last two steps along N at P, along P at N) */
+      const size_t N = b->N, P = NP[j][1];
+      const double e[3] = {sonine_table_eps(t, N, P), sonine_table_eps(t, N - 1, P),
+                           sonine_table_eps(t, N - 2, P)};
+      const double f[3] = {e[0], sonine_table_eps(t, N, P - 1), sonine_table_eps(t, N, P - 2)};
+      const double dN = fmax(fabs(e[0] - e[1]), fabs(e[1] - e[2]));
+      const double dP = fmax(fabs(f[0] - f[1]), fabs(f[1] - f[2]));
+      ck_assert_msg(fabs(b->eps[0] - e[0]) <= 1e-14 && fabs(b->eps_change_N[0] - dN) <= 1e-14 &&
+                        fabs(b->eps_change_P[0] - dP) <= 1e-14 &&
+                        fabs(b->eps_error[0] - (dN + dP)) <= 1e-14,
+                    "state %d, N = %zu: spectrum eps %.17g ± %.6g (ΔN %.6g, ΔP %.6g), table "
+                    "%.17g ± %.6g (ΔN %.6g, ΔP %.6g)", k, NP[j][0], b->eps[0], b->eps_error[0],
+                    b->eps_change_N[0], b->eps_change_P[0], e[0], dN + dP, dN, dP);
+      ck_assert(b->eps_change_P[0] > 0.0 && b->eps_change_P[1] > 0.0);
       sonine_converge_result_free(r);
       sonine_converge_free(w);
     }
@@ -161,19 +177,21 @@ END_TEST
 /* The spectra's truncation errors are honest bounds: at every frequency, from ω* = 0 to
  * 1e12 (where ε0(ω) is its high-frequency limit and D*, λ* are i τ0/ω*, i/ω*), the best
  * estimate at (N, P) = (4, 5), (6, 7), (10, 11) differs from the much higher order
- * (30, 16) by less than its error, for ε0(ω), D*(ω) and λ*(ω) (complex moduli), at five
- * states.  The reference's own error is added; it is required below 5 % of the error tested
- * (measured at most 2.7 %: 3.5e-14 against 1.3e-11 at ω* = 10, (10, 11)), so that the
- * reference resolves the actual difference.  Measured largest |actual|/error over these 585
- * cases (5 states, 3 corners, 13 frequencies, 3 quantities): 0.391 for ε0 (m0/m = 5, (4, 5),
- * ω* = 10), 0.537 for D* (d = 2, (4, 5), ω* = 1e12), 0.562 for λ* (d = 2, (6, 7), ω* = 1e9):
- * the rule holds with a margin of about 2, no more. */
+ * (30, 16) by less than its error, for ε0(ω), D*(ω), λ*(ω) (complex moduli) and ε(ω), at
+ * five states.  The reference's own error is added; it is required below 5 % of the error
+ * tested (measured at most 2.7 %: 3.5e-14 against 1.3e-11 at ω* = 10, (10, 11)), so that the
+ * reference resolves the actual difference.  Measured largest |actual|/error over these 780
+ * cases (5 states, 3 corners, 13 frequencies, 4 quantities): 0.391 for ε0 (m0/m = 5, (4, 5),
+ * ω* = 10), 0.537 for D* (d = 2, (4, 5), ω* = 1e12), 0.562 for λ* (d = 2, (6, 7), ω* = 1e9),
+ * 0.438 for ε (m0/m = 5, (4, 5), ω* = 10): the rule holds with a margin of about 2, no more.
+ * ε's P tail must carry T*'s change with P: taken from ε0's column instead it fails at the
+ * default state, (10, 11), ω* = 10 (|actual| 2.2e-11 against 1.3e-11). */
 START_TEST(test_spectrum_error_bounds_the_truncation) {
   const double om[] = {0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 1e3, 1e4, 1e6, 1e9, 1e12};
   const size_t nw = sizeof om / sizeof om[0];
   const size_t NP[3][2] = {{4, 5}, {6, 7}, {10, 11}};
-  double worst[3] = {0.0, 0.0, 0.0};
-  char where[3][160] = {"", "", ""};
+  double worst[4] = {0.0, 0.0, 0.0, 0.0};
+  char where[4][160] = {"", "", "", ""};
   for (int k = 0; k < N_ERROR_STATES; k++) {
     const sonine_params p = error_state(k);
     sonine_converge *wr;
@@ -185,13 +203,16 @@ START_TEST(test_spectrum_error_bounds_the_truncation) {
       sonine_converge_result *r = spectrum_point(NP[j][0], NP[j][1], nw, om, &p, &w);
       const sonine_converge_spectrum_best *b = r->spectrum_best;
       for (size_t i = 0; i < nw; i++) {
-        const double act[3] = {fabs(b->eps0[i] - x->eps0[i]),
+        const double act[4] = {fabs(b->eps0[i] - x->eps0[i]),
                                hypot(b->D_re[i] - x->D_re[i], b->D_im[i] - x->D_im[i]),
                                hypot(b->lambda_re[i] - x->lambda_re[i],
-                                     b->lambda_im[i] - x->lambda_im[i])};
-        const double err[3] = {b->eps0_error[i], b->D_error[i], b->lambda_error[i]};
-        const double rerr[3] = {x->eps0_error[i], x->D_error[i], x->lambda_error[i]};
-        for (int q = 0; q < 3; q++) {
+                                     b->lambda_im[i] - x->lambda_im[i]),
+                               fabs(b->eps[i] - x->eps[i])};
+        const double err[4] = {b->eps0_error[i], b->D_error[i], b->lambda_error[i],
+                               b->eps_error[i]};
+        const double rerr[4] = {x->eps0_error[i], x->D_error[i], x->lambda_error[i],
+                                x->eps_error[i]};
+        for (int q = 0; q < 4; q++) {
           ck_assert_msg(isfinite(err[q]) && err[q] > 0.0 && rerr[q] <= 0.05 * err[q] &&
                             act[q] <= err[q] + rerr[q],
                         "state %d, (N, P) = (%zu, %zu), omega* = %g, quantity %d: |actual| = "
@@ -210,9 +231,9 @@ START_TEST(test_spectrum_error_bounds_the_truncation) {
     sonine_converge_result_free(rr);
     sonine_converge_free(wr);
   }
-  for (int q = 0; q < 3; q++)
+  for (int q = 0; q < 4; q++)
     printf("spectrum truncation error of %s: largest |actual|/error %.3f (%s)\n",
-           q == 0 ? "eps0" : q == 1 ? "D*" : "lambda*", worst[q], where[q]);
+           q == 0 ? "eps0" : q == 1 ? "D*" : q == 2 ? "lambda*" : "eps", worst[q], where[q]);
 }
 END_TEST
 
@@ -541,6 +562,10 @@ START_TEST(test_fields_name_the_result) {
     {"spectrum_best", "N", 1, 4.0},
     {"spectrum_best", "eps0_error", 2, r->spectrum_best->eps0_error[0]},
     {"spectrum_best", "lambda_error", 2, r->spectrum_best->lambda_error[0]},
+    {"spectrum_best", "eps", 2, r->spectrum_best->eps[0]},
+    {"spectrum_best", "eps_error", 2, r->spectrum_best->eps_error[0]},
+    {"spectrum_best", "eps_change_P", 2, r->spectrum_best->eps_change_P[0]},
+    {"spectrum_best", "D_re", 2, r->spectrum_best->D_re[0]},
   };
   for (size_t i = 0; i < sizeof E / sizeof E[0]; i++) {
     const int f = sonine_converge_field_find(E[i].g, E[i].k);

@@ -108,7 +108,10 @@ static void usage(FILE *out) {
           "                     velocity autocorrelation and of the response to a force impulse,\n"
           "                     reduced as D*, λ*) and ε0(ω) = Re D*/(τ0 Re λ*) = T_eff(ω)/T0,\n"
           "                     ε(ω) = T_eff(ω)/T_b at every order: JSON key \"spectrum\", a list\n"
-          "                     of {omega, N, D_re, D_im, lambda_re, lambda_im, eps0, eps}; text\n"
+          "                     of {omega, N, D_re, D_im, lambda_re, lambda_im, eps0, eps}, and\n"
+          "                     \"spectrum_best\", per frequency the corner (N, P) with the\n"
+          "                     truncation errors of ε0(ω), ε(ω), D*(ω), λ*(ω); CSV: one row per\n"
+          "                     (point, ω) of spectrum_best (instead of the rows per order); text\n"
           "                     (one point): a table at the largest order (docs/spectrum.md);\n"
           "                     with the exact estimator only (the spectra solve its matrix)\n"
           "  Every point solves the (N, P) table of the model: the best estimate of ε0 - 1 is\n"
@@ -129,7 +132,9 @@ static void usage(FILE *out) {
         "                       error and the two shifts;\n"
         "                     csv: one row per (point, N), and with --table also one per\n"
         "                       (point, N, P < P_max); params, state, paper_state and\n"
-        "                       closed_form repeated (the columns: Fields below);\n"
+        "                       closed_form repeated (the columns: Fields below); with\n"
+        "                       --omega instead one row per (point, ω): the params, then\n"
+        "                       spectrum_best.* (the JSON's keys), note, error.*;\n"
         "                     json: a list, one object per point, its keys in this order:\n",
         out);
   help_json_shape(out);
@@ -417,7 +422,7 @@ static void g_json(const tool_column *c, const void *vrow, tool_value *v) {
     break;
   case 6: /* the spectra's best estimate and its truncation error */
     if (!co->omega.n || !pt->spectrum_best) return;
-    tool_spectrum_best_json(b, pt->spectrum->omega, pt->spectrum_best);
+    tool_spectrum_best_json(b, pt);
     break;
   default: { /* notes: refused orders, a reference that does not converge, refused
                * frequencies of the spectrum */
@@ -628,8 +633,9 @@ static void help_json_shape(FILE *out) {
                           "--omega)");
       break;
     case 6:
-      tool_buf_printf(&b, "[{omega, N, eps0, eps0_error, eps0_change_N, eps0_change_P, D_re, "
-                          "D_im, D_error, lambda_re, lambda_im, lambda_error}] (with --omega)");
+      tool_buf_printf(&b, "[{");
+      tool_spectrum_best_keys(&b, NULL);
+      tool_buf_printf(&b, "}] (with --omega)");
       break;
     default:
       tool_buf_printf(&b, "[messages] (orders refused, a reference that does not converge)");
@@ -664,6 +670,11 @@ static unsigned format_view(tool_format fmt) {
 
 static int declare_table(const converge_opts *co, const tool_phys *ph, tool_table *t) {
   const schema_ctx sc = {co, ph};
+  if (co->fmt == TOOL_FORMAT_CSV && co->omega.n) /* one row per (point, ω) */
+    return tool_phys_columns(ph, t) != 0 || tool_spectrum_best_columns(t) != 0 ||
+                   tool_table_column(t, "error.status", NULL) != 0 ||
+                   tool_table_column(t, "error.message", NULL) != 0
+               ? -1 : 0;
   if (tool_phys_columns(ph, t) != 0 ||
       tool_table_schema(t, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS), format_view(co->fmt),
                         schema_test, &sc, (long)co->lo.order) != 0)
@@ -684,14 +695,27 @@ static int declare_table(const converge_opts *co, const tool_phys *ph, tool_tabl
   return bad ? -1 : 0;
 }
 
+/* The params of a CSV row of the spectra (tool_spectrum_best_rows). */
+static int fill_params(tool_table *t, const void *vpt) {
+  return tool_phys_record(&((const converge_point *)vpt)->params, t);
+}
+
 /* The rows of one point: one (JSON, text) or one per N at P_max and, with --table, one per
- * (N, P < P_max) (CSV). */
+ * (N, P < P_max) (CSV); with --omega, CSV: one per frequency (a failed point: one row with
+ * its error). */
 static int record_point(tool_table *t, const tool_phys *ph, const converge_opts *co,
                         const converge_point *pt) {
   const schema_ctx sc = {co, ph};
   const unsigned view = format_view(co->fmt);
   const size_t P = pt->table->P_max;
   int bad = 0;
+  if (co->fmt == TOOL_FORMAT_CSV && co->omega.n) {
+    if (!pt->stopped) return tool_spectrum_best_rows(t, pt, fill_params, pt);
+    return tool_table_row(t) != 0 || tool_phys_record(&pt->params, t) != 0 ||
+                   tool_table_set_int(t, "error.status", pt->status) != 0 ||
+                   tool_table_set_str(t, "error.message", pt->message) != 0
+               ? -1 : 0;
+  }
 #define FILL(r) (tool_table_row(t) != 0 || tool_phys_record(&pt->params, t) != 0 || \
                  tool_table_fill(t, CONVERGE_COLUMNS, COUNT(CONVERGE_COLUMNS), view, \
                                  schema_test, &sc, &(r)) != 0)
@@ -971,10 +995,10 @@ static int parse_options(int argc, char **argv, tool_phys *ph, converge_opts *co
     return tool_opts_error(&op, "--omega: the spectra use the exact rules only, and --estimator "
                            "%s samples the orders' collision integrals: give --omega with the "
                            "exact estimator (the default)", estimator_name(co->lo.estimator));
-  if (co->omega.n && (co->fmt == TOOL_FORMAT_CSV || (co->fmt == TOOL_FORMAT_TEXT &&
-                                                     ph->npoints > 1) || co->show_table))
-    return tool_opts_error(&op, "--omega: the spectra are printed in JSON (any point or sweep) and in the "
-                       "text output of a single point, both without --table");
+  if (co->omega.n && ((co->fmt == TOOL_FORMAT_TEXT && ph->npoints > 1) || co->show_table))
+    return tool_opts_error(&op, "--omega: the spectra are printed in JSON and CSV (any point or "
+                           "sweep) and in the text output of a single point, all without "
+                           "--table");
   return 0;
 }
 

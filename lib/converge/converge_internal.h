@@ -17,6 +17,10 @@ struct sonine_converge {
                                         orders of the spectra's tail along P (nomega > 0) */
 };
 
+/* The arrays of a sonine_converge_spectrum_best: one block, eps0 first, in the order of the
+ * field table's group spectrum_best (workspace.c allocates it, fields.c reads it). */
+#define SBEST_NARRAYS 14
+
 /* Validate o into *out with ref_order resolved (options.c). */
 int sonine_converge_options_check(const sonine_converge_options *o, sonine_converge_options *out);
 

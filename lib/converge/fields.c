@@ -109,12 +109,16 @@ static const entry FIELDS[] = {
   {{"spectrum_best", "eps0_error", "±", "its error: truncation in N and P, the rule of eps0_best", PF, S_SPECTRUM}, G_SBEST, 3},
   {{"spectrum_best", "eps0_change_N", "ΔN", "the tail change of ε0(ω) along N", PF, S_SPECTRUM}, G_SBEST, 4},
   {{"spectrum_best", "eps0_change_P", "ΔP", "the tail change of ε0(ω) along P", PF, S_SPECTRUM}, G_SBEST, 5},
-  {{"spectrum_best", "D_re", "Re D*(ω)", "real part of D*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 6},
-  {{"spectrum_best", "D_im", "Im D*(ω)", "imaginary part of D*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 7},
-  {{"spectrum_best", "D_error", "±|D*|", "truncation error of the complex D*(ω) (changes as moduli)", PF, S_SPECTRUM}, G_SBEST, 8},
-  {{"spectrum_best", "lambda_re", "Re λ*(ω)", "real part of λ*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 9},
-  {{"spectrum_best", "lambda_im", "Im λ*(ω)", "imaginary part of λ*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 10},
-  {{"spectrum_best", "lambda_error", "±|λ*|", "truncation error of the complex λ*(ω)", PF, S_SPECTRUM}, G_SBEST, 11},
+  {{"spectrum_best", "eps", "ε(ω)", "best estimate of ε(ω) = T_eff(ω)/T_b: the corner (N, P)", PF, S_SPECTRUM}, G_SBEST, 6},
+  {{"spectrum_best", "eps_error", "±ε", "its error: truncation in N and P (the P tail with the change of T* in P)", PF, S_SPECTRUM}, G_SBEST, 7},
+  {{"spectrum_best", "eps_change_N", "ΔN ε", "the tail change of ε(ω) along N", PF, S_SPECTRUM}, G_SBEST, 8},
+  {{"spectrum_best", "eps_change_P", "ΔP ε", "the tail change of ε(ω) along P", PF, S_SPECTRUM}, G_SBEST, 9},
+  {{"spectrum_best", "D_re", "Re D*(ω)", "real part of D*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 10},
+  {{"spectrum_best", "D_im", "Im D*(ω)", "imaginary part of D*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 11},
+  {{"spectrum_best", "D_error", "±|D*|", "truncation error of the complex D*(ω) (changes as moduli)", PF, S_SPECTRUM}, G_SBEST, 12},
+  {{"spectrum_best", "lambda_re", "Re λ*(ω)", "real part of λ*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 13},
+  {{"spectrum_best", "lambda_im", "Im λ*(ω)", "imaginary part of λ*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 14},
+  {{"spectrum_best", "lambda_error", "±|λ*|", "truncation error of the complex λ*(ω)", PF, S_SPECTRUM}, G_SBEST, 15},
 };
 #define NFIELDS (sizeof FIELDS / sizeof FIELDS[0])
 

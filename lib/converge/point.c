@@ -74,7 +74,7 @@ static void spectra_best(sonine_converge *w, const sonine_params *p, sonine_conv
   const sonine_spectrum_result *s = r->spectrum;
   const sonine_table *t = r->table;
   const size_t nw = b->nomega, N = r->N, nv = s->n_valid, Pm = r->P;
-  for (size_t k = 0; k < 10 * nw; k++) b->eps0[k] = NAN;
+  for (size_t k = 0; k < SBEST_NARRAYS * nw; k++) b->eps0[k] = NAN;
   b->N = nv;
   b->P[0] = Pm;
   b->P[1] = b->P[2] = 0;
@@ -95,16 +95,18 @@ static void spectra_best(sonine_converge *w, const sonine_params *p, sonine_conv
     b->P[1 + got++] = P;
   }
   /* the column along P in increasing P: P'' (if any), P', P */
-  const double *eps0[3], *re[3], *im[3], *lre[3], *lim[3];
+  const double *eps0[3], *eps[3], *re[3], *im[3], *lre[3], *lim[3];
   size_t nc = 0;
   for (size_t q = got; q-- > 0;) {
     eps0[nc] = low[q]->eps0;
+    eps[nc] = low[q]->eps;
     re[nc] = low[q]->D_re;
     im[nc] = low[q]->D_im;
     lre[nc] = low[q]->lambda_re;
     lim[nc++] = low[q]->lambda_im;
   }
   eps0[nc] = s->eps0;
+  eps[nc] = s->eps;
   re[nc] = s->D_re;
   im[nc] = s->D_im;
   lre[nc] = s->lambda_re;
@@ -121,6 +123,10 @@ static void spectra_best(sonine_converge *w, const sonine_params *p, sonine_conv
     b->eps0_change_N[k] = sonine_table_tail_change(&s->eps0[row], NULL, nv, 1);
     b->eps0_change_P[k] = sonine_table_tail_change(c, NULL, column(eps0, nc, i, c), 1);
     b->eps0_error[k] = b->eps0_change_N[k] + b->eps0_change_P[k];
+    b->eps[k] = s->eps[i];
+    b->eps_change_N[k] = sonine_table_tail_change(&s->eps[row], NULL, nv, 1);
+    b->eps_change_P[k] = sonine_table_tail_change(c, NULL, column(eps, nc, i, c), 1);
+    b->eps_error[k] = b->eps_change_N[k] + b->eps_change_P[k];
     size_t m = column(re, nc, i, c);
     if (column(im, nc, i, ci) != m) m = 1;
     b->D_error[k] = sonine_table_tail_change(&s->D_re[row], &s->D_im[row], nv, 1) +

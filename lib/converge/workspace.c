@@ -50,19 +50,21 @@ const sonine_converge_options *sonine_converge_options_of(const sonine_converge 
   return w ? &w->opt : NULL;
 }
 
-/* The spectra's best estimates for nomega frequencies: one block of 10 arrays. */
+/* The spectra's best estimates for nomega frequencies: one block of SBEST_NARRAYS arrays, in
+ * the order of the field table's group spectrum_best (lib/converge/fields.c reads it so). */
 static sonine_converge_spectrum_best *spectrum_best_alloc(size_t nomega) {
   sonine_converge_spectrum_best *b = calloc(1, sizeof *b);
   if (!b) return NULL;
-  if (!(b->eps0 = malloc(10 * nomega * sizeof *b->eps0))) {
+  if (!(b->eps0 = malloc(SBEST_NARRAYS * nomega * sizeof *b->eps0))) {
     free(b);
     return NULL;
   }
   b->nomega = nomega;
-  double **arr[10] = {&b->eps0,  &b->eps0_error, &b->eps0_change_N, &b->eps0_change_P,
-                      &b->D_re,  &b->D_im,       &b->D_error,       &b->lambda_re,
-                      &b->lambda_im, &b->lambda_error};
-  for (int k = 1; k < 10; k++) *arr[k] = b->eps0 + (size_t)k * nomega;
+  double **arr[SBEST_NARRAYS] = {&b->eps0, &b->eps0_error, &b->eps0_change_N, &b->eps0_change_P,
+                                 &b->eps,  &b->eps_error,  &b->eps_change_N,  &b->eps_change_P,
+                                 &b->D_re, &b->D_im,       &b->D_error,       &b->lambda_re,
+                                 &b->lambda_im, &b->lambda_error};
+  for (int k = 1; k < SBEST_NARRAYS; k++) *arr[k] = b->eps0 + (size_t)k * nomega;
   return b;
 }
 

@@ -9,7 +9,8 @@ if(NOT Python3_Interpreter_FOUND)
   message(STATUS "tests/tool_spectrum: python3 missing, the spectrum tool tests are skipped")
   return()
 endif()
-foreach(case converge_json converge_text converge_usage omega_fuzz refused_frequency)
+foreach(case converge_json converge_text converge_csv converge_usage omega_fuzz
+             refused_frequency)
   add_test(NAME tool_spectrum_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_spectrum.py
                    $<TARGET_FILE:sonine-converge> ${case})

@@ -13,8 +13,11 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from tool_check import check, finish, main, reject_constant, run  # noqa: E402
 
 SPECTRUM_KEYS = {"omega", "N", "D_re", "D_im", "lambda_re", "lambda_im", "eps0", "eps"}
-BEST_KEYS = {"omega", "N", "eps0", "eps0_error", "eps0_change_N", "eps0_change_P", "D_re",
-             "D_im", "D_error", "lambda_re", "lambda_im", "lambda_error"}
+# spectrum_best's keys, in the order of the library's field table (JSON and the CSV header)
+BEST_ORDER = ["omega", "N", "eps0", "eps0_error", "eps0_change_N", "eps0_change_P", "eps",
+              "eps_error", "eps_change_N", "eps_change_P", "D_re", "D_im", "D_error",
+              "lambda_re", "lambda_im", "lambda_error"]
+BEST_KEYS = set(BEST_ORDER)
 
 
 def case_converge_json():
@@ -51,13 +54,14 @@ def case_converge_json():
         best = point.get("spectrum_best", [])
         check([b.get("omega") for b in best] == [0, 0.5, 1, 1.5, 1e4], f"spectrum_best {best}")
         for b, e in zip(best, spec[4::5]):
-            check(set(b) == BEST_KEYS, f"keys {set(b)}")
-            check(b["N"] == 5 and all(b[k] == e[k] for k in ("omega", "eps0", "D_re", "D_im",
-                                                               "lambda_re", "lambda_im")),
+            check(list(b) == BEST_ORDER, f"keys {list(b)}")
+            check(b["N"] == 5 and all(b[k] == e[k] for k in ("omega", "eps0", "eps", "D_re",
+                                                               "D_im", "lambda_re", "lambda_im")),
                   f"spectrum_best {b} vs the corner {e}")
             check(b["eps0_error"] == b["eps0_change_N"] + b["eps0_change_P"] and
-                  min(b["eps0_change_N"], b["eps0_change_P"], b["D_error"],
-                      b["lambda_error"]) > 0, f"errors {b}")
+                  b["eps_error"] == b["eps_change_N"] + b["eps_change_P"] and
+                  min(b["eps0_change_N"], b["eps0_change_P"], b["eps_change_N"],
+                      b["eps_change_P"], b["D_error"], b["lambda_error"]) > 0, f"errors {b}")
         if best:
             check(abs(best[0]["eps0_error"] - point["eps0_best"]["error"]) <= 1e-14,
                   f"error at omega = 0 {best[0]['eps0_error']} vs eps0_best's "
@@ -87,10 +91,13 @@ def case_converge_text():
         spec = [e for e in json.loads(js)[0]["spectrum"] if e["N"] == 4]
         best = json.loads(js)[0]["spectrum_best"]
         for r, e, b in zip(rows, spec, best):
-            # the error column: 2 significant digits of spectrum_best's eps0_error
-            check(abs(float(r[0]) - e["omega"]) < 1e-12 and
+            # the error columns: 2 significant digits of spectrum_best's eps0_error (after Δ)
+            # and eps_error (after ε(ω)): 0.05 relative covers the rounding of %.1e
+            check(len(r) == 10 and abs(float(r[0]) - e["omega"]) < 1e-12 and
                   abs(float(r[5]) - (e["eps0"] - 1)) <= 1e-6 * abs(e["eps0"] - 1) and
-                  abs(float(r[7]) - b["eps0_error"]) <= 0.05 * b["eps0_error"],
+                  abs(float(r[7]) - b["eps0_error"]) <= 0.05 * b["eps0_error"] and
+                  abs(float(r[8]) - e["eps"]) <= 1e-11 and
+                  abs(float(r[9]) - b["eps_error"]) <= 0.05 * b["eps_error"],
                   f"row {r} vs {e}, {b}")
     finish()
 
@@ -100,8 +107,8 @@ def case_converge_usage():
     # --estimator mc|sobol: the spectra would rest on the exact rules beside sampled orders
     # (before: exit 0, spectrum D_re(0) = 0.29719 vs the orders' D* = 0.30082)
     for args in (["--omega", "-1"], ["--omega", "nan"], ["--omega", "abc"], ["--omega", ""],
-                 ["--omega", "1", "--format", "csv"], ["--omega", "1", "--alpha", "0.3,0.5"],
-                 ["--omega", "1", "--table"],
+                 ["--omega", "1", "--alpha", "0.3,0.5"], ["--omega", "1", "--table"],
+                 ["--omega", "1", "--table", "--format", "csv"],
                  ["--omega", "0", "--estimator", "mc", "--samples", "64", "--replicas", "2",
                   "--format", "json"],
                  ["--omega", "0", "--estimator", "sobol", "--format", "json"]):
@@ -140,8 +147,64 @@ def case_refused_frequency():
         else:
             tail = out.split("Frequency-resolved", 1)[-1].splitlines()
             rows = [l.split() for l in tail if l.strip().startswith(("1 ", "1e+200"))]
-            check(len(rows) == 2 and rows[1][1:] == ["-"] * 8 and "-" not in rows[0][1:],
+            check(len(rows) == 2 and rows[1][1:] == ["-"] * 9 and "-" not in rows[0][1:],
                   where + f": rows {rows}")
+    finish()
+
+
+def _csv_rows(text):
+    """The CSV's header and rows (lists of fields)."""
+    import csv
+    import io
+    rows = list(csv.reader(io.StringIO(text)))
+    return (rows[0], rows[1:]) if rows else ([], [])
+
+
+def case_converge_csv():
+    """--format csv --omega: one row per (point, ω), tidy: the params, then spectrum_best.* in
+    the JSON's key order (the library's field table), note, error.status, error.message.
+    Against the JSON of the same call, field by field: the same numbers (both %.17g, so
+    exactly equal), an empty field exactly where the JSON has null (the refused 1e200), the
+    frequency's note the JSON's note, a failed point (γ* = 0, α = 0.5: no steady state) one
+    row with its error and no spectrum fields."""
+    args = ["--order", "4", "--omega", "0,3,1e200", "--alpha", "0.3,1", "--gamma-star", "0,1"]
+    rc, out, err = run("--format", "csv", *args)
+    rcj, js, _ = run("--format", "json", *args)
+    check(rc == 1 and rcj == 1, f"exit {rc} (json {rcj}): {err.strip()[:300]}")
+    data = json.loads(js, parse_constant=reject_constant)
+    header, rows = _csv_rows(out)
+    pkeys = ["params." + k for k in data[0]["params"]]
+    want = pkeys + ["spectrum_best." + k for k in BEST_ORDER] + ["note", "error.status",
+                                                                 "error.message"]
+    check(header == want, f"header {header}")
+    expect = []  # (point, its spectrum_best entry or None for a failed point)
+    for point in data:
+        expect += [(point, b) for b in point["spectrum_best"]] if "error" not in point \
+            else [(point, None)]
+    check(len(rows) == len(expect) == 3 * 3 + 1, f"{len(rows)} rows, {len(expect)} expected")
+    failed = 0
+    for row, (point, b) in zip(rows, expect):
+        f = dict(zip(header, row))
+        where = f"row {row}"
+        for k, v in point["params"].items():
+            check(f["params." + k] == str(v) if isinstance(v, str) else float(f["params." + k]) == v,
+                  where + f": params.{k}")
+        if b is None:
+            failed += 1
+            check(int(f["error.status"]) == point["error"]["status"] and
+                  f["error.message"] == point["error"]["message"] and
+                  all(f["spectrum_best." + k] == "" for k in BEST_ORDER), where)
+            continue
+        for k in BEST_ORDER:
+            v, c = b[k], f["spectrum_best." + k]
+            check((c == "") == (v is None), where + f": {k} {c!r} vs {v!r}")
+            if v is not None and c != "":
+                check((int(c) if k == "N" else float(c)) == v, where + f": {k} {c} vs {v}")
+        refused = b["eps0"] is None
+        check((f["note"] != "") == refused and (not refused or f["note"] in point["notes"]),
+              where + f": note {f['note']!r}")
+        check(f["error.status"] == "" and f["error.message"] == "", where)
+    check(failed == 1, f"{failed} failed-point rows")
     finish()
 
 
@@ -188,7 +251,7 @@ def case_omega_fuzz():
                                         "1e200", "1.7976931348623157e308", "-0", "nan", "inf",
                                         "1e309", "0x1p3", "1,", "abc"]))
         arg = ",".join(vals)
-        fmt = "json" if case % 3 else "text"
+        fmt = "text" if case % 3 == 0 else "csv" if case % 4 == 1 else "json"
         args = ["--order", "3", "--omega", arg, "--format", fmt]
         if fmt == "json" and case % 5 == 0:
             args += ["--alpha", "0.3,0.9"]
@@ -208,6 +271,21 @@ def case_omega_fuzz():
                 bound = float(m.group(1))
                 bad = [_num(v) for v in vals if abs(_num(v)) > bound]
                 check(bad, where + ": no frequency beyond the bound")
+        if fmt == "csv" and rc in (0, 1):
+            header, rows = _csv_rows(out)
+            keys = [k for k in header if k.startswith("spectrum_best.") and
+                    k not in ("spectrum_best.omega", "spectrum_best.N")]
+            for row in rows:
+                f = dict(zip(header, row))
+                w = _num(f["spectrum_best.omega"])
+                if rc == 1 and abs(w) > bound:  # refused: every number missing (empty)
+                    check(all(f[k] == "" for k in keys), where + f": {row}")
+                    continue
+                check(all(f[k] != "" and math.isfinite(float(f[k])) for k in keys),
+                      where + f": {row}")
+            if rc == 0:
+                got = sorted({_num(dict(zip(header, r))["spectrum_best.omega"]) for r in rows})
+                check(got == sorted({_num(v) for v in vals}), where + f": {got}")
         if fmt == "json":
             data = json.loads(out, parse_constant=reject_constant)
             for point in data:

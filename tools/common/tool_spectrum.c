@@ -2,6 +2,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 /* s right-aligned in w columns, counting UTF-8 characters (not bytes), then a space. */
 static int put_label(FILE *out, const char *s, int w) {
@@ -51,26 +52,103 @@ void tool_spectrum_json(tool_buf *b, const sonine_spectrum_result *r) {
   tool_buf_printf(b, "]");
 }
 
-void tool_spectrum_best_json(tool_buf *b, const double *omega,
-                             const sonine_converge_spectrum_best *best) {
-  static const char *const key[10] = {"eps0", "eps0_error", "eps0_change_N", "eps0_change_P",
-                                      "D_re", "D_im", "D_error", "lambda_re", "lambda_im",
-                                      "lambda_error"};
-  const double *v[10] = {best->eps0, best->eps0_error, best->eps0_change_N, best->eps0_change_P,
-                         best->D_re, best->D_im, best->D_error, best->lambda_re,
-                         best->lambda_im, best->lambda_error};
+/* The fields of the library's group spectrum_best, in its order: their indices (at most
+ * max); the count. */
+static size_t best_fields(size_t *idx, size_t max) {
+  size_t n = 0;
+  for (size_t i = 0; sonine_converge_field_info(i) && n < max; i++)
+    if (!strcmp(sonine_converge_field_info(i)->group, "spectrum_best")) idx[n++] = i;
+  return n;
+}
+#define BEST_MAX 32
+
+void tool_spectrum_best_keys(tool_buf *b, const char *prefix) {
+  size_t idx[BEST_MAX];
+  const size_t nf = best_fields(idx, BEST_MAX);
+  for (size_t q = 0; q < nf; q++)
+    tool_buf_printf(b, "%s%s%s%s", q ? ", " : "", prefix ? prefix : "", prefix ? "." : "",
+                    sonine_converge_field_info(idx[q])->key);
+}
+
+/* The values of the group's fields for r: one malloc'd block, field q at v[q] (per
+ * frequency, or one number for a scalar field: scalar[q]).  NULL out of memory. */
+static double *best_values(const sonine_converge_result *r, const size_t *idx, size_t nf,
+                           const double **v, int *scalar) {
+  size_t total = 0;
+  for (size_t q = 0; q < nf; q++) total += sonine_converge_field_size(r, idx[q]);
+  double *block = malloc((total ? total : 1) * sizeof *block);
+  if (!block) return NULL;
+  double *at = block;
+  for (size_t q = 0; q < nf; q++) {
+    scalar[q] = sonine_converge_field_info(idx[q])->shape == SONINE_CONVERGE_SCALAR;
+    v[q] = at;
+    at += sonine_converge_field_get(r, idx[q], at);
+  }
+  return block;
+}
+
+void tool_spectrum_best_json(tool_buf *b, const sonine_converge_result *r) {
+  size_t idx[BEST_MAX];
+  const size_t nf = best_fields(idx, BEST_MAX);
+  const double *v[BEST_MAX];
+  int scalar[BEST_MAX];
+  double *block = best_values(r, idx, nf, v, scalar);
+  if (!block) {
+    b->oom = 1;
+    return;
+  }
+  const size_t nw = r->spectrum_best->nomega;
   tool_buf_printf(b, "[");
-  for (size_t k = 0; k < best->nomega; k++) {
-    tool_buf_printf(b, k ? ", {\"omega\": " : "{\"omega\": ");
-    tool_buf_json_num(b, omega[k]);
-    tool_buf_printf(b, ", \"N\": %zu", best->N);
-    for (int q = 0; q < 10; q++) {
-      tool_buf_printf(b, ", \"%s\": ", key[q]);
-      tool_buf_json_num(b, v[q][k]);
+  for (size_t k = 0; k < nw; k++) {
+    tool_buf_printf(b, k ? ", {" : "{");
+    for (size_t q = 0; q < nf; q++) {
+      const sonine_converge_field *f = sonine_converge_field_info(idx[q]);
+      tool_buf_printf(b, q ? ", \"%s\": " : "\"%s\": ", f->key);
+      if (!strcmp(f->key, "N")) tool_buf_printf(b, "%zu", r->spectrum_best->N);
+      else tool_buf_json_num(b, scalar[q] ? v[q][0] : v[q][k]);
     }
     tool_buf_printf(b, "}");
   }
   tool_buf_printf(b, "]");
+  free(block);
+}
+
+int tool_spectrum_best_columns(tool_table *t) {
+  size_t idx[BEST_MAX];
+  const size_t nf = best_fields(idx, BEST_MAX);
+  char key[96];
+  for (size_t q = 0; q < nf; q++) {
+    snprintf(key, sizeof key, "spectrum_best.%s", sonine_converge_field_info(idx[q])->key);
+    if (tool_table_column(t, key, NULL) != 0) return -1;
+  }
+  return tool_table_column(t, "note", NULL);
+}
+
+int tool_spectrum_best_rows(tool_table *t, const sonine_converge_result *r,
+                            int (*fill)(tool_table *t, const void *ctx), const void *ctx) {
+  size_t idx[BEST_MAX];
+  const size_t nf = best_fields(idx, BEST_MAX);
+  const double *v[BEST_MAX];
+  int scalar[BEST_MAX];
+  double *block = best_values(r, idx, nf, v, scalar);
+  if (!block) return -1;
+  const sonine_converge_spectrum_best *best = r->spectrum_best;
+  const char *why = r->stage[SONINE_CONVERGE_STAGE_SPECTRUM].message;
+  char key[96];
+  int bad = 0;
+  for (size_t k = 0; k < best->nomega && !bad; k++) {
+    bad = tool_table_row(t) != 0 || (fill && fill(t, ctx) != 0);
+    for (size_t q = 0; q < nf && !bad; q++) {
+      const sonine_converge_field *f = sonine_converge_field_info(idx[q]);
+      snprintf(key, sizeof key, "spectrum_best.%s", f->key);
+      if (!strcmp(f->key, "N")) bad = tool_table_set_int(t, key, (long)best->N) != 0;
+      else bad = tool_table_set_num(t, key, scalar[q] ? v[q][0] : v[q][k]) != 0;
+    }
+    /* a refused frequency: its values missing, the spectrum's message beside them */
+    if (!bad && !isfinite(best->eps0[k]) && why[0]) bad = tool_table_set_str(t, "note", why) != 0;
+  }
+  free(block);
+  return bad ? -1 : 0;
 }
 
 /* A number of the text table in the field width w, or "-" for a missing one (NaN: a
@@ -88,13 +166,13 @@ int tool_spectrum_text(FILE *out, const sonine_spectrum_result *r,
                     "# ω* = ω/ν; D*(ω), λ*(ω): transforms of C(t) = <v_x(t) v_x(0)> and of the "
                     "response R(t) to a force impulse, in the units of D*, λ* (4.26)\n"
                     "# ε0(ω) = Re D*/(τ0 Re λ*) = T_eff(ω)/T0, ε(ω) = T_eff(ω)/T_b; Δ: change of "
-                    "ε0 - 1 from order N - 1; ±: truncation error of ε0(ω) in N and P (the tail "
-                    "rule of the best estimate)\n", n) < 0;
+                    "ε0 - 1 from order N - 1; ±: truncation errors of ε0(ω) (after Δ) and of ε(ω) "
+                    "(after it) in N and P (the tail rule of the best estimate)\n", n) < 0;
   {
-    static const char *const lab[9] = {"ω*", "Re D*", "Im D*", "Re λ*", "Im λ*", "ε0(ω) - 1", "Δ",
-                                       "±", "ε(ω)"};
-    static const int w[9] = {10, 15, 15, 15, 15, 15, 10, 10, 15};
-    bad |= put_labels(out, lab, w, 9);
+    static const char *const lab[10] = {"ω*",        "Re D*", "Im D*", "Re λ*", "Im λ*",
+                                        "ε0(ω) - 1", "Δ",     "±",     "ε(ω)",  "±"};
+    static const int w[10] = {10, 15, 15, 15, 15, 15, 10, 10, 15, 10};
+    bad |= put_labels(out, lab, w, 10);
   }
   for (size_t k = 0; k < r->nomega; k++) {
     const size_t i = k * N + n - 1;
@@ -107,7 +185,8 @@ int tool_spectrum_text(FILE *out, const sonine_spectrum_result *r,
     bad |= put_num(out, "%*.6e", 15, r->eps0[i] - 1.0, " ");
     bad |= put_num(out, "%*.1e", 10, d, " ");
     bad |= put_num(out, "%*.1e", 10, best ? best->eps0_error[k] : NAN, " ");
-    bad |= put_num(out, "%*.12f", 15, r->eps[i], "\n");
+    bad |= put_num(out, "%*.12f", 15, r->eps[i], " ");
+    bad |= put_num(out, "%*.1e", 10, best ? best->eps_error[k] : NAN, "\n");
   }
   return bad ? -1 : 0;
 }

@@ -10,6 +10,7 @@
 
 #include "sonine.h"
 #include "tool_buf.h"
+#include "tool_table.h"
 #include "tool_sweep.h"
 
 /* Check an --omega list: every ω* finite and ≥ 0.  0, or -1 with the reason in msg. */
@@ -19,15 +20,29 @@ int tool_spectrum_check_omega(const tool_sweep *w, char *msg, size_t len);
  * frequency and valid order (orders fastest). */
 void tool_spectrum_json(tool_buf *b, const sonine_spectrum_result *r);
 
-/* JSON list of the spectra's best estimate, one object per frequency: {omega, N, eps0,
- * eps0_error, eps0_change_N, eps0_change_P, D_re, D_im, D_error, lambda_re, lambda_im,
- * lambda_error} (sonine_converge_spectrum_best; null where missing). */
-void tool_spectrum_best_json(tool_buf *b, const double *omega,
-                             const sonine_converge_spectrum_best *best);
+/* JSON list of the spectra's best estimate of the point r (its spectrum_best), one object per
+ * frequency with the keys of the library's field group spectrum_best in its order (omega, N,
+ * eps0, eps0_error, eps0_change_N, eps0_change_P, eps, eps_error, eps_change_N, eps_change_P,
+ * D_re, D_im, D_error, lambda_re, lambda_im, lambda_error; sonine_converge_field_info; null
+ * where missing). */
+void tool_spectrum_best_json(tool_buf *b, const sonine_converge_result *r);
+
+/* The same keys as "spectrum_best.<key>", for the help texts and the CSV header (", "
+ * between them; prefix NULL: the bare keys). */
+void tool_spectrum_best_keys(tool_buf *b, const char *prefix);
+
+/* The CSV of the spectra: declare the columns "spectrum_best.<key>" of the field group (after
+ * the caller's), and one row per frequency of the point r (the caller has started none; each
+ * row gets the columns the caller sets through fill(row context) first, e.g. the params):
+ * the values of spectrum_best, a missing field where the JSON has null, and "note" the
+ * spectrum's message at a refused frequency.  0, or -1 out of memory. */
+int tool_spectrum_best_columns(tool_table *t);
+int tool_spectrum_best_rows(tool_table *t, const sonine_converge_result *r,
+                            int (*fill)(tool_table *t, const void *ctx), const void *ctx);
 
 /* Text table: one row per frequency at the largest valid order N, with the change of
- * ε0 − 1 from order N − 1 and, with best, the truncation error of ε0(ω) (the rule of the
- * best estimate).  Returns 0 or -1 on a write error. */
+ * ε0 − 1 from order N − 1 and, with best, the truncation errors of ε0(ω) and of ε(ω) (the
+ * rule of the best estimate).  Returns 0 or -1 on a write error. */
 int tool_spectrum_text(FILE *out, const sonine_spectrum_result *r,
                        const sonine_converge_spectrum_best *best);
 
