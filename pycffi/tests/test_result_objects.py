@@ -8,6 +8,7 @@ random streams depend on the seed and the replica only, bit for bit (its measure
 aside)."""
 import json
 import math
+import subprocess
 import sys
 
 import numpy as np
@@ -76,12 +77,24 @@ def test_table_to_dict_has_the_tools_table_and_best_estimate(converge_tool):
     same([{k: p[k] for k in ("params", "table", "eps0_best")} for p in tool], ours)
 
 
-def test_spectrum_to_dict_has_the_tools_spectrum(converge_tool):
-    tool = run_tool(converge_tool, "--format", "json", "--order", "3", "--omega", "0,0.5,4",
-                    "--alpha", "0.3,0.7")
-    s = sonine.spectrum([0, 0.5, 4], order=3, alpha=[0.3, 0.7])
+def test_spectrum_to_dict_has_the_tools_spectrum_and_its_best_estimate(converge_tool):
+    """The spectrum and spectrum_best (its corner with the truncation errors of eps0, eps,
+    D*, lambda*): the same keys in the same order, numbers to RTOL; a frequency beyond the
+    point's largest (1e200) null in both."""
+    run = subprocess.run([converge_tool, "--format", "json", "--order", "3", "--omega",
+                          "0,0.5,4,1e200", "--alpha", "0.3,0.7"], capture_output=True, text=True,
+                         timeout=120)
+    assert run.returncode == 1, run.stderr  # 1: the refused frequency
+    tool = json.loads(run.stdout)
+    s = sonine.spectrum([0, 0.5, 4, 1e200], order=3, alpha=[0.3, 0.7], errors="nan")
     ours = json.loads(json.dumps(s.to_dict(), allow_nan=False))
-    same([{k: p[k] for k in ("params", "state", "spectrum")} for p in tool], ours)
+    assert [b["omega"] for b in ours[0]["spectrum_best"]] == [0, 0.5, 4, 1e200]
+    assert ours[0]["spectrum_best"][3]["eps_error"] is None
+    same([{k: p[k] for k in ("params", "state", "spectrum_best")} for p in tool],
+         [{k: p[k] for k in ("params", "state", "spectrum_best")} for p in ours])
+    # the spectrum's rows: the tool prints the valid orders of every frequency, a refused
+    # frequency's as nulls
+    same([p["spectrum"] for p in tool], [p["spectrum"] for p in ours])
 
 
 DSMC_CASE = dict(alpha=0.8, grains=300, intruders=200, time=20, seed=3)

@@ -208,6 +208,11 @@ def test_tool_gives_the_same_spectrum(converge_tool):
                                ("eps0_error", r["eps0_best"]["error"]),
                                ("eps0_change_N", r["eps0_best"]["change_N"]),
                                ("eps0_change_P", r["eps0_best"]["change_P"]),
+                               ("eps", r["eps_best"]["value"]),
+                               ("eps_error", r["eps_best"]["error"]),
+                               ("eps_change_N", r["eps_best"]["change_N"]),
+                               ("eps_change_P", r["eps_best"]["change_P"]),
+                               ("N", np.repeat(r["eps_best"]["N"][:, None], len(w), 1)),
                                ("D_re", r["D_best"]["value"].real),
                                ("D_error", r["D_best"]["error"]),
                                ("lambda_im", r["lambda_best"]["value"].imag),
@@ -233,3 +238,10 @@ def test_error_at_zero_frequency_is_converge_best_estimate():
     assert np.all(r["eps0_best"]["error"] > 0) and np.all(r["D_best"]["error"] > 0)
     assert np.array_equal(r["eps0_best"]["value"], r["eps0"][..., -1])
     assert np.array_equal(r["D_best"]["value"], r["D_star"][..., -1])
+    # eps(omega): its value at omega = 0 is converge's top order (converge has no eps best
+    # estimate to compare the error with: tests/test_converge.c applies the rule to the
+    # table's eps column); 1e-14 as above, eps ~ 0.9
+    assert np.array_equal(r["eps_best"]["value"], r["eps"][..., -1])
+    np.testing.assert_allclose(r["eps_best"]["value"][:, 0], c["orders"]["eps"][:, -1],
+                               rtol=0, atol=1e-14)
+    assert np.all(r["eps_best"]["error"] > 0) and np.all(r["eps_best"]["N"] == 6)

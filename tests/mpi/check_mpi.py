@@ -126,6 +126,10 @@ def case_converge_sweep():
             same_as_serial([conv, "--format", fmt] + args, expect_rc=rc, same_stderr=True)
     same_as_serial([conv, "--format", "json", "--estimator", "mc", "--samples", "1000",
                     "--phi", "0.1:0.3:0.1", "--order", "3"], same_stderr=True)
+    # the spectra's CSV (one row per point and frequency), with a failing point and a
+    # refused frequency
+    same_as_serial([conv, "--format", "csv", "--omega", "0,3,1e200", "--alpha", "0.5",
+                    "--gamma-star", "0.4,0,0.3", "--order", "3"], expect_rc=1, same_stderr=True)
     # one point (the single-point report) and a usage error behave as in one process
     same_as_serial([conv, "--order", "4"], ranks=(2,), same_stderr=True)
     same_as_serial([conv, "--order", "0"], ranks=(2,), expect_rc=2, same_stderr=True)

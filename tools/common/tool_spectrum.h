@@ -31,11 +31,11 @@ void tool_spectrum_best_json(tool_buf *b, const sonine_converge_result *r);
  * between them; prefix NULL: the bare keys). */
 void tool_spectrum_best_keys(tool_buf *b, const char *prefix);
 
-/* The CSV of the spectra: declare the columns "spectrum_best.<key>" of the field group (after
- * the caller's), and one row per frequency of the point r (the caller has started none; each
- * row gets the columns the caller sets through fill(row context) first, e.g. the params):
- * the values of spectrum_best, a missing field where the JSON has null, and "note" the
- * spectrum's message at a refused frequency.  0, or -1 out of memory. */
+/* The CSV of the spectra.  _columns declares "spectrum_best.<key>" for every key of the
+ * field group and "note" (after the caller's columns, e.g. the params).  _rows adds one row
+ * per frequency of the point r: fill(t, ctx) first sets the caller's fields of the row, then
+ * the values of spectrum_best follow (a missing field where the JSON has null) and, at a
+ * refused frequency, "note" the spectrum's message.  0, or -1 out of memory. */
 int tool_spectrum_best_columns(tool_table *t);
 int tool_spectrum_best_rows(tool_table *t, const sonine_converge_result *r,
                             int (*fill)(tool_table *t, const void *ctx), const void *ctx);

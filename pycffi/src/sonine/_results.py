@@ -453,11 +453,27 @@ def table_json(r):
     return out
 
 
-def spectrum_json(r):
+def _best_value(r, key):
+    """The array of spectrum_best's key in spectrum()'s result r: "<q>" the value of q_best,
+    "<q>_error", "<q>_change_N", "<q>_change_P" its fields, "<q>_re", "<q>_im" the parts of
+    its complex value."""
+    for suffix, field in (("_error", "error"), ("_change_N", "change_N"),
+                          ("_change_P", "change_P"), ("_re", "real"), ("_im", "imag")):
+        if key.endswith(suffix) and key[:-len(suffix)] + "_best" in r:
+            sec = r[key[:-len(suffix)] + "_best"]
+            if field in ("real", "imag"):
+                return getattr(np.asarray(sec["value"]), field)
+            return sec[field]
+    return r[key + "_best"]["value"]
+
+
+def spectrum_json(r, best_keys=()):
     """The keys of sonine-converge --omega's JSON that spectrum()'s result r holds: per
-    point its params, state and "spectrum" (a list of {omega, N, D_re, D_im, lambda_re,
+    point its params, state, "spectrum" (a list of {omega, N, D_re, D_im, lambda_re,
     lambda_im, eps0, eps, ...}, omega outer, N inner; complex quantities as their real and
-    imaginary parts, every other quantity of shape (omega, N) by its name)."""
+    imaginary parts, every other quantity of shape (omega, N) by its name) and
+    "spectrum_best" (a list, one object per frequency, of best_keys: omega, N, then the
+    fields of the *_best sections by the tool's names, _best_value)."""
     shape, points = _each(r)
     w, N = np.asarray(r["omega"]), np.asarray(r["N"])
     names = {"D_star": ("D_re", "D_im"), "lambda_star": ("lambda_re", "lambda_im")}
@@ -477,8 +493,16 @@ def spectrum_json(r):
                     else:
                         row[k] = _plain(cols[k][a, b])
                 rows.append(row)
-        out.append({"params": _section(r["params"], shape, i),
-                    "state": _section(r["state"], shape, i), "spectrum": rows})
+        pt = {"params": _section(r["params"], shape, i),
+              "state": _section(r["state"], shape, i), "spectrum": rows}
+        if best_keys:
+            vals = {k: np.asarray(_at(_best_value(r, k), shape, i))
+                    for k in best_keys if k not in ("omega", "N")}
+            n = int(np.asarray(_at(r["eps0_best"]["N"], shape, i)))
+            pt["spectrum_best"] = [
+                {k: _plain(om) if k == "omega" else n if k == "N" else _plain(vals[k][a])
+                 for k in best_keys} for a, om in enumerate(w)]
+        out.append(pt)
     return out
 
 
@@ -536,15 +560,16 @@ def _shape_of(data):
     return np.shape(next(iter(data["params"].values())))
 
 
-def spectrum_result(data):
-    """sonine.spectrum's result: frequency and order as its own axes (omega, N)."""
+def spectrum_result(data, best_keys=()):
+    """sonine.spectrum's result: frequency and order as its own axes (omega, N); best_keys:
+    the tool's keys of spectrum_best, in its order (to_dict)."""
     data = {k: section(v, k) if isinstance(v, collections.abc.Mapping) else v
             for k, v in data.items()}
     per = {k: ("omega", "N") for k, v in data.items() if not isinstance(v, Section)
            and np.ndim(v) == len(_shape_of(data)) + 2}
     N = int(np.asarray(data["N"])[-1])
     return Result(data, "spectrum", dims=dims_of(data["params"], _shape_of(data)), axes=per,
-                  summary=("omega",), json=spectrum_json,
+                  summary=("omega",), json=lambda r: spectrum_json(r, best_keys),
                   top=lambda: Section({k: np.asarray(data[k])[..., -1] for k in per},
                                       "top (N = %d)" % N))
 

@@ -15,6 +15,24 @@ from ._sonine import ffi, lib
 
 _SPECTRUM_KEYS = group_keys("spectrum", exclude=("omega",))
 _BEST_KEYS = group_keys("spectrum_best", exclude=("omega", "N"))
+_BEST_ORDER = group_keys("spectrum_best")  # the tool's keys of spectrum_best, in its order
+
+
+def _best_sections(best, n):
+    """The best estimates of sonine.spectrum from the fields of spectrum_best (best: key ->
+    array, n: the corner's order N per point): eps0_best and eps_best {value, error,
+    change_N, change_P, N}, D_best and lambda_best {value (complex), error, N}."""
+    n = np.where(np.isfinite(n), n, 0).astype(int)
+    n = n[()] if n.ndim == 0 else n
+    out = {}
+    for q in ("eps0", "eps"):
+        out[q + "_best"] = {"value": best[q], "error": best[q + "_error"],
+                            "change_N": best[q + "_change_N"],
+                            "change_P": best[q + "_change_P"], "N": n}
+    for q in ("D", "lambda"):
+        out[q + "_best"] = {"value": best[q + "_re"] + 1j * best[q + "_im"],
+                            "error": best[q + "_error"], "N": n}
+    return out
 
 
 @refusing(FORMER_OPTIONS)
@@ -71,9 +89,12 @@ def spectrum(omega: ArrayLike, *, order: Optional[int] = None, reference: Option
         (N, P), N the last valid order; the error the tail change along N plus the tail
         change along P): ``value`` (:math:`\epsilon_0` itself), ``error``, ``change_N``,
         ``change_P``, of shape broadcast shape + (``len(omega)``,); at :math:`\omega = 0`
-        it is :func:`converge`'s ``eps0_best``.  ``D_best``, ``lambda_best``: the same for
-        the complex :math:`D^*(\omega)`, :math:`\lambda^*(\omega)` (``value``, ``error``:
-        the changes as moduli).
+        it is :func:`converge`'s ``eps0_best``.  ``eps_best``: the same for
+        :math:`\epsilon(\omega) = T_{\rm eff}(\omega)/T_b` (its tail along P also holds
+        the change of :math:`T^*` with P).  ``D_best``, ``lambda_best``: the same for the
+        complex :math:`D^*(\omega)`, :math:`\lambda^*(\omega)` (``value``, ``error``: the
+        changes as moduli).  Each has ``N``, the corner's order (the last valid one), of
+        the broadcast shape.  ``to_dict()`` gives them as the tool's ``spectrum_best``.
 
     Examples
     --------
@@ -92,7 +113,7 @@ def spectrum(omega: ArrayLike, *, order: Optional[int] = None, reference: Option
     if errors not in ("raise", "nan"):
         raise ValueError("errors must be 'raise' or 'nan', not %r" % (errors,))
     fields = ([("state", k) for k in STATE_KEYS] + [("spectrum", k) for k in _SPECTRUM_KEYS] +
-              [("spectrum_best", k) for k in _BEST_KEYS])
+              [("spectrum_best", k) for k in _BEST_KEYS + ("N",)])
     # Frequencies per foreign call: at most ~0.1 s of work (about 1 us per frequency at
     # order 3, 5 us at 20), so that Ctrl-C is honoured at once even for one point with 10^7
     # frequencies; each block runs the point's pipeline again (~10 ms at order 10).
@@ -101,6 +122,7 @@ def spectrum(omega: ArrayLike, *, order: Optional[int] = None, reference: Option
         points, out, status = evaluate_converge(params, opts, fields, errors, omega=w)
         cols = {k: out[("spectrum", k)] for k in _SPECTRUM_KEYS}
         best = {k: out[("spectrum_best", k)] for k in _BEST_KEYS}
+        nbest = out[("spectrum_best", "N")]
     else:
         points = Points(params)
         parts = []
@@ -114,6 +136,7 @@ def spectrum(omega: ArrayLike, *, order: Optional[int] = None, reference: Option
         best = {k: np.concatenate([o[("spectrum_best", k)] for o in parts], axis=-1)
                 for k in _BEST_KEYS}
         out = parts[0]
+        nbest = out[("spectrum_best", "N")]
     result = {
         "params": to_mapping(PARAM_KEYS, [points.full(k) for k in PARAM_KEYS]),
         "state": {k: (lambda a: a[()] if a.ndim == 0 else a)(out[("state", k)])
@@ -124,15 +147,11 @@ def spectrum(omega: ArrayLike, *, order: Optional[int] = None, reference: Option
         "lambda_star": cols["lambda_re"] + 1j * cols["lambda_im"],
         "eps0": cols["eps0"],
         "eps": cols["eps"],
-        "eps0_best": {"value": best["eps0"], "error": best["eps0_error"],
-                      "change_N": best["eps0_change_N"], "change_P": best["eps0_change_P"]},
-        "D_best": {"value": best["D_re"] + 1j * best["D_im"], "error": best["D_error"]},
-        "lambda_best": {"value": best["lambda_re"] + 1j * best["lambda_im"],
-                        "error": best["lambda_error"]},
     }
+    result.update(_best_sections(best, nbest))
     if errors == "nan":
         result["status"] = status
-    return spectrum_result(result)
+    return spectrum_result(result, best_keys=_BEST_ORDER)
 
 
 spectrum.__doc__ = (spectrum.__doc__.replace("{params}", PARAMS_DOC)
