@@ -39,7 +39,7 @@ def _scalar(a):
 
 class _LazyBest(BestEstimate):
     """converge()'s eps0_best: value and error at once, the shifts (shift_reference,
-    shift_grains: two more solves of the table's corner per point) computed on first access."""
+    shift_grain_model: two more solves of the table's corner per point) computed on first access."""
 
     __slots__ = ("_shifts",)
 
@@ -50,7 +50,7 @@ class _LazyBest(BestEstimate):
     def __getitem__(self, key):
         if key not in self._data and key in BEST_KEYS:
             self._data.update(self._shifts())
-        return self._data[key]
+        return super().__getitem__(key)
 
     def __getattr__(self, name):
         if name in BEST_KEYS:
@@ -98,8 +98,9 @@ def _converge_result(data):
         best = BestEstimate(best, "eps0_best")
     out = {k: section(data[k], k) for k in CONVERGE_SECTIONS if k != "eps0_best"}
     out["eps0_best"] = best
-    if "status" in data:
-        out["status"] = data["status"]
+    for k in ("status", "message"):
+        if k in data:
+            out[k] = data[k]
     shape = np.shape(next(iter(out["params"].values())))
     N = int(np.asarray(out["orders"]["N"])[-1]) if np.size(out["orders"]["N"]) else 0
     return Result(out, "converge", dims=dims_of(out["params"], shape),
@@ -121,8 +122,12 @@ _PARAMS_DOC, _MODEL_DOC, _ERRORS_DOC = PARAMS_DOC, MODEL_DOC, ERRORS_DOC
 
 
 def _add_status(result, out, errors):
+    """errors="nan": the status of every point (0: success) and, where the evaluation gave
+    them, the library's messages of the failed points ("" elsewhere)."""
     if errors == "nan":
         result["status"] = out["status"]
+        if out.get("message") is not None:
+            result["message"] = out["message"]
     return result
 
 
@@ -324,7 +329,7 @@ def converge(*, order: int = _CD["order"], reference: str = _CD["reference"],
             shape + (:math:`P + 1`,)), ``T_star``, ``T0_over_T``, ``converging`` (bool).
         ``eps0_best``
             ``value`` (:math:`\epsilon_0` at the table's corner), ``error`` (its truncation
-            in :math:`N` and :math:`P`), ``shift_reference``, ``shift_grains`` (the change
+            in :math:`N` and :math:`P`), ``shift_reference``, ``shift_grain_model`` (the change
             of :math:`\epsilon_0` if `reference` or `grain_model` were switched; NaN where not
             available).
 {errors}
@@ -374,7 +379,7 @@ def converge(*, order: int = _CD["order"], reference: str = _CD["reference"],
         """The shifts, computed on first access from what the points left (their corners):
         the two solves of each corner, not the points again."""
         sr, sg = evaluate_shifts(points, opts, corners, errors)
-        return {"shift_reference": _scalar(sr), "shift_grains": _scalar(sg)}
+        return {"shift_reference": _scalar(sr), "shift_grain_model": _scalar(sg)}
 
     n_valid = out[("orders", "n_valid")]
     engine = {"estimator": opts["estimator"], "N": N,
@@ -404,11 +409,11 @@ def converge(*, order: int = _CD["order"], reference: str = _CD["reference"],
         "eps0_best": _LazyBest({k: _scalar(out[("eps0_best", k)]) for k in ("value", "error")},
                                shifts),
     }
-    return _converge_result(_add_status(result, {"status": status}, errors))
+    return _converge_result(_add_status(result, {"status": status, "message": out.get("message")}, errors))
 
 
 TABLE_SCALARS = ("eps0_minus_1", "eps0_error", "eps0_change_N", "eps0_change_P", "consistent",
-                 "shift_reference", "shift_grains")
+                 "shift_reference", "shift_grain_model")
 
 
 @with_params
@@ -441,7 +446,7 @@ def table(*, order: int = _CD["order"], ref_order: Optional[int] = None,
             Broadcast shape + (`ref_order` − 1,): the orders that passed the engine's checks.
         ``eps0_minus_1``, ``eps0_error``, ``eps0_change_N``, ``eps0_change_P``
             The corner :math:`\epsilon_0 - 1`, its error and the two tail changes.
-        ``shift_reference``, ``shift_grains``
+        ``shift_reference``, ``shift_grain_model``
             The change of :math:`\epsilon_0` at the corner with the other reference model
             and with the other `grain_model` (NaN where not available).
         ``consistent``
@@ -478,6 +483,8 @@ def table(*, order: int = _CD["order"], ref_order: Optional[int] = None,
         if errors == "raise":
             raise error_from_status(lib.SONINE_ESANITY, message)
         status = np.where(bad, lib.SONINE_ESANITY, status)
+        if "message" in out:
+            out["message"] = np.where(bad, message, out["message"]).astype(object)
         for g in grid:
             g[bad] = np.nan
     result = {"params": _params(points), "N": np.arange(1, N + 1), "P": np.arange(2, P + 1)}
@@ -487,7 +494,7 @@ def table(*, order: int = _CD["order"], ref_order: Optional[int] = None,
     result["consistent"] = np.asarray(out[("reference", "consistent")] == 1)[()]
     n_valid = out[("table", "n_valid")]
     result["n_valid"] = n_valid.astype(int) if errors == "raise" else n_valid
-    result = _add_status(result, {"status": status}, errors)
+    result = _add_status(result, {"status": status, "message": out.get("message")}, errors)
     shape = points.shape
     corner = {k: np.asarray(result[k])[..., -1, -1] for k in ORDER_KEYS}
     return Result({k: section(v, k) if isinstance(v, collections.abc.Mapping) else v

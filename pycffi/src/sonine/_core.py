@@ -13,7 +13,7 @@ import threading
 import numpy as np
 
 from ._base import FIELDS as RESULT_FIELDS
-from ._base import (CONVERGE_DEFAULTS, DEFAULTS, ESTIMATORS, GRAINS, NAMES, PARAMETERS,
+from ._base import (CONVERGE_DEFAULTS, DEFAULTS, ESTIMATORS, GRAIN_MODELS, NAMES, PARAMETERS,
                     REFERENCE_MODELS, as_choice, as_dimension, as_real_array, check_choice,
                     check_errors, check_int, choice_words, field_shape, small_int)
 from ._closures import CLOSURE_NAMES, Closure, is_callable_closure
@@ -157,7 +157,7 @@ def converge_options(order, reference, ref_order, grain_model, estimator="exact"
     if ref_order is None:
         ref_order = min(order + 1, pmax)
     ref_order = check_int("ref_order", ref_order, 2, pmax)
-    check_choice("grain_model", grain_model, tuple(GRAINS))
+    check_choice("grain_model", grain_model, tuple(GRAIN_MODELS))
     check_choice("estimator", estimator, tuple(ESTIMATORS))
     mc = {"samples": (samples, 2, int(lib.SONINE_ENGINE_MC_SAMPLES_MAX)),
           "replicas": (replicas, 2, int(lib.SONINE_ENGINE_MC_REPLICAS_MAX)),
@@ -185,6 +185,10 @@ def _raise_first(points, n, lo, m, err):
     raise error_from_status(err.status, message, index=where, params=p)
 
 
+#: Bytes kept of each failed point's message (the library's messages are one line).
+_MESSAGE_SIZE = 512
+
+
 def run_batches(points, step, layout, call, errors):
     """The chunked foreign-call loop of every evaluator: at most `step` points per call, so
     that a call stays short (Ctrl-C is honoured) and the GIL is released per chunk.  `layout`
@@ -196,6 +200,8 @@ def run_batches(points, step, layout, call, errors):
     status = np.zeros(n, dtype=np.intc)
     err = ffi.new("sonine_py_error *")
     stop = 1 if errors == "raise" else 0
+    # errors="nan": every failed point's message ("" where it succeeded)
+    messages = None if stop else np.full(n, "", dtype=object)
     for lo in range(0, n, step):
         hi = min(n, lo + step)
         m = hi - lo
@@ -204,8 +210,17 @@ def run_batches(points, step, layout, call, errors):
         bufs = {k: np.empty(b + (m,) + a) for k, (b, a) in layout.items()}
         keep.extend(bufs.values())
         st = np.zeros(m, dtype=np.intc)
+        if not stop:
+            text = ffi.new("char[]", m * _MESSAGE_SIZE)
+            err.messages, err.message_size = text, _MESSAGE_SIZE
         call(pts, bufs, st, stop, err)
         points.raise_closure_errors()
+        if not stop:
+            for j in np.flatnonzero(st):
+                msg = ffi.string(text + j * _MESSAGE_SIZE) or lib.sonine_strerror(int(st[j]))
+                messages[lo + j] = (msg if isinstance(msg, bytes) else ffi.string(msg)).decode(
+                    "utf-8", "replace")
+            err.messages = ffi.NULL
         for k, (b, _) in layout.items():
             full[k][(slice(None),) * len(b) + (slice(lo, hi),)] = bufs[k]
         status[lo:hi] = st
@@ -213,7 +228,10 @@ def run_batches(points, step, layout, call, errors):
             _raise_first(points, n, lo, m, err)
     out = {k: full[k].reshape(b + points.shape + a) for k, (b, a) in layout.items()}
     out["status"] = status.reshape(points.shape)
+    if not stop:
+        out["message"] = messages.reshape(points.shape)
     return out
+
 
 
 def evaluate(kwargs, state=False, closed=False, ratio_order=None, errors="raise"):
@@ -268,7 +286,7 @@ def _workspace(opts, shifts, omega):
     lib.sonine_converge_options_default(o)
     o.order, o.ref_order = opts["order"], opts["ref_order"]
     o.reference_model = REFERENCE_MODELS[opts["reference"]]
-    o.grain_model = GRAINS[opts["grain_model"]]
+    o.grain_model = GRAIN_MODELS[opts["grain_model"]]
     o.estimator = ESTIMATORS[opts["estimator"]]
     o.samples, o.replicas, o.seed = opts["samples"], opts["replicas"], opts["seed"]
     o.shifts = 1 if shifts else 0
@@ -328,6 +346,8 @@ def evaluate_converge(kwargs, opts, fields, errors="raise", shifts=False, omega=
     for f, sh, size in zip(fields, shapes, sizes):
         result[f] = values[..., off:off + size].reshape(points.shape + sh)
         off += size
+    if "message" in out:  # errors="nan": the library's message of each failed point
+        result["message"] = out["message"]
     return points, result, out["status"]
 
 
@@ -338,7 +358,7 @@ def corner_size():
 
 def evaluate_shifts(points, opts, corners, errors="raise"):
     """The best estimate's shifts of the points from the corners their evaluate_converge
-    (shifts off, the same options) kept: (shift_reference, shift_grains) arrays of the
+    (shifts off, the same options) kept: (shift_reference, shift_grain_model) arrays of the
     broadcast shape, the same numbers as a pipeline run with shifts (sonine_converge_shifts:
     the two solves of the corner only, not the point again)."""
     ws = _workspace(opts, False, None)
@@ -363,7 +383,7 @@ def evaluate_ratio(kwargs, opts, errors="raise"):
         out = ffi.new("sonine_py_ratio_out *")
         out.order, out.ref_order = opts["order"], opts["ref_order"]
         out.reference_model = REFERENCE_MODELS[opts["reference"]]
-        out.grain_model = GRAINS[opts["grain_model"]]
+        out.grain_model = GRAIN_MODELS[opts["grain_model"]]
         out.ratio = ffi.from_buffer("double[]", bufs["ratio"])
         out.status = ffi.from_buffer("int[]", st)
         lib.sonine_py_ratio(pts, out, stop, err)

@@ -151,6 +151,8 @@ def spectrum(omega: ArrayLike, *, order: Optional[int] = None, reference: Option
     result.update(_best_sections(best, nbest))
     if errors == "nan":
         result["status"] = status
+        if out.get("message") is not None:  # a point fails in every block alike
+            result["message"] = out["message"]
     return spectrum_result(result, best_keys=_BEST_ORDER)
 
 
