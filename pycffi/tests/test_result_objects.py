@@ -80,7 +80,8 @@ def test_table_to_dict_has_the_tools_table_and_best_estimate(converge_tool):
 def test_spectrum_to_dict_has_the_tools_spectrum_and_its_best_estimate(converge_tool):
     """The spectrum and spectrum_best (its corner with the truncation errors of eps0, eps,
     D*, lambda*): the same keys in the same order, numbers to RTOL; a frequency beyond the
-    point's largest (1e200) null in both."""
+    point's largest (1e200) null in both, the point itself kept whole (a partial point, not
+    a failed one: errors="nan" gives it a nonzero status)."""
     run = subprocess.run([converge_tool, "--format", "json", "--order", "3", "--omega",
                           "0,0.5,4,1e200", "--alpha", "0.3,0.7"], capture_output=True, text=True,
                          timeout=120)
@@ -205,7 +206,7 @@ FAILING_KW = dict(order=3, alpha=0.5, gamma_star=[0.4, 0.0], errors="nan")
     ((), lambda: sonine.converge(**FAILING_KW), None),
     (("--table",), lambda: sonine.table(**FAILING_KW), ("params", "table", "eps0_best")),
     (("--omega", "0,1"), lambda: sonine.spectrum([0, 1], **FAILING_KW),
-     ("params", "state", "spectrum")),
+     ("params", "state", "spectrum", "spectrum_best")),
 ])
 def test_failed_points_to_dict_are_the_tools_error_objects(converge_tool, extra, call, keys):
     p = subprocess.run([converge_tool, "--format", "json", *FAILING, *extra],

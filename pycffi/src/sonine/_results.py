@@ -431,6 +431,13 @@ def _failed(r, shape, i):
     st = int(np.asarray(_at(r["status"], shape, i)))
     if st == 0:
         return None
+    # a partial point (orders or frequencies refused, a series not converged: no stage
+    # stopped) keeps its values and the tool prints it whole; a stopped one has none (NaN
+    # everywhere, its state too)
+    state = r.get("state")
+    if state is not None and any(np.isfinite(np.asarray(_at(v, shape, i), dtype=float)).any()
+                                 for v in state.values()):
+        return None
     msg = _at(r["message"], shape, i) if "message" in r else ""
     return {"params": _section(r["params"], shape, i),
             "error": {"status": st, "message": str(msg)}}
