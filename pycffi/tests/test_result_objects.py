@@ -149,7 +149,8 @@ def test_to_xarray_of_a_converge_sweep():
     ds = r.to_xarray()
     assert isinstance(ds, xr.Dataset)
     assert ds["eps0"].dims == ("mass_ratio", "alpha", "N") and ds["eps0"].shape == (2, 3, 3)
-    assert ds["value"].dims == ("mass_ratio", "alpha")               # eps0_best.value
+    assert ds["eps0_best.value"].dims == ("mass_ratio", "alpha")
+    assert ds["eps0_best.error"].attrs["description"].startswith("truncation error of the best")
     assert list(ds.alpha.values) == [0.3, 0.5, 0.7] and list(ds.N.values) == [1, 2, 3]
     assert ds.alpha0.dims == ("alpha",)                              # alpha0 follows alpha
     assert float(ds["eps0"].sel(alpha=0.5, mass_ratio=2.0, N=3)) == r.orders.eps0[1, 1, 2]
@@ -166,8 +167,12 @@ def test_to_pandas_is_tidy():
     assert isinstance(df, pd.DataFrame) and len(df) == 2 * 3 * 3     # points x orders
     row = df[(df.alpha == 0.7) & (df.mass_ratio == 0.5) & (df.N == 2)]
     assert len(row) == 1 and row["eps0"].item() == r.orders.eps0[0, 2, 1]
-    # per point, repeated over N; a name that repeats across sections with its section
-    assert {"value", "error", "state.T_star", "paper_state.T_star"} <= set(df.columns)
+    # per point, repeated over N; a name that repeats across sections with its section, and
+    # so does a name that says nothing alone (the best estimate's value, error and shifts)
+    assert {"eps0_best.value", "eps0_best.error", "eps0_best.shift_reference", "state.T_star",
+            "paper_state.T_star"} <= set(df.columns)
+    assert not {"value", "error", "shift_reference"} & set(df.columns)
+    assert (df["eps0_best.value"] == np.repeat(r.eps0_best.value.reshape(-1), 3)).all()
     d = sonine.dsmc(**DSMC_CASE).to_pandas()
     assert len(d) == 1 and d["D_star"].item() == sonine.dsmc(**DSMC_CASE).D_star.value
     assert "D_star_stderr" in d.columns and "D_star_extrapolated" in d.columns and d["alpha"].item() == 0.8

@@ -56,7 +56,7 @@ def test_to_pandas_is_tidy():
     row = df[(df.alpha == 0.5) & (df.mass_ratio == 2.0) & (df.N == 4)]
     assert len(row) == 1
     assert row["eps0"].item() == r["orders"]["eps0"][1, 1, 3]
-    assert row["value"].item() == r["eps0_best"]["value"][1, 1]       # per point, repeated
+    assert row["eps0_best.value"].item() == r["eps0_best"]["value"][1, 1]  # per point, repeated
 
 
 def test_to_xarray_names_the_axes_after_the_parameters():

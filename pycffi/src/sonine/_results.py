@@ -56,8 +56,22 @@ UNITS = {
 }
 
 
+#: The words of a best estimate's parts ("eps0_best.value" is the best estimate of eps0).
+_BEST_PARTS = {"value": "best estimate of %s", "error": "truncation error of the best "
+               "estimate of %s", "change_N": "tail change along N of %s", "change_P":
+               "tail change along P of %s", "shift_reference": "change of %s with the other "
+               "reference model", "shift_grains": "change of %s with the other grain_model",
+               "shift_grain_model": "change of %s with the other grain_model"}
+
+
 def describe(name):
-    """(units, description) of a quantity by its key; ("", "") when unknown."""
+    """(units, description) of a quantity by its key (a best estimate's part by its dotted
+    name, "eps0_best.error"); ("", "") when unknown."""
+    parts = name.split(".")
+    if len(parts) >= 2 and parts[-2].endswith("_best") and parts[-1] in _BEST_PARTS:
+        units, text = UNITS.get(parts[-2][:-len("_best")], ("", ""))
+        return units, (_BEST_PARTS[parts[-1]] % text.split(" = ")[0]) if text else ""
+    name = parts[-1]
     base = name[:-len("_stderr")] if name.endswith("_stderr") else name
     units, text = UNITS.get(base, ("", ""))
     if base != name and text:
@@ -329,7 +343,8 @@ class Result(Section):
                 leaves.append((path, a, own))
 
         walk((), {k: v for k, v in self._data.items() if k != "params"})
-        return [(p[-1] if seen[p[-1]] == 1 else ".".join(p), a, own) for p, a, own in leaves]
+        return [(p[-1] if seen[p[-1]] == 1 and p[-1] not in _GENERIC else ".".join(p), a, own)
+                for p, a, own in leaves]
 
     def to_dict(self):
         """The result as plain Python (lists, floats, None for NaN) that json.dumps accepts,
@@ -347,7 +362,7 @@ class Result(Section):
         dims, shape = self._dims, self.shape
 
         def attrs(name):
-            return dict(zip(("units", "description"), describe(name.split(".")[-1])))
+            return dict(zip(("units", "description"), describe(name)))
 
         coords = {}
         for k, v in self._data["params"].items():
@@ -397,6 +412,12 @@ class Result(Section):
             elif not o:
                 cols[name] = spread(a, 0)
         return pd.DataFrame(cols)
+
+
+#: Leaf names that say nothing without their section (a best estimate's value and error, its
+#: tail changes and shifts): a table column keeps the section, "eps0_best.value".
+_GENERIC = frozenset(("value", "error", "change_N", "change_P", "shift_reference",
+                      "shift_grains", "shift_grain_model"))
 
 
 # ---- the tool's JSON shape of each result ----------------------------------------------------
@@ -633,7 +654,7 @@ def spectrum_result(data):
            and np.ndim(v) == len(_shape_of(data)) + 2}
     N = int(np.asarray(data["N"])[-1])
     return Result(data, "spectrum", dims=dims_of(data["params"], _shape_of(data)), axes=per,
-                  summary=("omega",), json=spectrum_json,
+                  summary=("omega", "eps0_best"), json=spectrum_json,
                   top=lambda: Section({k: np.asarray(data[k])[..., -1] for k in per},
                                       "top (N = %d)" % N))
 
