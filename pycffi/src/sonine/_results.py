@@ -60,8 +60,8 @@ UNITS = {
 _BEST_PARTS = {"value": "best estimate of %s", "error": "truncation error of the best "
                "estimate of %s", "change_N": "tail change along N of %s", "change_P":
                "tail change along P of %s", "shift_reference": "change of %s with the other "
-               "reference model", "shift_grains": "change of %s with the other grain_model",
-               "shift_grain_model": "change of %s with the other grain_model"}
+               "reference model", "shift_grain_model": "change of %s with the other "
+               "grain_model"}
 
 
 def describe(name):
@@ -417,7 +417,7 @@ class Result(Section):
 #: Leaf names that say nothing without their section (a best estimate's value and error, its
 #: tail changes and shifts): a table column keeps the section, "eps0_best.value".
 _GENERIC = frozenset(("value", "error", "change_N", "change_P", "shift_reference",
-                      "shift_grains", "shift_grain_model"))
+                      "shift_grain_model"))
 
 
 # ---- the tool's JSON shape of each result ----------------------------------------------------
