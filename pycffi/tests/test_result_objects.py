@@ -96,6 +96,11 @@ def test_spectrum_to_dict_has_the_tools_spectrum_and_its_best_estimate(converge_
     # the spectrum's rows: the tool prints the valid orders of every frequency, a refused
     # frequency's as nulls
     same([p["spectrum"] for p in tool], [p["spectrum"] for p in ours])
+    # and the whole point in the tool's order: the sections the result holds, then the
+    # partial point's notes (the library's message on the refused frequency)
+    keys = ("params", "state", "spectrum", "spectrum_best", "notes")
+    same([{k: p[k] for k in keys} for p in tool], ours)
+    assert "1e+200 is outside its valid range" in ours[0]["notes"][0]
 
 
 DSMC_CASE = dict(alpha=0.8, grains=300, intruders=200, time=20, seed=3)

@@ -489,6 +489,15 @@ def _failed(r, shape, i):
             "error": {"status": st, "message": str(msg)}}
 
 
+def _notes(r, shape, i, pt):
+    """A partial point (its status not a success, its values kept: _failed gave None) ends,
+    as the tools print it, with "notes": the library's message of what was refused."""
+    if "status" in r and int(np.asarray(_at(r["status"], shape, i))) != 0:
+        msg = str(_at(r["message"], shape, i)) if "message" in r else ""
+        pt["notes"] = [msg] if msg else []
+    return pt
+
+
 #: The sections of a point of `sonine-converge --format json`, in its order.
 CONVERGE_SECTIONS = ("params", "state", "paper_state", "closed_form", "orders", "engine",
                      "reference", "eps0_best")
@@ -521,7 +530,7 @@ def converge_json(r):
                 pt[sec] = e
             else:
                 pt[sec] = _section(r[sec], shape, i)
-        out.append(pt)
+        out.append(_notes(r, shape, i, pt))
     return out
 
 
@@ -608,7 +617,7 @@ def spectrum_json(r, best_keys=()):
             pt["spectrum_best"] = [
                 {k: _plain(om) if k == "omega" else n if k == "N" else _plain(vals[k][a])
                  for k in best_keys} for a, om in enumerate(w)]
-        out.append(pt)
+        out.append(_notes(r, shape, i, pt))
     return out
 
 
