@@ -47,15 +47,14 @@ numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
 # Every function and class of the reference is checked: each parameter of the signature
-# documented (PR01) and none that is not (PR02), a Returns section (RT01), Examples (EX01).
+# documented (PR01) and none that is not (PR02), a Returns section (RT01), Examples (EX01)
+# (pycffi/tests/test_docstring_sections.py checks the same in the default test suite, without
+# numpydoc); the exceptions are documented by their class docstring, and Estimate's fields
+# (the named tuple's properties) and its tuple methods by Estimate's own Parameters.
 numpydoc_validation_checks = {"PR01", "PR02", "RT01", "EX01", "GL08"}
-# Not yet in numpydoc form: the functions whose signatures take **params and are to get
-# explicit ones (dsmc, dsmc_spectrum, spectrum, md) and the objects whose fields are to be
-# renamed (Estimate, Units); the exceptions are documented by their class docstring.
 numpydoc_validation_exclude = {
-    r"^sonine\.(dsmc|dsmc_spectrum|spectrum|Estimate|Units)(\.|$)",
-    r"^sonine\.md\.",
     r"(Error|Warning)$",
+    r"^sonine\.Estimate\.(value|stderr|bias|bias_err|extrapolated|n|err|count|index)$",
     r"\.__init__$",
 }
 

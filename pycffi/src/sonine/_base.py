@@ -32,6 +32,7 @@ __all__ = ["Parameter", "PARAMETERS", "NAMES", "DEFAULTS", "check_point", "Estim
            "as_real_array", "as_dimension", "small_int", "check_int", "check_choice",
            "check_errors", "raise_parameter", "params_signature", "DSMC_OPTIONS", "dsmc_options",
            "as_int_option", "as_real_option", "as_choice", "choice_words", "PARAMS_DOC", "MODEL_DOC", "ERRORS_DOC",
+           "MODEL_PARAMS_DOC", "DSMC_DEFAULTS", "with_defaults",
            "ArrayLike", "Closure", "given", "refusing", "FORMER_OPTIONS"]
 
 Parameter = collections.namedtuple("Parameter",
@@ -217,6 +218,31 @@ PARAMS_DOC = r"""
     _default("phi"), _range("phi"), _default("Tb_star"), _range("Tb_star"),
     DEFAULTS["system"], DEFAULTS["field_protocol"])
 
+#: PARAMS_DOC without its ``errors`` entry: the model's parameters of the functions that run
+#: one simulation per point (dsmc, dsmc_spectrum, md) and take no ``errors``.
+MODEL_PARAMS_DOC = PARAMS_DOC[:PARAMS_DOC.index("\n    errors : ")]
+
+
+def _dsmc_defaults():
+    o = ffi.new("sonine_dsmc_options *")
+    lib.sonine_dsmc_options_default(o)
+    return {k: (getattr(o, k) if isinstance(getattr(o, k), float) else int(getattr(o, k)))
+            for k in ("grains", "intruders", "replicas", "threads", "seed", "time", "field",
+                      "vacf_intruders", "sample_every", "blocks", "hist_bins", "hist_max",
+                      "progress_every")}
+
+
+#: The defaults of the DSMC's run options (sonine_dsmc_options_default), for the docstrings.
+DSMC_DEFAULTS = _dsmc_defaults()
+
+
+def with_defaults(doc, defaults):
+    """doc with every ``{default:name}`` replaced by the default of name (%g)."""
+    for k, v in defaults.items():
+        doc = doc.replace("{default:%s}" % k, "%g" % v)
+    return doc
+
+
 MODEL_DOC = r"""
     order : int, default %(order)d
         Largest transport order :math:`N`, 1 to %(nmax)d (``--order``).
@@ -314,12 +340,51 @@ def refusing(former):
 
 
 class Estimate(collections.namedtuple("Estimate", "value stderr bias bias_err extrapolated n")):
-    """A measured value (DSMC, MD) in the words of the tools' JSON: ``value``, its standard
-    error ``stderr``, the estimated time-step bias of value ``bias`` (NaN: not estimated)
-    with its statistical error ``bias_err``, the ``extrapolated`` value ``value - bias``,
-    and ``n``, the number of independent estimates behind stderr (0: not measured).  Fields
-    may be arrays (one entry per point or frequency).  ``err``, the former name of stderr,
-    is refused with its replacement named."""
+    r"""A measured value (DSMC, MD) in the words of the tools' JSON.
+
+    A named tuple: its fields are those of the estimates in the JSON of ``sonine-dsmc`` and
+    ``sonine-md``, in that order.  Fields may be arrays (one entry per point or frequency).
+
+    Parameters
+    ----------
+    value : float or ndarray
+        The measured value.
+    stderr : float or ndarray
+        Its standard error (the spread of independent replicas or blocks over
+        :math:`\sqrt{n}`).
+    bias : float or ndarray, default NaN
+        The estimated time-step bias of `value` (from companion runs at another
+        :math:`\Delta t`); NaN: not estimated.
+    bias_err : float or ndarray, default NaN
+        The statistical error of `bias`.
+    extrapolated : float or ndarray, optional
+        The value extrapolated to :math:`\Delta t \to 0`, ``value - bias``; by default
+        computed from them (NaN when the bias is not estimated).
+    n : int or ndarray, default 0
+        The number of independent estimates behind `stderr` (0: not measured).
+
+    Returns
+    -------
+    Estimate
+        The named tuple (value, stderr, bias, bias_err, extrapolated, n).
+
+    Notes
+    -----
+    ``err``, the former name of `stderr`, is refused with its replacement named.
+
+    Examples
+    --------
+    >>> from sonine import Estimate
+    >>> e = Estimate(1.5, 0.1, bias=0.25, bias_err=0.05, n=7)
+    >>> e.value, e.stderr, e.extrapolated
+    (1.5, 0.1, 1.25)
+    >>> Estimate(2.0, 0.1).extrapolated         # no bias estimated: nothing to extrapolate
+    nan
+    >>> e.err
+    Traceback (most recent call last):
+    ...
+    AttributeError: Estimate has no err: its standard error is stderr
+    """
 
     __slots__ = ()
 

@@ -18,7 +18,8 @@ import numpy as np
 
 from . import _progress, _scale, _spectrum
 from ._base import DEFAULTS as _DEF
-from ._base import ArrayLike, Closure, Estimate, as_int_option, as_real_option, dsmc_options, given
+from ._base import (DSMC_DEFAULTS, MODEL_PARAMS_DOC, ArrayLike, Closure, Estimate,
+                    as_int_option, as_real_option, dsmc_options, given, with_defaults)
 from ._dsmcrun import ESTIMATES, SCALARS, Run, result, run_point
 from ._core import PARAM_KEYS, Points
 from ._errors import error_from_status
@@ -78,65 +79,146 @@ def dsmc(*,
          progress: Union[None, bool, Callable[[float], Any]] = None,
          progress_every: Optional[float] = None, executor: Any = None,
          spectrum: Union[None, bool, ArrayLike] = None) -> Result:
-    """Direct simulation Monte Carlo of grains and intruders in the homogeneous steady state.
+    r"""Direct simulation Monte Carlo of grains and intruders in the homogeneous steady state.
 
-    Parameters: the model's keyword arguments as for sonine.state (scalars or arrays, which
-    broadcast, with the defaults of the parameter table; each point is one run; the theory's
-    overrides tau0, c0, c are refused) and the
-    run options of sonine_dsmc_options, with the defaults of the library and of sonine-dsmc
-    (None: the library's default): grains, intruders, replicas, threads, time, warmup
-    (None: automatic, from the temperatures' relaxation), dt (mean free times; None:
-    automatic, from the run's length, so that the bias stays below a third of the error),
-    field, bath ("exact" Ornstein-Uhlenbeck or "paper"), splitting ("strang" or
-    "sequential"), msd_window, vacf_time (None: as the tool, shrunk to fit short runs),
-    vacf_intruders, sample_every, blocks, bias (companion replicas for the time-step bias),
-    histograms (speed histograms, hist_bins and hist_max).
-    seed: an integer in [0, 2^64 - 1] (default 1) or an array of them broadcast to the
-    parameters' shape.  A scalar seed s gives the flat point i (C order) the seed s + i, so
-    that distinct points have independent random streams (each seed is expanded by
-    splitmix64); a single point with seed s is the run of `sonine-dsmc --seed s`.
-    progress: None, True (tqdm's bar when tqdm is installed, a widget in a notebook;
-    otherwise a line on stderr with the elapsed time, the rate and the time left; warnings
-    raised meanwhile are issued after it ends) or a function f(fraction) called every
-    progress_every seconds (default 0.5) with the overall fraction done in [0, 1], and once
-    with 1.0 at the end; if it returns a true value the run stops and CancelledError is
-    raised, its .result holding what was measured.  Ctrl-C stops the run and raises
-    KeyboardInterrupt.
+    Each point of the (broadcast) parameters is one run of ``sonine-dsmc`` with the same
+    options: the grains and intruders of the model in their bath, the intruders' diffusion
+    :math:`D^*` from the mean square displacement (and by Green–Kubo) and their mobility
+    :math:`\lambda^*` from the drift in the field :math:`E^*`, with the Einstein ratios.  The
+    model's parameters are those of :func:`state`, scalars or arrays, which broadcast; the
+    theory's overrides `tau0`, `c0`, `c` are refused (the simulation measures them).
 
-    Returns a dict: the estimates T_star, c, T0_over_T, c0, D_star, D_star_gk, lambda_star,
-    lambda_star_2E, linearity, eps, eps0, coll_freq, coll_freq0, D_s, mu_E, zeta_star (the
-    cooling rate of system="cooling", NaN otherwise), a3, b3 (the third Sonine coefficients) as
-    Estimate(value, stderr, bias, bias_err, extrapolated, n) -- for array parameters each field an array of
-    the broadcast shape -- the run's scalars (n, chi, ..., wall_s, measured_time, dt_mft,
-    warmup_mft, bias_ratio, bias_dominates, steady_z), "seed", "series" (t in mean free
-    times... as `--series`: t, vacf, vacf_err, msd, msd_t, msd_direct, msd_direct_err, in
-    simulation units except t), "choices" (what the automatic choices were) and, with
-    histograms=True, "histograms" (xi, grains, grains_err, intruders, intruders_err) -- for
-    array parameters, object arrays of such dicts.  A RuntimeWarning says when some bias
-    exceeds a third of its standard error (bias_dominates).
+    Parameters
+    ----------{params}
+    grains : int, optional
+        Grains per replica, :math:`2 \le N \le 2^{31} - 1` (default {default:grains}).
+    intruders : int, optional
+        Intruders per replica, split into three groups (fields 0, :math:`E`, :math:`2E`)
+        when :math:`E > 0`, so :math:`N_0 \ge 3` then (default {default:intruders}).
+    replicas : int, optional
+        Independent systems, 1 to 4096 (default {default:replicas}).
+    threads : int, optional
+        OpenMP threads, 0 to 4096, 0: one per replica (default {default:threads}); the
+        results do not depend on it.
+    seed : int or array_like of int, optional
+        Random seed in :math:`[0, 2^{64} - 1]` (default 1), or an array of them broadcast
+        to the parameters' shape.  A scalar seed :math:`s` gives the flat point :math:`i`
+        (C order) the seed :math:`s + i`, so that distinct points have independent random
+        streams (each seed is expanded by splitmix64); a single point with seed :math:`s`
+        is the run of ``sonine-dsmc --seed s``.
+    time : float, optional
+        Measured time in mean free times :math:`1/\nu_b`, :math:`\nu_b = \nu(T_b)` of
+        (2.17) (default {default:time}).
+    warmup : float, optional
+        Discarded time before measuring, in mean free times (None: automatic, at least 10
+        and the temperatures' relaxation time).
+    dt : float, optional
+        Time step in mean free times, :math:`0 < \Delta t \le 1` (None: automatic, from
+        the run's length, so that the bias stays below a third of the error).
+    field : float, optional
+        :math:`E^* = E/(\nu_b \sqrt{m_0 T_b})`: 0 (no mobility) or 1e-6 to 0.5 (default
+        {default:field}).
+    bath : {"exact", "paper"}, default "exact"
+        The bath's update: the exact Ornstein–Uhlenbeck step, or the paper's first-order
+        one (which heats by about :math:`\gamma \Delta t`).
+    splitting : {"strang", "sequential"}, default "strang"
+        The splitting of the bath and the collisions in a time step.
+    msd_window : float, optional
+        MSD window :math:`W` in mean free times: :math:`D` from the slope between
+        :math:`W/4` and :math:`W` (None: 32, or `time` if shorter).
+    vacf_time : float, optional
+        Green–Kubo cut-off in mean free times (None: 10, or `time`/2, with one replica
+        `time`/4, if shorter; shrunk to fit short runs as the tool does).
+    vacf_intruders : int, optional
+        Intruders whose velocity autocorrelation is computed (default
+        {default:vacf_intruders}).
+    sample_every : int, optional
+        Time steps between samples of the grains' moments (default {default:sample_every});
+        the measurement must hold at least two samples.
+    blocks : int, optional
+        Blocks per replica for the error bars (default {default:blocks}).
+    bias : bool, default True
+        Companion replicas at a larger time step estimate the time-step bias of every
+        value (the ``bias`` and ``extrapolated`` fields of the estimates).
+    histograms : bool, default False
+        Also accumulate the speed histograms of both species, with `hist_bins` bins
+        (default {default:hist_bins}) in :math:`v/v_{th}` up to `hist_max` (default
+        {default:hist_max}).
+    hist_bins : int, optional
+        See `histograms`.
+    hist_max : float, optional
+        See `histograms`.
+    progress : None, True or callable, optional
+        None: silent; True: tqdm's bar when tqdm is installed (a widget in a notebook),
+        otherwise a line on stderr with the elapsed time, the rate and the time left
+        (warnings raised meanwhile are issued after it ends); or a function
+        ``f(fraction)`` called every `progress_every` seconds (default
+        {default:progress_every}) with the overall fraction done in [0, 1], and once with
+        1.0 at the end: if it returns a true value the run stops and
+        :class:`CancelledError` is raised, its ``.result`` holding what was measured.
+        Ctrl-C stops the run and raises KeyboardInterrupt.
+    progress_every : float, optional
+        See `progress`.
+    executor : concurrent.futures.Executor, optional
+        None: this process (OpenMP threads); or any executor (a ProcessPoolExecutor,
+        dask.distributed's ``Client.get_executor()``, mpi4py.futures' MPIPoolExecutor):
+        each replica runs as a task in a worker and the replicas are reduced here in
+        replica order, so that the result is the serial one bit for bit (``wall_s``
+        aside).  Closures must then be given by name or value, not as Python callables; a
+        progress callback sees the replicas as they finish, and stopping it cancels those
+        still queued (:class:`CancelledError` without a result).
+    spectrum : None, bool or array_like, optional
+        None or False: no spectrum; True or reduced frequencies :math:`\omega^* \ge 0`:
+        also measure the frequency-resolved Einstein relation, in a second run of each
+        point with the same options and seed (that of :func:`dsmc_spectrum`, no field),
+        at these frequencies (True: the FFT grid up to :math:`\omega^* = 30`).  It
+        reports no progress; Ctrl-C stops it too.
 
-    spectrum: None or False (default), True, or a list of reduced frequencies omega* >= 0:
-    also measure the frequency-resolved Einstein relation, in a second run of each point
-    with the same options and seed (that of sonine.dsmc_spectrum, no field; the twins
-    re-synchronised and kicked every window), at these frequencies (True: the FFT grid up to
-    omega* = 30).  The result's "spectrum" is then the dict of sonine.dsmc_spectrum (D_re,
-    D_im, lambda_re, lambda_im, eps0, eps, D_ratio, lambda_ratio as Estimate arrays over
-    omega, the series, T_star, T0_over_T, ...), the run of `sonine-dsmc --spectrum --omega
-    LIST --seed S` (the same numbers: its JSON key "spectrum", X and X_stderr); for array
-    parameters an object array of such dicts.  The spectrum run reports no progress; Ctrl-C
-    stops it too (KeyboardInterrupt).
+    Returns
+    -------
+    Result
+        The estimates ``T_star``, ``c``, ``T0_over_T``, ``c0``, ``D_star``, ``D_star_gk``,
+        ``lambda_star``, ``lambda_star_2E``, ``linearity``, ``eps``, ``eps0``,
+        ``coll_freq``, ``coll_freq0``, ``D_s``, ``mu_E``, ``zeta_star`` (the cooling rate
+        of ``system="cooling"``, NaN otherwise), ``a3``, ``b3`` (the third Sonine
+        coefficients), each an :class:`Estimate` (for array parameters each field an
+        array of the broadcast shape); the run's scalars (``n``, ``chi``, ...,
+        ``wall_s``, ``measured_time``, ``dt_mft``, ``warmup_mft``, ``bias_ratio``,
+        ``bias_dominates``, ``steady_z``); ``seed``, ``params``, ``options``; ``series``
+        (t in mean free times, vacf, vacf_err, msd, msd_t, msd_direct, msd_direct_err, as
+        ``sonine-dsmc --series``), ``choices`` (what the automatic choices were) and, with
+        `histograms`, ``histograms``; with `spectrum`, ``spectrum``: the result of
+        :func:`dsmc_spectrum` for the same options and seed (for array parameters, object
+        arrays of such sections).  ``to_dict()`` is the JSON of ``sonine-dsmc``.
 
-    executor: None (this process, OpenMP threads) or any concurrent.futures.Executor (a
-    ProcessPoolExecutor, dask.distributed's Client.get_executor(), mpi4py.futures'
-    MPIPoolExecutor): each replica runs as a task in a worker and the replicas are reduced
-    here in replica order, so that the result is the serial one bit for bit (wall_s aside).
-    Closures must then be given by name or value, not as Python callables; a progress
-    callback sees the replicas as they finish, and stopping it cancels those still queued
-    (CancelledError without a result).
+    Raises
+    ------
+    ParameterError
+        Bad input, before any allocation.
+    NumericalError
+        The run cannot be trusted (steady state not reached, field outside the linear
+        regime, non-finite statistics).
+    CancelledError
+        The progress function asked the run to stop.
 
-    Raises ParameterError for bad input (before any allocation), NumericalError when the
-    run cannot be trusted (steady state not reached, field outside the linear regime,
-    non-finite statistics).
+    Warns
+    -----
+    RuntimeWarning
+        Some time-step bias exceeds a third of its standard error (``bias_dominates``).
+
+    Examples
+    --------
+    A short run (a second) against the theory at the same point:
+
+    >>> import sonine
+    >>> r = sonine.dsmc(alpha=0.8, grains=300, intruders=200, time=20, seed=3)
+    >>> r.D_star.n                       # independent estimates behind the error bar
+    32
+    >>> theory = sonine.converge(alpha=0.8)
+    >>> bool(abs(r.D_star.value - theory.top.D_star) < 4 * r.D_star.stderr)
+    True
+    >>> bool(abs(r.T_star.value - theory.state.T_star) < 4 * r.T_star.stderr)
+    True
     """
     params = given(locals())
     kw = dict(grains=grains, intruders=intruders, replicas=replicas, threads=threads,
@@ -193,6 +275,9 @@ def dsmc(*,
             arr[j] = r[k]
         out[k] = arr.reshape(shape)
     return dsmc_result(out)
+
+
+dsmc.__doc__ = with_defaults(dsmc.__doc__.replace("{params}", MODEL_PARAMS_DOC), DSMC_DEFAULTS)
 
 
 def _run_points(points, o, seeds, callback, executor, kw, histograms, spec, spec_pts):

@@ -4,8 +4,9 @@ import numpy as np
 from typing import Optional, Union
 
 from ._base import DEFAULTS as _DEF
-from ._base import (CONVERGE_DEFAULTS, FORMER_OPTIONS, PARAMS_DOC, ArrayLike, Closure, Estimate, dsmc_options,
-                    given, group_keys, refusing, small_int)
+from ._base import (CONVERGE_DEFAULTS, FORMER_OPTIONS, MODEL_PARAMS_DOC, PARAMS_DOC, ArrayLike,
+                    Closure, Estimate, dsmc_options, given, group_keys, refusing, small_int,
+                    with_defaults)
 from ._core import PARAM_KEYS, STATE_KEYS, Points, converge_options, evaluate_converge, to_mapping
 from ._dsmcrun import Run, run_interruptible
 from ._errors import error_from_status
@@ -61,7 +62,7 @@ def spectrum(omega: ArrayLike, *, order: Optional[int] = None, reference: Option
 
     Returns
     -------
-    dict
+    Result
         ``params``, ``state`` as :func:`converge` (``state``: the state the spectrum rests
         on); ``omega`` (1-D); ``N`` (:math:`1 \dots N`); ``D_star``, ``lambda_star``
         (complex) and ``eps0``, ``eps`` (real), of shape broadcast shape +
@@ -274,31 +275,72 @@ def dsmc_spectrum(*,
                   window: Optional[float] = None, kick: Optional[float] = None,
                   omega_max: Optional[float] = None, pad: Optional[int] = None,
                   omega: Optional[ArrayLike] = None) -> Result:
-    """The frequency-resolved Einstein relation measured by DSMC (sonine_dsmc_spectrum.h).
+    r"""The frequency-resolved Einstein relation measured by DSMC (sonine_dsmc_spectrum.h).
 
-    One run for one parameter point (scalar parameters, as for sonine.state).  Run options as
-    for sonine.dsmc (None: the library's default); window (segment length, mean free times),
-    kick (impulse, thermal speeds), omega_max and pad (FFT zero padding) of the spectrum;
-    omega: the reduced frequencies omega* >= 0 to report (None: the FFT grid
-    2 pi j/(pad window*) up to omega_max), as `sonine-dsmc --omega`.
-    The twins are re-synchronised with their partners at the start of every window and kicked
-    by +-kick; C(t) is the all-origins VACF.
+    One run for one parameter point: the velocity autocorrelation :math:`C(t)` of the
+    intruders and their response :math:`R(t)` to force impulses (twins re-synchronised with
+    their partners at the start of every window and kicked by :math:`\pm` `kick`; :math:`C(t)`
+    the all-origins VACF), and their transforms :math:`D^*(\omega)`,
+    :math:`\lambda^*(\omega)`, :math:`\epsilon_0(\omega)`, :math:`\epsilon(\omega)`,
+    the measured counterparts of :func:`spectrum`.  The model's parameters are those of
+    :func:`state`, as scalars; the theory's overrides `tau0`, `c0`, `c` are refused.
+
+    Parameters
+    ----------{params}
+    grains, intruders, replicas, threads, seed, time, warmup, dt : optional
+        The run, as for :func:`dsmc` (None: the library's default; `seed` a scalar).
+    bath, splitting, sample_every, blocks : optional
+        As for :func:`dsmc`.
+    window : float, optional
+        Segment length :math:`T_w` of :math:`C(t)`, :math:`R(t)` and of their transforms,
+        in mean free times (default {default:window}).
+    kick : float, optional
+        The impulse :math:`\delta/\sqrt{T_b/m_0}` (default {default:kick}).
+    omega_max : float, optional
+        Largest :math:`\omega^*` of the FFT grid (default {default:omega_max}).
+    pad : int, optional
+        Zero padding of the FFT: its length is `pad` times the samples per segment
+        (default {default:pad}).
+    omega : array_like, optional
+        The reduced frequencies :math:`\omega^* \ge 0` to report, as ``sonine-dsmc
+        --omega`` (None: the FFT grid :math:`2\pi j/(\mathrm{pad}\,T_w^*)` up to
+        `omega_max`).
 
     Returns
     -------
-    dict
-        ``t_star``, ``C_star``, ``C_err``, ``R_star``, ``R_err``: the series (reduced units,
-        t* = nu t); ``omega``: the frequencies omega*; ``D_star``, ``lambda_star``: complex,
-        with ``D_err``, ``lambda_err`` (complex: the errors of the real and imaginary
-        parts); ``D_re``, ``D_im``, ``lambda_re``, ``lambda_im``, ``eps0``, ``eps``,
-        ``D_ratio``, ``lambda_ratio``: Estimate(value, stderr, ..., n) arrays over omega (the names
-        of the JSON of ``sonine-dsmc --spectrum``, err its X_stderr); ``T_star``,
-        ``T0_over_T``: Estimate; ``h_star``, ``nu``, ``segments``, ``blocks``, ``wall_s``.
+    Result
+        ``t_star``, ``C_star``, ``C_err``, ``R_star``, ``R_err``: the series (reduced
+        units, :math:`t^* = \nu t`); ``omega``: the frequencies :math:`\omega^*`;
+        ``D_star``, ``lambda_star``: complex, with ``D_err``, ``lambda_err`` (complex: the
+        errors of the real and imaginary parts); ``D_re``, ``D_im``, ``lambda_re``,
+        ``lambda_im``, ``eps0``, ``eps``, ``D_ratio``, ``lambda_ratio``: :class:`Estimate`
+        arrays over omega (the names of the JSON of ``sonine-dsmc --spectrum``, stderr its
+        X_stderr); ``T_star``, ``T0_over_T``: :class:`Estimate`; ``h_star``, ``nu``,
+        ``segments``, ``blocks``, ``wall_s``, ``params``.
+
+    Raises
+    ------
+    ParameterError
+        Bad input, or a run too short for its windows and blocks (the message gives the
+        time that would do).
 
     Notes
     -----
-    The same run is `sonine.dsmc(..., spectrum=omega)["spectrum"]` and the "spectrum" of
-    `sonine-dsmc --spectrum --format json` with the same options and seed.
+    The same run is ``sonine.dsmc(..., spectrum=omega)["spectrum"]`` and the "spectrum" of
+    ``sonine-dsmc --spectrum --format json`` with the same options and seed.
+
+    Examples
+    --------
+    A short run (a second) against the theory at two frequencies:
+
+    >>> import numpy as np, sonine
+    >>> s = sonine.dsmc_spectrum(alpha=0.8, grains=300, intruders=200, time=100, seed=3,
+    ...                          omega=[0.0, 1.0])
+    >>> s.omega
+    array([0., 1.])
+    >>> theory = sonine.spectrum([0.0, 1.0], alpha=0.8)
+    >>> bool(np.all(abs(s.D_re.value - theory.D_star[:, -1].real) < 4 * s.D_re.stderr))
+    True
     """
     params = given(locals())
     o = dsmc_options(dict(grains=grains, intruders=intruders, replicas=replicas, threads=threads,
@@ -315,3 +357,13 @@ def dsmc_spectrum(*,
     del keep_w
     out["params"] = {k: points.full(k)[()] for k in PARAM_KEYS}
     return dsmc_spectrum_result(out)
+
+
+def _dsmc_spectrum_defaults():
+    so = ffi.new("sonine_dsmc_spectrum_options *")
+    lib.sonine_dsmc_spectrum_options_default(so)
+    return {"window": so.window, "kick": so.kick, "omega_max": so.omega_max, "pad": so.pad}
+
+
+dsmc_spectrum.__doc__ = with_defaults(dsmc_spectrum.__doc__.replace("{params}", MODEL_PARAMS_DOC),
+                                      _dsmc_spectrum_defaults())

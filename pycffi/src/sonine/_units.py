@@ -48,15 +48,71 @@ def _raise(err):
 
 
 class Units:
-    """The scales of one physical suspension (keyword arguments, SI units).
+    r"""The scales of one physical suspension (keyword arguments, SI units).
 
-    The bath temperature is given once: as an energy ``T_b`` [J], as a temperature
-    ``T_b_kelvin`` [K] (:math:`T_b = k_B T`) or as the grains' agitation speed ``v_b`` [m/s]
-    (:math:`T_b = m v_b^2`).  Attributes: ``params`` (d, phi, Tb_star, mass_ratio,
-    size_ratio: keyword arguments for sonine.state, converge, table, dsmc), ``scales`` (m, m0
-    [kg], n [1/m^3], gamma_St, gamma0_St [1/s], T_unit [J], length [m], time [s], Re_b),
-    ``physical`` (the inputs, T_b in J), ``warnings`` (the validity conditions of
-    docs/units.md that fail, in words; each is also a ValidityWarning when made).
+    The bath temperature is given once: as an energy `T_b`, as a temperature `T_b_kelvin`
+    (:math:`T_b = k_B T`) or as the grains' agitation speed `v_b` (:math:`T_b = m v_b^2`).
+    The reduced parameters follow from :math:`m = \rho \pi \sigma^3/6`, the Stokes drag
+    :math:`\gamma_{St} = 3\pi\eta_g\sigma/m` and the unit of temperature
+    :math:`m\sigma^2\gamma_{St}^2` (docs/units.md).
+
+    Parameters
+    ----------
+    sigma : float
+        Grain diameter :math:`\sigma` [m], > 0.
+    sigma0 : float
+        Intruder diameter :math:`\sigma_0` [m], > 0.
+    rho : float
+        Grain material density [kg/m³], > 0.
+    rho0 : float
+        Intruder material density [kg/m³], > 0.
+    eta_g : float
+        Dynamic viscosity :math:`\eta_g` of the gas [Pa s], > 0.
+    phi : float
+        Solid fraction :math:`\phi` of the grains, in (0, 1) (the closures limit it further).
+    T_b : float, optional
+        Bath temperature as an energy [J], > 0.
+    T_b_kelvin : float, optional
+        Bath temperature in kelvin (a molecular bath), > 0.
+    v_b : float, optional
+        Agitation speed of the grains [m/s], > 0 (the gas-induced agitation of
+        docs/units.md).
+    rho_g : float, default 0
+        Gas density [kg/m³], >= 0; 0: not given (the particle Reynolds number is then 0).
+
+    Returns
+    -------
+    Units
+        With the attributes ``params`` (d, phi, Tb_star, mass_ratio, size_ratio: keyword
+        arguments for :func:`state`, :func:`converge`, :func:`table`, :func:`dsmc`),
+        ``scales`` (m, m0 [kg], n [1/m³], gamma_St, gamma0_St [1/s], T_unit [J], length [m],
+        time [s], Re_b, the particle Reynolds number :math:`\rho_g \sigma
+        \sqrt{2T_b/m}/\eta_g`), ``physical`` (the inputs, T_b in J) and ``warnings`` (the
+        validity conditions of docs/units.md that fail, in words; each is also a
+        :class:`ValidityWarning` when made).  The methods ``values(result)`` (a result in
+        SI: T, T0, nu, gamma, gamma0, D_s [m²/s], mu_E [s/kg]; NaN where an input is
+        missing), ``spectrum(result)`` (a spectrum in SI) and ``reduce(...)`` (back to the
+        reduced quantities) convert the numbers.
+
+    Raises
+    ------
+    ParameterError
+        A physical input outside its range, or the bath temperature given not exactly once.
+
+    Examples
+    --------
+    Glass beads of 100 µm in air, agitated at 1 cm/s, with steel intruders:
+
+    >>> import sonine
+    >>> u = sonine.Units(sigma=100e-6, sigma0=100e-6, rho=2500, rho0=7800, eta_g=1.81e-5,
+    ...                  v_b=0.01, phi=0.1, rho_g=1.2)
+    >>> round(u.params["mass_ratio"], 4), round(u.params["Tb_star"], 2)
+    (3.12, 58.88)
+    >>> round(u.scales["Re_b"], 3)                 # below 0.1: Stokes's drag holds
+    0.094
+    >>> v = u.values(sonine.converge(**u.params))
+    >>> bool(v["D_s"] > 0)                         # the intruders' diffusion in m²/s
+    True
     """
 
     def __init__(self, *, sigma: float, sigma0: float, rho: float, rho0: float,
@@ -90,9 +146,38 @@ class Units:
 
     def physical_from_params(self, *, phi: float, Tb_star: float, mass_ratio: float,
                              size_ratio: float, d: int = 3) -> Dict[str, float]:
-        """The physical inputs with this suspension's σ, ρ, η_g, ρ_g whose reduced parameters
-        are the given ones (σ0 = size_ratio σ, ρ0 = mass_ratio ρ/size_ratio³,
-        T_b = Tb_star 𝒯).  Returns a dict of the keyword arguments of Units."""
+        r"""The physical inputs with this suspension's σ, ρ, η_g, ρ_g whose reduced
+        parameters are the given ones.
+
+        Parameters
+        ----------
+        phi : float
+            Solid fraction :math:`\phi`.
+        Tb_star : float
+            Reduced bath temperature :math:`T_b^*` (:math:`T_b = T_b^*\,m\sigma^2\gamma_{St}^2`).
+        mass_ratio : float
+            :math:`m_0/m` (:math:`\rho_0 = (m_0/m)\,\rho/(\sigma_0/\sigma)^3`).
+        size_ratio : float
+            :math:`\sigma_0/\sigma` (:math:`\sigma_0` = `size_ratio` :math:`\sigma`).
+        d : int, default 3
+            The dimension: physical units are defined for hard spheres, :math:`d = 3`.
+
+        Returns
+        -------
+        dict
+            The keyword arguments of :class:`Units` (sigma, sigma0, rho, rho0, eta_g, T_b,
+            phi, rho_g).
+
+        Examples
+        --------
+        >>> import sonine
+        >>> u = sonine.Units(sigma=100e-6, sigma0=100e-6, rho=2500, rho0=7800, eta_g=1.81e-5,
+        ...                  v_b=0.01, phi=0.1, rho_g=1.2)
+        >>> p = u.physical_from_params(phi=0.2, Tb_star=u.params["Tb_star"], mass_ratio=1.0,
+        ...                            size_ratio=2.0)
+        >>> p["sigma0"], p["rho0"]
+        (0.0002, 312.5)
+        """
         if d != 3:
             raise error_from_status(lib.SONINE_EDIM, "d = %r: physical units are defined for "
                                     "hard spheres, d = 3" % (d,))
@@ -107,14 +192,37 @@ class Units:
 
     def values(self, result: Mapping[str, Any], *, D_star: Optional[ArrayLike] = None,
                lambda_star: Optional[ArrayLike] = None) -> Dict[str, ArrayLike]:
-        """Every output in physical units at solved points.
+        r"""Every output in physical units at solved points.
 
-        result: what sonine.converge returns (its state and the top transport order are
-        taken: D*, lambda* at N = order), or a state (the dict of sonine.state or
-        ``converge()["state"]``: T_star, T0_over_T, gamma_star, gamma0_star, chi) with
-        D_star, lambda_star given or not.  Returns a dict: T, T0 [J], nu, gamma, gamma0
-        [1/s], D_s [m^2/s], mu_E [s/kg], numbers for one point and arrays of the broadcast
-        shape otherwise; D_s, mu_E are NaN where no transport coefficient was given.
+        Parameters
+        ----------
+        result : Result or mapping
+            What :func:`converge` returns (its state and its top transport order are taken:
+            :math:`D^*`, :math:`\lambda^*` at :math:`N` = `order`), or a state (the result of
+            :func:`state` or ``converge().state``: T_star, T0_over_T, gamma_star,
+            gamma0_star, chi).
+        D_star : float or array_like, optional
+            :math:`D^*` instead of the result's (with a state: none by default).
+        lambda_star : float or array_like, optional
+            :math:`\lambda^*` instead of the result's (with a state: none by default).
+
+        Returns
+        -------
+        dict
+            T, T0 [J], nu, gamma, gamma0 [1/s], D_s [m²/s], mu_E [s/kg]: numbers for one
+            point and arrays of the broadcast shape otherwise; D_s, mu_E are NaN where no
+            transport coefficient is given.
+
+        Examples
+        --------
+        >>> import numpy as np, sonine
+        >>> u = sonine.Units(sigma=100e-6, sigma0=100e-6, rho=2500, rho0=7800, eta_g=1.81e-5,
+        ...                  v_b=0.01, phi=0.1, rho_g=1.2)
+        >>> v = u.values(sonine.converge(**u.params))
+        >>> "%.4g m^2/s, %.4g 1/s" % (v["D_s"], v["nu"])
+        '5.254e-07 m^2/s, 139 1/s'
+        >>> bool(np.isnan(u.values(sonine.state(**u.params))["D_s"]))   # no transport given
+        True
         """
         state = result
         if "state" in result and "orders" in result:
@@ -147,11 +255,30 @@ class Units:
         return {k: _shaped(out[j], shape) for j, k in enumerate(VALUE_KEYS)}
 
     def spectrum(self, result: Mapping[str, Any]) -> Dict[str, ArrayLike]:
-        """A spectrum of sonine.spectrum in physical units: ``omega`` [1/s] (the reduced
-        frequencies times the collision frequency nu of each point), ``D_s`` [m^2/s] and
-        ``mu_E`` [s/kg] (complex, of the shape of the spectrum's D_star: broadcast shape +
-        (frequency, order)), ``eps0`` and ``eps`` (dimensionless, unchanged) and ``nu``
-        [1/s] (broadcast shape)."""
+        r"""A spectrum of :func:`spectrum` in physical units.
+
+        Parameters
+        ----------
+        result : Result
+            What :func:`spectrum` returns, for this suspension's parameters.
+
+        Returns
+        -------
+        dict
+            ``omega`` [1/s] (the reduced frequencies times the collision frequency
+            :math:`\nu` of each point), ``D_s`` [m²/s] and ``mu_E`` [s/kg] (complex, of the
+            shape of the spectrum's D_star: broadcast shape + (frequency, order)), ``eps0``
+            and ``eps`` (dimensionless, unchanged) and ``nu`` [1/s] (broadcast shape).
+
+        Examples
+        --------
+        >>> import sonine
+        >>> u = sonine.Units(sigma=100e-6, sigma0=100e-6, rho=2500, rho0=7800, eta_g=1.81e-5,
+        ...                  v_b=0.01, phi=0.1, rho_g=1.2)
+        >>> s = u.spectrum(sonine.spectrum([0.0, 1.0], **u.params))
+        >>> s["omega"].round(2).tolist(), s["D_s"].shape     # nu = 139 1/s here
+        ([0.0, 139.0], (2, 10))
+        """
         state = result["state"]
         t, c = _broadcast(["T_star", "chi"], [state["T_star"], state["chi"]])
         shape, n = t.shape, t.size
@@ -174,9 +301,35 @@ class Units:
                state: Optional[Mapping[str, ArrayLike]] = None,
                D_s: Optional[ArrayLike] = None, mu_E: Optional[ArrayLike] = None
                ) -> Dict[str, ArrayLike]:
-        """Back to reduced outputs: T_star from T [J]; D_star, lambda_star from D_s [m^2/s]
-        and mu_E [s/kg] at the state (its T_star and chi).  Returns a dict with the keys
-        asked for."""
+        r"""Back to reduced outputs.
+
+        Parameters
+        ----------
+        T : float or array_like, optional
+            A temperature [J], to :math:`T^*`.
+        state : mapping, optional
+            The state (its T_star and chi) that `D_s` and `mu_E` belong to.
+        D_s : float or array_like, optional
+            A diffusion coefficient [m²/s], to :math:`D^*`.
+        mu_E : float or array_like, optional
+            A mobility [s/kg], to :math:`\lambda^*`.
+
+        Returns
+        -------
+        dict
+            The keys asked for: ``T_star``, ``D_star``, ``lambda_star``.
+
+        Examples
+        --------
+        >>> import sonine
+        >>> u = sonine.Units(sigma=100e-6, sigma0=100e-6, rho=2500, rho0=7800, eta_g=1.81e-5,
+        ...                  v_b=0.01, phi=0.1, rho_g=1.2)
+        >>> r = sonine.converge(**u.params)
+        >>> v = u.values(r)
+        >>> back = u.reduce(T=v["T"], state=r.state, D_s=v["D_s"], mu_E=v["mu_E"])
+        >>> bool(abs(back["D_star"] - r.top.D_star) < 1e-12 * r.top.D_star)
+        True
+        """
         res = {}
         if T is not None:
             (t,) = _broadcast(["T"], [T])

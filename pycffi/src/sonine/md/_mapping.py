@@ -31,14 +31,39 @@ WARN_SECONDS = 3600.0
 
 
 def mapping(**params):
-    """The model in LAMMPS units (m = sigma = gamma_St = 1) at one point.
+    r"""The model in LAMMPS units (:math:`m = \sigma = \gamma_{St} = 1`) at one point.
 
-    Returns a dict: the steady state of the theory (T_star, c, T0_over_T, c0, gamma_star,
-    gamma0_star, chi, chi0, R, R0), n (number density of the grains), nu_b = nu(T_b) (the
-    unit of time is 1/nu_b), nu (at the theory's T), gamma, gamma0 (bath frictions: the
-    Langevin damping times are 1/gamma and 1/gamma0; 0: no bath on that species), Tb, phi,
-    m0, sigma0, alpha, alpha0, bath (some species has a bath), mechanically_equal (m0 = m,
-    sigma0 = sigma, alpha0 = alpha, gamma0 = gamma).
+    Parameters
+    ----------
+    **params : float or str
+        The model's parameters by name, as for :func:`sonine.state`, as scalars
+        (``d = 3`` only, the suspension only; the theory's overrides `tau0`, `c0`, `c` are
+        refused); those not given take their defaults.
+
+    Returns
+    -------
+    dict
+        The steady state of the theory (``T_star``, ``c``, ``T0_over_T``, ``c0``,
+        ``gamma_star``, ``gamma0_star``, ``chi``, ``chi0``, ``R``, ``R0``), ``n`` (number
+        density of the grains), ``nu_b`` :math:`= \nu(T_b)` (the unit of time is
+        :math:`1/\nu_b`), ``nu`` (at the theory's :math:`T`), ``gamma``, ``gamma0`` (bath
+        frictions: the Langevin damping times are :math:`1/\gamma` and :math:`1/\gamma_0`;
+        0: no bath on that species), ``Tb``, ``phi``, ``m0``, ``sigma0``, ``alpha``,
+        ``alpha0``, ``bath`` (some species has a bath), ``mechanically_equal``
+        (:math:`m_0 = m`, :math:`\sigma_0 = \sigma`, :math:`\alpha_0 = \alpha`,
+        :math:`\gamma_0 = \gamma`), ``Z_enskog`` and ``eta_enskog``.
+
+    Raises
+    ------
+    ParameterError
+        A parameter outside its range or not one the molecular dynamics simulates.
+
+    Examples
+    --------
+    >>> import sonine.md
+    >>> m = sonine.md.mapping(alpha=0.8)
+    >>> round(m["T_star"], 6), round(m["gamma"], 6), m["bath"]
+    (0.954821, 2.185906, True)
     """
     from .._api import state
     p = dict(PHYSICAL)

@@ -7,6 +7,7 @@ and the stationarity test).  Python validates with check(); the tool builds its 
 parser from the same table.
 """
 import math
+import textwrap
 
 from .._numbers import as_flag
 from ._checks import _bad, check_range
@@ -100,6 +101,29 @@ DEFAULTS = {name: default for name, default, *_ in TABLE}
 KIND = {name: kind for name, _, kind, *_ in TABLE}
 RANGE = {name: r for name, _, _, r, _ in TABLE}
 HELP = {name: h for name, _, _, _, h in TABLE}
+_TYPES = {"int": "int", "opt_int": "int, optional", "float": "float",
+          "opt_float": "float, optional", "str": "str", "bool": "bool",
+          "omega": "list of float, optional"}
+
+
+def numpydoc_entries():
+    """The options as the entries of a numpydoc Parameters section (sonine.md.md's
+    docstring): name, type, default and the help of the table."""
+    out = []
+    for name, default, kind, r, h in TABLE:
+        if kind == "choice":
+            typ = "{%s}, default %r" % (", ".join('"%s"' % c for c in r), default)
+        elif default is None:
+            typ = _TYPES[kind] if _TYPES[kind].endswith("optional") else _TYPES[kind] + ", optional"
+        else:
+            typ = "%s, default %r" % (_TYPES[kind], default)
+        text = h.replace("%%", "%").replace(" -- ", " – ")
+        text = text[0].upper() + text[1:] + ("" if text.endswith(".") else ".")
+        out.append("    %s : %s\n%s" % (name, typ, textwrap.fill(
+            text, 88, initial_indent=" " * 8, subsequent_indent=" " * 8)))
+    return "\n" + "\n".join(out)
+
+
 # Former spellings, refused with their replacement named.
 FORMER = {"particles": "grains (the grains; intruders are counted by intruders)",
           "x0": "intruders (a count, not a fraction)",

@@ -20,7 +20,7 @@ import numpy as np
 from typing import Any, Callable, Optional, Union
 
 from .._base import DEFAULTS as _PDEF
-from .._base import ArrayLike, Closure, Estimate, given, refusing
+from .._base import MODEL_PARAMS_DOC, ArrayLike, Closure, Estimate, given, refusing
 from .._results import Result
 from .._errors import NumericalError
 from . import _analysis as A
@@ -28,6 +28,7 @@ from ._lammps import (FIELD_FACTORS, Session, calibrate_damping, hash_sign, lamm
                       loop_times, sample_fix, setup_lines, write_data)
 from ._mapping import PHYSICAL, _bad, mapping, plan, predicted_lambda_error, WARN_SECONDS
 from ._options import DEFAULTS as _OPT
+from ._options import numpydoc_entries
 from ._options import FORMER
 from ._options import check as check_options
 
@@ -179,33 +180,77 @@ def md(*,
        mpirun: Optional[str] = _OPT["mpirun"], workdir: Optional[str] = _OPT["workdir"],
        skin: float = _OPT["skin"],
        progress: Union[None, bool, Callable[[float, str], Any]] = None) -> Result:
-    """Molecular dynamics of grains and intruders with LAMMPS at one point of the model.
+    r"""Molecular dynamics of grains and intruders with LAMMPS at one point of the model.
 
-    Parameters: the model's keyword arguments as for sonine.state (scalars; d = 3 only; the
-    theory's overrides tau0, c0, c are refused: the MD measures them; gamma_star =
-    gamma0_star = 0 with alpha = alpha0 = 1 is the bath-free hard-sphere fluid, NVE at the
-    temperature T_b of the start) and the run options of sonine.md.OPTIONS (their
-    descriptions: sonine.md.OPTION_HELP; sonine-md --help).  progress: None, True (a line on
-    stderr) or f(fraction, phase) called after every chunk of the run.
+    Soft spheres (a spring-dashpot contact of duration `contact_time`, calibrated to the
+    restitution :math:`\alpha`) in the bath of the model, so that the velocity correlations
+    the Enskog equation neglects are present (docs/md.md).  The model's parameters are
+    those of :func:`sonine.state`, as scalars, with :math:`d = 3` only; the theory's
+    overrides `tau0`, `c0`, `c` are refused (the simulation measures them);
+    ``gamma_star = gamma0_star = 0`` with ``alpha = alpha0 = 1`` is the bath-free
+    hard-sphere fluid, NVE at the temperature :math:`T_b` of the start.  The run options
+    are the table of ``sonine.md.OPTIONS`` (the same as ``sonine-md --help``).
 
-    Returns a result: Estimate(value, stderr, ..., n) for T_star, c, T0_over_T, c0, Z, coll_freq,
-    coll_freq0, D_star, D_star_gk, D_star_short, lambda_star, lambda_star_2E, linearity
-    (lambda(2E)/lambda(E) - 1), eps, eps0, T_star_field, D_s, mu_E (missing: NaN, n = 0);
-    "params", "run", "perf", "warmup" (the plateau test and the Z(t), collision rate and
-    T*(t) series from the start), "series" (MSD at lags 1, 2, 4, ... frames; the VACF), with
-    spectrum "spectrum" (a list of dicts, one per omega*, names of sonine-dsmc),
-    "spectrum_series" and "spectrum_run", and "mapping" (the model in LAMMPS units).
+    Parameters
+    ----------{params}{options}
+    progress : None, True or callable, optional
+        None: silent; True: a line on stderr; or ``f(fraction, phase)`` called after every
+        chunk of the run.
 
-    Raises ParameterError for bad input and for runs that cannot be trusted by design (too
-    few intruders for a resolved lambda, the bath acting within a contact, beyond the cost
-    limits), NumericalError when LAMMPS fails or the run cannot be trusted (no plateau in the
-    warm-up, a drift in the measurement, lambda not resolved or not positive, field outside
-    linear response).  A RuntimeWarning says when the run is estimated to take more than an
-    hour.  Ctrl-C ends LAMMPS, removes the temporary folder and raises KeyboardInterrupt.
+    Returns
+    -------
+    Result
+        :class:`~sonine.Estimate` (value, stderr, ..., n) for ``T_star``, ``c``,
+        ``T0_over_T``, ``c0``, ``Z``, ``coll_freq``, ``coll_freq0``, ``D_star``,
+        ``D_star_gk``, ``D_star_short``, ``lambda_star``, ``lambda_star_2E``,
+        ``linearity`` (:math:`\lambda(2E)/\lambda(E) - 1`), ``eps``, ``eps0``,
+        ``T_star_field``, ``D_s``, ``mu_E`` (missing: NaN, n = 0); ``params``, ``run``,
+        ``perf``, ``warmup`` (the plateau test and the Z(t), collision rate and T*(t)
+        series from the start), ``series`` (MSD at lags 1, 2, 4, ... frames; the VACF),
+        with `spectrum` ``spectrum`` (a list of sections, one per :math:`\omega^*`, the
+        names of sonine-dsmc), ``spectrum_series`` and ``spectrum_run``, and ``mapping``
+        (the model in LAMMPS units, :func:`mapping`).  ``to_dict()`` is the JSON of
+        ``sonine-md``.
+
+    Raises
+    ------
+    ParameterError
+        Bad input, and runs that cannot be trusted by design (too few intruders for a
+        resolved :math:`\lambda`, the bath acting within a contact, beyond the cost
+        limits).
+    NumericalError
+        LAMMPS fails or the run cannot be trusted (no plateau in the warm-up, a drift in the
+        measurement, :math:`\lambda` not resolved or not positive, a field outside linear
+        response).
+
+    Warns
+    -----
+    RuntimeWarning
+        The run is estimated to take more than an hour.
+
+    Notes
+    -----
+    Ctrl-C ends LAMMPS, removes the temporary folder and raises KeyboardInterrupt.
+
+    Examples
+    --------
+    The plan of a run (no LAMMPS needed), then the run itself, which is skipped here: it
+    starts LAMMPS and takes about a minute.
+
+    >>> import sonine.md
+    >>> plan = sonine.md.dry_run(alpha=0.8, grains=2000, time=50)
+    >>> plan["grains"], plan["intruders"], plan["contact_time"]
+    (2000, 100, 0.04)
+    >>> r = sonine.md.md(alpha=0.8, grains=2000, time=50)   # doctest: +SKIP
+    >>> r.D_star.value, r.D_star.stderr                     # doctest: +SKIP
     """
     values = locals()
     kw = dict(given(values), **{k: values[k] for k in _OPT})
     return result_of(run(progress=progress, on_interrupt="raise", **kw))
+
+
+md.__doc__ = md.__doc__.replace("{params}", MODEL_PARAMS_DOC).replace("{options}",
+                                                                      numpydoc_entries())
 
 
 def result_of(r):
