@@ -12,6 +12,15 @@
 
 void tool_markdown_cell(FILE *out, const char *text) {
   for (const char *c = text; *c; c++) {
+    /* an option named in the text ("--R0") as code, so that the site prints its dashes */
+    if (c[0] == '-' && c[1] == '-' && isalpha((unsigned char)c[2]) &&
+        (c == text || c[-1] == ' ' || c[-1] == '(')) {
+      size_t n = 2;
+      while (isalnum((unsigned char)c[n]) || c[n] == '-') n++;
+      fprintf(out, "`%.*s`", (int)n, c);
+      c += n - 1;
+      continue;
+    }
     if (*c == '\n') {
       while (c[1] == ' ') c++;
       fputc(' ', out);

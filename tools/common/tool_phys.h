@@ -54,7 +54,8 @@ void tool_phys_help(FILE *out);
 void tool_phys_help_markdown(FILE *out);
 
 /* Text as one cell of a Markdown table: a line break and the indentation after it become one
- * space, and '|', '*', '`', '$' (math in the docs) and '\\' are escaped. */
+ * space, an option ("--name") becomes code, and '|', '*', '`', '$' (math in the docs) and
+ * '\\' are escaped. */
 void tool_markdown_cell(FILE *out, const char *text);
 
 /* Long option name of option i ("alpha", "mass-ratio", ...). */
