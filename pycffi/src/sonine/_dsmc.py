@@ -208,7 +208,9 @@ def dsmc(*,
 
     Examples
     --------
-    A short run (a second) against the theory at the same point:
+    A short run (a second) against the theory at the same point, within 4 of its standard
+    errors (the run is reproducible from its seed; the model's D* and T* are exact to far
+    better than the error bars):
 
     >>> import sonine
     >>> r = sonine.dsmc(alpha=0.8, grains=300, intruders=200, time=20, seed=3)

@@ -333,7 +333,8 @@ def dsmc_spectrum(*,
 
     Examples
     --------
-    A short run (a second) against the theory at two frequencies:
+    A short run (a second) against the theory at two frequencies, within 4 standard errors
+    (the run is reproducible from its seed):
 
     >>> import numpy as np, sonine
     >>> s = sonine.dsmc_spectrum(alpha=0.8, grains=300, intruders=200, time=100, seed=3,

@@ -327,7 +327,7 @@ class Units:
         >>> r = sonine.converge(**u.params)
         >>> v = u.values(r)
         >>> back = u.reduce(T=v["T"], state=r.state, D_s=v["D_s"], mu_E=v["mu_E"])
-        >>> bool(abs(back["D_star"] - r.top.D_star) < 1e-12 * r.top.D_star)
+        >>> bool(abs(back["D_star"] - r.top.D_star) < 1e-12 * r.top.D_star)  # rounding only
         True
         """
         res = {}
