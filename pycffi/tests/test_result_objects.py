@@ -191,6 +191,26 @@ def test_to_pandas_is_tidy():
     assert "D_star_stderr" in d.columns and "D_star_extrapolated" in d.columns and d["alpha"].item() == 0.8
 
 
+def test_spectrum_tables_carry_the_best_estimates_per_frequency():
+    """A spectrum's eps0_best, eps_best, D_best and lambda_best (one value and error per
+    omega) are in to_xarray() with dims (broadcast..., omega) and in to_pandas() repeated
+    along N, equal to the result's own arrays."""
+    pd = pytest.importorskip("pandas")
+    xr = pytest.importorskip("xarray")
+    s = sonine.spectrum([0.0, 1.0, 5.0], order=3, alpha=[0.3, 0.7])
+    ds = s.to_xarray()
+    assert isinstance(ds, xr.Dataset)
+    for sec in ("eps0_best", "eps_best", "D_best", "lambda_best"):
+        for f in ("value", "error"):
+            assert ds[sec + "." + f].dims == ("alpha", "omega"), (sec, f)
+            assert np.array_equal(ds[sec + "." + f].values, s[sec][f]), (sec, f)
+    df = s.to_pandas()
+    assert isinstance(df, pd.DataFrame) and len(df) == 2 * 3 * 3     # points x omega x N
+    rows = df[(df.alpha == 0.7) & (df.omega == 5.0)]
+    assert list(rows.N) == [1, 2, 3] and (rows["eps0_best.error"] == s.eps0_best.error[1, 2]).all()
+    assert (rows["eps0"].values == s.eps0[1, 2]).all()
+
+
 @pytest.mark.parametrize("module", ["pandas", "xarray"])
 def test_missing_extra_is_a_clear_import_error(module, monkeypatch):
     r = sonine.converge(order=3, alpha=0.3)

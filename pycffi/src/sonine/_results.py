@@ -434,8 +434,8 @@ class Result(Section):
         for name, a, o in leaves:
             if o == own:
                 cols[name] = a.reshape(-1)
-            elif not o:
-                cols[name] = spread(a, 0)
+            elif tuple(own[:len(o)]) == tuple(o):  # per point, or per omega of a spectrum:
+                cols[name] = spread(a, len(o))     # repeated along the axes it lacks
         return pd.DataFrame(cols)
 
 
@@ -709,8 +709,13 @@ def spectrum_result(data, best_keys=()):
             for k, v in data.items()}
     per = {k: ("omega", "N") for k, v in data.items() if not isinstance(v, Section)
            and np.ndim(v) == len(_shape_of(data)) + 2}
+    # the best estimates (eps0_best, eps_best, D_best, lambda_best): one value per frequency,
+    # so that to_xarray and to_pandas carry them ("eps0_best.value", "eps0_best.error", ...)
+    best = {k: ("omega",) for k, v in data.items() if k.endswith("_best")
+            and isinstance(v, Section)}
     N = int(np.asarray(data["N"])[-1])
-    return Result(data, "spectrum", dims=dims_of(data["params"], _shape_of(data)), axes=per,
+    return Result(data, "spectrum", dims=dims_of(data["params"], _shape_of(data)),
+                  axes=dict(per, **best),
                   summary=("omega", "eps0_best"), json=lambda r: spectrum_json(r, best_keys),
                   top=lambda: Section({k: np.asarray(data[k])[..., -1] for k in per},
                                       "top (N = %d)" % N))
