@@ -162,7 +162,8 @@ def test_to_xarray_of_a_converge_sweep():
     ds = r.to_xarray()
     assert isinstance(ds, xr.Dataset)
     assert ds["eps0"].dims == ("mass_ratio", "alpha", "N") and ds["eps0"].shape == (2, 3, 3)
-    assert ds["value"].dims == ("mass_ratio", "alpha")               # eps0_best.value
+    assert ds["eps0_best.value"].dims == ("mass_ratio", "alpha")
+    assert ds["eps0_best.error"].attrs["description"].startswith("truncation error of the best")
     assert list(ds.alpha.values) == [0.3, 0.5, 0.7] and list(ds.N.values) == [1, 2, 3]
     assert ds.alpha0.dims == ("alpha",)                              # alpha0 follows alpha
     assert float(ds["eps0"].sel(alpha=0.5, mass_ratio=2.0, N=3)) == r.orders.eps0[1, 1, 2]
@@ -179,11 +180,35 @@ def test_to_pandas_is_tidy():
     assert isinstance(df, pd.DataFrame) and len(df) == 2 * 3 * 3     # points x orders
     row = df[(df.alpha == 0.7) & (df.mass_ratio == 0.5) & (df.N == 2)]
     assert len(row) == 1 and row["eps0"].item() == r.orders.eps0[0, 2, 1]
-    # per point, repeated over N; a name that repeats across sections with its section
-    assert {"value", "error", "state.T_star", "paper_state.T_star"} <= set(df.columns)
+    # per point, repeated over N; a name that repeats across sections with its section, and
+    # so does a name that says nothing alone (the best estimate's value, error and shifts)
+    assert {"eps0_best.value", "eps0_best.error", "eps0_best.shift_reference", "state.T_star",
+            "paper_state.T_star"} <= set(df.columns)
+    assert not {"value", "error", "shift_reference"} & set(df.columns)
+    assert (df["eps0_best.value"] == np.repeat(r.eps0_best.value.reshape(-1), 3)).all()
     d = sonine.dsmc(**DSMC_CASE).to_pandas()
     assert len(d) == 1 and d["D_star"].item() == sonine.dsmc(**DSMC_CASE).D_star.value
     assert "D_star_stderr" in d.columns and "D_star_extrapolated" in d.columns and d["alpha"].item() == 0.8
+
+
+def test_spectrum_tables_carry_the_best_estimates_per_frequency():
+    """A spectrum's eps0_best, eps_best, D_best and lambda_best (one value and error per
+    omega) are in to_xarray() with dims (broadcast..., omega) and in to_pandas() repeated
+    along N, equal to the result's own arrays."""
+    pd = pytest.importorskip("pandas")
+    xr = pytest.importorskip("xarray")
+    s = sonine.spectrum([0.0, 1.0, 5.0], order=3, alpha=[0.3, 0.7])
+    ds = s.to_xarray()
+    assert isinstance(ds, xr.Dataset)
+    for sec in ("eps0_best", "eps_best", "D_best", "lambda_best"):
+        for f in ("value", "error"):
+            assert ds[sec + "." + f].dims == ("alpha", "omega"), (sec, f)
+            assert np.array_equal(ds[sec + "." + f].values, s[sec][f]), (sec, f)
+    df = s.to_pandas()
+    assert isinstance(df, pd.DataFrame) and len(df) == 2 * 3 * 3     # points x omega x N
+    rows = df[(df.alpha == 0.7) & (df.omega == 5.0)]
+    assert list(rows.N) == [1, 2, 3] and (rows["eps0_best.error"] == s.eps0_best.error[1, 2]).all()
+    assert (rows["eps0"].values == s.eps0[1, 2]).all()
 
 
 @pytest.mark.parametrize("module", ["pandas", "xarray"])
