@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "sonine.h"
+#include "tool_converge.h"
 
 static void val(double v) {
   if (isfinite(v)) printf(",%.9g", v);
@@ -37,18 +38,9 @@ int main(int argc, char **argv) {
          "paper_eps0_minus_1,sd_control\n");
   /* the full model, N = 10, P = 11, with the table kept where the paper-level state fails
    * (sonine_converge_options.keep_table): its status is the table stage's */
-  sonine_converge_options o;
-  sonine_converge_options_default(&o);
-  o.order = 10;
-  o.ref_order = 11;
-  o.keep_table = 1;
-  sonine_converge *w = sonine_converge_alloc(&o);
-  sonine_converge_result *r = w ? sonine_converge_result_alloc(w) : NULL;
-  if (!r) {
-    fprintf(stderr, "cooling-compare: %s\n", sonine_last_error());
-    sonine_converge_free(w);
-    return 1;
-  }
+  sonine_converge *w;
+  sonine_converge_result *r;
+  if (tool_converge_kept_table("cooling-compare", 10, 11, &w, &r)) return 1;
   for (int k = 0; k < 3; k++)
     for (size_t ip = 0; ip < 2; ip++)
       for (size_t im = 0; im < 3; im++)

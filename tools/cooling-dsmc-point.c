@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "sonine.h"
+#include "tool_converge.h"
 
 /* a number, or null when it is not finite (JSON has no NaN) */
 static void val(double v, int digits) {
@@ -67,18 +68,9 @@ int main(int argc, char **argv) {
          p.field == SONINE_FIELD_SCALED ? "scaled" : "constant");
   /* theory: one point of the pipeline, N = 10, P = 11, the table kept where the paper-level
    * state fails (sonine_converge_options.keep_table) */
-  sonine_converge_options co;
-  sonine_converge_options_default(&co);
-  co.order = 10;
-  co.ref_order = 11;
-  co.keep_table = 1;
-  sonine_converge *cw = sonine_converge_alloc(&co);
-  sonine_converge_result *cr = cw ? sonine_converge_result_alloc(cw) : NULL;
-  if (!cr) {
-    fprintf(stderr, "cooling-dsmc-point: %s\n", sonine_last_error());
-    sonine_converge_free(cw);
-    return 2;
-  }
+  sonine_converge *cw;
+  sonine_converge_result *cr;
+  if (tool_converge_kept_table("cooling-dsmc-point", 10, 11, &cw, &cr)) return 2;
   sonine_converge_point(cw, &p, cr);
   const sonine_state s = cr->paper_state;
   const sonine_closed_form cf = cr->closed_form;

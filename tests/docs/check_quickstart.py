@@ -16,21 +16,16 @@ import re
 import subprocess
 import sys
 
+from markdown_blocks import code_block
+
 readme, example, good, bad, tool = sys.argv[1:6]
 
 
 def block(path, marker):
-    lines, inside, found = [], False, False
-    for line in open(path, encoding="utf-8").read().split("\n"):
-        if line == marker:
-            found = True
-        elif found and line.startswith("```"):
-            if inside:
-                return "\n".join(lines) + "\n"
-            inside = True
-        elif found and inside:
-            lines.append(line)
-    sys.exit("FAIL: %s has no code block after %s" % (path, marker))
+    text = code_block(path, marker)
+    if text is None:
+        sys.exit("FAIL: %s has no code block after %s" % (path, marker))
+    return text
 
 
 fails = []

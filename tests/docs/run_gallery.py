@@ -18,6 +18,8 @@ import subprocess
 import sys
 import time
 
+from markdown_blocks import code_block
+
 SKIP = 77
 # Run inside each script's process: the script, then its figures saved and counted.
 RUNNER = r"""
@@ -65,17 +67,7 @@ failed = 0
 
 def readme_block(marker):
     """The code block after `marker` in README.md, or None."""
-    lines, inside, found = [], False, False
-    for line in open(os.path.join(src, "README.md"), encoding="utf-8").read().split("\n"):
-        if line == marker:
-            found = True
-        elif found and line.startswith("```"):
-            if inside:
-                return "\n".join(lines) + "\n"
-            inside = True
-        elif found and inside:
-            lines.append(line)
-    return None
+    return code_block(os.path.join(src, "README.md"), marker)
 
 
 text = readme_block("<!-- python-quickstart -->")
