@@ -51,7 +51,7 @@ typedef struct {
   int reference_model;   /* SONINE_REFERENCE_FULL (default) or SONINE_REFERENCE_PAPER */
   size_t ref_order;      /* P of the reference state, 2 ≤ P ≤ SONINE_REFERENCE_PMAX; 0
                             (default): SONINE_TABLE_P_DEFAULT(N) = N + 1, at most PMAX */
-  int grain_model;       /* SONINE_GRAINS_SONINE (default) or SONINE_GRAINS_MAXWELLIAN */
+  int grain_model;       /* SONINE_GRAIN_MODEL_SONINE (default) or SONINE_GRAIN_MODEL_MAXWELLIAN */
   int estimator;         /* SONINE_CONVERGE_EXACT (default), _MC or _SOBOL */
   size_t samples;        /* mc/sobol: samples per replica, 2…SONINE_ENGINE_MC_SAMPLES_MAX
                             (default 1024) */
@@ -59,8 +59,14 @@ typedef struct {
                             2…SONINE_ENGINE_MC_REPLICAS_MAX (default 8) */
   unsigned long seed;    /* mc/sobol: base seed, 0…SONINE_ENGINE_MC_SEED_MAX (default 1) */
   int shifts;            /* 1 (default): the best estimate's shifts under the other reference
-                            model and the other grains choice (two more solves of the corner);
+                            model and the other grain model (two more solves of the corner);
                             0: not computed (NaN) */
+  int keep_table;        /* 0 (default): a point whose paper-level state or closed forms fail
+                            stops there, before the table; 1: the (N, P) table, which rests on
+                            the model's own reference series and not on the paper's state, is
+                            computed all the same (its status in stage[SONINE_CONVERGE_STAGE_TABLE],
+                            the result's table_kept), the point stopped at the paper's stage as
+                            before */
   size_t nomega;         /* frequencies of the spectra (default 0: no spectra; only with the
                             exact estimator: the spectra solve the exact rules' matrix) */
   const double *omega;   /* the reduced frequencies ω* ≥ 0, finite (copied by _alloc) */
@@ -95,8 +101,11 @@ typedef struct {
  * along P (the same over the last two reference orders P' < P whose table column reached N,
  * at N; the spectra at those P' are evaluated for this).  At ω* = 0 it is the table's
  * eps0_error (the same numbers: D*(0), λ*(0) are the static ones).  D_error, lambda_error:
- * the same rule on the complex D*(ω), λ*(ω), the changes measured as moduli.  Entry k is
- * frequency k; NaN at a refused frequency. */
+ * the same rule on the complex D*(ω), λ*(ω), the changes measured as moduli.  eps: the
+ * same rule on ε(ω) = T_eff(ω)/T_b, whose P tail also carries the change of T* with P (the
+ * spectra at P' rest on the reference state at P'); at ω* = 0 it is the rule applied to the
+ * table's ε column (the table has no ε best estimate of its own).  Entry k is frequency k;
+ * NaN at a refused frequency. */
 typedef struct {
   size_t nomega;       /* number of frequencies */
   size_t N;            /* the order of the corner: the spectrum's n_valid (0: none) */
@@ -104,6 +113,9 @@ typedef struct {
   double *eps0;        /* ε0(ω) at the corner */
   double *eps0_error;  /* its truncation error: eps0_change_N + eps0_change_P */
   double *eps0_change_N, *eps0_change_P; /* the two tail changes */
+  double *eps;         /* ε(ω) = T_eff(ω)/T_b at the corner */
+  double *eps_error;   /* its truncation error: eps_change_N + eps_change_P */
+  double *eps_change_N, *eps_change_P;   /* the two tail changes of ε(ω) */
   double *D_re, *D_im, *D_error;             /* D*(ω) at the corner and its error */
   double *lambda_re, *lambda_im, *lambda_error; /* λ*(ω) at the corner and its error */
 } sonine_converge_spectrum_best;
@@ -119,6 +131,10 @@ typedef struct {
   char message[512];         /* its message */
   int stopped;               /* nonzero when a stage stopped the point (stage[stopped_at]) */
   int stopped_at;            /* that stage; SONINE_CONVERGE_NSTAGES when none did */
+  int table_kept;            /* 1 when a point stopped at the paper's state or closed forms
+                                has its table nevertheless (options' keep_table, the table's
+                                status a success or partial): the table, its best estimate
+                                and reference fields hold values; 0 otherwise */
   sonine_converge_stage stage[SONINE_CONVERGE_NSTAGES]; /* each stage's outcome */
   sonine_state paper_state;  /* (2.15)–(3.15): what the closed forms rest on */
   sonine_closed_form closed_form; /* the paper's closed forms on paper_state */
@@ -212,19 +228,19 @@ SONINE_API int sonine_converge_corner_of(const sonine_converge_result *r,
                                          sonine_converge_corner *c);
 
 /* The shifts of the best estimate of the point p whose corner is c (from a workspace of w's
- * order, reference order, reference model and grains): *shift_reference, *shift_grains as
- * sonine_table's shift_reference, shift_grains (NaN where not available, as with n_valid = 0).
+ * order, reference order, reference model and grain model): *shift_reference, *shift_grain_model as
+ * sonine_table's shift_reference, shift_grain_model (NaN where not available, as with n_valid = 0).
  * SONINE_EINVAL for a NULL argument or a corner of other orders; the statuses of
  * sonine_params_check and of the grains' collision tensor.
  * \param w the workspace (its options' shifts 0 or 1)
  * \param p the parameters of the point
  * \param c the point's corner (sonine_converge_corner_of)
  * \param shift_reference receives the shift under the other reference model
- * \param shift_grains receives the shift under the other grains choice
+ * \param shift_grain_model receives the shift under the other grain model
  * \return SONINE_SUCCESS or the failure */
 SONINE_API int sonine_converge_shifts(sonine_converge *w, const sonine_params *p,
                                       const sonine_converge_corner *c, double *shift_reference,
-                                      double *shift_grains);
+                                      double *shift_grain_model);
 
 /* ---- names ---------------------------------------------------------------------------- */
 
@@ -236,10 +252,10 @@ SONINE_API const char *sonine_converge_estimator_name(int estimator);
  * \param reference_model SONINE_REFERENCE_FULL or _PAPER
  * \return its word ("full", "paper"), or NULL for a bad value */
 SONINE_API const char *sonine_converge_reference_name(int reference_model);
-/* The word of a grains choice.
- * \param grains SONINE_GRAINS_SONINE or _MAXWELLIAN
+/* The word of a grain model.
+ * \param grain_model SONINE_GRAIN_MODEL_SONINE or _MAXWELLIAN
  * \return its word ("sonine", "maxwellian"), or NULL for a bad value */
-SONINE_API const char *sonine_converge_grains_name(int grains);
+SONINE_API const char *sonine_converge_grain_model_name(int grain_model);
 
 /* The value of a word of option `option` ("estimator", "reference" or "grain_model") in *value:
  * SONINE_SUCCESS, or SONINE_EINVAL with a message listing the valid words ("grains", the

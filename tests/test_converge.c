@@ -31,7 +31,7 @@ START_TEST(test_paper_model_point_is_the_closed_form) {
   o.order = 2;
   o.ref_order = 2;
   o.reference_model = SONINE_REFERENCE_PAPER;
-  o.grain_model = SONINE_GRAINS_MAXWELLIAN;
+  o.grain_model = SONINE_GRAIN_MODEL_MAXWELLIAN;
   sonine_converge *w;
   sonine_converge_result *r = point(&o, &w);
   const double alphas[] = {0.3, 0.7, 1.0};
@@ -127,9 +127,10 @@ static sonine_converge_result *spectrum_point(size_t N, size_t P, size_t nw, con
 /* At ω* = 0 the spectra are the static orders, so the spectra's error by the tail rule is
  * the table's eps0_best error, term by term: a second route to the same number (the table
  * reads the engine's nested real solves at every P, the spectra one complex LU at P and
- * their own plans at the lower P).  1e-14: ε0 ≈ 1 from either route carries a roundoff of a
- * few 1e-16 (measured differences of the errors ≤ 1e-15); the changes are differences of
- * such numbers. */
+ * their own plans at the lower P).  The same for ε(0) against the rule applied in the test
+ * to the table's ε column (its T* at each P from the table's reference series).  1e-14:
+ * ε0 ≈ 1 and ε ≈ 0.9 from either route carry a roundoff of a few 1e-16 (measured
+ * differences of the errors ≤ 1e-15); the changes are differences of such numbers. */
 START_TEST(test_spectrum_error_at_zero_is_the_best_estimates) {
   const double om[2] = {0.0, 3.0};
   const size_t NP[3][2] = {{4, 5}, {6, 7}, {10, 11}};
@@ -152,6 +153,21 @@ START_TEST(test_spectrum_error_at_zero_is_the_best_estimates) {
       /* the P tail is there (two reference orders below P) and is not the N tail */
       ck_assert(b->P[1] == NP[j][1] - 1 && b->P[2] == NP[j][1] - 2);
       ck_assert(b->eps0_change_P[0] > 0.0 && b->eps0_change_P[1] > 0.0);
+      /* ε(0): the table has no ε best estimate, so the rule is applied here, by hand, to the
+       * table's ε column (the corner, the last two steps along N at P, along P at N) */
+      const size_t N = b->N, P = NP[j][1];
+      const double e[3] = {sonine_table_eps(t, N, P), sonine_table_eps(t, N - 1, P),
+                           sonine_table_eps(t, N - 2, P)};
+      const double f[3] = {e[0], sonine_table_eps(t, N, P - 1), sonine_table_eps(t, N, P - 2)};
+      const double dN = fmax(fabs(e[0] - e[1]), fabs(e[1] - e[2]));
+      const double dP = fmax(fabs(f[0] - f[1]), fabs(f[1] - f[2]));
+      ck_assert_msg(fabs(b->eps[0] - e[0]) <= 1e-14 && fabs(b->eps_change_N[0] - dN) <= 1e-14 &&
+                        fabs(b->eps_change_P[0] - dP) <= 1e-14 &&
+                        fabs(b->eps_error[0] - (dN + dP)) <= 1e-14,
+                    "state %d, N = %zu: spectrum eps %.17g ± %.6g (ΔN %.6g, ΔP %.6g), table "
+                    "%.17g ± %.6g (ΔN %.6g, ΔP %.6g)", k, NP[j][0], b->eps[0], b->eps_error[0],
+                    b->eps_change_N[0], b->eps_change_P[0], e[0], dN + dP, dN, dP);
+      ck_assert(b->eps_change_P[0] > 0.0 && b->eps_change_P[1] > 0.0);
       sonine_converge_result_free(r);
       sonine_converge_free(w);
     }
@@ -161,19 +177,21 @@ END_TEST
 /* The spectra's truncation errors are honest bounds: at every frequency, from ω* = 0 to
  * 1e12 (where ε0(ω) is its high-frequency limit and D*, λ* are i τ0/ω*, i/ω*), the best
  * estimate at (N, P) = (4, 5), (6, 7), (10, 11) differs from the much higher order
- * (30, 16) by less than its error, for ε0(ω), D*(ω) and λ*(ω) (complex moduli), at five
- * states.  The reference's own error is added; it is required below 5 % of the error tested
- * (measured at most 2.7 %: 3.5e-14 against 1.3e-11 at ω* = 10, (10, 11)), so that the
- * reference resolves the actual difference.  Measured largest |actual|/error over these 585
- * cases (5 states, 3 corners, 13 frequencies, 3 quantities): 0.391 for ε0 (m0/m = 5, (4, 5),
- * ω* = 10), 0.537 for D* (d = 2, (4, 5), ω* = 1e12), 0.562 for λ* (d = 2, (6, 7), ω* = 1e9):
- * the rule holds with a margin of about 2, no more. */
+ * (30, 16) by less than its error, for ε0(ω), D*(ω), λ*(ω) (complex moduli) and ε(ω), at
+ * five states.  The reference's own error is added; it is required below 5 % of the error
+ * tested (measured at most 2.7 %: 3.5e-14 against 1.3e-11 at ω* = 10, (10, 11)), so that the
+ * reference resolves the actual difference.  Measured largest |actual|/error over these 780
+ * cases (5 states, 3 corners, 13 frequencies, 4 quantities): 0.391 for ε0 (m0/m = 5, (4, 5),
+ * ω* = 10), 0.537 for D* (d = 2, (4, 5), ω* = 1e12), 0.562 for λ* (d = 2, (6, 7), ω* = 1e9),
+ * 0.438 for ε (m0/m = 5, (4, 5), ω* = 10): the rule holds with a margin of about 2, no more.
+ * ε's P tail must carry T*'s change with P: taken from ε0's column instead it fails at the
+ * default state, (10, 11), ω* = 10 (|actual| 2.2e-11 against 1.3e-11). */
 START_TEST(test_spectrum_error_bounds_the_truncation) {
   const double om[] = {0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 1e3, 1e4, 1e6, 1e9, 1e12};
   const size_t nw = sizeof om / sizeof om[0];
   const size_t NP[3][2] = {{4, 5}, {6, 7}, {10, 11}};
-  double worst[3] = {0.0, 0.0, 0.0};
-  char where[3][160] = {"", "", ""};
+  double worst[4] = {0.0, 0.0, 0.0, 0.0};
+  char where[4][160] = {"", "", "", ""};
   for (int k = 0; k < N_ERROR_STATES; k++) {
     const sonine_params p = error_state(k);
     sonine_converge *wr;
@@ -185,13 +203,16 @@ START_TEST(test_spectrum_error_bounds_the_truncation) {
       sonine_converge_result *r = spectrum_point(NP[j][0], NP[j][1], nw, om, &p, &w);
       const sonine_converge_spectrum_best *b = r->spectrum_best;
       for (size_t i = 0; i < nw; i++) {
-        const double act[3] = {fabs(b->eps0[i] - x->eps0[i]),
+        const double act[4] = {fabs(b->eps0[i] - x->eps0[i]),
                                hypot(b->D_re[i] - x->D_re[i], b->D_im[i] - x->D_im[i]),
                                hypot(b->lambda_re[i] - x->lambda_re[i],
-                                     b->lambda_im[i] - x->lambda_im[i])};
-        const double err[3] = {b->eps0_error[i], b->D_error[i], b->lambda_error[i]};
-        const double rerr[3] = {x->eps0_error[i], x->D_error[i], x->lambda_error[i]};
-        for (int q = 0; q < 3; q++) {
+                                     b->lambda_im[i] - x->lambda_im[i]),
+                               fabs(b->eps[i] - x->eps[i])};
+        const double err[4] = {b->eps0_error[i], b->D_error[i], b->lambda_error[i],
+                               b->eps_error[i]};
+        const double rerr[4] = {x->eps0_error[i], x->D_error[i], x->lambda_error[i],
+                                x->eps_error[i]};
+        for (int q = 0; q < 4; q++) {
           ck_assert_msg(isfinite(err[q]) && err[q] > 0.0 && rerr[q] <= 0.05 * err[q] &&
                             act[q] <= err[q] + rerr[q],
                         "state %d, (N, P) = (%zu, %zu), omega* = %g, quantity %d: |actual| = "
@@ -210,9 +231,9 @@ START_TEST(test_spectrum_error_bounds_the_truncation) {
     sonine_converge_result_free(rr);
     sonine_converge_free(wr);
   }
-  for (int q = 0; q < 3; q++)
+  for (int q = 0; q < 4; q++)
     printf("spectrum truncation error of %s: largest |actual|/error %.3f (%s)\n",
-           q == 0 ? "eps0" : q == 1 ? "D*" : "lambda*", worst[q], where[q]);
+           q == 0 ? "eps0" : q == 1 ? "D*" : q == 2 ? "lambda*" : "eps", worst[q], where[q]);
 }
 END_TEST
 
@@ -278,6 +299,79 @@ START_TEST(test_stopped_and_partial_points) {
 }
 END_TEST
 
+/* keep_table: where the paper-level state fails (the cooling gas in a constant field, m0/m =
+ * 5, α = 0.3: a singular paper-level system, SONINE_ESING) the point stops at the paper's
+ * state as without the option, and its table is nevertheless there with its own status: the
+ * same numbers as sonine_table_compute on a table of its own (a second route: the table's
+ * standalone entry point, its own plans), every entry, the best estimate and the reference
+ * series; the table's fields hold values, the orders' stay NaN.  Where the paper-level state
+ * succeeds the option changes nothing. */
+START_TEST(test_kept_table_where_the_paper_state_fails_is_the_tables_own) {
+  sonine_params p;
+  sonine_params_default(&p);
+  p.system = SONINE_SYSTEM_COOLING;
+  p.field = SONINE_FIELD_CONSTANT;
+  p.mass_ratio = 5.0;
+  p.alpha = p.alpha0 = 0.3;
+  sonine_converge_options o;
+  sonine_converge_options_default(&o);
+  o.order = 4;
+  o.ref_order = 5;
+  sonine_converge *w0, *w1;
+  sonine_converge_result *r0 = point(&o, &w0);
+  o.keep_table = 1;
+  sonine_converge_result *r1 = point(&o, &w1);
+  ck_assert_int_eq(sonine_converge_options_of(w1)->keep_table, 1);
+  const int st0 = sonine_converge_point(w0, &p, r0);
+  ck_assert_int_eq(st0, SONINE_ESING);
+  ck_assert(r0->stopped && r0->stopped_at == SONINE_CONVERGE_STAGE_STATE && !r0->table_kept);
+  ck_assert_int_eq(r0->stage[SONINE_CONVERGE_STAGE_TABLE].status, SONINE_SUCCESS); /* not run */
+  ck_assert_int_eq(sonine_converge_point(w1, &p, r1), st0);
+  ck_assert(r1->stopped && r1->stopped_at == SONINE_CONVERGE_STAGE_STATE);
+  ck_assert_str_eq(r1->message, r0->message);
+  sonine_table *t = sonine_table_alloc(4, 5);
+  ck_assert_ptr_nonnull(t);
+  const int tst = sonine_table_compute(&p, NULL, t);
+  ck_assert(tst == SONINE_SUCCESS || tst == SONINE_ENOCONV || tst == SONINE_ELOSS);
+  ck_assert_int_eq(r1->stage[SONINE_CONVERGE_STAGE_TABLE].status, tst);
+  ck_assert(r1->table_kept);
+  const sonine_table *k = r1->table;
+  for (size_t P = 2; P <= 5; P++) {
+    ck_assert_uint_eq(k->n_valid[P - 2], t->n_valid[P - 2]);
+    for (size_t N = 1; N <= 4; N++) {
+      const double a = sonine_table_eps0(k, N, P), b = sonine_table_eps0(t, N, P);
+      ck_assert_msg(a == b || (isnan(a) && isnan(b)), "eps0(%zu, %zu) %.17g, %.17g", N, P, a, b);
+      const double d = sonine_table_D_star(k, N, P), e = sonine_table_D_star(t, N, P);
+      ck_assert_msg(d == e || (isnan(d) && isnan(e)), "D*(%zu, %zu) %.17g, %.17g", N, P, d, e);
+    }
+    ck_assert(k->reference->order[P].P == t->reference->order[P].P);
+    if (t->reference->order[P].P == P) ck_assert(k->reference->order[P].b[2] == t->reference->order[P].b[2]);
+  }
+  ck_assert(k->eps0_minus_1 == t->eps0_minus_1 || (isnan(k->eps0_minus_1) && isnan(t->eps0_minus_1)));
+  double v[5];
+  sonine_converge_field_get(r1, (size_t)sonine_converge_field_find("reference", "b"), v);
+  ck_assert(v[2] == t->reference->order[5].b[2] || (isnan(v[2]) && t->reference->order[5].P != 5));
+  sonine_converge_field_get(r1, (size_t)sonine_converge_field_find("table", "eps0"), v);
+  ck_assert(v[0] == sonine_table_eps0(t, 1, 2));
+  sonine_converge_field_get(r0, (size_t)sonine_converge_field_find("table", "eps0"), v);
+  ck_assert(isnan(v[0])); /* without the option: not computed */
+  sonine_converge_field_get(r1, (size_t)sonine_converge_field_find("orders", "eps0"), v);
+  ck_assert(isnan(v[0]) && isnan(v[3])); /* the orders rest on the paper's state */
+  sonine_table_free(t);
+  /* the paper-level state succeeds: the same point with and without the option */
+  p.field = SONINE_FIELD_SCALED;
+  p.mass_ratio = 1.0;
+  p.alpha = p.alpha0 = 0.8;
+  ck_assert_int_eq(sonine_converge_point(w1, &p, r1), sonine_converge_point(w0, &p, r0));
+  ck_assert(!r1->table_kept && r1->stopped == r0->stopped && r1->n_valid == r0->n_valid);
+  for (size_t n = 0; n < 4; n++) ck_assert(r1->eps0[n] == r0->eps0[n]);
+  sonine_converge_result_free(r0);
+  sonine_converge_result_free(r1);
+  sonine_converge_free(w0);
+  sonine_converge_free(w1);
+}
+END_TEST
+
 /* The workspace keeps plans and tensors across a sweep, never results: a point computed
  * after others is bit for bit the point computed in a fresh workspace, in d = 3 and d = 2,
  * with the Monte Carlo estimator too (its plans are per dimension). */
@@ -303,7 +397,7 @@ START_TEST(test_sweep_carries_nothing_from_point_to_point) {
       ck_assert(r->D_star[n] == q->D_star[n] && r->eps0[n] == q->eps0[n] &&
                 r->eps0_err[n] == q->eps0_err[n]);
     ck_assert(r->table->eps0_minus_1 == q->table->eps0_minus_1 &&
-              r->table->shift_grains == q->table->shift_grains);
+              r->table->shift_grain_model == q->table->shift_grain_model);
     /* the result is a copy: another point overwrites the workspace, not r */
     const double keep = r->eps0[3];
     ck_assert_int_eq(sonine_converge_point(fresh, &a, q), SONINE_SUCCESS);
@@ -330,8 +424,8 @@ START_TEST(test_shifts_only_when_asked) {
   sonine_params_default(&p);
   ck_assert_int_eq(sonine_converge_point(w1, &p, r1), SONINE_SUCCESS);
   ck_assert_int_eq(sonine_converge_point(w0, &p, r0), SONINE_SUCCESS);
-  ck_assert(isfinite(r1->table->shift_reference) && isfinite(r1->table->shift_grains));
-  ck_assert(isnan(r0->table->shift_reference) && isnan(r0->table->shift_grains));
+  ck_assert(isfinite(r1->table->shift_reference) && isfinite(r1->table->shift_grain_model));
+  ck_assert(isnan(r0->table->shift_reference) && isnan(r0->table->shift_grain_model));
   ck_assert(r0->table->eps0_minus_1 == r1->table->eps0_minus_1 &&
             r0->table->eps0_error == r1->table->eps0_error && r0->eps0[4] == r1->eps0[4]);
   sonine_converge_result_free(r1);
@@ -344,12 +438,12 @@ END_TEST
 /* The shifts computed later from a point's corner (sonine_converge_corner_of, then
  * sonine_converge_shifts on the workspace without shifts) are the point's own with shifts = 1,
  * bit for bit (the same operations on the same inputs), for both reference models and both
- * grains choices, across a sweep whose corners are kept and read back after the sweep; a point
+ * grain models, across a sweep whose corners are kept and read back after the sweep; a point
  * without a best estimate gives NaN; a corner of other orders is refused. */
 START_TEST(test_shifts_later_are_the_points_shifts) {
   static const struct { int model, grains; } choice[] = {
-      {SONINE_REFERENCE_FULL, SONINE_GRAINS_SONINE}, {SONINE_REFERENCE_PAPER, SONINE_GRAINS_SONINE},
-      {SONINE_REFERENCE_FULL, SONINE_GRAINS_MAXWELLIAN}};
+      {SONINE_REFERENCE_FULL, SONINE_GRAIN_MODEL_SONINE}, {SONINE_REFERENCE_PAPER, SONINE_GRAIN_MODEL_SONINE},
+      {SONINE_REFERENCE_FULL, SONINE_GRAIN_MODEL_MAXWELLIAN}};
   static const double alpha[] = {0.3, 0.7, 0.95}, mass[] = {0.5, 2.0, 5.0};
   for (size_t c = 0; c < sizeof choice / sizeof choice[0]; c++) {
     sonine_converge_options o;
@@ -370,7 +464,7 @@ START_TEST(test_shifts_later_are_the_points_shifts) {
       p[k].mass_ratio = mass[k];
       ck_assert_int_eq(sonine_converge_point(w1, &p[k], r1), SONINE_SUCCESS);
       want[k][0] = r1->table->shift_reference;
-      want[k][1] = r1->table->shift_grains;
+      want[k][1] = r1->table->shift_grain_model;
       ck_assert(isfinite(want[k][0]) && isfinite(want[k][1]));
       ck_assert_int_eq(sonine_converge_point(w0, &p[k], r0), SONINE_SUCCESS);
       ck_assert_int_eq(sonine_converge_corner_of(r0, &corner[k]), SONINE_SUCCESS);
@@ -425,7 +519,7 @@ START_TEST(test_options_defaults_and_messages) {
   ck_assert_ptr_nonnull(w);
   const sonine_converge_options *o = sonine_converge_options_of(w);
   ck_assert(o->order == 10 && o->ref_order == SONINE_TABLE_P_DEFAULT(10) &&
-            o->reference_model == SONINE_REFERENCE_FULL && o->grain_model == SONINE_GRAINS_SONINE &&
+            o->reference_model == SONINE_REFERENCE_FULL && o->grain_model == SONINE_GRAIN_MODEL_SONINE &&
             o->estimator == SONINE_CONVERGE_EXACT && o->shifts == 1 && o->nomega == 0);
   sonine_converge_options b;
   sonine_converge_options_default(&b);
@@ -481,7 +575,7 @@ START_TEST(test_choice_words) {
   const struct { const char *option; int n; const char *(*name)(int); } C[] = {
     {"estimator", 3, sonine_converge_estimator_name},
     {"reference", 2, sonine_converge_reference_name},
-    {"grain_model", 2, sonine_converge_grains_name}};
+    {"grain_model", 2, sonine_converge_grain_model_name}};
   for (int c = 0; c < 3; c++) {
     for (int v = 0; v < C[c].n; v++) {
       int got = -1;
@@ -492,7 +586,7 @@ START_TEST(test_choice_words) {
   }
   ck_assert_str_eq(sonine_converge_estimator_name(SONINE_CONVERGE_SOBOL), "sobol");
   ck_assert_str_eq(sonine_converge_reference_name(SONINE_REFERENCE_FULL), "full");
-  ck_assert_str_eq(sonine_converge_grains_name(SONINE_GRAINS_MAXWELLIAN), "maxwellian");
+  ck_assert_str_eq(sonine_converge_grain_model_name(SONINE_GRAIN_MODEL_MAXWELLIAN), "maxwellian");
   int v;
   EXPECT_FAIL(sonine_converge_choice("grain_model", "spherical", &v), SONINE_EINVAL,
               "(valid: 'maxwellian', 'sonine')");
@@ -532,7 +626,7 @@ START_TEST(test_fields_name_the_result) {
     {"orders", "eps0", 4, r->eps0[0]},
     {"orders", "n_valid", 1, 4.0},
     {"eps0_best", "value", 1, 1.0 + r->table->eps0_minus_1},
-    {"eps0_best", "shift_grains", 1, r->table->shift_grains},
+    {"eps0_best", "shift_grain_model", 1, r->table->shift_grain_model},
     {"reference", "b", 6, r->table->reference->order[5].b[0]},
     {"table", "eps0", 16, r->table->eps0[0]},
     {"table", "n_valid", 4, (double)r->table->n_valid[0]},
@@ -541,6 +635,10 @@ START_TEST(test_fields_name_the_result) {
     {"spectrum_best", "N", 1, 4.0},
     {"spectrum_best", "eps0_error", 2, r->spectrum_best->eps0_error[0]},
     {"spectrum_best", "lambda_error", 2, r->spectrum_best->lambda_error[0]},
+    {"spectrum_best", "eps", 2, r->spectrum_best->eps[0]},
+    {"spectrum_best", "eps_error", 2, r->spectrum_best->eps_error[0]},
+    {"spectrum_best", "eps_change_P", 2, r->spectrum_best->eps_change_P[0]},
+    {"spectrum_best", "D_re", 2, r->spectrum_best->D_re[0]},
   };
   for (size_t i = 0; i < sizeof E / sizeof E[0]; i++) {
     const int f = sonine_converge_field_find(E[i].g, E[i].k);
@@ -565,6 +663,7 @@ int main(void) {
   tcase_add_test(tc, test_spectrum_error_at_zero_is_the_best_estimates);
   tcase_add_test(tc, test_spectrum_error_bounds_the_truncation);
   tcase_add_test(tc, test_stopped_and_partial_points);
+  tcase_add_test(tc, test_kept_table_where_the_paper_state_fails_is_the_tables_own);
   tcase_add_test(tc, test_sweep_carries_nothing_from_point_to_point);
   tcase_add_test(tc, test_shifts_only_when_asked);
   tcase_add_test(tc, test_shifts_later_are_the_points_shifts);

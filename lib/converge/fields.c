@@ -73,7 +73,7 @@ static const entry FIELDS[] = {
   {{"eps0_best", "value", "ε0", "best estimate of ε0: the corner (N, P) of the table", SC, S_TABLE}, G_BEST, 0},
   {{"eps0_best", "error", "±", "its error: truncation in N and P", SC, S_TABLE}, G_BEST, 1},
   {{"eps0_best", "shift_reference", "shift-ref", "change of ε0 with the other reference model", SC, S_TABLE}, G_BEST, 2},
-  {{"eps0_best", "shift_grains", "shift-grains", "change of ε0 with the other grains choice", SC, S_TABLE}, G_BEST, 3},
+  {{"eps0_best", "shift_grain_model", "shift-grain-model", "change of ε0 with the other grain model", SC, S_TABLE}, G_BEST, 3},
   {{"reference", "a", "a_p", "the grains' Sonine coefficients a_0..a_P of the reference state at P", PK, S_TABLE}, G_REFERENCE, 0},
   {{"reference", "b", "b_p", "the intruders' Sonine coefficients b_0..b_P", PK, S_TABLE}, G_REFERENCE, 1},
   {{"reference", "T_star", "T*", "T* of the reference state at P", SC, S_TABLE}, G_REFERENCE, 2},
@@ -109,12 +109,16 @@ static const entry FIELDS[] = {
   {{"spectrum_best", "eps0_error", "±", "its error: truncation in N and P, the rule of eps0_best", PF, S_SPECTRUM}, G_SBEST, 3},
   {{"spectrum_best", "eps0_change_N", "ΔN", "the tail change of ε0(ω) along N", PF, S_SPECTRUM}, G_SBEST, 4},
   {{"spectrum_best", "eps0_change_P", "ΔP", "the tail change of ε0(ω) along P", PF, S_SPECTRUM}, G_SBEST, 5},
-  {{"spectrum_best", "D_re", "Re D*(ω)", "real part of D*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 6},
-  {{"spectrum_best", "D_im", "Im D*(ω)", "imaginary part of D*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 7},
-  {{"spectrum_best", "D_error", "±|D*|", "truncation error of the complex D*(ω) (changes as moduli)", PF, S_SPECTRUM}, G_SBEST, 8},
-  {{"spectrum_best", "lambda_re", "Re λ*(ω)", "real part of λ*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 9},
-  {{"spectrum_best", "lambda_im", "Im λ*(ω)", "imaginary part of λ*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 10},
-  {{"spectrum_best", "lambda_error", "±|λ*|", "truncation error of the complex λ*(ω)", PF, S_SPECTRUM}, G_SBEST, 11},
+  {{"spectrum_best", "eps", "ε(ω)", "best estimate of ε(ω) = T_eff(ω)/T_b: the corner (N, P)", PF, S_SPECTRUM}, G_SBEST, 6},
+  {{"spectrum_best", "eps_error", "±ε", "its error: truncation in N and P (the P tail with the change of T* in P)", PF, S_SPECTRUM}, G_SBEST, 7},
+  {{"spectrum_best", "eps_change_N", "ΔN ε", "the tail change of ε(ω) along N", PF, S_SPECTRUM}, G_SBEST, 8},
+  {{"spectrum_best", "eps_change_P", "ΔP ε", "the tail change of ε(ω) along P", PF, S_SPECTRUM}, G_SBEST, 9},
+  {{"spectrum_best", "D_re", "Re D*(ω)", "real part of D*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 10},
+  {{"spectrum_best", "D_im", "Im D*(ω)", "imaginary part of D*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 11},
+  {{"spectrum_best", "D_error", "±|D*|", "truncation error of the complex D*(ω) (changes as moduli)", PF, S_SPECTRUM}, G_SBEST, 12},
+  {{"spectrum_best", "lambda_re", "Re λ*(ω)", "real part of λ*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 13},
+  {{"spectrum_best", "lambda_im", "Im λ*(ω)", "imaginary part of λ*(ω) at the corner", PF, S_SPECTRUM}, G_SBEST, 14},
+  {{"spectrum_best", "lambda_error", "±|λ*|", "truncation error of the complex λ*(ω)", PF, S_SPECTRUM}, G_SBEST, 15},
 };
 #define NFIELDS (sizeof FIELDS / sizeof FIELDS[0])
 
@@ -143,9 +147,11 @@ size_t sonine_converge_field_size(const sonine_converge_result *r, size_t i) {
   }
 }
 
-/* Whether the stage that computes a field gave it values (partial counts). */
+/* Whether the stage that computes a field gave it values (partial counts; the table kept
+ * after the paper's stage stopped the point, options' keep_table). */
 static int reached(const sonine_converge_result *r, int stage) {
-  return !r->stopped || stage < r->stopped_at;
+  return !r->stopped || stage < r->stopped_at ||
+         (stage == SONINE_CONVERGE_STAGE_TABLE && r->table_kept);
 }
 
 /* The state's numbers in the order of the state's fields (and of the paper's state). */
@@ -186,7 +192,7 @@ size_t sonine_converge_field_get(const sonine_converge_result *r, size_t i, doub
   }
   case G_BEST: {
     const double v[4] = {1.0 + t->eps0_minus_1, t->eps0_error, t->shift_reference,
-                         t->shift_grains};
+                         t->shift_grain_model};
     out[0] = v[a];
     break;
   }

@@ -42,6 +42,33 @@ static void reset(sonine_converge_result *r, const sonine_params *p) {
     r->stage[k].message[0] = '\0';
   }
   r->n_valid = 0;
+  r->table_kept = 0;
+}
+
+/* The table stage of the point p into r (its status). */
+static int table_of(sonine_converge *w, const sonine_params *p, sonine_converge_result *r) {
+  sonine_table_options to;
+  sonine_table_options_default(&to);
+  to.reference_model = w->opt.reference_model;
+  to.grain_model = w->opt.grain_model;
+  to.shifts = w->opt.shifts;
+  sonine_clear_error();
+  return sonine_table_compute_with(p, &to, w->table, r->table);
+}
+
+/* The paper's stage stopped the point: with the options' keep_table the table still runs,
+ * its status and message in its own stage, the point's status and stop unchanged. */
+static int stopped_before_table(sonine_converge *w, const sonine_params *p,
+                                sonine_converge_result *r) {
+  if (!w->opt.keep_table) return r->status;
+  const int st = table_of(w, p, r);
+  sonine_converge_stage *s = &r->stage[SONINE_CONVERGE_STAGE_TABLE];
+  s->status = st;
+  if (st != SONINE_SUCCESS)
+    snprintf(s->message, sizeof s->message, "%s",
+             sonine_last_error()[0] ? sonine_last_error() : sonine_strerror(st));
+  r->table_kept = st == SONINE_SUCCESS || st == SONINE_ELOSS || st == SONINE_ENOCONV;
+  return r->status;
 }
 
 /* The spectra on the model's state at P (the table's plan with the self-check: the engine's
@@ -74,7 +101,7 @@ static void spectra_best(sonine_converge *w, const sonine_params *p, sonine_conv
   const sonine_spectrum_result *s = r->spectrum;
   const sonine_table *t = r->table;
   const size_t nw = b->nomega, N = r->N, nv = s->n_valid, Pm = r->P;
-  for (size_t k = 0; k < 10 * nw; k++) b->eps0[k] = NAN;
+  for (size_t k = 0; k < SBEST_NARRAYS * nw; k++) b->eps0[k] = NAN;
   b->N = nv;
   b->P[0] = Pm;
   b->P[1] = b->P[2] = 0;
@@ -95,16 +122,18 @@ static void spectra_best(sonine_converge *w, const sonine_params *p, sonine_conv
     b->P[1 + got++] = P;
   }
   /* the column along P in increasing P: P'' (if any), P', P */
-  const double *eps0[3], *re[3], *im[3], *lre[3], *lim[3];
+  const double *eps0[3], *eps[3], *re[3], *im[3], *lre[3], *lim[3];
   size_t nc = 0;
   for (size_t q = got; q-- > 0;) {
     eps0[nc] = low[q]->eps0;
+    eps[nc] = low[q]->eps;
     re[nc] = low[q]->D_re;
     im[nc] = low[q]->D_im;
     lre[nc] = low[q]->lambda_re;
     lim[nc++] = low[q]->lambda_im;
   }
   eps0[nc] = s->eps0;
+  eps[nc] = s->eps;
   re[nc] = s->D_re;
   im[nc] = s->D_im;
   lre[nc] = s->lambda_re;
@@ -121,6 +150,10 @@ static void spectra_best(sonine_converge *w, const sonine_params *p, sonine_conv
     b->eps0_change_N[k] = sonine_table_tail_change(&s->eps0[row], NULL, nv, 1);
     b->eps0_change_P[k] = sonine_table_tail_change(c, NULL, column(eps0, nc, i, c), 1);
     b->eps0_error[k] = b->eps0_change_N[k] + b->eps0_change_P[k];
+    b->eps[k] = s->eps[i];
+    b->eps_change_N[k] = sonine_table_tail_change(&s->eps[row], NULL, nv, 1);
+    b->eps_change_P[k] = sonine_table_tail_change(c, NULL, column(eps, nc, i, c), 1);
+    b->eps_error[k] = b->eps_change_N[k] + b->eps_change_P[k];
     size_t m = column(re, nc, i, c);
     if (column(im, nc, i, ci) != m) m = 1;
     b->D_error[k] = sonine_table_tail_change(&s->D_re[row], &s->D_im[row], nv, 1) +
@@ -142,18 +175,12 @@ int sonine_converge_point(sonine_converge *w, const sonine_params *p, sonine_con
   reset(r, p);
   sonine_clear_error();
   if (record(r, SONINE_CONVERGE_STAGE_STATE, sonine_state_solve(p, &r->paper_state)))
-    return r->status;
+    return stopped_before_table(w, p, r);
   sonine_clear_error();
   if (record(r, SONINE_CONVERGE_STAGE_CLOSED_FORM,
              sonine_closed_form_eval(p, &r->paper_state, &r->closed_form)))
-    return r->status;
-  sonine_table_options to;
-  sonine_table_options_default(&to);
-  to.reference_model = w->opt.reference_model;
-  to.grain_model = w->opt.grain_model;
-  to.shifts = w->opt.shifts;
-  sonine_clear_error();
-  record(r, SONINE_CONVERGE_STAGE_TABLE, sonine_table_compute_with(p, &to, w->table, r->table));
+    return stopped_before_table(w, p, r);
+  record(r, SONINE_CONVERGE_STAGE_TABLE, table_of(w, p, r));
   if (r->stopped) return r->status;
   sonine_clear_error();
   if (record(r, SONINE_CONVERGE_STAGE_MODEL_STATE,
@@ -181,7 +208,8 @@ int sonine_converge_corner_of(const sonine_converge_result *r, sonine_converge_c
   memset(c, 0, sizeof *c);
   c->eps0 = NAN;
   const sonine_table *t = r->table;
-  const int table_ran = !r->stopped || r->stopped_at > SONINE_CONVERGE_STAGE_TABLE;
+  const int table_ran =
+      !r->stopped || r->stopped_at > SONINE_CONVERGE_STAGE_TABLE || r->table_kept;
   if (!table_ran || !t || !isfinite(t->eps0_minus_1)) return SONINE_SUCCESS;
   const size_t P = t->P_max, nv = t->n_valid[P - 2];
   if (nv < 1 || t->reference->order[P].P != P) return SONINE_SUCCESS;
@@ -193,10 +221,10 @@ int sonine_converge_corner_of(const sonine_converge_result *r, sonine_converge_c
 
 int sonine_converge_shifts(sonine_converge *w, const sonine_params *p,
                            const sonine_converge_corner *c, double *shift_reference,
-                           double *shift_grains) {
-  if (!w || !p || !c || !shift_reference || !shift_grains)
+                           double *shift_grain_model) {
+  if (!w || !p || !c || !shift_reference || !shift_grain_model)
     return SONINE_ERROR(SONINE_EINVAL, "sonine_converge_shifts: NULL argument");
-  *shift_reference = *shift_grains = NAN;
+  *shift_reference = *shift_grain_model = NAN;
   if (c->n_valid == 0) return SONINE_SUCCESS;
   sonine_table_options to;
   sonine_table_options_default(&to);
@@ -204,5 +232,5 @@ int sonine_converge_shifts(sonine_converge *w, const sonine_params *p,
   to.grain_model = w->opt.grain_model;
   to.shifts = 1;
   return sonine_table_shifts_with(p, &to, w->table, &c->reference, c->n_valid, c->eps0,
-                                  shift_reference, shift_grains);
+                                  shift_reference, shift_grain_model);
 }

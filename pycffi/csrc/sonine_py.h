@@ -39,12 +39,15 @@ typedef struct {
   int *status;     /* per point status (may be NULL) */
 } sonine_py_out;
 
-/* First failure of a batch. */
+/* First failure of a batch, and optionally the message of every failed point. */
 typedef struct {
   int status;      /* its status code, 0 if none failed */
   size_t index;    /* its point */
   char message[512];
   size_t nfailed;  /* number of failed points */
+  char *messages;  /* NULL, or the caller's n * message_size bytes: point i's message at
+                      messages + i * message_size where it failed (kept by sonine_py_enter) */
+  size_t message_size;
 } sonine_py_error;
 
 /* Evaluate every point; stop at the first failure when stop_on_error != 0, else fill the
@@ -91,7 +94,7 @@ size_t sonine_py_converge(const sonine_py_points *pts, sonine_py_converge_ws *ws
  * (its sonine_converge_corner: what the point leaves for its shifts), point i at
  * i * sonine_py_corner_size(); a point not reached is left as it was (all zero bytes: no best
  * estimate).  sonine_py_converge_shifts: sonine_converge_shifts of every point from its
- * corner into shifts[2i] (shift_reference), shifts[2i + 1] (shift_grains), on a workspace of
+ * corner into shifts[2i] (shift_reference), shifts[2i + 1] (shift_grain_model), on a workspace of
  * the options that made the corners; status and the return as sonine_py_converge. */
 size_t sonine_py_corner_size(void);
 size_t sonine_py_converge_shifts(const sonine_py_points *pts, sonine_py_converge_ws *ws,

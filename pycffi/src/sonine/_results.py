@@ -23,8 +23,11 @@ import math
 
 import numpy as np
 
-__all__ = ["Result", "Section", "BestEstimate", "describe", "UNITS", "converge_json",
-           "table_json", "spectrum_json", "dsmc_json"]
+__all__ = ["Result", "Section", "BestEstimate", "describe", "UNITS", "FORMER_KEYS",
+           "converge_json", "table_json", "spectrum_json", "dsmc_json"]
+
+#: Former keys of the results, refused with their replacement named (as Estimate.err).
+FORMER_KEYS = {"shift_grains": "shift_grain_model"}
 
 # The units and descriptions of the quantities, for the attributes of to_xarray() (reduced
 # units of the paper: lengths in sigma, temperatures in units of m sigma^2 gamma_St^2, rates
@@ -53,8 +56,22 @@ UNITS = {
 }
 
 
+#: The words of a best estimate's parts ("eps0_best.value" is the best estimate of eps0).
+_BEST_PARTS = {"value": "best estimate of %s", "error": "truncation error of the best "
+               "estimate of %s", "change_N": "tail change along N of %s", "change_P":
+               "tail change along P of %s", "shift_reference": "change of %s with the other "
+               "reference model", "shift_grain_model": "change of %s with the other "
+               "grain_model"}
+
+
 def describe(name):
-    """(units, description) of a quantity by its key; ("", "") when unknown."""
+    """(units, description) of a quantity by its key (a best estimate's part by its dotted
+    name, "eps0_best.error"); ("", "") when unknown."""
+    parts = name.split(".")
+    if len(parts) >= 2 and parts[-2].endswith("_best") and parts[-1] in _BEST_PARTS:
+        units, text = UNITS.get(parts[-2][:-len("_best")], ("", ""))
+        return units, (_BEST_PARTS[parts[-1]] % text.split(" = ")[0]) if text else ""
+    name = parts[-1]
     base = name[:-len("_stderr")] if name.endswith("_stderr") else name
     units, text = UNITS.get(base, ("", ""))
     if base != name and text:
@@ -111,14 +128,45 @@ def _fmt(v):
 class Section(collections.abc.Mapping):
     """A read-only mapping with attribute access: one section of a result (``r.state``)."""
 
-    __slots__ = ("_data", "_name")
+    __slots__ = ("_data", "_name", "_make")
 
     def __init__(self, data, name=""):
         object.__setattr__(self, "_data", dict(data))
         object.__setattr__(self, "_name", name)
+        object.__setattr__(self, "_make", None)
+
+    @classmethod
+    def deferred(cls, make, name=""):
+        """A Section whose contents make() (a mapping or (key, value) pairs) gives on first
+        use, so that a result's sections cost nothing until they are read; then as any."""
+        self = cls.__new__(cls)
+        object.__setattr__(self, "_name", name)
+        object.__setattr__(self, "_make", make)
+        return self
 
     def __getitem__(self, key):
-        return self._data[key]
+        try:
+            return self._data[key]
+        except KeyError:
+            raise KeyError(self._former(key) or key) from None
+
+    def _former(self, key):
+        """The message refusing a former key (FORMER_KEYS) not in this section, else None."""
+        if isinstance(key, str) and key in FORMER_KEYS and key not in self._data:
+            return "%s has no %s: it is now %s" % (self._name or type(self).__name__, key,
+                                                   FORMER_KEYS[key])
+        return None
+
+    def get(self, key, default=None):
+        """As dict.get, except that a former key (FORMER_KEYS) is refused, naming its
+        replacement, instead of reading as the default."""
+        message = self._former(key)
+        if message:
+            raise KeyError(message)
+        try:
+            return self[key]
+        except KeyError:
+            return default
 
     def __iter__(self):
         return iter(self._data)
@@ -127,9 +175,23 @@ class Section(collections.abc.Mapping):
         return len(self._data)
 
     def __getattr__(self, name):
+        if name == "_data":  # a deferred section's first use: its contents made once
+            make = self._make
+            if make is None:
+                raise AttributeError("_data")
+            try:
+                data = dict(make())
+            except AttributeError as e:  # not "no _data": that would hide the error
+                raise RuntimeError("%s: %s" % (self._name, e)) from e
+            object.__setattr__(self, "_data", data)
+            object.__setattr__(self, "_make", None)
+            return data
         try:
             return self._data[name]
         except KeyError:
+            message = self._former(name)
+            if message:
+                raise AttributeError(message) from None
             raise AttributeError("%s has no %r (it has: %s)"
                                  % (self._name or type(self).__name__, name,
                                     ", ".join(self._data))) from None
@@ -180,15 +242,15 @@ def section(data, name=""):
 class BestEstimate(Section):
     """The converged best estimate of a quantity: ``value``, its truncation ``error`` (the tail
     of the (N, P) table) and the shifts the paper's two approximations would cause
-    (``shift_reference``, ``shift_grains``)."""
+    (``shift_reference``, ``shift_grain_model``)."""
 
     __slots__ = ()
 
     def __repr__(self):
         v, e = np.asarray(self["value"]), np.asarray(self["error"])
         if v.ndim == 0:
-            return "%s(value=%.10g, error=%.2g, shift_reference=%.2g, shift_grains=%.2g)" % (
-                self._name or "BestEstimate", v, e, self["shift_reference"], self["shift_grains"])
+            return "%s(value=%.10g, error=%.2g, shift_reference=%.2g, shift_grain_model=%.2g)" % (
+                self._name or "BestEstimate", v, e, self["shift_reference"], self["shift_grain_model"])
         return "%s(value=array%s, error=array%s, ...)" % (self._name or "BestEstimate",
                                                           v.shape, e.shape)
 
@@ -206,7 +268,11 @@ class Result(Section):
 
     def __init__(self, data, name, *, dims=(), axes=None, summary=(), json=None, top=None,
                  hidden=()):
-        super().__init__(data, name)
+        if callable(data):  # the contents made on first use, as Section.deferred
+            object.__setattr__(self, "_name", name)
+            object.__setattr__(self, "_make", data)
+        else:
+            super().__init__(data, name)
         # keys reached by name (r.params, r["params"]) but left out of the iteration, where
         # the former dicts had only the quantities (state, closed_form, transport_ratio)
         object.__setattr__(self, "_hidden", frozenset(hidden))
@@ -302,7 +368,8 @@ class Result(Section):
                 leaves.append((path, a, own))
 
         walk((), {k: v for k, v in self._data.items() if k != "params"})
-        return [(p[-1] if seen[p[-1]] == 1 else ".".join(p), a, own) for p, a, own in leaves]
+        return [(p[-1] if seen[p[-1]] == 1 and p[-1] not in _GENERIC else ".".join(p), a, own)
+                for p, a, own in leaves]
 
     def to_dict(self):
         """The result as plain Python (lists, floats, None for NaN) that json.dumps accepts,
@@ -320,7 +387,7 @@ class Result(Section):
         dims, shape = self._dims, self.shape
 
         def attrs(name):
-            return dict(zip(("units", "description"), describe(name.split(".")[-1])))
+            return dict(zip(("units", "description"), describe(name)))
 
         coords = {}
         for k, v in self._data["params"].items():
@@ -367,9 +434,15 @@ class Result(Section):
         for name, a, o in leaves:
             if o == own:
                 cols[name] = a.reshape(-1)
-            elif not o:
-                cols[name] = spread(a, 0)
+            elif tuple(own[:len(o)]) == tuple(o):  # per point, or per omega of a spectrum:
+                cols[name] = spread(a, len(o))     # repeated along the axes it lacks
         return pd.DataFrame(cols)
+
+
+#: Leaf names that say nothing without their section (a best estimate's value and error, its
+#: tail changes and shifts): a table column keeps the section, "eps0_best.value".
+_GENERIC = frozenset(("value", "error", "change_N", "change_P", "shift_reference",
+                      "shift_grain_model"))
 
 
 # ---- the tool's JSON shape of each result ----------------------------------------------------
@@ -396,6 +469,35 @@ def _section(sec, shape, i):
     return {k: _plain(_at(v, shape, i)) for k, v in sec.items()}
 
 
+def _failed(r, shape, i):
+    """Point i as the tools print a failed point, {"params", "error": {"status",
+    "message"}}, or None where it succeeded (or the result has no status: errors="raise")."""
+    if "status" not in r:
+        return None
+    st = int(np.asarray(_at(r["status"], shape, i)))
+    if st == 0:
+        return None
+    # a partial point (orders or frequencies refused, a series not converged: no stage
+    # stopped) keeps its values and the tool prints it whole; a stopped one has none (NaN
+    # everywhere, its state too)
+    state = r.get("state")
+    if state is not None and any(np.isfinite(np.asarray(_at(v, shape, i), dtype=float)).any()
+                                 for v in state.values()):
+        return None
+    msg = _at(r["message"], shape, i) if "message" in r else ""
+    return {"params": _section(r["params"], shape, i),
+            "error": {"status": st, "message": str(msg)}}
+
+
+def _notes(r, shape, i, pt):
+    """A partial point (its status not a success, its values kept: _failed gave None) ends,
+    as the tools print it, with "notes": the library's message of what was refused."""
+    if "status" in r and int(np.asarray(_at(r["status"], shape, i))) != 0:
+        msg = str(_at(r["message"], shape, i)) if "message" in r else ""
+        pt["notes"] = [msg] if msg else []
+    return pt
+
+
 #: The sections of a point of `sonine-converge --format json`, in its order.
 CONVERGE_SECTIONS = ("params", "state", "paper_state", "closed_form", "orders", "engine",
                      "reference", "eps0_best")
@@ -408,6 +510,10 @@ def converge_json(r):
     shape, points = _each(r)
     out = []
     for i in points:
+        pt = _failed(r, shape, i)
+        if pt is not None:
+            out.append(pt)
+            continue
         pt = {}
         for sec in CONVERGE_SECTIONS:
             if sec == "orders":
@@ -418,12 +524,13 @@ def converge_json(r):
                            for j, n in enumerate(N)]
             elif sec == "engine":
                 e = _section(r[sec], shape, i)
-                nv = e["n_valid"] or 0
+                # an integer as the tool prints it (errors="nan" keeps it a float array)
+                nv = e["n_valid"] = int(e["n_valid"] or 0)
                 e["cond"], e["check"] = e["cond"][:nv], e["check"][:nv]
                 pt[sec] = e
             else:
                 pt[sec] = _section(r[sec], shape, i)
-        out.append(pt)
+        out.append(_notes(r, shape, i, pt))
     return out
 
 
@@ -437,6 +544,10 @@ def table_json(r):
     shape, points = _each(r)
     out = []
     for i in points:
+        failed = _failed(r, shape, i)
+        if failed is not None:
+            out.append(failed)
+            continue
         grid = {k: _at(r[k], shape, i) for k in _GRID}
         n_valid = np.asarray(_at(r["n_valid"], shape, i))
         rows = []
@@ -447,17 +558,33 @@ def table_json(r):
         best = {"value": _plain(_at(r["eps0_minus_1"], shape, i) + 1.0),
                 "error": _plain(_at(r["eps0_error"], shape, i)),
                 "shift_reference": _plain(_at(r["shift_reference"], shape, i)),
-                "shift_grains": _plain(_at(r["shift_grains"], shape, i))}
+                "shift_grain_model": _plain(_at(r["shift_grain_model"], shape, i))}
         out.append({"params": _section(r["params"], shape, i), "table": rows,
                     "eps0_best": best})
     return out
 
 
-def spectrum_json(r):
+def _best_value(r, key):
+    """The array of spectrum_best's key in spectrum()'s result r: "<q>" the value of q_best,
+    "<q>_error", "<q>_change_N", "<q>_change_P" its fields, "<q>_re", "<q>_im" the parts of
+    its complex value."""
+    for suffix, field in (("_error", "error"), ("_change_N", "change_N"),
+                          ("_change_P", "change_P"), ("_re", "real"), ("_im", "imag")):
+        if key.endswith(suffix) and key[:-len(suffix)] + "_best" in r:
+            sec = r[key[:-len(suffix)] + "_best"]
+            if field in ("real", "imag"):
+                return getattr(np.asarray(sec["value"]), field)
+            return sec[field]
+    return r[key + "_best"]["value"]
+
+
+def spectrum_json(r, best_keys=()):
     """The keys of sonine-converge --omega's JSON that spectrum()'s result r holds: per
-    point its params, state and "spectrum" (a list of {omega, N, D_re, D_im, lambda_re,
+    point its params, state, "spectrum" (a list of {omega, N, D_re, D_im, lambda_re,
     lambda_im, eps0, eps, ...}, omega outer, N inner; complex quantities as their real and
-    imaginary parts, every other quantity of shape (omega, N) by its name)."""
+    imaginary parts, every other quantity of shape (omega, N) by its name) and
+    "spectrum_best" (a list, one object per frequency, of best_keys: omega, N, then the
+    fields of the *_best sections by the tool's names, _best_value)."""
     shape, points = _each(r)
     w, N = np.asarray(r["omega"]), np.asarray(r["N"])
     names = {"D_star": ("D_re", "D_im"), "lambda_star": ("lambda_re", "lambda_im")}
@@ -465,6 +592,10 @@ def spectrum_json(r):
            and np.ndim(v) == len(shape) + 2 and np.shape(v)[len(shape):] == (w.size, N.size)]
     out = []
     for i in points:
+        failed = _failed(r, shape, i)
+        if failed is not None:
+            out.append(failed)
+            continue
         cols = {k: np.asarray(_at(r[k], shape, i)) for k in per}
         rows = []
         for a, om in enumerate(w):
@@ -477,8 +608,16 @@ def spectrum_json(r):
                     else:
                         row[k] = _plain(cols[k][a, b])
                 rows.append(row)
-        out.append({"params": _section(r["params"], shape, i),
-                    "state": _section(r["state"], shape, i), "spectrum": rows})
+        pt = {"params": _section(r["params"], shape, i),
+              "state": _section(r["state"], shape, i), "spectrum": rows}
+        if best_keys:
+            vals = {k: np.asarray(_at(_best_value(r, k), shape, i))
+                    for k in best_keys if k not in ("omega", "N")}
+            n = int(np.asarray(_at(r["eps0_best"]["N"], shape, i)))
+            pt["spectrum_best"] = [
+                {k: _plain(om) if k == "omega" else n if k == "N" else _plain(vals[k][a])
+                 for k in best_keys} for a, om in enumerate(w)]
+        out.append(_notes(r, shape, i, pt))
     return out
 
 
@@ -527,24 +666,66 @@ def dsmc_json(r):
                      "nu": _plain(at("nu")), "n": _plain(at("n"))}
         pt["interrupted"] = int(_plain(at("interrupted")))
         if "spectrum" in r:
-            pt["spectrum"] = _plain(at("spectrum"))
+            pt.update(dsmc_spectrum_sections(at("spectrum")))
         out.append(pt)
     return out
+
+
+#: The spectrum's quantities in a row of `sonine-dsmc --spectrum`'s "spectrum", in its order
+#: (each followed by its X_stderr).
+DSMC_SPECTRUM_JSON = ("D_re", "D_im", "lambda_re", "lambda_im", "eps0", "eps", "D_ratio",
+                      "lambda_ratio")
+
+
+def dsmc_spectrum_sections(s):
+    """The three sections sonine-dsmc --spectrum adds to a point, from a dsmc_spectrum
+    result (or the "spectrum" of a dsmc result) s: "spectrum" (one row per frequency:
+    omega, then each quantity and its X_stderr), "spectrum_series" and "spectrum_run"."""
+    rows = []
+    for j, w in enumerate(np.asarray(s["omega"])):
+        row = {"omega": _plain(w)}
+        for k in DSMC_SPECTRUM_JSON:
+            row[k] = _plain(np.asarray(s[k].value)[j])
+            row[k + "_stderr"] = _plain(np.asarray(s[k].stderr)[j])
+        rows.append(row)
+    series = {"t_star": _plain(s["t_star"]), "C_star": _plain(s["C_star"]),
+              "C_stderr": _plain(s["C_err"]), "R_star": _plain(s["R_star"]),
+              "R_stderr": _plain(s["R_err"])}
+    run = {}
+    for k in ("T_star", "T0_over_T"):
+        run[k], run[k + "_stderr"] = _plain(s[k].value), _plain(s[k].stderr)
+    run.update({k: _plain(s[k]) for k in ("h_star", "nu", "segments", "blocks", "wall_s")})
+    # a result is returned only from a run that finished (Ctrl-C raises KeyboardInterrupt)
+    run["interrupted"] = int(_plain(s["interrupted"])) if "interrupted" in s else 0
+    return {"spectrum": rows, "spectrum_series": series, "spectrum_run": run}
+
+
+def dsmc_spectrum_json(r):
+    """The keys of sonine-dsmc --spectrum's JSON that dsmc_spectrum()'s result r holds (one
+    run, a list of one point as the tool prints it): params, "spectrum", "spectrum_series",
+    "spectrum_run"."""
+    return [dict({"params": _plain(r["params"])}, **dsmc_spectrum_sections(r))]
 
 
 def _shape_of(data):
     return np.shape(next(iter(data["params"].values())))
 
 
-def spectrum_result(data):
-    """sonine.spectrum's result: frequency and order as its own axes (omega, N)."""
+def spectrum_result(data, best_keys=()):
+    """sonine.spectrum's result: frequency and order as its own axes (omega, N); best_keys:
+    the tool's keys of spectrum_best, in its order (to_dict)."""
     data = {k: section(v, k) if isinstance(v, collections.abc.Mapping) else v
             for k, v in data.items()}
     per = {k: ("omega", "N") for k, v in data.items() if not isinstance(v, Section)
            and np.ndim(v) == len(_shape_of(data)) + 2}
+    # the best estimates (eps0_best, eps_best, D_best, lambda_best): one value per frequency,
+    # so that to_xarray and to_pandas carry them ("eps0_best.value", "eps0_best.error", ...)
+    best = {k: ("omega",) for k, v in data.items() if k.endswith("_best")
+            and isinstance(v, Section)}
     N = int(np.asarray(data["N"])[-1])
-    return Result(data, "spectrum", dims=dims_of(data["params"], _shape_of(data)), axes=per,
-                  summary=("omega",), json=spectrum_json,
+    return Result(data, "spectrum", dims=dims_of(data["params"], _shape_of(data)),
+                  axes=dict(per, **best),
+                  summary=("omega", "eps0_best"), json=lambda r: spectrum_json(r, best_keys),
                   top=lambda: Section({k: np.asarray(data[k])[..., -1] for k in per},
                                       "top (N = %d)" % N))
 
@@ -560,7 +741,8 @@ def dsmc_spectrum_result(data):
         axes.update({k + "_" + f: ("omega",) for f in ("stderr", "bias", "bias_err",
                                                             "extrapolated", "n")})
     axes.update({k: ("t_star",) for k in ("C_star", "C_err", "R_star", "R_err")})
-    return Result(data, "dsmc_spectrum", axes=axes, summary=("T_star", "T0_over_T"))
+    return Result(data, "dsmc_spectrum", axes=axes, summary=("T_star", "T0_over_T"),
+                  json=dsmc_spectrum_json)
 
 
 def dsmc_result(data):
