@@ -348,14 +348,21 @@ START_TEST(test_kept_table_where_the_paper_state_fails_is_the_tables_own) {
     if (t->reference->order[P].P == P) ck_assert(k->reference->order[P].b[2] == t->reference->order[P].b[2]);
   }
   ck_assert(k->eps0_minus_1 == t->eps0_minus_1 || (isnan(k->eps0_minus_1) && isnan(t->eps0_minus_1)));
-  double v[5];
-  sonine_converge_field_get(r1, (size_t)sonine_converge_field_find("reference", "b"), v);
+  /* a buffer as large as the largest field read here (field_get writes all of a field:
+   * the table's eps0 is (P - 1) N values) */
+  double v[64];
+  const size_t fb = (size_t)sonine_converge_field_find("reference", "b"),
+               ft = (size_t)sonine_converge_field_find("table", "eps0"),
+               fo = (size_t)sonine_converge_field_find("orders", "eps0");
+  ck_assert(sonine_converge_field_size(r1, fb) <= 64 && sonine_converge_field_size(r1, ft) <= 64 &&
+            sonine_converge_field_size(r0, ft) <= 64 && sonine_converge_field_size(r1, fo) <= 64);
+  sonine_converge_field_get(r1, fb, v);
   ck_assert(v[2] == t->reference->order[5].b[2] || (isnan(v[2]) && t->reference->order[5].P != 5));
-  sonine_converge_field_get(r1, (size_t)sonine_converge_field_find("table", "eps0"), v);
+  sonine_converge_field_get(r1, ft, v);
   ck_assert(v[0] == sonine_table_eps0(t, 1, 2));
-  sonine_converge_field_get(r0, (size_t)sonine_converge_field_find("table", "eps0"), v);
+  sonine_converge_field_get(r0, ft, v);
   ck_assert(isnan(v[0])); /* without the option: not computed */
-  sonine_converge_field_get(r1, (size_t)sonine_converge_field_find("orders", "eps0"), v);
+  sonine_converge_field_get(r1, fo, v);
   ck_assert(isnan(v[0]) && isnan(v[3])); /* the orders rest on the paper's state */
   sonine_table_free(t);
   /* the paper-level state succeeds: the same point with and without the option */
