@@ -305,42 +305,113 @@ def part_seeds(out, args):
 
 
 def part_perf(out, args):
-    """sonine-md against a bare LAMMPS run of the same input (in.md as run) in the same
-    benchmark: wall time and atom-steps per second, serial and mpirun -np 2, three
-    repetitions each (medians in docs/md.md)."""
+    """sonine-md against a bare LAMMPS run of the same input in the same benchmark.
+
+    The bare run replays the run's own in.md (every command sonine-md sent, the automatic
+    warm-up's chunks included) with the same lmp, so both execute the same atom-steps; the
+    rows check that (atom_steps of both).  Three repetitions of each case, serial and
+    mpirun -np 2, at phi = 0.1 and 0.45; within a repetition the two runs are interleaved
+    and their order alternates (sonine-md first in even repetitions, the bare run first in
+    odd ones), so a drift of the machine's load falls on both.  The ratio is wall time over
+    wall time; the medians are in docs/md.md.  The runs are short (20 + 20 t_mf after the
+    automatic warm-up, N = 4000), so they are not resumed: an interrupted part starts again.
+    """
     import shutil
+    from sonine.md._lammps import lammps_command, loop_times
     path = os.path.join(out, "perf.csv")
+    done = {(r["rep"], r["np"], r["phi"]) for r in load(path)}
     for rep in range(3):
         for nproc in (1, 2):
             for phi in (0.1, 0.45):
+                if (str(rep), str(nproc), str(phi)) in done:
+                    print("skip perf", rep, nproc, phi, flush=True)
+                    continue
                 wd = os.path.join(args.scratch, "perf_%g_%d_%d" % (phi, nproc, rep))
                 shutil.rmtree(wd, ignore_errors=True)
-                t0 = time.time()
-                r = md.md(phi=phi, alpha=0.5, mass_ratio=1.0, grains=4000, time=20,
-                          field=0.1, field_time=20, np=nproc, seed=51, warmup=20,
-                          workdir=wd)
-                t_md = time.time() - t0
-                from sonine.md._lammps import lammps_command, loop_times
-                # the same command line with the input from the file as run (its sync prints
-                # write a file the bare run ignores)
-                cmd = lammps_command("lmp", "mpirun", nproc)[:-5]
-                t1 = time.time()
-                subprocess.run(cmd + ["-in", "in.md", "-log", "bare.log", "-screen", "none",
-                                      "-nocite"], cwd=wd, check=True)
-                t_bare = time.time() - t1
-                with open(os.path.join(wd, "bare.log")) as fh:
-                    lt = loop_times(fh.read())
-                bare_loop = sum(x[0] for x in lt)
-                bare_as = sum(x[2] * x[3] for x in lt)
+                os.makedirs(wd)
+                kw = dict(phi=phi, alpha=0.5, mass_ratio=1.0, grains=4000, time=20,
+                          field=0.1, field_time=20, np=nproc, seed=51)
+                load0 = os.getloadavg()[0]
+
+                def run_md():
+                    # the replayed input must exist before a bare-first repetition, so a
+                    # bare-first repetition replays the input of a run made just for that
+                    t = time.time()
+                    r = md.md(workdir=os.path.join(wd, "md"), **kw)
+                    return time.time() - t, r
+
+                def run_bare(src):
+                    bd = os.path.join(wd, "bare")
+                    shutil.rmtree(bd, ignore_errors=True)
+                    shutil.copytree(src, bd, ignore=shutil.ignore_patterns(
+                        "log.lammps", "sync.txt", "samples_*", "*.bin", "lmp.out"))
+                    cmd = lammps_command("lmp", "mpirun", nproc)[:-5]
+                    t = time.time()
+                    subprocess.run(cmd + ["-in", "in.md", "-log", "bare.log", "-screen",
+                                          "none", "-nocite"], cwd=bd, check=True,
+                                   env=dict(os.environ, OMP_NUM_THREADS="1"))
+                    tb = time.time() - t
+                    with open(os.path.join(bd, "bare.log")) as fh:
+                        lt = loop_times(fh.read())
+                    return tb, sum(x[0] for x in lt), sum(x[2] * x[3] for x in lt)
+
+                if rep % 2 == 0:
+                    t_md, r = run_md()
+                    t_bare, bare_loop, bare_as = run_bare(os.path.join(wd, "md"))
+                else:
+                    # bare first: replay the previous repetition's input (same options and
+                    # seed, so the same in.md), then sonine-md
+                    prev = os.path.join(args.scratch, "perf_input_%g_%d" % (phi, nproc))
+                    if not os.path.exists(os.path.join(prev, "in.md")):
+                        run_md()
+                        shutil.copytree(os.path.join(wd, "md"), prev, dirs_exist_ok=True)
+                    t_bare, bare_loop, bare_as = run_bare(prev)
+                    t_md, r = run_md()
+                if rep % 2 == 0:
+                    shutil.copytree(os.path.join(wd, "md"),
+                                    os.path.join(args.scratch, "perf_input_%g_%d" % (phi, nproc)),
+                                    dirs_exist_ok=True)
+                pf = r["perf"]
                 append(path, dict(rep=rep, np=nproc, phi=phi, grains=4000,
-                                  atom_steps=r["perf"]["atom_steps"], md_wall_s=t_md,
-                                  md_lammps_s=r["perf"]["lammps_s"],
-                                  md_atom_steps_per_s=r["perf"]["atom_steps"] / t_md,
-                                  bare_wall_s=t_bare, bare_lammps_s=bare_loop,
+                                  order="md,bare" if rep % 2 == 0 else "bare,md",
+                                  warmup=r["run"]["warmup"],
+                                  atom_steps=pf["atom_steps"], bare_atom_steps=bare_as,
+                                  md_wall_s=round(t_md, 3), md_lammps_s=pf["lammps_s"],
+                                  md_atom_steps_per_s=pf["atom_steps"] / t_md,
+                                  bare_wall_s=round(t_bare, 3), bare_lammps_s=bare_loop,
                                   bare_atom_steps_per_s=bare_as / t_bare,
-                                  ratio_wall=t_md / t_bare, load=os.getloadavg()[0]))
+                                  ratio_wall=t_md / t_bare, code=CODE, load_before=load0,
+                                  load_after=os.getloadavg()[0]))
                 shutil.rmtree(wd, ignore_errors=True)
-                print("perf", rep, nproc, phi, t_md, t_bare, flush=True)
+                print("perf rep %d np %d phi %g: sonine-md %.2f s, bare %.2f s, ratio %.3f "
+                      "(atom-steps %d / %d)" % (rep, nproc, phi, t_md, t_bare, t_md / t_bare,
+                                                pf["atom_steps"], bare_as), flush=True)
+
+
+def perf_table(out):
+    """Medians of perf.csv: sonine-md over the bare LAMMPS run of the same input."""
+    rows = load(os.path.join(out, "perf.csv"))
+    if not rows:
+        return
+    print("| np | φ | reps | atom-steps | sonine-md (s) | bare LAMMPS (s) | ratio (wall) | "
+          "sonine-md atom-steps/s | bare atom-steps/s | load |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for nproc in ("1", "2"):
+        for phi in ("0.1", "0.45"):
+            rs = [r for r in rows if r["np"] == nproc and r["phi"] == phi]
+            if not rs:
+                continue
+            med = lambda k: float(np.median([float(r[k]) for r in rs]))
+            same = all(r["atom_steps"] == r["bare_atom_steps"] for r in rs)
+            print("| %s | %s | %d | %.3g%s | %.2f | %.2f | %.3f (%.3f–%.3f) | %.3g | %.3g | "
+                  "%.1f–%.1f |" % (
+                      nproc, phi, len(rs), med("atom_steps"), "" if same else " (differ!)",
+                      med("md_wall_s"), med("bare_wall_s"), med("ratio_wall"),
+                      min(float(r["ratio_wall"]) for r in rs),
+                      max(float(r["ratio_wall"]) for r in rs),
+                      med("md_atom_steps_per_s"), med("bare_atom_steps_per_s"),
+                      min(float(r["load_before"]) for r in rs),
+                      max(float(r["load_after"]) for r in rs)))
 
 
 # ------------------------------------------------------------------------------------------
@@ -684,7 +755,8 @@ def seeds_table(out):
 
 
 def part_tables(out, args):
-    for f in (controls_table, limits_table, study_table, field_table, seeds_table):
+    for f in (controls_table, limits_table, study_table, field_table, seeds_table,
+              perf_table):
         f(out)
         print()
 

@@ -107,8 +107,12 @@ class Session:
         except (BrokenPipeError, OSError):
             self.fail()
 
-    def sync(self, poll=0.02):
-        """Wait until LAMMPS has executed everything sent so far."""
+    def sync(self, poll=0.01):
+        """Wait until LAMMPS has executed everything sent so far.
+
+        The marker file is polled every 10 ms: a stat is cheap beside a chunk (0.3-3 s),
+        and a poll that grew to 0.2 s cost 0.1 s a chunk, 1.2 s of a 40 t_mf run's 4.5 s of
+        overhead over the bare LAMMPS run (docs/md.md, "Cost, measured")."""
         self.nsync += 1
         marker = "SONINE_SYNC %d" % self.nsync
         self.send('print "%s" append sync.txt screen no universe no' % marker)
@@ -126,7 +130,6 @@ class Session:
             if self.p.poll() is not None:
                 self.fail()
             _time.sleep(poll)
-            poll = min(0.2, poll * 1.5)
 
     def log(self):
         path = os.path.join(self.workdir, "log.lammps")
