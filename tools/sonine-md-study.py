@@ -669,8 +669,8 @@ def limits_table(out):
     print("Seed-pooled, t_c → 0 (weighted straight line in t_c):")
     print()
     print("| φ | α | quantity | t_c = 0.04 (seeds) | 0.02 (seeds) | 0.01 (seeds) | "
-          "y(0.02) − y(0.04) | t_c → 0 |")
-    print("|---" * 8 + "|")
+          "y(0.02) − y(0.04) | t_c → 0 | χ²/dof of the line |")
+    print("|---" * 9 + "|")
     ext = {}
     for phi in (0.3, 0.45):
         for alpha in (0.5, 1.0):
@@ -689,15 +689,16 @@ def limits_table(out):
                 byt = {p[0]: p for p in pts}
                 step = (fmt(byt[0.02][1] - byt[0.04][1], math.hypot(byt[0.02][2], byt[0.04][2]))
                         if 0.02 in byt else "--")
-                print("| %g | %g | %s | %s | %s | %s | %s | %s |" % (
+                print("| %g | %g | %s | %s | %s | %s | %s | %s | %s |" % (
                     phi, alpha, lab, cells.get(0.04, "--"), cells.get(0.02, "--"),
-                    cells.get(0.01, "--"), step, fmt(a, ea)))
+                    cells.get(0.01, "--"), step, fmt(a, ea),
+                    "%.2f" % chi2 if len(pts) > 2 else "--"))
     print()
     print("α = 0.5 − α = 1 (errors combined in quadrature; significance in σ); the last column "
           "assumes no t_c dependence (weighted mean over the contact times of each α):")
     print()
-    print("| φ | quantity | t_c = 0.04 | 0.02 | t_c → 0 | t_c-independent |")
-    print("|---" * 6 + "|")
+    print("| φ | quantity | t_c = 0.04 | 0.02 | 0.01 | t_c → 0 | t_c-independent |")
+    print("|---" * 7 + "|")
     for phi in (0.3, 0.45):
         for lab, _, _ in _limits_quantities():
             if not lab.startswith("ε0") or (phi, 0.5, lab) not in ext or \
@@ -706,7 +707,7 @@ def limits_table(out):
             a5, e5, p5 = ext[(phi, 0.5, lab)]
             a1, e1, p1 = ext[(phi, 1.0, lab)]
             cells = []
-            for tc in (0.04, 0.02):
+            for tc in TCS:
                 if tc in p5 and tc in p1:
                     d, e = p5[tc][1] - p1[tc][1], math.hypot(p5[tc][2], p1[tc][2])
                     cells.append("%s, %.1fσ" % (fmt(d, e), d / e))
@@ -800,6 +801,7 @@ def part_figure(out, args):
     st = [r for r in load(os.path.join(out, "study_seeds.csv")) if r.get("status") == "ok"]
     if st:
         _study_figure(st, figdir, plt)
+    _limits_figure(out, figdir, plt)
 
 
 OMEGA_SHOWN = 4.0
@@ -886,6 +888,55 @@ def _study_figure(st, figdir, plt):
     fig.tight_layout()
     fig.savefig(os.path.join(figdir, "md_study.png"), dpi=110)
     print("wrote md_study.png")
+
+
+def _limits_figure(out, figdir, plt):
+    """md_limits.png: eps0 - 1 (E* = 0.05 and E -> 0) and D*/D*_E against t_c/t_mf at
+    phi = 0.3, 0.45, alpha = 0.5 and 1, seed-pooled, with the weighted straight line of the
+    limits table extrapolated to t_c = 0."""
+    st = [r for r in load(os.path.join(out, "study_seeds.csv"))
+          if r.get("status") == "ok" and r["tag"] == "equal"]
+    li = [r for r in load(os.path.join(out, "limits.csv"))
+          if r.get("status") == "ok" and r["tag"] == "tc"]
+    if not li:
+        return
+    q = {lab: (v, e) for lab, v, e in _limits_quantities()}
+    panels = (("ε0 − 1 (E\\* = 0.05)", r"$\varepsilon_0 - 1$ at $E^* = 0.05$"),
+              ("ε0 − 1 (E → 0)", r"$\varepsilon_0 - 1$, $E \to 0$"),
+              ("D\\*/D\\*_E", r"$D^*/D^*_E$"))
+    phis = [phi for phi in (0.3, 0.45) if any(_f(r, "phi") == phi for r in li)]
+    fig, ax = plt.subplots(len(phis), 3, figsize=(13, 3.6 * len(phis)), squeeze=False)
+    for i, phi in enumerate(phis):
+        for j, (lab, title) in enumerate(panels):
+            a = ax[i][j]
+            val, err = q[lab]
+            for alpha, col, mk in ((0.5, "C3", "o"), (1.0, "C0", "s")):
+                pts = []
+                for tc in (0.04, 0.02, 0.01):
+                    src = st if tc == 0.04 else li
+                    rr = [r for r in src if _f(r, "phi") == phi and _f(r, "alpha") == alpha
+                          and _f(r, "contact_time") == tc]
+                    if rr:
+                        pts.append((tc,) + _pool_rows(rr, val, err))
+                if len(pts) < 2:
+                    continue
+                x = [p[0] for p in pts]
+                a.errorbar(x, [p[1] for p in pts], [p[2] for p in pts], color=col, marker=mk,
+                           ls="none", capsize=3,
+                           label=r"$\alpha = %g$ (%s seeds)" % (alpha, "/".join(
+                               str(p[3]) for p in pts)))
+                a0, ea0, b, _, _ = wline(x, [p[1] for p in pts], [p[2] for p in pts])
+                xx = np.array([0, 0.04])
+                a.plot(xx, a0 + b * xx, color=col, lw=0.8)
+                a.errorbar([0], [a0], [ea0], color=col, marker=mk, mfc="white", capsize=3)
+            a.axhline(1 if j == 2 else 0, color="k", lw=0.5)
+            a.set_xlim(-0.003, 0.043)
+            a.set_xlabel(r"$t_c / t_{mf}$")
+            a.set_title(r"$\phi = %g$: %s" % (phi, title))
+            a.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figdir, "md_limits.png"), dpi=110)
+    print("wrote md_limits.png")
 
 
 def main():

@@ -1,6 +1,6 @@
 """ctest driver of the molecular-dynamics tests: build the extension against this build tree
-into <build>/md-python, then run pytest on one test file of tests/md with that copy first on
-sys.path.  Exit codes: pytest's (no tests collected is a failure), 77 (skip) when lmp or a
+into <build>/md-python-<test file>, then run pytest on one test file of tests/md with that
+copy first on sys.path.  Exit codes: pytest's (no tests collected is a failure), 77 (skip) when lmp or a
 Python module is missing, 1 otherwise."""
 import argparse
 import importlib.util
@@ -22,7 +22,8 @@ if missing or shutil.which("lmp") is None:
     sys.exit(77)
 env = dict(os.environ, SONINE_SOURCE_DIR=src, SONINE_BUILD_DIR=build,
            PYTHONDONTWRITEBYTECODE="1")
-dest = os.path.join(build, "md-python")
+# one copy per test file, so that two md tests run in parallel (ctest -j) never race one build
+dest = os.path.join(build, "md-python-" + os.path.splitext(os.path.basename(args.test))[0])
 if subprocess.call([sys.executable, os.path.join(src, "pycffi", "sonine_build.py"), dest],
                    env=env) != 0:
     print("FAIL: the extension did not build")
