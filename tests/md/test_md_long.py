@@ -21,24 +21,32 @@ def _chi2_q999(k):
 
 
 def test_seed_scatter_is_covered_by_the_errors():
-    # twelve independent seeds of a short run; for each estimate the scatter of the twelve
-    # values about their weighted mean is compared with the reported errors: the pooled
-    # chi^2 over five estimates (55 degrees of freedom) must lie below its 99.9 % quantile
-    # (91.5: it fails for errors 1.3 times too small) and above its 0.1 % quantile (errors
-    # too large by 1.3 fail too)
+    # twelve independent seeds of a short run; for each estimate the deviation of each seed
+    # from the twelve's weighted mean, in its reported errors, is a Student t with (blocks -
+    # 1) degrees of freedom when the errors are right (an error from 6 blocks is itself
+    # uncertain, and (x - mean)^2/err^2 has the mean 5/3, not 1): each is mapped to the
+    # normal deviate of the same tail, and the pooled chi^2 of those over five estimates
+    # (55 degrees of freedom) must lie below its 99.9 % quantile (errors 1.3 times too small
+    # fail) and above its 0.1 % quantile (errors too large by 1.3 fail too).  Measured on
+    # the test machine: 91.7 (bound 93.2); the contact rate's share is 29.3 of 11 degrees of
+    # freedom (docs/md.md, "Estimators and error bars")
+    from statistics import NormalDist
+    from sonine.md import _analysis as A
     keys = ("T_star", "Z", "coll_freq", "D_star", "lambda_star")
     vals = {k: [] for k in keys}
     for seed in range(401, 413):
         r = md.md(alpha=0.5, mass_ratio=1.0, grains=500, time=40, field_time=40, field=0.2,
                   msd_window=8, seed=seed, min_warmup=10)
         for k in keys:
-            vals[k].append((r[k].value, r[k].stderr))
+            vals[k].append((r[k].value, r[k].stderr, r[k].n))
     chi2, dof = 0.0, 0
     for k in keys:
-        v = np.array(vals[k])
+        v = np.array(vals[k], float)
         w = 1 / v[:, 1] ** 2
         mean = (w * v[:, 0]).sum() / w.sum()
-        chi2 += (w * (v[:, 0] - mean) ** 2).sum()
+        for x, e, n in v:
+            z = -NormalDist().inv_cdf(A.student_tail(abs(x - mean) / e, int(n) - 1))
+            chi2 += z * z
         dof += len(v) - 1
     lo = 2 * dof - _chi2_q999(dof)            # the 0.1 % quantile, symmetric to first order
     assert lo < chi2 < _chi2_q999(dof), (chi2, dof, vals)

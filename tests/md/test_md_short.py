@@ -382,6 +382,29 @@ def test_trust_checks_on_results():
     fails("not finite", lambda_star=A.Estimate(math.nan, 0.1, n=3))
     fails("drifts between the halves", lambda_star=A.Estimate(0.5, 0.01, n=10), steady_z=7.0)
     R.trust(dict(res, lambda_star=A.Estimate(0.5, 0.01, n=10)), m, o, pl)   # a good one passes
+    # the long seed test's seed 403 (N = 500, 40 t_mf at E* = 0.2): linearity -0.255 +- 0.040
+    # from 4 blocks, where twelve seeds scatter by 0.14 -- a valid run, not refused; the same
+    # number resting on 64 blocks is a real 6-sigma effect and is refused
+    lam = A.Estimate(0.5, 0.01, n=10)
+    R.trust(dict(res, lambda_star=lam, linearity=A.Estimate(-0.255, 0.040, n=4)), m, o, pl)
+    fails("linear regime", lambda_star=lam, linearity=A.Estimate(-0.255, 0.040, n=64))
+
+
+def test_significance_cut_is_students_t():
+    # textbook quantiles of Student's t (an independent route: printed tables, 6 digits):
+    # t(0.975; 3) = 3.182446, t(0.995; 10) = 3.169273, t(0.9995; 20) = 3.849516,
+    # t(0.975; 1) = 12.706205, t(0.95; 2) = 2.919986
+    for p, dof, t in ((0.025, 3, 3.182446), (0.005, 10, 3.169273), (0.0005, 20, 3.849516),
+                      (0.025, 1, 12.706205), (0.05, 2, 2.919986)):
+        assert A.student_tail(t, dof) == pytest.approx(p, rel=2e-6)   # 6-digit tables
+    # the normal limit and the few-block growth: 4 normal errors stay 4 with many blocks
+    # (to 1/(4 dof) at first order), become 33 with 4 blocks; no error from 1 block
+    assert A.significance_cut(4.0, 10 ** 6) == pytest.approx(4.0, rel=1e-5)
+    assert A.significance_cut(4.0, 1001) == pytest.approx(4.0 * (1 + 17 / 4000), rel=1e-3)
+    assert 30 < A.significance_cut(4.0, 4) < 35
+    assert A.significance_cut(4.0, 1) == math.inf
+    cuts = [A.significance_cut(4.0, n) for n in (2, 4, 8, 16, 64, 1000)]
+    assert all(a > b for a, b in zip(cuts, cuts[1:]))
 
 
 def test_readers_drop_a_truncated_end(tmp_path):

@@ -37,7 +37,9 @@ ESTIMATES = ("T_star", "c", "T0_over_T", "c0", "Z", "coll_freq", "coll_freq0", "
              "eps0", "T_star_field", "D_s", "mu_E")
 PARAM_KEYS = ("d", "phi", "Tb_star", "alpha", "alpha0", "mass_ratio", "size_ratio")
 # lambda* must exceed RESOLVED standard errors; the field's heating of the grains is refused
-# beyond HEAT_MAX (relative) and 4 standard errors; the linearity test is the DSMC's.
+# beyond HEAT_MAX (relative) and 4 standard errors; the linearity test is the DSMC's
+# (|lambda(2E)/lambda(E) - 1| > LINEAR_MAX and 4 standard errors), the 4 taken as the
+# Student-t cut of as many blocks as the error rests on (A.significance_cut).
 RESOLVED = 3.0
 FIELD_AUTO_ERR = 0.1
 HEAT_MAX = 0.05
@@ -726,7 +728,10 @@ def trust(res, m, o, pl):
                              "errors): give more --intruders, a stronger --field (up to 0.5) or "
                              "a longer --field-time" % (lam.value, lam.stderr, RESOLVED))
     lin = res["linearity"]
-    if lin.n and abs(lin.value) > LINEAR_MAX and abs(lin.value) > 4.0 * lin.stderr:
+    # "4 standard errors" with the Student-t cut of the blocks the error rests on: a short
+    # run's error from 4 blocks refused valid runs (1 of 12 seeds of the long seed test)
+    if lin.n and abs(lin.value) > LINEAR_MAX and \
+            abs(lin.value) > A.significance_cut(4.0, lin.n) * lin.stderr:
         raise NumericalError("field = %g is outside the linear regime here: lambda(2E)/lambda(E)"
                              " - 1 = %.3g +- %.2g (more than %g); use a smaller field"
                              % (o["field"], lin.value, lin.stderr, LINEAR_MAX))
