@@ -436,6 +436,12 @@ def fmt(v, e):
     return "%.*f(%d)" % (digits, v, round(e * 10 ** digits))
 
 
+def sfmt(v, e):
+    """fmt with an explicit sign (+, or the typographic minus of docs/md.md)."""
+    t = fmt(v, e)
+    return t if t == "--" else ("−" + t[1:] if t.startswith("-") else "+" + t)
+
+
 def wline(x, y, e):
     """Weighted straight line y = a + b x: (a, err a, b, err b, chi2/dof)."""
     x, y, e = (np.asarray(v, float) for v in (x, y, e))
@@ -480,7 +486,7 @@ def controls_table(out):
     print("| φ | N | t_c/t_mf | Z | Z/Z_CS − 1 | ν/ν_E | D\*_L | D\*_∞ (YH) | D∞/D_E1 | "
           "Speedy |")
     print("|---" * 10 + "|")
-    ext = {}
+    ext, size = {}, {}
     for r in sorted(rows, key=lambda r: (_f(r, "phi"), _f(r, "grains"), -_f(r, "contact_time"))):
         phi, T = _f(r, "phi"), _f(r, "T_star")
         m = md.mapping(alpha=1.0, mass_ratio=1.0, gamma_star=0.0, gamma0_star=0.0, phi=phi)
@@ -504,6 +510,8 @@ def controls_table(out):
         ext.setdefault((phi, r["grains"]), []).append((_f(r, "contact_time"), Dinf / 1.5,
                                                        De / 1.5, _f(r, "Z") / cs - 1,
                                                        _f(r, "Z_err") / cs, D500 / 1.5))
+        size.setdefault((phi, _f(r, "contact_time")), {})[int(_f(r, "grains"))] = (
+            D, De, shift, Dinf)
     print()
     print("| φ | N | D∞/D_E1 (t_c → 0) | Speedy | MD/Speedy − 1 | Z/Z_CS − 1 (t_c → 0) | "
           "D_500/D_E1 (t_c → 0) | MD_500/Speedy − 1 |")
@@ -520,6 +528,20 @@ def controls_table(out):
         print("| %g | %s | %s | %.3f | %s | %s | %s | %s |" % (
             phi, N, fmt(a, ea), sp, fmt(a / sp - 1, ea / sp), fmt(z, ez), fmt(d5, ed5),
             fmt(d5 / sp - 1, ed5 / sp)))
+    pairs = [(k, v) for k, v in sorted(size.items()) if 2000 in v and 8000 in v]
+    if pairs:
+        print()
+        print("The size dependence against the Yeh-Hummer law (the same t_c, N = 2000 and 8000):")
+        print()
+        print("| φ | t_c/t_mf | D\\*(2000) | D\\*(8000) | measured D(8000) − D(2000) | "
+              "Yeh–Hummer | measured / Yeh–Hummer | D\\*_∞ from 2000 | from 8000 |")
+        print("|---" * 9 + "|")
+        for (phi, tc), v in pairs:
+            (d2, e2, s2, i2), (d8, e8, s8, i8) = v[2000], v[8000]
+            dd, ed = d8 - d2, math.hypot(e2, e8)
+            print("| %g | %g | %s | %s | %s | %+.4f | %s | %s | %s |" % (
+                phi, tc, fmt(d2, e2), fmt(d8, e8), sfmt(dd, ed), s2 - s8,
+                fmt(dd / (s2 - s8), ed / (s2 - s8)), fmt(i2, e2), fmt(i8, e8)))
 
 
 STUDY_KEYS = ("T_star", "Z", "coll_freq", "D_star", "lambda_star", "eps0")
@@ -662,8 +684,8 @@ def limits_table(out):
         print("| %g | %g | %g | %s | %s | %s | %s | %s | %s | %.3g | %.0f |" % (
             _f(r, "phi"), _f(r, "alpha"), _f(r, "contact_time"), r["seed"],
             fmt(_f(r, "D_star") / _f(r, "th_D_star"), _f(r, "D_star_err") / _f(r, "th_D_star")),
-            *(fmt(v, e) for v, e in ev),
-            fmt(*_eps_fields(same[0])[0]) if same else "--", _f(r, "atom_steps"),
+            *(sfmt(v, e) for v, e in ev),
+            sfmt(*_eps_fields(same[0])[0]) if same else "--", _f(r, "atom_steps"),
             _f(r, "wall_s")))
     print()
     print("Seed-pooled, t_c → 0 (weighted straight line in t_c):")
@@ -685,13 +707,14 @@ def limits_table(out):
                 a, ea, b, eb, chi2 = wline([p[0] for p in pts], [p[1] for p in pts],
                                            [p[2] for p in pts])
                 ext[(phi, alpha, lab)] = (a, ea, {p[0]: p for p in pts})
-                cells = {p[0]: "%s (%d)" % (fmt(p[1], p[2]), p[3]) for p in pts}
+                f = sfmt if lab.startswith("ε0") else fmt
+                cells = {p[0]: "%s (%d)" % (f(p[1], p[2]), p[3]) for p in pts}
                 byt = {p[0]: p for p in pts}
-                step = (fmt(byt[0.02][1] - byt[0.04][1], math.hypot(byt[0.02][2], byt[0.04][2]))
+                step = (sfmt(byt[0.02][1] - byt[0.04][1], math.hypot(byt[0.02][2], byt[0.04][2]))
                         if 0.02 in byt else "--")
                 print("| %g | %g | %s | %s | %s | %s | %s | %s | %s |" % (
                     phi, alpha, lab, cells.get(0.04, "--"), cells.get(0.02, "--"),
-                    cells.get(0.01, "--"), step, fmt(a, ea),
+                    cells.get(0.01, "--"), step, f(a, ea),
                     "%.2f" % chi2 if len(pts) > 2 else "--"))
     print()
     print("α = 0.5 − α = 1 (errors combined in quadrature; significance in σ); the last column "
@@ -710,19 +733,19 @@ def limits_table(out):
             for tc in TCS:
                 if tc in p5 and tc in p1:
                     d, e = p5[tc][1] - p1[tc][1], math.hypot(p5[tc][2], p1[tc][2])
-                    cells.append("%s, %.1fσ" % (fmt(d, e), d / e))
+                    cells.append("%s, %.1fσ" % (sfmt(d, e), d / e))
                 else:
                     cells.append("--")
             d, e = a5 - a1, math.hypot(e5, e1)
-            cells.append("%s, %.1fσ" % (fmt(d, e), d / e))
+            cells.append("%s, %.1fσ" % (sfmt(d, e), d / e))
             means = []
             for p in (p5, p1):
                 w = np.array([1 / q[2] ** 2 for q in p.values()])
                 y = np.array([q[1] for q in p.values()])
                 means.append(((w * y).sum() / w.sum(), 1 / math.sqrt(w.sum())))
             d, e = means[0][0] - means[1][0], math.hypot(means[0][1], means[1][1])
-            cells.append("%s vs %s: %s, %.1fσ" % (fmt(*means[0]), fmt(*means[1]), fmt(d, e),
-                                                  d / e))
+            cells.append("%s vs %s: %s, %.1fσ" % (sfmt(*means[0]), sfmt(*means[1]),
+                                                  sfmt(d, e), d / e))
             print("| %g | %s | %s |" % (phi, lab, " | ".join(cells)))
     field = [r for r in li if r["tag"] == "field"]
     if field:
@@ -737,7 +760,7 @@ def limits_table(out):
                 _f(r, "phi"), _f(r, "alpha"), r["seed"], _f(r, "field"),
                 fmt(_f(r, "lambda_star"), _f(r, "lambda_star_err")),
                 fmt(_f(r, "lambda_star_2E"), _f(r, "lambda_star_2E_err")),
-                *(fmt(v, e) for v, e in _eps_fields(r))))
+                *(sfmt(v, e) for v, e in _eps_fields(r))))
 
 
 def seeds_table(out):
@@ -929,7 +952,8 @@ def _limits_figure(out, figdir, plt):
                 xx = np.array([0, 0.04])
                 a.plot(xx, a0 + b * xx, color=col, lw=0.8)
                 a.errorbar([0], [a0], [ea0], color=col, marker=mk, mfc="white", capsize=3)
-            a.axhline(1 if j == 2 else 0, color="k", lw=0.5)
+            if j < 2:
+                a.axhline(0, color="k", lw=0.5)
             a.set_xlim(-0.003, 0.043)
             a.set_xlabel(r"$t_c / t_{mf}$")
             a.set_title(r"$\phi = %g$: %s" % (phi, title))
