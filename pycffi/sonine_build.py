@@ -105,6 +105,8 @@ const char *sonine_strerror(int status);
 const char *sonine_version(void);
 typedef void gsl_error_handler_t(const char *reason, const char *file, int line, int gsl_errno);
 gsl_error_handler_t *gsl_set_error_handler_off(void);
+double gsl_cdf_tdist_Q(double x, double nu);
+double gsl_cdf_tdist_Qinv(double Q, double nu);
 """
 
 
@@ -251,7 +253,8 @@ def make_ffibuilder(relative_sources, opts=None):
     builder.cdef(_cdef())
     builder.set_source(
         "sonine._sonine",
-        '#include <gsl/gsl_errno.h>\n#include "sonine.h"\n#include "sonine_py.h"\n'
+        '#include <gsl/gsl_errno.h>\n#include <gsl/gsl_cdf.h>\n#include "sonine.h"\n'
+        '#include "sonine_py.h"\n'
         '#include "sonine_py_spectrum.h"\n'
         '#include "sonine_py_units.h"\n'
         '#include "sonine_py_scale.h"\n'

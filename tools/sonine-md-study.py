@@ -334,8 +334,6 @@ def part_perf(out, args):
                 load0 = os.getloadavg()[0]
 
                 def run_md():
-                    # the replayed input must exist before a bare-first repetition, so a
-                    # bare-first repetition replays the input of a run made just for that
                     t = time.time()
                     r = md.md(workdir=os.path.join(wd, "md"), **kw)
                     return time.time() - t, r
@@ -355,22 +353,19 @@ def part_perf(out, args):
                         lt = loop_times(fh.read())
                     return tb, sum(x[0] for x in lt), sum(x[2] * x[3] for x in lt)
 
+                # the input an even repetition ran, kept for the next, bare-first one (same
+                # options and seed, so the same in.md)
+                saved = os.path.join(args.scratch, "perf_input_%g_%d" % (phi, nproc))
                 if rep % 2 == 0:
                     t_md, r = run_md()
                     t_bare, bare_loop, bare_as = run_bare(os.path.join(wd, "md"))
+                    shutil.copytree(os.path.join(wd, "md"), saved, dirs_exist_ok=True)
                 else:
-                    # bare first: replay the previous repetition's input (same options and
-                    # seed, so the same in.md), then sonine-md
-                    prev = os.path.join(args.scratch, "perf_input_%g_%d" % (phi, nproc))
-                    if not os.path.exists(os.path.join(prev, "in.md")):
+                    if not os.path.exists(os.path.join(saved, "in.md")):   # resumed here
                         run_md()
-                        shutil.copytree(os.path.join(wd, "md"), prev, dirs_exist_ok=True)
-                    t_bare, bare_loop, bare_as = run_bare(prev)
+                        shutil.copytree(os.path.join(wd, "md"), saved, dirs_exist_ok=True)
+                    t_bare, bare_loop, bare_as = run_bare(saved)
                     t_md, r = run_md()
-                if rep % 2 == 0:
-                    shutil.copytree(os.path.join(wd, "md"),
-                                    os.path.join(args.scratch, "perf_input_%g_%d" % (phi, nproc)),
-                                    dirs_exist_ok=True)
                 pf = r["perf"]
                 append(path, dict(rep=rep, np=nproc, phi=phi, grains=4000,
                                   order="md,bare" if rep % 2 == 0 else "bare,md",
@@ -452,9 +447,6 @@ def wline(x, y, e):
     res = y - A @ a
     dof = max(1, len(x) - 2)
     return a[0], math.sqrt(cov[0, 0]), a[1], math.sqrt(cov[1, 1]), float((w * res ** 2).sum() / dof)
-
-
-T_975 = {1: 12.71, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 11: 2.201}
 
 
 def pool(vals, errs):
@@ -654,23 +646,38 @@ def _pool_rows(rows, val, err):
     return mean, (max(ext, internal) if len(rows) > 1 else internal), len(rows), chi2
 
 
+TCS = (0.04, 0.02, 0.01)
+
+
+def _tc_rows(out):
+    """The contact-time runs with the bath: a function rows_at(phi, alpha, tc) giving the
+    study's equal-intruder rows at t_c = 0.04 and the limits rows (tag tc) below it, and
+    the limits rows themselves (None where there are none)."""
+    st = [r for r in load(os.path.join(out, "study_seeds.csv"))
+          if r.get("status") == "ok" and r["tag"] == "equal"]
+    li = [r for r in load(os.path.join(out, "limits.csv")) if r.get("status") == "ok"]
+    tc_rows = [r for r in li if r["tag"] == "tc"]
+
+    def rows_at(phi, alpha, tc):
+        return [r for r in (st if tc == 0.04 else tc_rows) if _f(r, "phi") == phi and
+                _f(r, "alpha") == alpha and _f(r, "contact_time") == tc]
+    return rows_at, li
+
+
+def _tc_points(rows_at, phi, alpha, val, err):
+    """[(t_c, seed-pooled mean, error, seeds, chi2)] of one quantity at each contact time."""
+    return [(tc,) + _pool_rows(rows_at(phi, alpha, tc), val, err) for tc in TCS
+            if rows_at(phi, alpha, tc)]
+
+
 def limits_table(out):
     """t_c -> 0 with the bath: the seed-pooled study rows at t_c = 0.04 with the seed-pooled
     limits rows at 0.02 (and 0.01 when run), a weighted straight line in t_c through them
     (through 0.04 and 0.02 alone: 2 y(0.02) - y(0.04)); the difference alpha = 0.5 - 1 with its
     significance; E* -> 0 from the field rows."""
-    st = [r for r in load(os.path.join(out, "study_seeds.csv"))
-          if r.get("status") == "ok" and r["tag"] == "equal"]
-    li = [r for r in load(os.path.join(out, "limits.csv")) if r.get("status") == "ok"]
+    rows_at, li = _tc_rows(out)
     if not li:
         return
-    TCS = (0.04, 0.02, 0.01)
-
-    def rows_at(phi, alpha, tc):
-        src = st if tc == 0.04 else [r for r in li if r["tag"] == "tc"]
-        return [r for r in src if _f(r, "phi") == phi and _f(r, "alpha") == alpha and
-                _f(r, "contact_time") == tc]
-
     print("Per run (t_c = 0.02, 0.01):")
     print()
     print("| φ | α | t_c/t_mf | seed | D\\*/D\\*_E | ε0 − 1 (E) | ε0 − 1 (2E) | ε0 − 1 (E → 0) | "
@@ -697,11 +704,7 @@ def limits_table(out):
     for phi in (0.3, 0.45):
         for alpha in (0.5, 1.0):
             for lab, val, err in _limits_quantities():
-                pts = []
-                for tc in TCS:
-                    rr = rows_at(phi, alpha, tc)
-                    if rr:
-                        pts.append((tc,) + _pool_rows(rr, val, err))
+                pts = _tc_points(rows_at, phi, alpha, val, err)
                 if len(pts) < 2 or all(p[0] != 0.04 for p in pts):
                     continue
                 a, ea, b, eb, chi2 = wline([p[0] for p in pts], [p[1] for p in pts],
@@ -917,10 +920,8 @@ def _limits_figure(out, figdir, plt):
     """md_limits.png: eps0 - 1 (E* = 0.05 and E -> 0) and D*/D*_E against t_c/t_mf at
     phi = 0.3, 0.45, alpha = 0.5 and 1, seed-pooled, with the weighted straight line of the
     limits table extrapolated to t_c = 0."""
-    st = [r for r in load(os.path.join(out, "study_seeds.csv"))
-          if r.get("status") == "ok" and r["tag"] == "equal"]
-    li = [r for r in load(os.path.join(out, "limits.csv"))
-          if r.get("status") == "ok" and r["tag"] == "tc"]
+    rows_at, li = _tc_rows(out)
+    li = [r for r in li if r["tag"] == "tc"]
     if not li:
         return
     q = {lab: (v, e) for lab, v, e in _limits_quantities()}
@@ -934,13 +935,7 @@ def _limits_figure(out, figdir, plt):
             a = ax[i][j]
             val, err = q[lab]
             for alpha, col, mk in ((0.5, "C3", "o"), (1.0, "C0", "s")):
-                pts = []
-                for tc in (0.04, 0.02, 0.01):
-                    src = st if tc == 0.04 else li
-                    rr = [r for r in src if _f(r, "phi") == phi and _f(r, "alpha") == alpha
-                          and _f(r, "contact_time") == tc]
-                    if rr:
-                        pts.append((tc,) + _pool_rows(rr, val, err))
+                pts = _tc_points(rows_at, phi, alpha, val, err)
                 if len(pts) < 2:
                     continue
                 x = [p[0] for p in pts]

@@ -162,36 +162,9 @@ def blocking(x, min_block=1):
     return s, n, False
 
 
-def _betacf(a, b, x):
-    """The continued fraction of the regularised incomplete beta function (modified Lentz)."""
-    tiny, qab, qap, qam = 1e-300, a + b, a + 1.0, a - 1.0
-    c, d = 1.0, 1.0 - qab * x / qap
-    d = 1.0 / (d if abs(d) > tiny else tiny)
-    h = d
-    for m in range(1, 400):
-        m2 = 2 * m
-        for aa in (m * (b - m) * x / ((qam + m2) * (a + m2)),
-                   -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2))):
-            d = 1.0 + aa * d
-            d = 1.0 / (d if abs(d) > tiny else tiny)
-            c = 1.0 + aa / c
-            c = c if abs(c) > tiny else tiny
-            h *= d * c
-        if abs(d * c - 1.0) < 1e-15:
-            break
-    return h
-
-
 def student_tail(t, dof):
-    """P(T > t) of Student's t with dof degrees of freedom, t >= 0:
-    I_x(dof/2, 1/2)/2 with x = dof/(dof + t^2)."""
-    a, b = 0.5 * dof, 0.5
-    x = dof / (dof + t * t)
-    lbeta = math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b)
-    front = math.exp(lbeta + a * math.log(x) + b * math.log1p(-x))
-    if x < (a + 1.0) / (a + b + 2.0):
-        return 0.5 * front * _betacf(a, b, x) / a
-    return 0.5 * (1.0 - front * _betacf(b, a, 1.0 - x) / b)
+    """P(T > t) of Student's t with dof >= 1 degrees of freedom (GSL's gsl_cdf_tdist_Q)."""
+    return lib.gsl_cdf_tdist_Q(float(t), float(dof))
 
 
 def significance_cut(z, blocks):
@@ -203,19 +176,7 @@ def significance_cut(z, blocks):
     dof = int(blocks) - 1
     if dof < 1:
         return math.inf
-    p = 0.5 * math.erfc(z / math.sqrt(2.0))
-    if dof > 10000:
-        return z
-    lo, hi = z, z
-    while student_tail(hi, dof) > p:
-        lo, hi = hi, 2.0 * hi
-    for _ in range(100):
-        mid = 0.5 * (lo + hi)
-        if student_tail(mid, dof) > p:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
+    return lib.gsl_cdf_tdist_Qinv(0.5 * math.erfc(z / math.sqrt(2.0)), float(dof))
 
 
 def est(series, value=None, min_block=1):
